@@ -1,0 +1,359 @@
+"""The scene model: what a view shows, in plain numpy, knowing nothing of widgets.
+
+A :class:`Scene` holds numbered objects (meshes, line sets, point sets), the
+view's options and its camera. Every argument is validated and every colour
+resolved here (see :mod:`igltut.viewer.colors`), so the two backends (the
+pythreejs widget and the self-contained HTML page) only draw what the scene
+already decided, and they cannot disagree.
+
+Arrays are stored as they are shipped to the browser: positions float32
+(k, 3), triangle and segment indices uint32.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import _validate
+from . import colors, options as opts
+
+
+@dataclass
+class MeshObject:
+    """A triangle mesh. vertices (n, 3) float32; faces (m, 3) uint32; normals (n, 3) float32 or None."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    color: colors.ColorSpec
+    style: dict
+    normals: np.ndarray = None
+    uv: np.ndarray = None
+    kind = "mesh"
+
+    def counts(self):
+        return {"vertex": len(self.vertices), "face": len(self.faces)}
+
+    def summary(self):
+        return (f"{len(self.vertices)} vertices, {len(self.faces)} faces; "
+                f"{self.color.summary()}")
+
+
+@dataclass
+class LinesObject:
+    """Segments: vertices (p, 3) float32, segments (k, 2) uint32 pairs of vertex rows."""
+
+    vertices: np.ndarray
+    segments: np.ndarray
+    color: colors.ColorSpec
+    style: dict
+    kind = "lines"
+
+    def counts(self):
+        return {"segment": len(self.segments)}
+
+    def summary(self):
+        return f"{len(self.segments)} segments, {self.color.summary()}"
+
+
+@dataclass
+class PointsObject:
+    """Points: vertices (k, 3) float32, drawn as squares of ``style['point_size']`` scene units."""
+
+    vertices: np.ndarray
+    color: colors.ColorSpec
+    style: dict
+    kind = "points"
+
+    def counts(self):
+        return {"point": len(self.vertices)}
+
+    def summary(self):
+        return f"{len(self.vertices)} points, {self.color.summary()}"
+
+
+@dataclass
+class Animation:
+    """Precomputed frames for one object; the browser switches them without the kernel.
+
+    vertices : list of (n, 3) float32, or None (positions stay)
+    colors : list of ColorSpec sharing one range and location, or None
+    """
+
+    oid: int
+    vertices: list = None
+    colors: list = None
+
+    @property
+    def frames(self):
+        return len(self.vertices if self.vertices is not None else self.colors)
+
+
+@dataclass
+class Camera:
+    """A perspective camera: position, target and up (3,) float; fov in degrees; near, far."""
+
+    position: tuple
+    target: tuple
+    up: tuple = (0.0, 1.0, 0.0)
+    fov: float = 30.0
+    near: float = 0.01
+    far: float = 100.0
+
+
+def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0)):
+    """A camera that frames the box [lo, hi] from ``direction``, near/far set from its size."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    center = (lo + hi) / 2
+    radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-12)
+    distance = radius / np.sin(np.radians(fov) / 2) * 1.05
+    d = np.asarray(direction, float)
+    d = d / np.linalg.norm(d)
+    return Camera(position=tuple(map(float, center + distance * d)), target=tuple(map(float, center)),
+                  up=tuple(map(float, up)), fov=float(fov),
+                  near=float(max(distance - 4 * radius, distance / 1000)),
+                  far=float(distance + 4 * radius))
+
+
+def _positions(V, name):
+    """Validated (k, 2|3) points as float32 (k, 3); 2-D input gets z = 0."""
+    V = _validate.vertices(V, name, dims=(2, 3))
+    if V.shape[1] == 2:
+        V = np.column_stack([V, np.zeros(len(V))])
+    return V.astype(np.float32)
+
+
+def _check_same_count(new, old, name):
+    if len(new) != len(old):
+        raise ValueError(f"{name} has {len(new)} rows but the object has {len(old)}; "
+                         "pass faces= too to change the vertex count")
+
+
+class Scene:
+    """Objects of one view, with ids in insertion order, the view's options and camera."""
+
+    def __init__(self, **view_options):
+        self.options = opts.resolve(opts.VIEW, view_options)
+        self.objects = {}
+        self.animations = {}
+        self.camera = None          # set by the caller; None: frame() on first use
+        self._next_id = 0
+
+    # -- adding ---------------------------------------------------------------
+    def _add(self, obj):
+        oid = self._next_id
+        self.objects[oid] = obj
+        self._next_id += 1
+        return oid
+
+    def add_mesh(self, v, f, c=None, uv=None, n=None, shading=None, **options):
+        """Add a triangle mesh; return its integer id. See :func:`colors.resolve` for ``c``."""
+        style = opts.resolve(opts.MESH, shading, options)
+        V = _positions(v, "v")
+        F = _validate.faces(f, len(V), "f").astype(np.uint32)
+        normals = None if n is None else _validate.vertices(n, "n").astype(np.float32)
+        if normals is not None:
+            _check_same_count(normals, V, "n")
+        if uv is not None:
+            uv = _validate.vertices(uv, "uv", dims=(2,)).astype(np.float32)
+            _check_same_count(uv, V, "uv")
+        color = self._color(c, {"vertex": len(V), "face": len(F)}, style, style["color"])
+        return self._add(MeshObject(V, F, color, style, normals, uv))
+
+    def add_lines(self, beginning, ending, c=None, shading=None, **options):
+        """Add segments from ``beginning[i]`` to ``ending[i]``, both (k, 3); return the id."""
+        B, E = _positions(beginning, "beginning"), _positions(ending, "ending")
+        if B.shape != E.shape:
+            raise ValueError(f"beginning and ending must have the same shape, got {B.shape} and {E.shape}")
+        k = len(B)
+        V = np.empty((2 * k, 3), dtype=np.float32)
+        V[0::2], V[1::2] = B, E
+        S = np.arange(2 * k, dtype=np.uint32).reshape(k, 2)
+        return self._add_lines(V, S, c, shading, options)
+
+    def add_edges(self, vertices, edges, c=None, shading=None, **options):
+        """Add the edges ``edges`` (k, 2) between rows of ``vertices`` (n, 3); return the id."""
+        V = _positions(vertices, "vertices")
+        S = _validate.faces(edges, len(V), "edges", columns=2).astype(np.uint32)
+        return self._add_lines(V, S, c, shading, options)
+
+    def _add_lines(self, V, S, c, shading, options):
+        style = opts.resolve(opts.LINES, shading, options)
+        color = self._color(c, {"segment": len(S)}, style, style["line_color"])
+        return self._add(LinesObject(V, S, color, style))
+
+    def add_points(self, points, c=None, shading=None, **options):
+        """Add points (k, 3); return the id. ``point_size`` None: 1% of the scene's size."""
+        style = opts.resolve(opts.POINTS, shading, options)
+        V = _positions(points, "points")
+        color = self._color(c, {"point": len(V)}, style, style["point_color"])
+        return self._add(PointsObject(V, color, style))
+
+    def _color(self, c, counts, style, default):
+        return colors.resolve(c, counts, default=default, colormap_name=style["colormap"],
+                              normalize=style["normalize"], nan_color=style["nan_color"],
+                              location=style.get("color_location", "auto"))
+
+    # -- changing -------------------------------------------------------------
+    def get(self, oid):
+        """The object with id ``oid``; KeyError-free: a ValueError naming the ids that exist."""
+        if isinstance(oid, bool) or not isinstance(oid, (int, np.integer)) or int(oid) not in self.objects:
+            raise ValueError(f"no object with id {oid!r}; ids in this view: {sorted(self.objects)}")
+        return self.objects[int(oid)]
+
+    def update_object(self, oid=0, vertices=None, colors=None, faces=None):
+        """Replace an object's vertices, colours and/or faces; return the set of changed parts.
+
+        The colour keeps its kind: a new scalar array gets a new range (unless
+        ``normalize`` fixes it). Changing the vertex count needs ``faces=``
+        (meshes) and, when colours were per vertex, ``colors=``.
+        """
+        obj = self.get(oid)
+        changed = set()
+        V = obj.vertices
+        if vertices is not None:
+            V = _positions(vertices, "vertices")
+            if faces is None:
+                _check_same_count(V, obj.vertices, "vertices")
+        if faces is not None:
+            if obj.kind == "points":
+                raise ValueError("faces= does not apply to points")
+            cols = 3 if obj.kind == "mesh" else 2
+            F = _validate.faces(faces, len(V), "faces", columns=cols).astype(np.uint32)
+        else:
+            F = obj.faces if obj.kind == "mesh" else getattr(obj, "segments", None)
+        counts = self._counts(obj.kind, V, F)
+        if colors is not None:
+            default = {"mesh": "color", "lines": "line_color", "points": "point_color"}[obj.kind]
+            new_color = self._color(colors, counts, obj.style, obj.style[default])
+            changed.add("colors")
+        else:
+            new_color = obj.color
+            if new_color.kind != "uniform" and counts.get(new_color.location) != new_color.count:
+                raise ValueError(f"the object's colours are per {new_color.location} and no longer "
+                                 "fit; pass colors= with the new vertices/faces")
+        if vertices is not None:
+            obj.vertices = V
+            changed.add("vertices")
+        if faces is not None:
+            if obj.kind == "mesh":
+                obj.faces = F
+            else:
+                obj.segments = F
+            changed.add("faces")
+        obj.color = new_color
+        if obj.kind == "mesh" and "vertices" in changed and obj.normals is not None:
+            obj.normals = None  # given normals no longer match; the renderer recomputes them
+        return changed
+
+    @staticmethod
+    def _counts(kind, V, F):
+        if kind == "mesh":
+            return {"vertex": len(V), "face": len(F)}
+        if kind == "lines":
+            return {"segment": len(F)}
+        return {"point": len(V)}
+
+    def remove_object(self, oid):
+        """Remove an object (and its animation)."""
+        self.get(oid)
+        del self.objects[int(oid)]
+        self.animations.pop(int(oid), None)
+
+    def reset(self):
+        """Remove every object; ids start again at 0."""
+        self.objects.clear()
+        self.animations.clear()
+        self._next_id = 0
+
+    def add_animation(self, vertices=None, colors=None, oid=0):
+        """Attach frames to object ``oid``: a list of vertex arrays and/or a list of colour arrays.
+
+        Scalar colour frames share one range (the ``normalize`` option or the
+        min and max over all frames) so that a colour means the same value in
+        every frame. Frame 0 is shown first; the object itself is set to it.
+        """
+        obj = self.get(oid)
+        if vertices is None and colors is None:
+            raise ValueError("add_animation needs vertices=[...] and/or colors=[...]")
+        frames_v = frames_c = None
+        if vertices is not None:
+            frames_v = [_positions(v, f"vertices[{i}]") for i, v in enumerate(_frame_list(vertices, "vertices"))]
+            for i, v in enumerate(frames_v):
+                _check_same_count(v, obj.vertices, f"vertices[{i}]")
+        if colors is not None:
+            frames_c = self._color_frames(obj, _frame_list(colors, "colors"))
+        if frames_v is not None and frames_c is not None and len(frames_v) != len(frames_c):
+            raise ValueError(f"vertices has {len(frames_v)} frames but colors has {len(frames_c)}")
+        if frames_v is not None:
+            obj.vertices = frames_v[0]
+        if frames_c is not None:
+            obj.color = frames_c[0]
+        self.animations[int(oid)] = Animation(int(oid), frames_v, frames_c)
+        return self.animations[int(oid)]
+
+    def _color_frames(self, obj, frames):
+        default = {"mesh": "color", "lines": "line_color", "points": "point_color"}[obj.kind]
+        counts = obj.counts()
+        specs = [self._color(c, counts, obj.style, obj.style[default]) for c in frames]
+        kinds = {(s.kind, s.location) for s in specs}
+        if len(kinds) != 1:
+            raise ValueError("every colour frame must be of one kind (all scalars, all RGB, ...)")
+        if specs[0].kind == "scalar":
+            lo, hi = obj.style["normalize"]
+            allv = np.concatenate([s.values for s in specs])
+            vmin, vmax = colors.scalar_range(allv, (lo, hi))
+            for s in specs:
+                s.vmin, s.vmax = vmin, vmax
+                s.codes = colors.quantize(s.values, vmin, vmax)
+        return specs
+
+    # -- reading --------------------------------------------------------------
+    def bounds(self):
+        """(lo, hi) corners of the box around every object; a unit box when empty."""
+        if not self.objects:
+            return np.zeros(3), np.ones(3)
+        los = [o.vertices.min(axis=0) for o in self.objects.values()]
+        his = [o.vertices.max(axis=0) for o in self.objects.values()]
+        return np.min(los, axis=0).astype(float), np.max(his, axis=0).astype(float)
+
+    def view_camera(self):
+        """The camera to use: the one set from code, else one framing the objects."""
+        if self.camera is None:
+            self.camera = frame(*self.bounds())
+        return self.camera
+
+    def point_size(self, obj):
+        """Point size in scene units: the option, or 1% of the scene's diagonal."""
+        if obj.style["point_size"] is not None:
+            return float(obj.style["point_size"])
+        lo, hi = self.bounds()
+        return max(float(np.linalg.norm(hi - lo)) / 100, 1e-6)
+
+    def colorbar(self):
+        """The ColorSpec the colorbar shows (the last scalar-coloured object), or None."""
+        if not self.options["colorbar"]:
+            return None
+        scalar = [o.color for o in self.objects.values() if o.color.kind == "scalar"]
+        return scalar[-1] if scalar else None
+
+    def summary(self):
+        """One deterministic line per view, e.g.
+        'Viewer 600x600: mesh 0 (1250 vertices, 2496 faces; per-vertex scalar -0.191..0.209, viridis)'."""
+        head = f"Viewer {self.options['width']}x{self.options['height']}"
+        if self.options["title"]:
+            head += f" {self.options['title']!r}"
+        parts = []
+        for oid, obj in self.objects.items():
+            text = f"{obj.kind} {oid} ({obj.summary()})"
+            if oid in self.animations:
+                text += f" animated over {self.animations[oid].frames} frames"
+            parts.append(text)
+        return head + ": " + ("; ".join(parts) if parts else "empty")
+
+
+def _frame_list(frames, name):
+    if isinstance(frames, np.ndarray) and frames.ndim >= 2:
+        frames = list(frames)
+    if not isinstance(frames, (list, tuple)) or len(frames) == 0:
+        raise ValueError(f"{name} must be a non-empty list of per-frame arrays")
+    return frames
