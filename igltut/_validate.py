@@ -2,9 +2,20 @@
 
 libigl's C++ reads out of bounds (and may crash the kernel) on bad indices, so
 every public function passes its arguments through these helpers first. Each
-helper returns a clean array (quietly converting lists, int32, float32) or
-raises a ``ValueError`` / ``TypeError`` whose message names the argument.
+helper returns a clean value (quietly converting lists, int32, float32) or
+raises an exception whose message names the argument and what was expected:
+
+- ``TypeError``: the wrong kind of thing (strings for numbers, 1.5 as an index,
+  a float where an integer count is needed, None).
+- ``ValueError``: the right kind but a bad value (shape, range, NaN, empty).
+
+The helpers are plain functions; callers pass the argument's name so that the
+message says which argument was wrong.
 """
+
+import math
+import numbers
+import os
 
 import numpy as np
 
@@ -29,7 +40,9 @@ def vertices(V, name="V", dims=(3,)):
         raise ValueError(f"{name} must have shape {want}, got {a.shape}")
     if a.shape[0] == 0:
         raise ValueError(f"{name} is empty: a mesh needs at least one vertex")
-    if not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+    if a.dtype == np.bool_ or not (
+        np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)
+    ):
         raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
     a = np.ascontiguousarray(a, dtype=np.float64)
     if not np.isfinite(a).all():
@@ -39,7 +52,11 @@ def vertices(V, name="V", dims=(3,)):
 
 
 def indices(I, n, name, shape_hint=None, allow_empty=False):
-    """Check integer indices into ``range(n)``; return int64 C-contiguous (any shape)."""
+    """Check integer indices into ``range(n)``; return int64 C-contiguous (any shape).
+
+    The range is checked on the original values, before the conversion to
+    int64, so that huge unsigned or float values cannot wrap around.
+    """
     a = _as_array(I, name)
     if a.size == 0:
         if not allow_empty:
@@ -50,12 +67,11 @@ def indices(I, n, name, shape_hint=None, allow_empty=False):
             raise TypeError(f"{name} must hold integer indices, got non-integer values")
     elif not np.issubdtype(a.dtype, np.integer) or a.dtype == np.bool_:
         raise TypeError(f"{name} must hold integer indices, got dtype {a.dtype}")
-    a = np.ascontiguousarray(a, dtype=np.int64)
-    lo, hi = int(a.min()), int(a.max())
+    lo, hi = a.min(), a.max()
     if lo < 0 or hi >= n:
-        bad = lo if lo < 0 else hi
+        bad = int(lo) if lo < 0 else int(hi)
         raise ValueError(f"{name} has index {bad} outside 0..{n - 1} (there are {n} vertices)")
-    return a
+    return np.ascontiguousarray(a, dtype=np.int64)
 
 
 def faces(F, n_vertices, name="F", columns=3):
@@ -72,3 +88,90 @@ def mesh(V, F):
     """Check a triangle mesh; return ``(V, F)`` as float64 (n, 3) and int64 (m, 3)."""
     V = vertices(V, "V")
     return V, faces(F, V.shape[0], "F")
+
+
+def surface(V, F):
+    """Check a triangle mesh for the operators: :func:`mesh`, and no face repeats a vertex.
+
+    A face such as ``[4, 4, 7]`` has no area and no angles; libigl turns it into
+    NaN in every operator and ``exact_geodesic`` crashes on it.
+    """
+    V, F = mesh(V, F)
+    repeated = (F[:, 0] == F[:, 1]) | (F[:, 1] == F[:, 2]) | (F[:, 2] == F[:, 0])
+    if repeated.any():
+        i = int(np.flatnonzero(repeated)[0])
+        raise ValueError(
+            f"F has {int(repeated.sum())} face(s) that repeat a vertex, first F[{i}] = "
+            f"{F[i].tolist()}: each triangle needs three different vertices"
+        )
+    return V, F
+
+
+def manifold_edges(F, name="F"):
+    """Check that no undirected edge of the (m, 3) int64 faces ``F`` is shared by more than two faces."""
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    E, counts = np.unique(E, axis=0, return_counts=True)
+    if (counts > 2).any():
+        i = int(np.argmax(counts))
+        raise ValueError(
+            f"{name} is not edge-manifold: edge {E[i].tolist()} is shared by {int(counts[i])} "
+            f"faces (at most 2 allowed; duplicated faces cause this too)"
+        )
+
+
+def vertex_ids(I, n, name):
+    """Check a non-empty scalar or 1-D list of vertex indices into ``range(n)``; return 1-D int64."""
+    a = _as_array(I, name)
+    if a.ndim > 1:
+        raise ValueError(f"{name} must be a vertex index or a 1-D list of them, got shape {a.shape}")
+    if a.size == 0:
+        raise ValueError(f"{name} is empty: give at least one vertex index")
+    return indices(a.reshape(-1), n, name)
+
+
+def choice(value, name, allowed):
+    """Check that ``value`` is one of the strings ``allowed``; return it."""
+    if not isinstance(value, str) or value not in allowed:
+        names = ", ".join(repr(a) for a in allowed)
+        raise ValueError(f"{name} must be one of {names}, got {value!r}")
+    return value
+
+
+def integer(x, name, minimum):
+    """Check a whole number ``>= minimum`` (Python or numpy int, not bool or float); return int."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Integral):
+        raise TypeError(f"{name} must be an integer >= {minimum}, got {x!r}")
+    if x < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {x}")
+    return int(x)
+
+
+def positive_float(x, name):
+    """Check a finite real number ``> 0``; return float."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+        raise TypeError(f"{name} must be a positive number, got {x!r}")
+    x = float(x)
+    if not math.isfinite(x) or x <= 0:
+        raise ValueError(f"{name} must be a finite number > 0, got {x}")
+    return x
+
+
+def path(p, name="path"):
+    """Check a file name (str or os.PathLike); return it as ``str``."""
+    if isinstance(p, bytes) or not isinstance(p, (str, os.PathLike)):
+        raise TypeError(f"{name} must be a str or os.PathLike file name, got {type(p).__name__}")
+    p = os.fspath(p)
+    if not isinstance(p, str) or p == "":
+        raise ValueError(f"{name} must be a non-empty file name, got {p!r}")
+    return p
+
+
+def matrix(A, name):
+    """Check a real 1-D or 2-D array (may be empty, may hold NaN); return float64."""
+    a = _as_array(A, name)
+    if a.ndim not in (1, 2):
+        raise ValueError(f"{name} must be 1-D or 2-D, got shape {a.shape}")
+    if not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)
+            or a.dtype == np.bool_):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    return np.asarray(a, dtype=np.float64)

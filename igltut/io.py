@@ -1,0 +1,250 @@
+"""Reading triangle meshes (OFF, OBJ) and DMAT matrices, with precise errors.
+
+igltut parses these text formats itself, in plain Python and numpy, instead of
+calling libigl's readers: those raise one bare ``RuntimeError`` for every
+problem, accept out-of-range face indices silently, and can hang or run out of
+memory on a header that promises billions of vertices. Here every problem is a
+``ValueError`` that names the file, the line and what is wrong, and a missing
+file is a ``FileNotFoundError``.
+"""
+
+import os
+
+import numpy as np
+
+from . import _validate
+
+MESH_FORMATS = (".off", ".obj")
+
+
+def read_mesh(path):
+    """Read a triangle mesh from an OFF or OBJ file.
+
+    Polygons with more than three corners are split into a fan of triangles
+    around their first corner. Colours, normals and texture coordinates are
+    ignored.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.off`` or ``.obj`` file (the extension decides the format, case
+        insensitive).
+
+    Returns
+    -------
+    V : (n, 3) float64, C-contiguous
+        Vertex positions.
+    F : (m, 3) int64, C-contiguous
+        Triangles as 0-based indices into ``V``.
+
+    Raises
+    ------
+    FileNotFoundError
+        The file does not exist.
+    ValueError
+        Unknown extension, malformed or truncated content, a face index out of
+        range, a non-finite coordinate, or no faces at all. The message names
+        the file and, where it applies, the line.
+    TypeError
+        ``path`` is not a str or path.
+    """
+    path = _validate.path(path, "path")
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in MESH_FORMATS:
+        raise ValueError(
+            f"{path}: unknown mesh format {ext or '(no extension)'!r}; "
+            f"igltut reads {', '.join(MESH_FORMATS)}"
+        )
+    lines = _text_lines(path)
+    V, F = _parse_off(path, lines) if ext == ".off" else _parse_obj(path, lines)
+    if len(F) == 0:
+        raise ValueError(f"{path}: the file has no faces")
+    return np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64)
+
+
+def _text_lines(path):
+    """Return the file's lines as ``(line_number, tokens)`` with comments and blank lines removed."""
+    with open(path, "rb") as f:
+        raw = f.read()
+    if b"\0" in raw:
+        raise ValueError(f"{path}: not a text file (binary files are not supported)")
+    text = raw.decode("utf-8", errors="replace")  # only comments could hold non-ASCII text
+    out = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        tokens = line.split("#", 1)[0].split()
+        if tokens:
+            out.append((number, tokens))
+    return out
+
+
+def _numbers(path, number, tokens, kind, what):
+    """Convert tokens to ``kind`` (float or int), raising ValueError that names the line."""
+    try:
+        return [kind(t) for t in tokens]
+    except ValueError:
+        raise ValueError(f"{path}: line {number}: {what} must be numbers, got {' '.join(tokens)!r}") from None
+
+
+def _check_vertex(path, number, xyz, index):
+    if len(xyz) < 3:
+        raise ValueError(f"{path}: line {number}: vertex {index} needs 3 coordinates, got {len(xyz)}")
+    if not all(np.isfinite(xyz[:3])):
+        raise ValueError(f"{path}: line {number}: vertex {index} has a non-finite coordinate {xyz[:3]}")
+    return xyz[:3]
+
+
+def _fan(path, number, corners, n_vertices, index):
+    """Check a polygon's 0-based corners and split it into triangles (a fan around corner 0)."""
+    if len(corners) < 3:
+        raise ValueError(f"{path}: line {number}: face {index} needs at least 3 corners, got {len(corners)}")
+    for c in corners:
+        if not 0 <= c < n_vertices:
+            raise ValueError(
+                f"{path}: line {number}: face {index} refers to vertex {c}, but the file has "
+                f"{n_vertices} vertices (valid indices 0..{n_vertices - 1})"
+            )
+    return [[corners[0], corners[k], corners[k + 1]] for k in range(1, len(corners) - 1)]
+
+
+def _parse_off(path, lines):
+    """Parse OFF: a keyword line (OFF, COFF, NOFF, ...), counts 'nv nf ne', vertices, faces."""
+    if not lines or not lines[0][1][0].upper().endswith("OFF"):
+        first = " ".join(lines[0][1]) if lines else "(empty file)"
+        raise ValueError(f"{path}: not an OFF file: the first line should be 'OFF', got {first!r}")
+    head = lines[0][1][1:]  # counts may follow the keyword on the same line
+    rest = lines[1:]
+    if not head:
+        if not rest:
+            raise ValueError(f"{path}: truncated: no 'vertices faces edges' counts line")
+        (number, head), rest = rest[0], rest[1:]
+    else:
+        number = lines[0][0]
+    counts = _numbers(path, number, head, int, "the counts 'vertices faces edges'")
+    if len(counts) < 2 or min(counts[:2]) < 0:
+        raise ValueError(f"{path}: line {number}: expected counts 'vertices faces edges', got {' '.join(head)!r}")
+    nv, nf = counts[0], counts[1]
+    if len(rest) < nv + nf:
+        raise ValueError(
+            f"{path}: truncated: the header promises {nv} vertices and {nf} faces "
+            f"({nv + nf} lines) but only {len(rest)} data lines follow"
+        )
+    if len(rest) > nv + nf:
+        raise ValueError(
+            f"{path}: line {rest[nv + nf][0]}: unexpected content after the {nf} faces the header promises"
+        )
+    V = [_check_vertex(path, n, _numbers(path, n, t, float, "vertex coordinates"), i)
+         for i, (n, t) in enumerate(rest[:nv])]
+    F = []
+    for i, (n, tokens) in enumerate(rest[nv:]):
+        size = _numbers(path, n, tokens[:1], int, "the corner count")[0]
+        if len(tokens) < 1 + size:
+            raise ValueError(f"{path}: line {n}: face {i} promises {size} corners but lists {len(tokens) - 1}")
+        corners = _numbers(path, n, tokens[1:1 + size], int, "face indices")
+        F.extend(_fan(path, n, corners, nv, i))
+    return np.array(V, dtype=np.float64).reshape(-1, 3), np.array(F, dtype=np.int64).reshape(-1, 3)
+
+
+def _parse_obj(path, lines):
+    """Parse OBJ 'v x y z' and 'f a b c ...' lines (1-based or negative relative indices, 'a/t/n' corners)."""
+    V, F = [], []
+    face_lines = []
+    for number, tokens in lines:
+        if tokens[0] == "v":
+            xyz = _numbers(path, number, tokens[1:], float, "vertex coordinates")
+            V.append(_check_vertex(path, number, xyz, len(V)))
+        elif tokens[0] == "f":
+            corners = _numbers(path, number, [t.split("/")[0] for t in tokens[1:]], int, "face indices")
+            face_lines.append((number, corners, len(V)))
+    n = len(V)
+    for i, (number, corners, seen) in enumerate(face_lines):
+        if 0 in corners:
+            raise ValueError(f"{path}: line {number}: face {i} uses index 0, but OBJ indices start at 1")
+        zero_based = [c - 1 if c > 0 else seen + c for c in corners]
+        F.extend(_fan(path, number, zero_based, n, i))
+    return np.array(V, dtype=np.float64).reshape(-1, 3), np.array(F, dtype=np.int64).reshape(-1, 3)
+
+
+def read_dmat(path):
+    """Read a matrix from an ASCII DMAT file.
+
+    DMAT is libigl's plain text matrix format: a header line ``cols rows``,
+    then the ``rows * cols`` values in column-major order (all of column 0,
+    then column 1, ...), separated by any white space.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    A : (rows,) float64 if the file has one column, else (rows, cols) float64
+
+    Raises
+    ------
+    FileNotFoundError
+        The file does not exist.
+    ValueError
+        A bad header, too few or too many values, a non-numeric value, or a
+        binary DMAT file; the message names the file and the line.
+    """
+    path = _validate.path(path, "path")
+    lines = _text_lines(path)
+    if not lines:
+        raise ValueError(f"{path}: empty file, expected a 'cols rows' header")
+    number, head = lines[0]
+    try:
+        cols, rows = (int(t) for t in head)
+    except ValueError:
+        raise ValueError(f"{path}: line {number}: bad header {' '.join(head)!r}, expected two counts 'cols rows'") from None
+    if cols < 0 or rows < 0:
+        raise ValueError(f"{path}: line {number}: negative size in header {' '.join(head)!r}")
+    if cols == 0 and rows == 0 and len(lines) > 1:
+        raise ValueError(f"{path}: binary DMAT files are not supported; write them with ascii=True")
+    values = []
+    for number, tokens in lines[1:]:
+        for t in tokens:
+            try:
+                values.append(float(t))
+            except ValueError:
+                raise ValueError(f"{path}: line {number}: value {len(values)} is not a number: {t!r}") from None
+    want = rows * cols
+    if len(values) != want:
+        problem = "too few" if len(values) < want else "too many"
+        raise ValueError(
+            f"{path}: {problem} values: the header says {cols} column(s) x {rows} row(s) "
+            f"= {want} values, the file has {len(values)}"
+        )
+    A = np.array(values, dtype=np.float64).reshape(cols, rows).T
+    return np.ascontiguousarray(A[:, 0] if cols == 1 else A)
+
+
+def write_dmat(path, array):
+    """Write a 1-D or 2-D array to an ASCII DMAT file (read back exactly by :func:`read_dmat`).
+
+    Values are written with Python's shortest round-trip representation
+    (``repr``), one per line, column-major after a ``cols rows`` header. A 1-D
+    array is written as one column.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    array : (rows,) or (rows, cols) array_like of real numbers
+        Converted to float64; NaN and inf are written as ``nan`` / ``inf``.
+
+    Raises
+    ------
+    TypeError
+        ``array`` is not real numbers, or ``path`` is not a path.
+    ValueError
+        ``array`` is not 1-D or 2-D.
+    OSError
+        The file cannot be written (for example, its folder does not exist).
+    """
+    path = _validate.path(path, "path")
+    A = _validate.matrix(array, "array")
+    if A.ndim == 1:
+        A = A[:, None]
+    rows, cols = A.shape
+    body = "".join(repr(x) + "\n" for x in A.T.ravel().tolist())
+    with open(path, "w", encoding="ascii") as f:
+        f.write(f"{cols} {rows}\n{body}")
