@@ -1,0 +1,23 @@
+import igl
+
+from .. import _validate
+
+
+def average_edge_length(V, F):
+    """Mean length of the mesh's edges.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    float
+        The mean of ``|v_i - v_j|`` over the undirected edges ``{i, j}``, each
+        edge counted once even when two faces share it (libigl's
+        ``avg_edge_length``). A common length scale, for example to size
+        arrows or a time step.
+    """
+    V, F = _validate.surface(V, F)
+    return float(igl.avg_edge_length(V, F))

@@ -1,0 +1,32 @@
+import igl
+
+from .. import _validate
+
+
+def cotangent_laplacian(V, F):
+    r"""The cotangent Laplacian (stiffness matrix), with libigl's sign convention.
+
+    .. math::
+
+        L_{ij} = \tfrac12 (\cot\alpha_{ij} + \cot\beta_{ij}) \quad (i \ne j),
+        \qquad L_{ii} = -\sum_{j \ne i} L_{ij},
+
+    where :math:`\alpha_{ij}, \beta_{ij}` are the angles opposite the edge
+    *ij* in its one or two faces (Pinkall and Polthier 1993; Meyer et al.
+    2003). ``L`` is symmetric and negative semi-definite, its rows sum to
+    zero, and ``M^{-1} L`` (``M`` from :func:`mass_matrix`) approximates the
+    Laplace-Beltrami operator. It is *integrated*: ``(L u)_i`` is an integral
+    over the area of vertex *i*. Obtuse angles make some off-diagonal entries
+    negative.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    L : (n, n) scipy.sparse.csc_matrix of float64
+    """
+    V, F = _validate.surface(V, F)
+    return igl.cotmatrix(V, F)

@@ -1,0 +1,22 @@
+import igl
+
+from .. import _validate
+
+
+def face_areas(V, F):
+    """Area of every triangle.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+        Vertex positions.
+    F : (m, 3) array_like of int
+        Triangles, 0-based indices into ``V``.
+
+    Returns
+    -------
+    (m,) float64
+        ``|(v1 - v0) x (v2 - v0)| / 2`` for each face (libigl's ``doublearea`` halved).
+    """
+    V, F = _validate.surface(V, F)
+    return igl.doublearea(V, F) / 2.0

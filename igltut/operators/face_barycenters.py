@@ -1,0 +1,20 @@
+import igl
+
+from .. import _validate
+
+
+def face_barycenters(V, F):
+    """Centroid of every triangle.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    (m, 3) float64
+        ``(v0 + v1 + v2) / 3`` for each face.
+    """
+    V, F = _validate.surface(V, F)
+    return igl.barycenter(V, F)

@@ -1,0 +1,32 @@
+import igl
+import numpy as np
+import scipy.sparse as sp
+
+from .. import _validate
+
+
+def laplacian_from_gradient(V, F):
+    r"""The cotangent Laplacian assembled from the gradient: ``-G^T T G``.
+
+    ``G`` is :func:`gradient` and ``T`` the (3 m, 3 m) diagonal matrix of face
+    areas, repeated for the x, y and z blocks. For piecewise-linear ``u``,
+    ``u^T (G^T T G) u = \int |\nabla u|^2`` (the Dirichlet energy), whose
+    matrix is minus the cotangent Laplacian; so this equals
+    :func:`cotangent_laplacian` up to rounding (Jacobson 2013, PhD thesis,
+    "Algorithms and interfaces for real-time deformation of 2D and 3D
+    shapes"; Pinkall and Polthier 1993).
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    L : (n, n) scipy.sparse.csc_matrix of float64
+    """
+    V, F = _validate.surface(V, F)
+    G = igl.grad(V, F)
+    area = igl.doublearea(V, F) / 2.0
+    T = sp.diags(np.tile(area, 3))
+    return sp.csc_matrix(-(G.T @ T @ G))

@@ -1,0 +1,36 @@
+import numpy as np
+
+from .. import _validate
+from .mean_curvature_normal import mean_curvature_normal
+from .vertex_normals import vertex_normals
+
+
+def mean_curvature(V, F):
+    r"""Signed mean curvature ``H = (k1 + k2) / 2`` at every vertex.
+
+    .. math:: H_i = \tfrac12 \, H\!N_i \cdot n_i
+
+    with ``HN`` from :func:`mean_curvature_normal` (``-M^{-1} L V``, Meyer et
+    al. 2003) and ``n`` the angle-weighted vertex normals. Projecting on the
+    normal (rather than taking ``|HN| / 2`` as the libigl tutorial does) keeps
+    the sign and drops the small tangential error of irregular meshes.
+
+    Sign: positive where the surface bends away from its normal, so a sphere
+    with outward (counter-clockwise seen from outside) faces has
+    ``H = +1 / r``, the same sign convention as :func:`principal_curvature`.
+    Reversing the faces' orientation flips the sign. Values at boundary
+    vertices are not mean curvatures; vertices in no face get NaN.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+
+    Returns
+    -------
+    H : (n,) float64
+    """
+    V, F = _validate.surface(V, F)
+    HN = mean_curvature_normal(V, F)
+    N = vertex_normals(V, F)
+    return 0.5 * np.einsum("ij,ij->i", HN, N)

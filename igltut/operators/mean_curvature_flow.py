@@ -1,0 +1,69 @@
+import igl
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from .. import _validate
+
+_KINDS = {
+    "barycentric": igl.MASSMATRIX_TYPE_BARYCENTRIC,
+    "voronoi": igl.MASSMATRIX_TYPE_VORONOI,
+}
+
+
+def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
+    r"""Conformalized mean curvature flow: smooth a surface by moving it along ``-2 H n``.
+
+    Each step is one semi-implicit Euler step,
+
+    .. math:: (M_k - \delta t\, L)\, V_{k+1} = M_k V_k,
+
+    where ``L`` is the cotangent Laplacian of the *input* mesh, kept fixed,
+    and ``M_k`` the mass matrix of the current frame, recomputed every step
+    (Kazhdan, Solomon and Ben-Chen 2012, "Can mean-curvature flow be modified
+    to be non-singular?"). Keeping ``L`` fixed avoids the degenerate necks of
+    the classical flow (Desbrun et al. 1999). The frames are not rescaled:
+    the surface shrinks (a sphere of radius r by about ``2 dt / r`` per step
+    while ``dt`` is small) and its area decreases.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+    steps : int, >= 0
+        Number of time steps.
+    dt : float, > 0
+        Time step, in units of length squared (compare with
+        ``average_edge_length(V, F) ** 2``; the tutorial uses 1e-3 on cow.off).
+    kind : {"barycentric", "voronoi"}, keyword only
+        Mass matrix recomputed each step (see :func:`mass_matrix`).
+
+    Returns
+    -------
+    frames : list of steps + 1 arrays, each (n, 3) float64
+        ``frames[0]`` is a copy of the input, ``frames[k]`` the surface after
+        ``k`` steps. Vertices in no face do not move.
+
+    Raises
+    ------
+    ValueError
+        Also if a step produces non-finite positions (a degenerate mesh).
+    """
+    V, F = _validate.surface(V, F)
+    steps = _validate.integer(steps, "steps", 0)
+    dt = _validate.positive_float(dt, "dt")
+    _validate.choice(kind, "kind", tuple(_KINDS))
+    L = igl.cotmatrix(V, F)
+    unused = np.bincount(F.ravel(), minlength=len(V)) == 0
+    frames = [V.copy()]
+    for k in range(steps):
+        U = frames[-1]
+        # diagonal; a vertex in no face gets 1 instead of 0, so it stays where it is
+        M = sp.diags(igl.massmatrix(U, F, _KINDS[kind]).diagonal() + unused)
+        U_next = spla.spsolve((M - dt * L).tocsc(), M @ U)
+        U_next = np.ascontiguousarray(U_next.reshape(U.shape))
+        if not np.isfinite(U_next).all():
+            raise ValueError(f"mean_curvature_flow: step {k + 1} produced non-finite positions "
+                             f"(degenerate faces?); try a smaller dt than {dt}")
+        frames.append(U_next)
+    return frames

@@ -1,0 +1,62 @@
+from typing import NamedTuple
+
+import igl
+import numpy as np
+
+from .. import _validate
+
+
+class PrincipalCurvature(NamedTuple):
+    """Result of :func:`principal_curvature`; unpacks as ``d1, d2, k1, k2, bad``."""
+
+    d1: np.ndarray
+    """(n, 3) float64: unit direction of maximal curvature ``k1``."""
+    d2: np.ndarray
+    """(n, 3) float64: unit direction of minimal curvature ``k2``."""
+    k1: np.ndarray
+    """(n,) float64: maximal principal curvature, ``k1 >= k2``."""
+    k2: np.ndarray
+    """(n,) float64: minimal principal curvature."""
+    bad: np.ndarray
+    """(b,) int64: sorted vertices where the fit failed (their values are 0)."""
+
+
+def principal_curvature(V, F, radius=5):
+    r"""Principal curvatures and directions by local quadric fitting.
+
+    Around each vertex libigl gathers a neighbourhood (``radius`` rings of
+    neighbours), fits a quadratic height function over the tangent plane and
+    reads the curvatures off its second fundamental form (Panozzo, Puppo and
+    Rocca 2010, "Efficient multi-scale curvature and crease estimation").
+
+    Ordering, checked on libigl 2.6.3: ``k1 >= k2`` at every vertex, so
+    ``k1``/``d1`` are the *maximal* and ``k2``/``d2`` the *minimal* curvature
+    and direction. Sign: positive where the surface bends away from the
+    normal of counter-clockwise faces, so a sphere with outward faces has
+    ``k1 = k2 = +1 / r``; reversing the orientation flips the signs.
+    ``(k1 + k2) / 2`` approximates :func:`mean_curvature`, ``k1 * k2`` the
+    pointwise Gaussian curvature.
+
+    libigl 2.6 returns five values (the libigl tutorial unpacks four and
+    fails); here they come as a named tuple.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+    radius : int, >= 2
+        Size of the neighbourhood, in rings of vertices. libigl silently
+        replaces values below 2 by 2 (printing a warning), so they are
+        rejected here.
+
+    Returns
+    -------
+    PrincipalCurvature
+        ``d1, d2`` (n, 3), ``k1, k2`` (n,), ``bad`` (b,) int64: vertices
+        whose neighbourhood was too small to fit (tiny meshes, vertices in no
+        face); their curvatures and directions are 0.
+    """
+    V, F = _validate.surface(V, F)
+    radius = _validate.integer(radius, "radius", 2)
+    d1, d2, k1, k2, bad = igl.principal_curvature(V, F, radius=radius)
+    return PrincipalCurvature(d1, d2, k1, k2, np.array(sorted(bad), dtype=np.int64))

@@ -1,0 +1,32 @@
+import igl
+
+from .. import _validate
+
+_WEIGHTING = {
+    "angle": igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_ANGLE,
+    "area": igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_AREA,
+    "uniform": igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_UNIFORM,
+}
+
+
+def vertex_normals(V, F, weighting="angle"):
+    """Unit normal at every vertex: a weighted average of the adjacent face normals.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+    weighting : {"angle", "area", "uniform"}
+        Weight of each face: its corner angle at the vertex (Thürmer and
+        Wüthrich 1998, the default), its area, or 1.
+
+    Returns
+    -------
+    (n, 3) float64
+        Unit vectors on the counter-clockwise side of the faces (outwards for
+        a consistently oriented closed mesh). A vertex that belongs to no face
+        gets NaN.
+    """
+    V, F = _validate.surface(V, F)
+    _validate.choice(weighting, "weighting", tuple(_WEIGHTING))
+    return igl.per_vertex_normals(V, F, _WEIGHTING[weighting])
