@@ -1,4 +1,6 @@
 import igl
+import numpy as np
+import scipy.sparse as sp
 
 from .. import _validate
 
@@ -35,8 +37,17 @@ def mass_matrix(V, F, kind="voronoi"):
     Returns
     -------
     M : (n, n) scipy.sparse.csc_matrix of float64, diagonal
-        Vertices in no face get 0.
+        Vertices in no face get 0. (libigl 2.6.3 sizes its matrix by the
+        largest index in ``F``; it is padded here to ``n``.)
     """
     V, F = _validate.surface(V, F)
     _validate.choice(kind, "kind", tuple(_KINDS))
-    return igl.massmatrix(V, F, _KINDS[kind])
+    return sp.diags(vertex_areas(V, F, kind), format="csc")
+
+
+def vertex_areas(V, F, kind):
+    """The (n,) diagonal of the mass matrix, for already validated ``V, F``."""
+    area = np.zeros(len(V))
+    diagonal = igl.massmatrix(V, F, _KINDS[kind]).diagonal()
+    area[: len(diagonal)] = diagonal
+    return area

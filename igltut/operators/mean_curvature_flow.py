@@ -4,11 +4,9 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from .. import _validate
+from .mass_matrix import vertex_areas
 
-_KINDS = {
-    "barycentric": igl.MASSMATRIX_TYPE_BARYCENTRIC,
-    "voronoi": igl.MASSMATRIX_TYPE_VORONOI,
-}
+_KINDS = ("barycentric", "voronoi")
 
 
 def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
@@ -52,14 +50,14 @@ def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
     V, F = _validate.surface(V, F)
     steps = _validate.integer(steps, "steps", 0)
     dt = _validate.positive_float(dt, "dt")
-    _validate.choice(kind, "kind", tuple(_KINDS))
+    _validate.choice(kind, "kind", _KINDS)
     L = igl.cotmatrix(V, F)
     unused = np.bincount(F.ravel(), minlength=len(V)) == 0
     frames = [V.copy()]
     for k in range(steps):
         U = frames[-1]
         # diagonal; a vertex in no face gets 1 instead of 0, so it stays where it is
-        M = sp.diags(igl.massmatrix(U, F, _KINDS[kind]).diagonal() + unused)
+        M = sp.diags(vertex_areas(U, F, kind) + unused)
         U_next = spla.spsolve((M - dt * L).tocsc(), M @ U)
         U_next = np.ascontiguousarray(U_next.reshape(U.shape))
         if not np.isfinite(U_next).all():

@@ -2,6 +2,7 @@ import igl
 import numpy as np
 
 from .. import _validate
+from .mass_matrix import vertex_areas
 
 
 def mean_curvature_normal(V, F):
@@ -31,7 +32,7 @@ def mean_curvature_normal(V, F):
     """
     V, F = _validate.surface(V, F)
     L = igl.cotmatrix(V, F)
-    area = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
+    area = vertex_areas(V, F, "voronoi")
     LV = L @ V
     HN = np.full_like(V, np.nan)
     np.divide(-LV, area[:, None], out=HN, where=area[:, None] > 0)
