@@ -27,6 +27,7 @@ OPTIONS = {
     "background": Option("#ffffff", (VIEW,), "background colour"),
     "colorbar": Option(True, (VIEW,), "show a colorbar beside scalar-coloured views"),
     "title": Option(None, (VIEW,), "text shown above the view"),
+    "fov": Option(30.0, (VIEW,), "camera's vertical field of view in degrees"),
     # meshes
     "color": Option("#f2c84b", (MESH,), "colour of a mesh drawn without c="),
     "flat": Option(True, (MESH,), "flat shading (one normal per face) instead of smooth"),
@@ -101,6 +102,11 @@ def _check_values(o):
             v = o[key]
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= 1:
                 raise ValueError(f"option {key!r} must be a number in 0..1, got {v!r}")
+    if "fov" in o:
+        v = o["fov"]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 1 <= v <= 170:
+            raise ValueError(f"option 'fov' must be a number of degrees in 1..170, got {v!r}")
+        o["fov"] = float(v)
     for key in ("line_width",):
         if key in o and not (isinstance(o[key], (int, float)) and o[key] > 0):
             raise ValueError(f"option {key!r} must be a positive number, got {o[key]!r}")

@@ -122,6 +122,16 @@ def _positions(V, name):
     return V.astype(np.float32)
 
 
+def _interleave(beginning, ending):
+    """(2k, 3) float32 rows b0, e0, b1, e1, ... of segment ends (k, 3) each."""
+    B, E = _positions(beginning, "beginning"), _positions(ending, "ending")
+    if B.shape != E.shape:
+        raise ValueError(f"beginning and ending must have the same shape, got {B.shape} and {E.shape}")
+    V = np.empty((2 * len(B), 3), dtype=np.float32)
+    V[0::2], V[1::2] = B, E
+    return V
+
+
 def _check_same_count(new, old, name):
     if len(new) != len(old):
         raise ValueError(f"{name} has {len(new)} rows but the object has {len(old)}; "
@@ -161,13 +171,8 @@ class Scene:
 
     def add_lines(self, beginning, ending, c=None, shading=None, **options):
         """Add segments from ``beginning[i]`` to ``ending[i]``, both (k, 3); return the id."""
-        B, E = _positions(beginning, "beginning"), _positions(ending, "ending")
-        if B.shape != E.shape:
-            raise ValueError(f"beginning and ending must have the same shape, got {B.shape} and {E.shape}")
-        k = len(B)
-        V = np.empty((2 * k, 3), dtype=np.float32)
-        V[0::2], V[1::2] = B, E
-        S = np.arange(2 * k, dtype=np.uint32).reshape(k, 2)
+        V = _interleave(beginning, ending)
+        S = np.arange(len(V), dtype=np.uint32).reshape(-1, 2)
         return self._add_lines(V, S, c, shading, options)
 
     def add_edges(self, vertices, edges, c=None, shading=None, **options):
@@ -203,6 +208,10 @@ class Scene:
     def update_object(self, oid=0, vertices=None, colors=None, faces=None):
         """Replace an object's vertices, colours and/or faces; return the set of changed parts.
 
+        For lines made by :meth:`add_lines`, ``vertices`` may be the pair
+        ``(beginning, ending)`` or the (2k, 3) rows b0, e0, b1, e1, ...;
+        ``faces`` are the segments (k, 2) of a line set.
+
         The colour keeps its kind: a new scalar array gets a new range (unless
         ``normalize`` fixes it). Changing the vertex count needs ``faces=``
         (meshes) and, when colours were per vertex, ``colors=``.
@@ -211,7 +220,10 @@ class Scene:
         changed = set()
         V = obj.vertices
         if vertices is not None:
-            V = _positions(vertices, "vertices")
+            if obj.kind == "lines" and isinstance(vertices, tuple) and len(vertices) == 2:
+                V = _interleave(vertices[0], vertices[1])  # (beginning, ending) as add_lines takes
+            else:
+                V = _positions(vertices, "vertices")
             if faces is None:
                 _check_same_count(V, obj.vertices, "vertices")
         if faces is not None:
@@ -319,7 +331,41 @@ class Scene:
     def view_camera(self):
         """The camera to use: the one set from code, else one framing the objects."""
         if self.camera is None:
-            self.camera = frame(*self.bounds())
+            self.frame_camera()
+        return self.camera
+
+    def frame_camera(self):
+        """Set (and return) the camera that frames every object, near/far from the scene's size."""
+        self.camera = frame(*self.bounds(), fov=self.options["fov"])
+        return self.camera
+
+    def set_camera(self, position=None, target=None, up=None):
+        """Set the view from code; return the Camera.
+
+        position, target, up : (3,) float or None (None keeps the current
+        value). near and far are set from the distance to the scene's box so
+        that nothing in it is clipped.
+        """
+        cur = self.view_camera()
+        pos = np.asarray(cur.position if position is None else position, dtype=float)
+        tgt = np.asarray(cur.target if target is None else target, dtype=float)
+        upv = np.asarray(cur.up if up is None else up, dtype=float)
+        for name, a in (("position", pos), ("target", tgt), ("up", upv)):
+            if a.shape != (3,) or not np.isfinite(a).all():
+                raise ValueError(f"{name} must be 3 finite numbers, got {a.tolist()!r}")
+        if np.linalg.norm(pos - tgt) == 0:
+            raise ValueError("position and target must differ")
+        if np.linalg.norm(upv) == 0 or np.linalg.norm(np.cross(upv, pos - tgt)) < 1e-12 * np.linalg.norm(upv) * np.linalg.norm(pos - tgt):
+            raise ValueError("up must be non-zero and not parallel to the view direction")
+        lo, hi = self.bounds()
+        center = (lo + hi) / 2
+        radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-12)
+        d = float(np.linalg.norm(pos - center))
+        near = max(d - 4 * radius, d / 1000, radius / 1000)
+        far = d + 4 * radius
+        self.camera = Camera(position=tuple(map(float, pos)), target=tuple(map(float, tgt)),
+                             up=tuple(map(float, upv / np.linalg.norm(upv))), fov=cur.fov,
+                             near=float(near), far=float(far))
         return self.camera
 
     def point_size(self, obj):

@@ -1,0 +1,18 @@
+"""igltut's mesh viewer: meshplot's API on pythreejs, with a scene model both backends draw.
+
+- :func:`plot`, :func:`subplot`, :func:`interact`, :class:`Viewer`: the
+  meshplot-compatible calls (tutorial code ports by changing its import).
+- :mod:`.scene`, :mod:`.colors`, :mod:`.options`: the scene model (plain
+  numpy, no widgets): objects, resolved colours, options, camera, summary.
+- :mod:`.widget`: the pythreejs backend; :mod:`.html`: the offline HTML export.
+
+Display convention: see :mod:`igltut.viewer.viewer`. In short, ``plot()``
+shows the view once (widget plus a deterministic text summary) and returns
+the Viewer; the Viewer shown again in the same cell shows nothing more.
+"""
+
+from .viewer import Viewer
+from .subplot import Subplot, interact, plot, subplot
+from .options import describe as describe_options
+
+__all__ = ["Viewer", "Subplot", "plot", "subplot", "interact", "describe_options"]

@@ -1,0 +1,192 @@
+"""A rows x cols grid of views in one widget, and the meshplot-style functions.
+
+``plot`` draws one view, ``subplot`` fills one cell of a grid (the first call
+creates and shows the grid, later calls pass it back as ``data=``), and
+``interact`` is ipywidgets' own (what meshplot re-exports). See
+:mod:`igltut.viewer.viewer` for the display convention.
+"""
+
+import numpy as np
+import ipywidgets as widgets
+from ipywidgets import interact  # noqa: F401  (re-exported, as meshplot does)
+
+from . import options as opts
+from .viewer import Viewer, _Displayed, _merge
+from .widget import COLORBAR_WIDTH, link_cameras
+
+#: default cell size of a subplot grid (a 1 x 4 strip fits a notebook's width)
+CELL_SIZE = 300
+
+
+def plot(v, f=None, c=None, uv=None, n=None, shading=None, plot=None, return_plot=True, **options):
+    """Draw a mesh (or points if ``f`` is None, edges if ``f`` has two columns); meshplot's call.
+
+    Parameters
+    ----------
+    v : (n, 3) float vertices; f : (m, 3) int faces, (k, 2) int edges or None
+    c : colour argument (see :meth:`Viewer.add_mesh`)
+    uv, n : (n, 2) texture coordinates, (n, 3) normals
+    shading : dict of options, merged with ``**options`` (view options such
+        as ``width`` and object options such as ``wireframe`` together)
+    plot : an existing :class:`Viewer` to add to (it is not shown again)
+    return_plot : return the Viewer (True, default) or None
+
+    Returns
+    -------
+    Viewer or None. A new view is displayed at once when running in IPython.
+    """
+    merged = _merge(shading, options)
+    if plot is None:
+        viewer = Viewer(settings=merged)
+        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
+        viewer.show()
+    else:
+        if not isinstance(plot, Viewer):
+            raise TypeError(f"plot= must be a Viewer returned by plot(), got {type(plot).__name__}")
+        viewer = plot
+        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
+    return viewer if return_plot else None
+
+
+def _grid_shape(s):
+    try:
+        rows, cols, index = (int(x) for x in s)
+    except (TypeError, ValueError):
+        raise ValueError(f"s must be [rows, cols, index], got {s!r}") from None
+    if rows < 1 or cols < 1:
+        raise ValueError(f"s = {list(s)!r}: the grid needs at least 1 row and 1 column")
+    return rows, cols, index
+
+
+def subplot(v, f=None, c=None, uv=None, n=None, shading=None, s=(1, 1, 0), data=None,
+            link=False, **options):
+    """Draw a mesh in cell ``index`` of a ``rows x cols`` grid; meshplot's call.
+
+    ``s = [rows, cols, index]``, index counted row by row from 0. The first
+    call (``data=None``) creates the grid, shows it and returns it; later
+    calls pass it as ``data=`` to fill more cells. ``link=True`` (first call)
+    links the cameras: turning one view turns all. Cells are 300 x 300 unless
+    ``width`` / ``height`` say otherwise. Other arguments as :func:`plot`.
+    """
+    rows, cols, index = _grid_shape(s)
+    merged = _merge(shading, options)
+    if data is None:
+        grid = Subplot(rows, cols, link=link)
+    else:
+        if not isinstance(data, Subplot):
+            raise TypeError(f"data= must be the grid returned by the first subplot() call, "
+                            f"got {type(data).__name__}")
+        grid = data
+        if (rows, cols) != grid.shape:
+            raise ValueError(f"s = {list(s)!r} does not match the grid's shape {grid.shape}")
+    grid.check_index(index)
+    cell = grid.viewer(index, merged)
+    cell.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
+    if data is None:
+        grid.show()
+    return grid
+
+
+class Subplot(_Displayed):
+    """A rows x cols grid of :class:`Viewer` cells in one ``ipywidgets.GridBox``.
+
+    The grid's column template has fixed widths, so a 1 x 4 strip stays on
+    one row (the output scrolls sideways in a narrow notebook instead of
+    wrapping). ``grid[i]`` is the Viewer of cell i (None if empty).
+    """
+
+    def __init__(self, rows, cols, link=False):
+        self.shape = (int(rows), int(cols))
+        self.link = bool(link)
+        self.cells = [None] * (rows * cols)
+        self._links = []
+        self._placeholders = [widgets.Box(layout=widgets.Layout(width=f"{CELL_SIZE}px",
+                                                                 height=f"{CELL_SIZE}px"))
+                              for _ in self.cells]
+        self.widget = widgets.GridBox(list(self._placeholders), layout=widgets.Layout(
+            grid_template_columns=f"repeat({cols}, max-content)", grid_gap="4px",
+            width="max-content"))
+
+    def __getitem__(self, index):
+        self.check_index(index)
+        return self.cells[index]
+
+    def __len__(self):
+        return len(self.cells)
+
+    def check_index(self, index):
+        rows, cols = self.shape
+        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) \
+                or not 0 <= index < rows * cols:
+            raise ValueError(f"subplot index {index!r} is outside the {rows}x{cols} grid "
+                             f"(valid: 0..{rows * cols - 1})")
+
+    def viewer(self, index, options=None):
+        """The Viewer of cell ``index``, created (with the view options in ``options``) if empty."""
+        self.check_index(index)
+        if self.cells[index] is None:
+            view = {k: v for k, v in (options or {}).items() if opts.VIEW in opts.OPTIONS[k].scopes}
+            view.setdefault("width", CELL_SIZE)
+            view.setdefault("height", CELL_SIZE)
+            cell = Viewer(settings=view)
+            cell._on_structure.append(self._cell_changed)
+            self.cells[index] = cell
+            self._relayout()
+            if self.link:
+                self._relink()
+        return self.cells[index]
+
+    def _relayout(self):
+        self.widget.children = [c.widget if c is not None else p
+                                for c, p in zip(self.cells, self._placeholders)]
+
+    def _relink(self):
+        for link in self._links:
+            link.unlink()
+        views = [c._view for c in self.cells if c is not None]
+        self._links = link_cameras(views) if len(views) > 1 else []
+
+    def _cell_changed(self, cell):
+        if self.link and self._fresh():
+            self._frame_linked()
+        self._refresh_display()
+
+    def _frame_linked(self):
+        """Linked cameras start from one view framing the union of all cells."""
+        full = [c for c in self.cells if c is not None and c.scene.objects]
+        if not full:
+            return
+        lo = np.min([c.scene.bounds()[0] for c in full], axis=0)
+        hi = np.max([c.scene.bounds()[1] for c in full], axis=0)
+        from .scene import frame
+        for c in full:
+            if not c._camera_fixed:
+                c.scene.camera = frame(lo, hi, fov=c.scene.options["fov"])
+                c._view.set_camera(c.scene.camera)
+
+    def summary(self):
+        """A header line with the grid's shape, then one line per cell."""
+        rows, cols = self.shape
+        head = f"Subplot {rows}x{cols}" + (" (linked cameras)" if self.link else "")
+        lines = [head + ":"]
+        for i, cell in enumerate(self.cells):
+            lines.append(f"  [{i}] " + (cell.summary() if cell is not None else "empty"))
+        return "\n".join(lines)
+
+    def scenes(self):
+        """The cells' scenes in row-major order (None for an empty cell)."""
+        return [c.scene if c is not None else None for c in self.cells]
+
+    def save(self, path):
+        """Write the grid as one self-contained offline HTML file (see igltut.viewer.html)."""
+        from . import html
+        return html.save(path, self.scenes(), grid=self.shape)
+
+    def screenshot(self, path):
+        """Write a PNG of the grid (headless Chromium; see igltut.viewer.html)."""
+        from . import html
+        return html.screenshot(path, self.scenes(), grid=self.shape)
+
+
+# keep COLORBAR_WIDTH importable from here for layout code that sizes cells
+__all__ = ["plot", "subplot", "interact", "Subplot", "CELL_SIZE", "COLORBAR_WIDTH"]

@@ -1,0 +1,386 @@
+"""The pythreejs backend: draws a :class:`~igltut.viewer.scene.Scene` and patches its buffers.
+
+What goes over the wire (JSON state plus binary buffers) is kept to what
+the scene already decided, in the smallest form WebGL reads directly:
+
+- positions: float32 (k, 3); triangle and segment indices: uint32, flat.
+- normals: none. Flat shading (the default) takes face normals from screen
+  space derivatives in the shader; smooth shading asks three.js to run
+  ``BufferGeometry.computeVertexNormals`` in the browser (normals the caller
+  passes with ``n=`` are shipped as given).
+- a per-vertex or per-face scalar: ONE byte per element, the colour code
+  of :mod:`igltut.viewer.colors`, shipped as a normalized uint8 ``uv``
+  attribute (item size 1, so v = 0), which samples a 256 x 1 RGBA
+  ``DataTexture`` of the colormap (nearest filtering) used as the ``map``
+  of the lit ``MeshStandardMaterial``. Texel i covers u in [i/256,
+  (i+1)/256) and code c arrives as u = c/255, inside texel c.
+- RGB colours: uint8 (k, 3), normalized.
+- per-face colours need the corners of each face apart: the geometry is
+  then un-indexed (3 corners per face).
+- the wireframe is a second mesh sharing the same geometry: no bytes.
+
+Updates assign a new array to the existing ``BufferAttribute`` (only that
+buffer travels) and never touch the camera or its controls.
+"""
+
+import html as _html
+
+import numpy as np
+import ipywidgets as widgets
+import pythreejs as three
+
+from . import colors as _colors
+
+#: Light set-up: a head light that travels with the camera, plus ambient light.
+AMBIENT = 0.55
+HEADLIGHT = 0.5
+COLORBAR_WIDTH = 78
+
+
+def look_at_quaternion(position, target, up):
+    """(x, y, z, w) rotation turning a three.js camera (looking down -z) towards ``target``."""
+    p, t, u = (np.asarray(a, float) for a in (position, target, up))
+    z = p - t
+    z /= np.linalg.norm(z) or 1.0
+    x = np.cross(u, z)
+    if np.linalg.norm(x) < 1e-12:  # up parallel to the view direction
+        x = np.cross([1.0, 0.0, 0.0] if abs(z[0]) < 0.9 else [0.0, 1.0, 0.0], z)
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    m = np.column_stack([x, y, z])
+    tr = m.trace()
+    if tr > 0:
+        s = 2.0 * np.sqrt(tr + 1.0)
+        q = ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, s / 4)
+    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+        s = 2.0 * np.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+        q = (s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s)
+    elif m[1, 1] > m[2, 2]:
+        s = 2.0 * np.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+        q = ((m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s)
+    else:
+        s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+        q = ((m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4, (m[1, 0] - m[0, 1]) / s)
+    return tuple(float(c) for c in q)
+
+
+def _attr(array, normalized=False):
+    return three.BufferAttribute(array=array, normalized=normalized)
+
+
+def lut_texture(spec):
+    """The 256 x 1 RGBA colormap texture of a scalar ColorSpec (1 KiB)."""
+    return three.DataTexture(
+        data=spec.lut().reshape(1, 256, 4), format="RGBAFormat", type="UnsignedByteType",
+        magFilter="NearestFilter", minFilter="NearestFilter",
+        wrapS="ClampToEdgeWrapping", wrapT="ClampToEdgeWrapping")
+
+
+def _checker_texture():
+    c = (np.indices((8, 8)).sum(axis=0) % 2).astype(np.uint8)
+    data = np.where(c[..., None], np.uint8(230), np.uint8(90)).repeat(4, axis=2)
+    data[..., 3] = 255
+    return three.DataTexture(data=np.ascontiguousarray(data), format="RGBAFormat",
+                             type="UnsignedByteType", magFilter="NearestFilter",
+                             minFilter="NearestFilter", wrapS="RepeatWrapping",
+                             wrapT="RepeatWrapping")
+
+
+def _side(side):
+    return {"front": "FrontSide", "back": "BackSide", "double": "DoubleSide"}[side]
+
+
+def _opacity(style):
+    op = float(style["opacity"])
+    return dict(opacity=op, transparent=op < 1.0)
+
+
+def element_rgb(spec):
+    """(k, 3) uint8 colours of a scalar or RGB ColorSpec (scalars looked up in the LUT)."""
+    if spec.kind == "rgb":
+        return spec.rgb
+    return spec.lut()[spec.codes, :3]
+
+
+class _Drawn:
+    """The pythreejs nodes of one scene object and the buffers that updates patch."""
+
+    def __init__(self, nodes, geometry, layout, attrs):
+        self.nodes = nodes          # Object3D children added to the three.js scene
+        self.geometry = geometry
+        self.layout = layout        # what decides the buffers' shapes (see _layout)
+        self.attrs = attrs          # name -> BufferAttribute
+
+
+def _layout(obj):
+    """The buffer layout of an object: an update that keeps it only patches arrays."""
+    c = obj.color
+    return (obj.kind, c.kind, c.location, c.colormap if c.kind == "scalar" else None,
+            obj.uv is not None if obj.kind == "mesh" else None,
+            obj.normals is not None if obj.kind == "mesh" else None)
+
+
+# -- meshes --------------------------------------------------------------------
+def _mesh_arrays(obj):
+    """name -> array of the mesh's buffers (index under 'index')."""
+    spec = obj.color
+    per_face = spec.kind != "uniform" and spec.location == "face"
+    out = {}
+    if per_face:  # three corners per face, un-indexed
+        corners = obj.faces.reshape(-1)
+        out["position"] = obj.vertices[corners]
+        if spec.kind == "scalar":
+            out["uv"] = np.repeat(spec.codes, 3)
+        else:
+            out["color"] = np.repeat(spec.rgb, 3, axis=0)
+    else:
+        out["position"] = obj.vertices
+        out["index"] = obj.faces.reshape(-1)
+        if spec.kind == "scalar":
+            out["uv"] = spec.codes
+        elif spec.kind == "rgb":
+            out["color"] = spec.rgb
+        elif obj.uv is not None:
+            out["uv"] = obj.uv
+        if obj.normals is not None:
+            out["normal"] = obj.normals
+    return out
+
+
+def _mesh(obj):
+    spec, style = obj.color, obj.style
+    arrays = _mesh_arrays(obj)
+    attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in arrays.items()}
+    index = attrs.pop("index", None)
+    geometry = three.BufferGeometry(attributes=attrs, index=index) if index is not None \
+        else three.BufferGeometry(attributes=attrs)
+    if index is not None:
+        attrs["index"] = index
+    material = dict(side=_side(style["side"]), flatShading=bool(style["flat"]),
+                    roughness=float(style["roughness"]), metalness=float(style["metalness"]),
+                    polygonOffset=True, polygonOffsetFactor=1, polygonOffsetUnits=1,
+                    **_opacity(style))
+    if spec.kind == "scalar":
+        material.update(color="#ffffff", map=lut_texture(spec))
+    elif spec.kind == "rgb":
+        material.update(color="#ffffff", vertexColors="VertexColors")
+    elif obj.uv is not None:
+        material.update(color="#ffffff", map=_checker_texture())
+    else:
+        material.update(color=_colors.hex_color(spec.color))
+    surface = three.Mesh(geometry=geometry, material=three.MeshStandardMaterial(**material),
+                         frustumCulled=False)
+    nodes = [surface]
+    if style["wireframe"]:
+        wire = three.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]),
+                                       wireframe=True, **_opacity(style))
+        nodes.append(three.Mesh(geometry=geometry, material=wire, frustumCulled=False))
+    drawn = _Drawn(nodes, geometry, _layout(obj), attrs)
+    _compute_normals(drawn, obj)
+    return drawn
+
+
+def _compute_normals(drawn, obj):
+    """Smooth shading without given normals: have three.js compute them in the browser."""
+    if obj.kind == "mesh" and not obj.style["flat"] and obj.normals is None:
+        drawn.geometry.exec_three_obj_method("computeVertexNormals")
+
+
+# -- lines and points ------------------------------------------------------------
+def _line_arrays(obj):
+    spec = obj.color
+    if spec.kind == "uniform":
+        return {"position": obj.vertices, "index": obj.segments.reshape(-1)}
+    return {"position": obj.vertices[obj.segments.reshape(-1)],
+            "color": np.repeat(element_rgb(spec), 2, axis=0)}
+
+
+def _point_arrays(obj):
+    out = {"position": obj.vertices}
+    if obj.color.kind != "uniform":
+        out["color"] = element_rgb(obj.color)
+    return out
+
+
+def _lines(obj):
+    spec, style = obj.color, obj.style
+    arrays = _line_arrays(obj)
+    attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in arrays.items()}
+    index = attrs.pop("index", None)
+    geometry = three.BufferGeometry(attributes=attrs, index=index) if index is not None \
+        else three.BufferGeometry(attributes=attrs)
+    if index is not None:
+        attrs["index"] = index
+    mat = dict(linewidth=float(style["line_width"]), **_opacity(style))
+    if spec.kind == "uniform":
+        mat["color"] = _colors.hex_color(spec.color)
+    else:
+        mat.update(color="#ffffff", vertexColors="VertexColors")
+    node = three.LineSegments(geometry=geometry, material=three.LineBasicMaterial(**mat),
+                              frustumCulled=False)
+    return _Drawn([node], geometry, _layout(obj), attrs)
+
+
+def _points(obj, size):
+    spec, style = obj.color, obj.style
+    attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in _point_arrays(obj).items()}
+    geometry = three.BufferGeometry(attributes=attrs)
+    mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
+    if spec.kind == "uniform":
+        mat["color"] = _colors.hex_color(spec.color)
+    else:
+        mat.update(color="#ffffff", vertexColors="VertexColors")
+    node = three.Points(geometry=geometry, material=three.PointsMaterial(**mat), frustumCulled=False)
+    return _Drawn([node], geometry, _layout(obj), attrs)
+
+
+# -- colorbar ---------------------------------------------------------------------
+def colorbar_html(spec, height):
+    """Light HTML colorbar: a CSS gradient of the LUT, tick labels, NaN swatch if any."""
+    if spec is None:
+        return ""
+    table = spec.lut()
+    stops = ", ".join(
+        f"#{r:02x}{g:02x}{b:02x} {100 * i / 16:.4g}%"
+        for i, (r, g, b, _a) in enumerate(table[np.linspace(0, _colors.LEVELS - 1, 17).round().astype(int)]))
+    bar = max(int(height * 0.7), 40)
+    ticks = []
+    span = spec.vmax - spec.vmin
+    for t in spec.ticks():
+        frac = 0.5 if span == 0 else (t - spec.vmin) / span
+        ticks.append(f'<div style="position:absolute;left:0;bottom:{100 * frac:.3f}%;'
+                     f'transform:translateY(50%);white-space:nowrap">&#8211; {_colors.fmt(t)}</div>')
+    nan = ""
+    if np.any(spec.codes == _colors.NAN_CODE):
+        r, g, b = table[_colors.NAN_CODE, :3]
+        nan = (f'<div style="margin-top:6px"><span style="display:inline-block;width:14px;'
+               f'height:10px;background:#{r:02x}{g:02x}{b:02x}"></span> NaN</div>')
+    return (
+        f'<div class="igltut-colorbar" style="font:11px sans-serif;padding:{(height - bar) // 2}px 4px 0 4px">'
+        f'<div style="display:flex;height:{bar}px">'
+        f'<div style="width:14px;background:linear-gradient(to top, {stops})"></div>'
+        f'<div style="position:relative;width:{COLORBAR_WIDTH - 22}px;margin-left:2px">{"".join(ticks)}</div>'
+        f'</div><div style="margin-top:4px">{_html.escape(spec.colormap)}</div>{nan}</div>')
+
+
+# -- one view -----------------------------------------------------------------------
+class SceneView:
+    """The widgets drawing one Scene: a Renderer (with camera, head light and orbit
+    controls) and a colorbar, in one HBox (``.widget``), titled when the scene is."""
+
+    def __init__(self, scene):
+        self.scene = scene
+        o = scene.options
+        cam = scene.view_camera()
+        self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT, position=(0, 0, 0))
+        self.camera = three.PerspectiveCamera(
+            position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
+            aspect=o["width"] / o["height"], children=(self.light,),
+            quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
+        self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
+        self.three_scene = three.Scene(
+            children=(self.camera, three.AmbientLight(color="#ffffff", intensity=AMBIENT)),
+            background=_colors.hex_color(o["background"]))
+        self.renderer = three.Renderer(
+            camera=self.camera, scene=self.three_scene, controls=[self.controls],
+            width=o["width"], height=o["height"], antialias=True)
+        self.colorbar = widgets.HTML(layout=widgets.Layout(width=f"{COLORBAR_WIDTH}px"))
+        self.body = widgets.HBox([self.renderer, self.colorbar])
+        if o["title"]:
+            title = widgets.HTML(f"<b>{_html.escape(o['title'])}</b>")
+            self.widget = widgets.VBox([title, self.body])
+        else:
+            self.widget = self.body
+        self.drawn = {}
+        for oid in scene.objects:
+            self._draw(oid)
+        self._sync_children()
+        self.refresh_colorbar()
+
+    # -- objects
+    def _draw(self, oid):
+        obj = self.scene.objects[oid]
+        if obj.kind == "mesh":
+            self.drawn[oid] = _mesh(obj)
+        elif obj.kind == "lines":
+            self.drawn[oid] = _lines(obj)
+        else:
+            self.drawn[oid] = _points(obj, self.scene.point_size(obj))
+
+    def _sync_children(self):
+        fixed = tuple(self.three_scene.children[:2])
+        nodes = tuple(n for d in self.drawn.values() for n in d.nodes)
+        self.three_scene.children = fixed + nodes
+
+    def add(self, oid):
+        self._draw(oid)
+        self._sync_children()
+        self.refresh_colorbar()
+
+    def remove(self, oid):
+        self.drawn.pop(oid, None)
+        self._sync_children()
+        self.refresh_colorbar()
+
+    def clear(self):
+        self.drawn.clear()
+        self._sync_children()
+        self.refresh_colorbar()
+
+    def update(self, oid, changed):
+        """Patch the buffers of object ``oid`` after Scene.update_object changed ``changed``."""
+        obj = self.scene.objects[oid]
+        d = self.drawn[oid]
+        if "faces" in changed or _layout(obj) != d.layout:
+            # a new buffer layout (or a new index, whose wireframe three.js caches): redraw
+            self._draw(oid)
+            self._sync_children()
+        else:
+            arrays = {"mesh": _mesh_arrays, "lines": _line_arrays, "points": _point_arrays}[obj.kind](obj)
+            parts = {"vertices": ("position",), "colors": ("uv", "color")}
+            for part in sorted(changed):
+                for name in parts.get(part, ()):
+                    if name in d.attrs:
+                        d.attrs[name].array = arrays[name]
+            if "vertices" in changed:
+                _compute_normals(d, obj)
+        if "colors" in changed:
+            self.refresh_colorbar()
+
+    # -- view
+    def refresh_colorbar(self):
+        spec = self.scene.colorbar()
+        value = colorbar_html(spec, self.scene.options["height"])
+        if self.colorbar.value != value:
+            self.colorbar.value = value
+        self.colorbar.layout.display = None if spec is not None else "none"
+
+    def set_camera(self, cam):
+        """Move the camera (position, target, up, near, far) from code."""
+        with self.camera.hold_sync():
+            self.camera.position = cam.position
+            self.camera.up = cam.up
+            self.camera.near, self.camera.far, self.camera.fov = cam.near, cam.far, cam.fov
+            self.camera.quaternion = look_at_quaternion(cam.position, cam.target, cam.up)
+        self.controls.target = cam.target
+
+    def camera_state(self):
+        """(position, target, up) as the front end last reported them."""
+        return (tuple(self.camera.position), tuple(self.controls.target), tuple(self.camera.up))
+
+
+def link_cameras(views):
+    """Link the cameras of ``views`` in the browser: turning one turns all.
+
+    Each view keeps its own camera (its head light is a child of it); the
+    cameras' position, quaternion and up, and the controls' targets, are
+    linked pairwise with the first view's by ``ipywidgets.jslink`` (two-way,
+    no kernel needed).
+    """
+    links = []
+    first = views[0]
+    for v in views[1:]:
+        for name in ("position", "quaternion", "up"):
+            links.append(widgets.jslink((first.camera, name), (v.camera, name)))
+        links.append(widgets.jslink((first.controls, "target"), (v.controls, "target")))
+    return links
