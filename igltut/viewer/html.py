@@ -1,0 +1,504 @@
+"""The HTML backend: scenes drawn in one self-contained page that needs no kernel and no network.
+
+The page carries everything it needs:
+
+- three.js r97, read at run time from the installed pythreejs wheel
+  (``pythreejs/static/three.js``) and loaded into ``IGLTUT_NS.THREE`` (it never
+  touches a global ``THREE``, ``define`` or ``module`` of a host page);
+- the renderer, ``igltut/viewer/static/igltut-view.js`` and its CSS;
+- per view, a JSON description (:func:`payload`) and ONE binary blob, base64
+  encoded (optionally deflated first), holding every array as it is shipped
+  to the browser: float32 positions, uint32 indices, uint8 colour codes, the
+  256 x 4 uint8 colormap tables, animation frames.
+
+Pseudocolour works as in the widget: a scalar is one byte (0..254 the
+colormap level, 255 NaN), drawn through the 256-entry table as a texture of
+the standard lit material (meshes), or looked up in JavaScript (lines,
+points). Normals are computed in the browser.
+
+Functions
+---------
+page(scenes, grid, link_cameras=False, compress=False) -> str
+save(path, scenes, grid, link_cameras=False)
+screenshot(path, scenes, grid, link_cameras=False)
+fallback_html(scenes, grid, link_cameras=False) -> str
+mimebundle(scenes, grid, link_cameras=False) -> dict
+snippet(scenes, grid, link_cameras=False) -> str, and runtime() -> str (for the site)
+
+``scenes`` is a list of :class:`~igltut.viewer.scene.Scene` in row-major cell
+order (``None`` for an empty cell), or one Scene.
+"""
+
+import base64
+import html as _html
+import json
+import re
+import zlib
+from pathlib import Path
+
+import numpy as np
+
+from . import colors as _colors
+
+FORMAT = "igltut-view 1"
+STATIC = Path(__file__).parent / "static"
+
+# Mirrors igltut-view.css: pixel sizes of the parts of a cell.
+_LAYOUT = {"title": 22, "colorbar": 76, "controls": 30, "gap": 8, "pad": 4, "colorbar_pad": 8}
+
+
+class ScreenshotUnavailable(RuntimeError):
+    """Raised by :func:`screenshot` when playwright or Chromium is missing; says what to install."""
+
+
+# ---------------------------------------------------------------------------- payload
+class _Blob:
+    """Arrays appended to one byte string, each aligned to 4 bytes; refs describe them."""
+
+    def __init__(self):
+        self.parts = []
+        self.size = 0
+
+    def add(self, a, dtype):
+        if a is None:
+            return None
+        a = np.ascontiguousarray(a, dtype=dtype)
+        pad = (-self.size) % 4
+        if pad:
+            self.parts.append(b"\0" * pad)
+            self.size += pad
+        ref = {"offset": self.size, "length": int(a.size), "dtype": np.dtype(dtype).name,
+               "shape": [int(s) for s in a.shape]}
+        data = a.astype(a.dtype.newbyteorder("<"), copy=False).tobytes()
+        self.parts.append(data)
+        self.size += len(data)
+        return ref
+
+    def bytes(self):
+        return b"".join(self.parts)
+
+
+def _as_grid(scenes, grid):
+    if scenes is None or not isinstance(scenes, (list, tuple)):
+        scenes = [scenes]
+    scenes = list(scenes)
+    if grid is None:
+        grid = (1, len(scenes))
+    try:
+        rows, cols = (int(g) for g in grid)
+    except (TypeError, ValueError):
+        raise ValueError(f"grid must be (rows, cols), got {grid!r}") from None
+    if rows < 1 or cols < 1:
+        raise ValueError(f"grid must have at least one row and one column, got {grid!r}")
+    if len(scenes) > rows * cols:
+        raise ValueError(f"{len(scenes)} scenes do not fit a {rows} x {cols} grid")
+    if all(s is None for s in scenes):
+        raise ValueError("nothing to draw: every cell of the grid is empty")
+    from .scene import Scene
+    for i, s in enumerate(scenes):
+        if s is not None and not isinstance(s, Scene):
+            raise TypeError(f"scenes[{i}] must be a Scene or None, got {type(s).__name__}")
+    return scenes + [None] * (rows * cols - len(scenes)), rows, cols
+
+
+def _hex(rgb):
+    return _colors.hex_color(rgb)
+
+
+class _Luts:
+    """Colormap tables shared by every object of a page that uses the same colormap and NaN colour."""
+
+    def __init__(self, blob):
+        self.blob, self.keys, self.refs = blob, {}, []
+
+    def index(self, spec):
+        key = (spec.colormap, _hex(spec.nan_color))
+        if key not in self.keys:
+            self.keys[key] = len(self.refs)
+            self.refs.append(self.blob.add(spec.lut(), np.uint8))
+        return self.keys[key]
+
+
+def _color(spec, blob, luts):
+    if spec.kind == "uniform":
+        return {"kind": "uniform", "location": None, "rgb": _hex(spec.color)}
+    if spec.kind == "scalar":
+        return {"kind": "scalar", "location": spec.location, "codes": blob.add(spec.codes, np.uint8),
+                "lut": luts.index(spec), "vmin": spec.vmin, "vmax": spec.vmax}
+    return {"kind": "rgb", "location": spec.location, "rgb": blob.add(spec.rgb, np.uint8)}
+
+
+def _colorbar(spec, luts, height):
+    if spec is None:
+        return None
+    lo, hi = spec.vmin, spec.vmax
+    bar = max(height - 2 * _LAYOUT["colorbar_pad"], 1)
+    if hi > lo:
+        ticks = [[0.0, _colors.fmt(lo), True], [1.0, _colors.fmt(hi), True]]
+        room = 14.0 / bar  # keep inner labels clear of the end labels
+        for t in spec.ticks():
+            frac = (t - lo) / (hi - lo)
+            if room < frac < 1 - room:
+                ticks.append([frac, _colors.fmt(t), False])
+    else:
+        ticks = [[0.5, _colors.fmt(lo), True]]
+    return {"lut": luts.index(spec), "vmin": lo, "vmax": hi, "ticks": ticks, "label": spec.colormap,
+            "pad": _LAYOUT["colorbar_pad"]}
+
+
+def _object(scene, oid, obj, blob, luts):
+    st = obj.style
+    o = {"id": int(oid), "kind": obj.kind, "opacity": float(st["opacity"]),
+         "positions": blob.add(obj.vertices, np.float32), "color": _color(obj.color, blob, luts)}
+    if obj.kind == "mesh":
+        o.update(faces=blob.add(obj.faces, np.uint32), normals=blob.add(obj.normals, np.float32),
+                 flat=bool(st["flat"]), side=st["side"], wireframe=bool(st["wireframe"]),
+                 wire_color=_hex(st["wire_color"]), roughness=float(st["roughness"]),
+                 metalness=float(st["metalness"]))
+    elif obj.kind == "lines":
+        o.update(segments=blob.add(obj.segments, np.uint32), line_width=float(st["line_width"]))
+    else:
+        o.update(size=scene.point_size(obj))
+    return o
+
+
+def _animation(anim, obj, blob, luts):
+    a = {"oid": int(anim.oid), "frames": int(anim.frames), "vertices": None, "codes": None,
+         "rgb": None, "uniform": None, "color": None}
+    if anim.vertices is not None:
+        a["vertices"] = blob.add(np.stack(anim.vertices), np.float32)
+    if anim.colors is not None:
+        first = anim.colors[0]
+        a["color"] = {"kind": first.kind, "location": first.location}
+        if first.kind == "scalar":
+            a["codes"] = blob.add(np.stack([c.codes for c in anim.colors]), np.uint8)
+            a["color"]["lut"] = luts.index(first)
+        elif first.kind == "rgb":
+            a["rgb"] = blob.add(np.stack([c.rgb for c in anim.colors]), np.uint8)
+        else:
+            a["uniform"] = [_hex(c.color) for c in anim.colors]
+    return a
+
+
+def _view(scene, blob, luts, any_title):
+    opt = scene.options
+    cam = scene.view_camera()
+    w, h = int(opt["width"]), int(opt["height"])
+    cb = _colorbar(scene.colorbar(), luts, h)
+    anims = [_animation(a, scene.objects[oid], blob, luts)
+             for oid, a in scene.animations.items() if oid in scene.objects]
+    title = opt["title"] if opt["title"] is not None else ("" if any_title else None)
+    box = [w + (_LAYOUT["colorbar"] if cb else 0),
+           h + (_LAYOUT["title"] if title is not None else 0) + (_LAYOUT["controls"] if anims else 0)]
+    return {
+        "width": w, "height": h, "box": box, "title": title,
+        "background": _hex(opt["background"]),
+        "camera": {"position": [float(x) for x in cam.position], "target": [float(x) for x in cam.target],
+                   "up": [float(x) for x in cam.up], "fov": float(cam.fov), "near": float(cam.near),
+                   "far": float(cam.far)},
+        "colorbar": cb,
+        "objects": [_object(scene, oid, obj, blob, luts) for oid, obj in scene.objects.items()],
+        "animations": anims, "fps": 10,
+        "summary": scene.summary(),
+    }
+
+
+def payload(scenes, grid=None, link_cameras=False):
+    """The page's data: ``(meta, blob)``, a JSON-able dict and the bytes its refs point into.
+
+    meta: ``format``, ``grid`` [rows, cols], ``link_cameras``, ``luts`` (refs of
+    (256, 4) uint8 tables), ``columns``/``rows`` (pixel sizes of the grid
+    tracks), ``size`` [width, height] of the whole view in pixels, and
+    ``views``: one entry per cell (None when empty) with ``width``,
+    ``height``, ``box``, ``title``, ``background``, ``camera``, ``colorbar``,
+    ``objects`` and ``animations``. Every array is a ref ``{offset, length,
+    dtype, shape}`` into ``blob`` (little-endian, offsets multiples of 4).
+    """
+    cells, rows, cols = _as_grid(scenes, grid)
+    blob = _Blob()
+    luts = _Luts(blob)
+    any_title = any(s is not None and s.options["title"] is not None for s in cells)
+    views = [None if s is None else _view(s, blob, luts, any_title) for s in cells]
+    col_w = [max([views[r * cols + c]["box"][0] for r in range(rows) if views[r * cols + c]] or [0])
+             for c in range(cols)]
+    row_h = [max([views[r * cols + c]["box"][1] for c in range(cols) if views[r * cols + c]] or [0])
+             for r in range(rows)]
+    gap, pad = _LAYOUT["gap"], _LAYOUT["pad"]
+    size = [sum(col_w) + gap * (cols - 1) + 2 * pad, sum(row_h) + gap * (rows - 1) + 2 * pad]
+    meta = {"format": FORMAT, "grid": [rows, cols], "link_cameras": bool(link_cameras),
+            "luts": luts.refs, "columns": col_w, "rows": row_h, "size": size, "views": views}
+    return meta, blob.bytes()
+
+
+# ------------------------------------------------------------------------- escaping
+_JSON_ESCAPES = {"<": "\\u003c", ">": "\\u003e", "&": "\\u0026", "\u2028": "\\u2028", "\u2029": "\\u2029"}
+
+
+def script_json(obj):
+    """JSON text that is safe inside ``<script>``: no ``<``, ``>``, ``&`` or U+2028/9 appear raw."""
+    text = json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False, ensure_ascii=True)
+    return re.sub("[<>&\u2028\u2029]", lambda m: _JSON_ESCAPES[m.group()], text)
+
+
+def _script_code(code, name):
+    # Inline code must not close its <script> or open an HTML comment there.
+    if re.search(r"</script|<!--", code, re.IGNORECASE):
+        raise ValueError(f"{name} contains '</script' or '<!--' and cannot be inlined")
+    return code
+
+
+# --------------------------------------------------------------------------- code
+def three_js_path():
+    """The three.js build shipped in the installed pythreejs wheel."""
+    try:
+        import pythreejs
+    except ImportError as e:  # a dependency of igltut; only a broken install lacks it
+        raise ImportError("igltut's HTML export reads three.js from the pythreejs package: "
+                          "pip install 'pythreejs>=2.4.2,<2.5'") from e
+    path = Path(pythreejs.__file__).parent / "static" / "three.js"
+    if not path.exists():
+        raise FileNotFoundError(f"three.js is missing from the pythreejs install: {path}")
+    return path
+
+
+_CACHE = {}
+
+
+def _read(key, loader):
+    if key not in _CACHE:
+        _CACHE[key] = loader()
+    return _CACHE[key]
+
+
+def runtime():
+    """The page's JavaScript: three.js loaded into ``IGLTUT_NS.THREE``, then igltut-view.js."""
+    def load():
+        three = three_js_path().read_text(encoding="utf-8")
+        view = (STATIC / "igltut-view.js").read_text(encoding="utf-8")
+        # `define`, `exports` and `module` shadowed: three.js's UMD header then
+        # writes into `this`, the namespace, whatever the host page defines.
+        code = ("(function (define, exports, module) {\n" + three +
+                "\n}).call(window.IGLTUT_NS = window.IGLTUT_NS || {});\n" + view)
+        return _script_code(code, "the page runtime")
+    return _read("runtime", load)
+
+
+def css():
+    return _read("css", lambda: (STATIC / "igltut-view.css").read_text(encoding="utf-8"))
+
+
+def _packed_runtime():
+    return _read("packed", lambda: base64.b64encode(zlib.compress(runtime().encode("utf-8"), 9)).decode("ascii"))
+
+
+def _b64(data, compress):
+    if compress:
+        data = zlib.compress(data, 9)
+    return base64.b64encode(data).decode("ascii")
+
+
+def _wrap(text, width=76):
+    return "\n".join(text[i:i + width] for i in range(0, len(text), width)) if text else ""
+
+
+# --------------------------------------------------------------------------- pages
+def snippet(scenes, grid=None, link_cameras=False, compress=False):
+    """One view as a ``<div class="igltut-view">`` with its data; the page must load :func:`runtime`."""
+    return _snippet(*payload(scenes, grid, link_cameras), compress)
+
+
+def _snippet(meta, blob, compress):
+    w, h = meta["size"]
+    return (f'<div class="igltut-view" style="width:{w}px;height:{h}px">'
+            f'<script type="application/json" class="igltut-meta">{script_json(meta)}</script>'
+            f'<script type="text/plain" class="igltut-data" data-encoding="'
+            f'{"deflate-base64" if compress else "base64"}">\n{_wrap(_b64(blob, compress))}\n</script></div>')
+
+
+_LOADER = """
+(function () {
+  function fail(e) {
+    document.body.dataset.error = String(e && e.message || e);
+    var m = document.createElement("div"); m.className = "igltut-error";
+    m.textContent = "igltut view failed: " + document.body.dataset.error; document.body.appendChild(m);
+  }
+  try {
+    var s = atob(document.getElementById("igltut-code").textContent.replace(/\\s+/g, ""));
+    var b = new Uint8Array(s.length);
+    for (var i = 0; i < s.length; i++) b[i] = s.charCodeAt(i);
+    if (typeof DecompressionStream !== "function") throw new Error("this browser cannot inflate the view (no DecompressionStream)");
+    new Response(new Blob([b]).stream().pipeThrough(new DecompressionStream("deflate"))).text()
+      .then(function (code) {
+        var el = document.createElement("script"); el.textContent = code; document.head.appendChild(el);
+        return window.igltutView.boot();
+      }).catch(fail);
+  } catch (e) { fail(e); }
+})();
+"""
+
+
+def page(scenes, grid=None, link_cameras=False, compress=False):
+    """The complete HTML page (str) showing ``scenes`` laid out ``grid`` = (rows, cols).
+
+    ``compress=False`` (files from :func:`save`): three.js and the renderer
+    inline as plain scripts, the data base64; opens in any WebGL browser.
+    ``compress=True`` (notebook fallbacks): code and data deflated, then
+    base64, inflated by the browser's DecompressionStream (Chrome 80, Firefox
+    113, Safari 16.4); about a third of the size. The output depends only on
+    the scenes: no random ids, no dates.
+    """
+    return _page(*payload(scenes, grid, link_cameras), compress)
+
+
+def _page(meta, blob, compress):
+    titles = [v["title"] for v in meta["views"] if v is not None and v["title"]]
+    title = "igltut view" + (": " + "; ".join(titles) if titles else "")
+    head = ('<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">\n'
+            '<meta name="generator" content="igltut">\n'
+            f'<title>{_html.escape(title)}</title>\n<style>\nbody {{ margin: 0; background: #fff; }}\n'
+            f'{css()}</style></head>\n<body>\n')
+    view = _snippet(meta, blob, compress)
+    if compress:
+        code = (f'<script type="text/plain" id="igltut-code">\n{_wrap(_packed_runtime())}\n</script>\n'
+                f'<script>{_LOADER}</script>\n')
+    else:
+        code = f'<script>\n{runtime()}\n</script>\n<script>window.igltutView.boot();</script>\n'
+    return head + view + "\n" + code + "</body></html>\n"
+
+
+def save(path, scenes, grid=None, link_cameras=False):
+    """Write :func:`page` to ``path`` (UTF-8); return the path. Opens from file:// offline."""
+    path = Path(path)
+    path.write_text(page(scenes, grid, link_cameras), encoding="utf-8")
+    return path
+
+
+def fallback_html(scenes, grid=None, link_cameras=False, max_bytes=None):
+    """A self-contained ``<iframe srcdoc>`` of the compressed page, for ``text/html`` outputs.
+
+    The iframe is sandboxed (scripts only, no same-origin access to the
+    notebook) and sized to the view. When the page would exceed ``max_bytes``
+    (default ``igltut.viewer.config.fallback_max_bytes``) a short note stands
+    in its place. The srcdoc attribute holds only escaped text and no
+    double quote, so a test sanitizer can blank it with ``srcdoc="[^"]*"``.
+    """
+    from . import config
+    limit = config.fallback_max_bytes if max_bytes is None else max_bytes
+    meta, blob = payload(scenes, grid, link_cameras)
+    summary = " | ".join(v["summary"] for v in meta["views"] if v is not None)
+    doc = _page(meta, blob, compress=True)
+    w, h = meta["size"]
+    if limit is not None and len(doc) > limit:
+        return (f'<div class="igltut-fallback igltut-fallback-omitted" title="{_html.escape(summary)}">'
+                f'<p>[igltut view not embedded: {len(doc) / 1e6:.1f} MB exceeds '
+                f'igltut.viewer.config.fallback_max_bytes = {limit}; run the notebook with widgets, '
+                f'or use Viewer.save(path)]</p><pre>{_html.escape(summary)}</pre></div>')
+    return (f'<div class="igltut-fallback"><iframe title="{_html.escape(summary)}" '
+            f'width="{w}" height="{h}" style="border:0;display:block" sandbox="allow-scripts" '
+            f'srcdoc="{_html.escape(doc, quote=True)}"></iframe></div>')
+
+
+def mimebundle(scenes, grid=None, link_cameras=False):
+    """The extra representations a viewer output carries, per ``igltut.viewer.config.fallback``.
+
+    ``"html"``: ``{"text/html": fallback_html(...)}``; ``"none"``: ``{}``;
+    ``"inline"``: ``{"text/html": snippet(...)}`` for pages that load
+    :func:`runtime` once (the static site). Merge it into ``_repr_mimebundle_``
+    beside the widget view and the text summary.
+    """
+    from . import config
+    mode = config.fallback
+    if mode == "none":
+        return {}
+    if mode == "inline":
+        return {"text/html": snippet(scenes, grid, link_cameras, compress=True)}
+    if mode == "html":
+        return {"text/html": fallback_html(scenes, grid, link_cameras)}
+    raise ValueError(f"igltut.viewer.config.fallback must be one of {config.FALLBACKS}, got {mode!r}")
+
+
+# ------------------------------------------------------------------------ screenshot
+def _require_browser():
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        raise ScreenshotUnavailable(
+            "screenshots render the view in headless Chromium through Playwright: "
+            "pip install playwright (igltut uses the system Chromium, so `playwright install` "
+            "is not needed), and install Chromium (Debian/Ubuntu: apt-get install chromium)") from None
+    from .. import _browser
+    if _browser.chromium_path() is None:
+        raise ScreenshotUnavailable(
+            "screenshots need Chromium: install it (Debian/Ubuntu: apt-get install chromium) "
+            "or set IGLTUT_CHROMIUM to a Chromium executable")
+
+
+def render_in_browser(page_html, out_png=None, timeout=30.0, action=None):
+    """Open ``page_html`` from a temporary file:// URL in headless Chromium, every network request refused.
+
+    Waits for the views to draw (``document.body.dataset.ready``), runs
+    ``action(page)`` if given, writes a PNG of the view to ``out_png`` when
+    given and returns ``(png_bytes_or_None, refused_urls)``. Runs in a worker
+    thread so that it also works inside a running asyncio loop (a Jupyter kernel).
+    """
+    import tempfile
+    import threading
+    _require_browser()
+    result = {}
+
+    def work():
+        from playwright.sync_api import sync_playwright
+        from .. import _browser
+        refused, errors = [], []
+        try:
+            with tempfile.TemporaryDirectory(prefix="igltut-") as tmp:
+                f = Path(tmp) / "view.html"
+                f.write_text(page_html, encoding="utf-8")
+                with sync_playwright() as p:
+                    browser = _browser.launch(p)
+                    try:
+                        pg = browser.new_page(device_scale_factor=1, viewport={"width": 1280, "height": 800})
+
+                        def route(r):
+                            url = r.request.url
+                            if url.startswith(("file:", "data:", "blob:", "about:")):
+                                r.continue_()
+                            else:
+                                refused.append(url)
+                                r.abort()
+                        pg.route("**/*", route)
+                        pg.on("pageerror", lambda e: errors.append(str(e)))
+                        pg.goto(f.as_uri())
+                        pg.wait_for_function("document.body && (document.body.dataset.ready === '1'"
+                                             " || document.body.dataset.error !== undefined)",
+                                             timeout=timeout * 1000)
+                        err = pg.evaluate("document.body.dataset.error || null")
+                        if err or errors:
+                            raise RuntimeError(f"the view failed to draw: {err or errors[0]}")
+                        if action is not None:
+                            action(pg)
+                        png = pg.locator(".igltut-view").first.screenshot(path=out_png and str(out_png))
+                        result["value"] = (png, refused)
+                    finally:
+                        browser.close()
+        except BaseException as e:  # re-raised in the caller's thread
+            result["error"] = e
+
+    t = threading.Thread(target=work, name="igltut-screenshot")
+    t.start()
+    t.join()
+    if "error" in result:
+        raise result["error"]
+    return result["value"]
+
+
+def screenshot(path, scenes, grid=None, link_cameras=False, timeout=30.0):
+    """Write a PNG of the view to ``path`` by rendering :func:`page` in headless Chromium; return the path.
+
+    Raises :class:`ScreenshotUnavailable` (a RuntimeError) naming what to
+    install when playwright or Chromium is missing.
+    """
+    _require_browser()
+    path = Path(path)
+    render_in_browser(page(scenes, grid, link_cameras), out_png=path, timeout=timeout)
+    return path
