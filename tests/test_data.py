@@ -1,0 +1,126 @@
+"""The shipped data: checksums, data_path from a checkout and from an installed wheel."""
+
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+
+import igltut
+from igltut import data
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# from ../shared/data/SOURCES.md
+SHA256 = {
+    "bumpy.off": "03d8c8ab6f80616b3615d7432f6d390c4ade3e9aacc4cc65d5cb2594b3809101",
+    "bunny_small.off": "dda85ca6dc03ed83a0b754611d5c0b1a3c8ba5234e690479ac4a04063e6a7d4d",
+    "cheburashka-scalar.dmat": "f853fb74c66ff8a811f89b8c065347b273ed6d08061e82619cfdf5e1734be569",
+    "cheburashka.off": "f9b087181fbc0c407ab1ae0df4441cc83f31717ab98a0c99e436d35cef8151b1",
+    "cow.off": "8834713b505f9bf78c7f7c8b719d51d885d7d059952698da006813d292d84e95",
+}
+
+
+def sha256(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+@pytest.mark.parametrize("name", sorted(SHA256))
+def test_shipped_file_is_unchanged(name):
+    path = igltut.data_path(name)
+    assert path.is_file()
+    assert sha256(path) == SHA256[name]
+
+
+def test_available_lists_exactly_the_five_files():
+    assert data.available() == sorted(SHA256)
+
+
+def test_checkout_data_folder_is_used_in_a_checkout():
+    assert igltut.data_path("cow.off") == ROOT / "data" / "cow.off"
+
+
+def test_unknown_name_lists_the_available_ones():
+    with pytest.raises(LookupError) as e:
+        igltut.data_path("bunny.off")
+    assert isinstance(e.value, FileNotFoundError)
+    assert isinstance(e.value, data.DataNotFoundError)
+    for name in SHA256:
+        assert name in str(e.value)
+
+
+@pytest.mark.parametrize("name", ["../pyproject.toml", "README.md", "", "cow"])
+def test_only_shipped_files_are_found(name):
+    with pytest.raises(data.DataNotFoundError):
+        igltut.data_path(name)
+
+
+def test_name_must_be_a_string():
+    with pytest.raises(TypeError, match="name"):
+        igltut.data_path(Path("cow.off"))
+
+
+def test_data_readme_credits_the_sources():
+    text = (ROOT / "data" / "README.md").read_text()
+    for name in SHA256:
+        assert name in text
+    assert "Stanford" in text and "libigl" in text
+
+
+def test_pyproject_puts_data_into_the_wheel():
+    tomllib = pytest.importorskip("tomllib")  # Python >= 3.11
+    config = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    assert config["tool"]["hatch"]["build"]["targets"]["wheel"]["force-include"]["data"] == "igltut/data"
+
+
+CHECK_INSTALLED = """
+import hashlib, json, sys
+import igltut
+p = igltut.data_path("bunny_small.off")
+print(json.dumps({"module": igltut.__file__, "path": str(p),
+                  "sha": hashlib.sha256(p.read_bytes()).hexdigest()}))
+"""
+
+
+def run_installed(site, tmp_path):
+    """Import igltut from ``site`` only (not from the checkout) and locate a data file."""
+    env = dict(os.environ, PYTHONPATH=str(site))
+    p = subprocess.run([sys.executable, "-I", "-c", f"import sys; sys.path.insert(0, {str(site)!r})\n" + CHECK_INSTALLED],
+                       capture_output=True, text=True, cwd=tmp_path, env=env, timeout=60)
+    assert p.returncode == 0, p.stderr
+    import json
+
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+def test_data_path_in_an_installed_layout(tmp_path):
+    """The wheel's layout, built by hand: igltut/ with data/ inside and no checkout around it."""
+    site = tmp_path / "site"
+    shutil.copytree(ROOT / "igltut", site / "igltut", ignore=shutil.ignore_patterns("__pycache__", "data"))
+    shutil.copytree(ROOT / "data", site / "igltut" / "data")
+    out = run_installed(site, tmp_path)
+    assert Path(out["module"]).is_relative_to(site)
+    assert Path(out["path"]) == site / "igltut" / "data" / "bunny_small.off"
+    assert out["sha"] == SHA256["bunny_small.off"]
+
+
+@pytest.mark.slow
+def test_data_path_from_a_real_wheel(tmp_path):
+    """Build the wheel with pip (hatchling), unpack it, and find the data inside the package."""
+    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
+                           capture_output=True, text=True, timeout=300)
+    assert build.returncode == 0, build.stderr[-3000:]
+    (wheel,) = tmp_path.glob("igltut-*.whl")
+    site = tmp_path / "site"
+    with zipfile.ZipFile(wheel) as z:
+        names = z.namelist()
+        z.extractall(site)
+    for name in SHA256:
+        assert f"igltut/data/{name}" in names
+    out = run_installed(site, tmp_path)
+    assert Path(out["path"]) == site / "igltut" / "data" / "bunny_small.off"
+    assert out["sha"] == SHA256["bunny_small.off"]
