@@ -297,8 +297,12 @@ def _b64(data, compress):
     return base64.b64encode(data).decode("ascii")
 
 
-def _wrap(text, width=76):
-    return "\n".join(text[i:i + width] for i in range(0, len(text), width)) if text else ""
+def _wrap(text, compress, width=100):
+    # Saved pages: base64 in lines, for editors. Notebook fallbacks: one line, since
+    # nbformat stores each line of an output as its own JSON string.
+    if compress or not text:
+        return text
+    return "\n" + "\n".join(text[i:i + width] for i in range(0, len(text), width)) + "\n"
 
 
 # --------------------------------------------------------------------------- pages
@@ -312,7 +316,7 @@ def _snippet(meta, blob, compress):
     return (f'<div class="igltut-view" style="width:{w}px;height:{h}px">'
             f'<script type="application/json" class="igltut-meta">{script_json(meta)}</script>'
             f'<script type="text/plain" class="igltut-data" data-encoding="'
-            f'{"deflate-base64" if compress else "base64"}">\n{_wrap(_b64(blob, compress))}\n</script></div>')
+            f'{"deflate-base64" if compress else "base64"}">{_wrap(_b64(blob, compress), compress)}</script></div>')
 
 
 _LOADER = """
@@ -359,7 +363,7 @@ def _page(meta, blob, compress):
             f'{css()}</style></head>\n<body>\n')
     view = _snippet(meta, blob, compress)
     if compress:
-        code = (f'<script type="text/plain" id="igltut-code">\n{_wrap(_packed_runtime())}\n</script>\n'
+        code = (f'<script type="text/plain" id="igltut-code">{_packed_runtime()}</script>\n'
                 f'<script>{_LOADER}</script>\n')
     else:
         code = f'<script>\n{runtime()}\n</script>\n<script>window.igltutView.boot();</script>\n'
