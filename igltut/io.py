@@ -8,6 +8,7 @@ memory on a header that promises billions of vertices. Here every problem is a
 file is a ``FileNotFoundError``.
 """
 
+import math
 import os
 
 import numpy as np
@@ -88,7 +89,7 @@ def _numbers(path, number, tokens, kind, what):
 def _check_vertex(path, number, xyz, index):
     if len(xyz) < 3:
         raise ValueError(f"{path}: line {number}: vertex {index} needs 3 coordinates, got {len(xyz)}")
-    if not all(np.isfinite(xyz[:3])):
+    if not all(math.isfinite(x) for x in xyz[:3]):
         raise ValueError(f"{path}: line {number}: vertex {index} has a non-finite coordinate {xyz[:3]}")
     return xyz[:3]
 
@@ -132,6 +133,9 @@ def _parse_off(path, lines):
         raise ValueError(
             f"{path}: line {rest[nv + nf][0]}: unexpected content after the {nf} faces the header promises"
         )
+    fast = _fast_off(rest, nv)
+    if fast is not None:
+        return fast
     V = [_check_vertex(path, n, _numbers(path, n, t, float, "vertex coordinates"), i)
          for i, (n, t) in enumerate(rest[:nv])]
     F = []
@@ -142,6 +146,26 @@ def _parse_off(path, lines):
         corners = _numbers(path, n, tokens[1:1 + size], int, "face indices")
         F.extend(_fan(path, n, corners, nv, i))
     return np.array(V, dtype=np.float64).reshape(-1, 3), np.array(F, dtype=np.int64).reshape(-1, 3)
+
+
+def _fast_off(rest, nv):
+    """Convert a plain triangle OFF body in one go; None when any line needs the careful parser.
+
+    The careful, line-by-line parser then finds the problem and reports its
+    line, so this only speeds up files that are already correct.
+    """
+    vertex_tokens = [t for _, t in rest[:nv]]
+    face_tokens = [t for _, t in rest[nv:]]
+    if any(len(t) != 3 for t in vertex_tokens) or any(len(t) != 4 or t[0] != "3" for t in face_tokens):
+        return None
+    try:
+        V = np.array(vertex_tokens, dtype=np.float64).reshape(-1, 3)
+        F = np.array(face_tokens, dtype=np.int64).reshape(-1, 4)[:, 1:]
+    except ValueError:
+        return None
+    if not np.isfinite(V).all() or (len(F) and (F.min() < 0 or F.max() >= nv)):
+        return None
+    return V, F
 
 
 def _parse_obj(path, lines):

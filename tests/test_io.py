@@ -34,6 +34,15 @@ def test_read_mesh_matches_libigl_on_shipped_meshes(name):
     np.testing.assert_array_equal(F, F2)
 
 
+def test_careful_and_fast_off_parsers_agree(tmp_path):
+    """A face colour on the last line sends the whole file through the line-by-line parser."""
+    text = igltut.data_path("cow.off").read_text().rstrip("\n") + " 255 0 0\n"
+    V, F = igltut.read_mesh(write(tmp_path, "coloured.off", text))
+    V2, F2 = igltut.read_mesh(igltut.data_path("cow.off"))
+    np.testing.assert_array_equal(V, V2)
+    np.testing.assert_array_equal(F, F2)
+
+
 def test_read_mesh_sizes_of_shipped_meshes():
     sizes = {n: tuple(len(a) for a in igltut.read_mesh(igltut.data_path(n))) for n in MESHES}
     assert sizes == {"bumpy.off": (1250, 2496), "bunny_small.off": (3485, 6966),
