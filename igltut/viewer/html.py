@@ -203,6 +203,15 @@ def _view(scene, blob, luts, any_title):
     }
 
 
+def _lights():
+    # The same lights as the widget backend, so that both draw alike.
+    try:
+        from .widget import AMBIENT, HEADLIGHT
+    except ImportError:  # pragma: no cover - the widget module needs pythreejs, a dependency
+        AMBIENT, HEADLIGHT = 0.55, 0.5
+    return {"ambient": float(AMBIENT), "headlight": float(HEADLIGHT)}
+
+
 def payload(scenes, grid=None, link_cameras=False):
     """The page's data: ``(meta, blob)``, a JSON-able dict and the bytes its refs point into.
 
@@ -225,7 +234,7 @@ def payload(scenes, grid=None, link_cameras=False):
              for r in range(rows)]
     gap, pad = _LAYOUT["gap"], _LAYOUT["pad"]
     size = [sum(col_w) + gap * (cols - 1) + 2 * pad, sum(row_h) + gap * (rows - 1) + 2 * pad]
-    meta = {"format": FORMAT, "grid": [rows, cols], "link_cameras": bool(link_cameras),
+    meta = {"format": FORMAT, "grid": [rows, cols], "link_cameras": bool(link_cameras), "lights": _lights(),
             "luts": luts.refs, "columns": col_w, "rows": row_h, "size": size, "views": views}
     return meta, blob.bytes()
 

@@ -414,10 +414,9 @@
     this.background = hexColor(view.background);
     this.camera = new THREE.PerspectiveCamera(view.camera.fov, w / h, view.camera.near, view.camera.far);
     this.scene.add(this.camera);
-    this.scene.add(new THREE.AmbientLight(0xffffff, 0.5));
-    var light = new THREE.DirectionalLight(0xffffff, 0.6);
-    light.position.set(-0.3, 0.5, 1);
-    this.camera.add(light);
+    // the widget's lights (igltut/viewer/widget.py AMBIENT, HEADLIGHT): ambient plus a head light
+    this.scene.add(new THREE.AmbientLight(0xffffff, meta.lights.ambient));
+    this.camera.add(new THREE.PointLight(0xffffff, meta.lights.headlight));
     this.objects = {};
     view.objects.forEach(function (o) {
       var built = o.kind === "mesh" ? buildMesh(o, blob, luts)
