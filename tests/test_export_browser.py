@@ -309,3 +309,26 @@ def test_screenshot_is_a_png_of_the_coloured_view(tmp_path, browser, sphere):
     assert img.format == "PNG" and img.size == (320 + 76 + 8, 240 + 8)
     px = np.asarray(img.convert("RGB")).astype(int)[4:244, 4:324]
     assert all(f > 0.03 for f in hue_bins(px, drawn(px)).values())
+
+
+def test_cells_of_different_sizes_and_two_views_in_one_document(opener, sphere):
+    """All views of a window share one WebGL context: every cell, whatever its size, gets its picture."""
+    V, F = sphere
+    big, small = Scene(width=420, height=300), Scene(width=160, height=120)
+    big.add_mesh(V, F, c=V[:, 1])
+    small.add_mesh(V, F, c=V[:, 0])
+    doc = ("<!DOCTYPE html><html><head><meta charset='utf-8'><style>" + html.css() + "</style></head><body>"
+           + html.snippet([big, small], grid=(1, 2)) + html.snippet([small], compress=True)
+           + html.snippet([big]) + "<script>" + html.runtime() + "</script>"
+           "<script>igltutView.boot()</script></body></html>")
+    o = opener(doc)
+    o.offline_only()
+    assert o.page.locator("canvas.igltut-canvas").count() == 4
+    sizes = [(420, 300), (160, 120), (160, 120), (420, 300)]
+    for i, (w, h) in enumerate(sizes):
+        px = o.canvas(i)
+        assert px.shape[:2] == (h, w)
+        mask = drawn(px)
+        assert mask.mean() > 0.1, i
+        ys, xs = np.nonzero(mask)   # the sphere sits in the middle of its own cell
+        assert abs(xs.mean() - w / 2) < 0.1 * w and abs(ys.mean() - h / 2) < 0.1 * h, i

@@ -20,9 +20,10 @@ EVIL = "</script><script>alert(1)</script> & \u2028 <b>"
 def decode_views(text):
     """Every view of a page as (meta, blob), decoded here independently of html.py."""
     out = []
-    pattern = (r'<script type="application/json" class="igltut-meta">(.*?)</script>'
-               r'<script type="text/plain" class="igltut-data" data-encoding="([a-z0-9-]+)">(.*?)</script>')
-    for meta, enc, data in re.findall(pattern, text, re.S):
+    pattern = (r'<script\b[^>]*\bclass="igltut-meta"[^>]*>(.*?)</script>\s*'
+               r'<script\b([^>]*\bclass="igltut-data"[^>]*)>(.*?)</script>')
+    for meta, attrs, data in re.findall(pattern, text, re.S):
+        enc = re.search(r'data-encoding="([a-z0-9-]+)"', attrs).group(1)
         blob = base64.b64decode("".join(data.split()))
         if enc == "deflate-base64":
             blob = zlib.decompress(blob)

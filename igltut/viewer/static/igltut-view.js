@@ -507,7 +507,6 @@
   Cell.prototype.render = function () {
     var w = this.view.width, h = this.view.height;
     var s = renderer(w, h), r = s.renderer;
-    var dpr = r.getPixelRatio();
     this.camState.apply(this.camera, w / h);
     for (var id in this.objects) {
       var pm = this.objects[id].pointsMaterial;
@@ -518,9 +517,10 @@
     r.setClearColor(this.background, 1);
     r.clear(true, true, true);
     r.render(this.scene, this.camera);
-    var cw = this.canvas.width, ch = this.canvas.height, H = Math.round(s.height * dpr);
+    // three r97 measures the viewport's y from the top: the cell is the top-left corner
+    var cw = this.canvas.width, ch = this.canvas.height;
     this.ctx2d.clearRect(0, 0, cw, ch);
-    this.ctx2d.drawImage(r.domElement, 0, H - ch, cw, ch, 0, 0, cw, ch);
+    this.ctx2d.drawImage(r.domElement, 0, 0, cw, ch, 0, 0, cw, ch);
   };
 
   // ------------------------------------------------------------------ mount
