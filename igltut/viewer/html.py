@@ -301,8 +301,8 @@ def _packed_runtime():
 
 
 def _b64(data, compress):
-    if compress:
-        data = zlib.compress(data, 9)
+    if compress:  # level 1: within ~10% of level 9 on mesh data, and 10-50x faster
+        data = zlib.compress(data, 1)
     return base64.b64encode(data).decode("ascii")
 
 
@@ -397,18 +397,44 @@ def fallback_html(scenes, grid=None, link_cameras=False, max_bytes=None):
     """
     from . import config
     limit = config.fallback_max_bytes if max_bytes is None else max_bytes
-    meta, blob = payload(scenes, grid, link_cameras)
-    summary = " | ".join(v["summary"] for v in meta["views"] if v is not None)
+    cells, _, _ = _as_grid(scenes, grid)
+    summary = " | ".join(s.summary() for s in cells if s is not None)
+    raw = _raw_bytes(cells)
+    # deflated mesh data is ~0.45 of raw, base64 4/3 of that: past 2.5 x the limit it cannot fit
+    if limit is not None and raw > 2.5 * limit:
+        return _omitted(summary, raw, limit, "its data is")
+    meta, blob = payload(cells, grid, link_cameras)
     doc = _page(meta, blob, compress=True)
     w, h = meta["size"]
     if limit is not None and len(doc) > limit:
-        return (f'<div class="igltut-fallback igltut-fallback-omitted" title="{_html.escape(summary)}">'
-                f'<p>[igltut view not embedded: {len(doc) / 1e6:.1f} MB exceeds '
-                f'igltut.viewer.config.fallback_max_bytes = {limit}; run the notebook with widgets, '
-                f'or use Viewer.save(path)]</p><pre>{_html.escape(summary)}</pre></div>')
+        return _omitted(summary, len(doc), limit, "the page would be")
     return (f'<div class="igltut-fallback"><iframe title="{_html.escape(summary)}" '
             f'width="{w}" height="{h}" style="border:0;display:block" sandbox="allow-scripts" '
             f'srcdoc="{_html.escape(doc, quote=True)}"></iframe></div>')
+
+
+def _raw_bytes(cells):
+    """Bytes of the arrays a page would ship (before compression)."""
+    total = 0
+    for s in cells:
+        if s is None:
+            continue
+        for obj in s.objects.values():
+            for name in ("vertices", "faces", "segments", "normals"):
+                a = getattr(obj, name, None)
+                total += 0 if a is None else a.nbytes
+            total += obj.color.count * (3 if obj.color.kind == "rgb" else 1)
+        for a in s.animations.values():
+            total += sum(v.nbytes for v in a.vertices or [])
+            total += sum(c.count * (3 if c.kind == "rgb" else 1) for c in a.colors or [])
+    return total
+
+
+def _omitted(summary, size, limit, what):
+    return (f'<div class="igltut-fallback igltut-fallback-omitted" title="{_html.escape(summary)}">'
+            f'<p>[igltut view not embedded: {what} {size / 1e6:.1f} MB, over '
+            f'igltut.viewer.config.fallback_max_bytes = {limit}; run the notebook with widgets, '
+            f'or use Viewer.save(path)]</p><pre>{_html.escape(summary)}</pre></div>')
 
 
 def mimebundle(scenes, grid=None, link_cameras=False):
