@@ -1,0 +1,332 @@
+"""Slider animations that run in the browser: precomputed frames, no round trip to Python.
+
+:func:`frame_player` ships every frame of some pythreejs ``BufferAttribute``
+widgets ONCE, as raw bytes (one binary buffer per attribute, the frames
+concatenated), to a tiny `anywidget <https://anywidget.dev>`_ model,
+:class:`FramePlayer`. An ``ipywidgets.Play`` and an ``ipywidgets.IntSlider``
+are ``jslink``-ed to its ``frame`` trait, so everything after the first
+display happens in the page:
+
+1. the slider (or the play button, through the slider) sets ``frame`` on the
+   player's model, in JavaScript;
+2. the player's JavaScript (:data:`ESM`) looks the target pythreejs models up
+   with ``model.widget_manager.get_model(id)``, waits for their three.js
+   objects (``initPromise``) and copies frame k into each
+   ``THREE.BufferAttribute``'s typed array (``array.set``), sets
+   ``needsUpdate``; after a position change it recomputes the geometry's
+   vertex normals and bounding sphere;
+3. it triggers ``childchange`` on the attribute models, the event pythreejs
+   itself propagates geometry -> mesh -> scene -> renderer, whose view
+   re-renders on the next animation frame.
+
+No model state is written back to pythreejs (its ``syncToModel`` would call
+``save_changes``), so nothing is sent to the kernel for a frame change, and
+the same code runs when the kernel is gone, and when the notebook is
+reopened from its saved widget state (all models, the frames' buffers
+included, are then restored from the notebook's metadata and have no comm).
+The kernel still learns the slider's value while it is alive (``jslink``
+saves the linked values), so Python can read ``player.frame``.
+"""
+
+import numpy as np
+import ipywidgets as widgets
+import traitlets
+
+try:  # optional at import time: only frame_player needs it
+    import anywidget
+    _Base = anywidget.AnyWidget
+except ImportError:  # pragma: no cover - exercised only without anywidget
+    anywidget = None
+    _Base = widgets.DOMWidget
+
+#: numpy dtype name -> JavaScript typed array; little-endian, as WebGL reads them.
+TYPED_ARRAYS = {
+    "float32": "Float32Array", "float64": "Float64Array",
+    "uint8": "Uint8Array", "int8": "Int8Array",
+    "uint16": "Uint16Array", "int16": "Int16Array",
+    "uint32": "Uint32Array", "int32": "Int32Array",
+}
+
+ESM = r"""
+const TYPED = {
+  float32: Float32Array, float64: Float64Array, uint8: Uint8Array, int8: Int8Array,
+  uint16: Uint16Array, int16: Int16Array, uint32: Uint32Array, int32: Int32Array,
+};
+
+function modelId(ref) {
+  return typeof ref === "string" && ref.startsWith("IPY_MODEL_") ? ref.slice(10) : ref;
+}
+
+// The referenced pythreejs model, with its three.js object built. While a
+// notebook's saved state is being restored a model may be registered a little
+// later than ours, so a missing one is retried for a while.
+async function threeModel(manager, ref) {
+  const id = modelId(ref);
+  let lastError = null;
+  for (let attempt = 0; attempt < 200; attempt++) {
+    try {
+      const m = await manager.get_model(id);
+      if (m) {
+        if (m.initPromise) await m.initPromise;
+        if (m.obj) return m;
+      }
+    } catch (e) {
+      lastError = e;
+    }
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  throw new Error(`igltut frame player: model ${id} not found (${lastError})`);
+}
+
+// One binary buffer (DataView, ArrayBuffer or typed array) -> frames as typed
+// arrays. The bytes are copied once into a fresh, aligned ArrayBuffer: a
+// buffer cut from a websocket message may start at any byte offset.
+function splitFrames(buf, dtype, count) {
+  const Typed = TYPED[dtype];
+  if (!Typed) throw new Error(`igltut frame player: unsupported dtype ${dtype}`);
+  const src = buf instanceof ArrayBuffer ? new Uint8Array(buf)
+    : new Uint8Array(buf.buffer, buf.byteOffset, buf.byteLength);
+  const bytes = new Uint8Array(src.byteLength);
+  bytes.set(src);
+  const per = bytes.byteLength / count;
+  if (!Number.isInteger(per) || per % Typed.BYTES_PER_ELEMENT) {
+    throw new Error(`igltut frame player: ${bytes.byteLength} bytes do not split into ${count} ${dtype} frames`);
+  }
+  const frames = [];
+  for (let k = 0; k < count; k++) {
+    frames.push(new Typed(bytes.buffer, k * per, per / Typed.BYTES_PER_ELEMENT));
+  }
+  return frames;
+}
+
+async function initialize({ model }) {
+  const manager = model.widget_manager;
+  const count = model.get("count");
+  const dtypes = model.get("dtypes");
+  const data = model.get("data");
+  const targets = await Promise.all(model.get("targets").map((r) => threeModel(manager, r)));
+  const gref = model.get("geometry");
+  const geometry = gref ? await threeModel(manager, gref) : null;
+  const frames = targets.map((t, i) => splitFrames(data[i], dtypes[i], count));
+  const positions = targets.map((t) => geometry !== null &&
+    geometry.obj.attributes && geometry.obj.attributes.position === t.obj);
+  for (let i = 0; i < targets.length; i++) {
+    if (targets[i].obj.array.length !== frames[i][0].length) {
+      throw new Error(`igltut frame player: attribute ${targets[i].model_id} holds ` +
+        `${targets[i].obj.array.length} values, a frame ${frames[i][0].length}`);
+    }
+  }
+  let shown = -1;
+  function show() {
+    let k = Math.round(Number(model.get("frame")));
+    if (!Number.isFinite(k)) return;
+    k = Math.min(Math.max(k, 0), count - 1);
+    if (k === shown) return;
+    let moved = false;
+    targets.forEach((t, i) => {
+      const attr = t.obj;
+      attr.array.set(frames[i][k]);
+      attr.needsUpdate = true;
+      moved = moved || positions[i];
+    });
+    if (moved) {
+      const g = geometry.obj;
+      g.computeVertexNormals();
+      g.computeBoundingSphere();
+      g.boundingBox = null;
+    }
+    shown = k;
+    // pythreejs's own change propagation: geometry -> mesh -> scene -> renderer -> re-render.
+    targets.forEach((t) => t.trigger("childchange", t));
+    if (geometry) geometry.trigger("childchange", geometry);
+    model.set("shown", k);
+  }
+  model.on("change:frame", show);
+  show();
+}
+
+// The view shows nothing; it carries the frame on screen as data-shown (for tests).
+function render({ model, el }) {
+  el.classList.add("igltut-frame-player");
+  el.style.display = "none";
+  const mark = () => { el.dataset.shown = String(model.get("shown")); };
+  model.on("change:shown", mark);
+  mark();
+}
+
+export default { initialize, render };
+"""
+
+
+class FramePlayer(_Base):
+    """The browser-side frame switcher (an anywidget); see the module docstring.
+
+    Traits synced to the browser: ``targets`` (the pythreejs BufferAttributes),
+    ``geometry`` (BufferGeometry or None), ``data`` (one ``bytes`` per target:
+    its frames, C order, concatenated), ``dtypes`` (numpy dtype names),
+    ``count`` (number of frames) and ``frame`` (the frame asked for); the
+    browser sets ``shown`` to the frame it has drawn (-1 before its first).
+    """
+
+    _esm = traitlets.Unicode(ESM).tag(sync=True)
+    targets = traitlets.List(traitlets.Instance(widgets.Widget)).tag(
+        sync=True, **widgets.widget_serialization)
+    geometry = traitlets.Instance(widgets.Widget, allow_none=True, default_value=None).tag(
+        sync=True, **widgets.widget_serialization)
+    data = traitlets.List(traitlets.Bytes()).tag(sync=True)
+    dtypes = traitlets.List(traitlets.Unicode()).tag(sync=True)
+    count = traitlets.Int(1).tag(sync=True)
+    frame = traitlets.Int(0).tag(sync=True)
+    shown = traitlets.Int(-1, read_only=True).tag(sync=True)
+
+    @property
+    def frame_bytes(self):
+        """Bytes of one frame, summed over the animated attributes."""
+        return sum(len(b) for b in self.data) // max(self.count, 1)
+
+    @property
+    def payload_bytes(self):
+        """Bytes of all frames: what is shipped once to the browser (raw, not base64)."""
+        return sum(len(b) for b in self.data)
+
+
+class FramePlayerBox(widgets.HBox):
+    """``HBox(Play, IntSlider, FramePlayer)``; ``.play``, ``.slider``, ``.player`` name them."""
+
+    @property
+    def play(self):
+        return self.children[0]
+
+    @property
+    def slider(self):
+        return self.children[1]
+
+    @property
+    def player(self):
+        return self.children[2]
+
+    @property
+    def frame_bytes(self):
+        return self.player.frame_bytes
+
+    def __repr__(self):
+        p = self.player
+        return (f"<frame player: {p.count} frames of {len(p.targets)} attribute(s), "
+                f"{p.frame_bytes} bytes per frame>")
+
+
+def _attribute_array(attr):
+    """The numpy array a pythreejs BufferAttribute holds (an NDArrayWidget is unwrapped)."""
+    try:
+        from ipydatawidgets import get_union_array
+        return np.asarray(get_union_array(attr.array))
+    except ImportError:  # pragma: no cover - ipydatawidgets ships with pythreejs
+        return np.asarray(attr.array)
+
+
+def _frames_of(attr, frames, where):
+    """Validated frames of one attribute, as C-contiguous arrays of its shape and dtype."""
+    target = _attribute_array(attr)
+    if target.dtype.name not in TYPED_ARRAYS or target.dtype.byteorder == ">":
+        raise ValueError(f"{where}: the attribute's dtype {target.dtype} has no WebGL typed "
+                         f"array; supported: {', '.join(TYPED_ARRAYS)}")
+    if isinstance(frames, np.ndarray) and frames.ndim == target.ndim + 1:
+        frames = list(frames)
+    if not isinstance(frames, (list, tuple)) or len(frames) == 0:
+        raise ValueError(f"{where} must be a non-empty list of per-frame arrays, "
+                         f"got {type(frames).__name__}")
+    out = []
+    for k, f in enumerate(frames):
+        if not isinstance(f, np.ndarray):
+            raise ValueError(f"{where}[{k}] must be a numpy array of dtype {target.dtype} "
+                             f"and shape {target.shape}, got {type(f).__name__}")
+        if f.dtype != target.dtype:
+            raise ValueError(f"{where}[{k}] has dtype {f.dtype}; the attribute holds "
+                             f"{target.dtype} (convert the frames first)")
+        if f.shape != target.shape:
+            raise ValueError(f"{where}[{k}] has shape {f.shape}; the attribute's array has "
+                             f"shape {target.shape}")
+        if f.dtype.kind == "f" and not np.isfinite(f).all():
+            raise ValueError(f"{where}[{k}] has non-finite values")
+        out.append(np.ascontiguousarray(f))
+    return out
+
+
+def frame_player(frames, *, geometry=None, fps=5, description="frame"):
+    """A play button and a slider that switch precomputed frames in the browser.
+
+    Parameters
+    ----------
+    frames : dict
+        Maps a ``pythreejs.BufferAttribute`` widget to its frames: a list of
+        numpy arrays (or one stacked array), one per frame, each of the same
+        shape and dtype as that attribute's array, e.g. positions (n, 3)
+        float32, colour codes (n,) uint8, RGB (n, 3) uint8. Every attribute
+        has the same number of frames.
+    geometry : pythreejs.BufferGeometry or None
+        The geometry holding the attributes; after a change of its
+        ``position`` attribute the browser recomputes its vertex normals and
+        bounding sphere. None: nothing is recomputed.
+    fps : float
+        Frames per second of the play button.
+    description : str
+        The slider's label.
+
+    Returns
+    -------
+    FramePlayerBox
+        ``HBox(Play, IntSlider, FramePlayer)``, to display next to the
+        renderer. Frame switching happens in JavaScript only: it works with
+        no kernel, and from a notebook's saved widget state. The frames are
+        shipped once, as raw bytes: ``box.frame_bytes`` bytes per frame.
+
+    Raises
+    ------
+    ValueError
+        An empty ``frames``, a key that is not a BufferAttribute, frames of
+        the wrong shape or dtype, non-finite float frames, lists of different
+        lengths, an attribute not in ``geometry``, or ``fps`` not positive.
+    ImportError
+        anywidget is not installed.
+    """
+    import pythreejs as three
+
+    if anywidget is None:
+        raise ImportError("frame_player needs anywidget: pip install 'anywidget>=0.9,<0.12'")
+    if not isinstance(frames, dict) or not frames:
+        raise ValueError("frames must be a non-empty dict mapping a pythreejs BufferAttribute "
+                         "to its list of frames")
+    if isinstance(fps, bool) or not isinstance(fps, (int, float, np.integer, np.floating)) \
+            or not np.isfinite(fps) or fps <= 0:
+        raise ValueError(f"fps must be a positive number, got {fps!r}")
+    if geometry is not None and not isinstance(geometry, three.BufferGeometry):
+        raise ValueError(f"geometry must be a pythreejs.BufferGeometry or None, "
+                         f"got {type(geometry).__name__}")
+    held = [] if geometry is None else list(geometry.attributes.values()) + \
+        ([geometry.index] if geometry.index is not None else [])
+    targets, data, dtypes, count = [], [], [], None
+    for i, (attr, fr) in enumerate(frames.items()):
+        where = f"frames[{i}]"
+        if not isinstance(attr, three.BufferAttribute):
+            raise ValueError(f"the keys of frames must be pythreejs.BufferAttribute widgets, "
+                             f"key {i} is a {type(attr).__name__}")
+        if geometry is not None and not any(attr is a for a in held):
+            raise ValueError(f"{where}: the attribute is not one of geometry's attributes "
+                             f"({', '.join(geometry.attributes)})")
+        checked = _frames_of(attr, fr, where)
+        if count is not None and len(checked) != count:
+            raise ValueError(f"{where} has {len(checked)} frames but frames[0] has {count}")
+        count = len(checked)
+        targets.append(attr)
+        data.append(b"".join(f.tobytes() for f in checked))
+        dtypes.append(checked[0].dtype.name)
+    player = FramePlayer(targets=targets, geometry=geometry, data=data, dtypes=dtypes,
+                         count=count, frame=0)
+    play = widgets.Play(value=0, min=0, max=count - 1, step=1,
+                        interval=max(1, int(round(1000 / float(fps)))),
+                        description="play", show_repeat=True)
+    slider = widgets.IntSlider(value=0, min=0, max=count - 1, step=1,
+                               description=str(description), continuous_update=True)
+    widgets.jslink((play, "value"), (slider, "value"))
+    widgets.jslink((slider, "value"), (player, "frame"))
+    return FramePlayerBox([play, slider, player])
