@@ -40,7 +40,10 @@ def hex_color(color):
     return mcolors.to_hex(rgb(color))
 
 
-_NAMES = {mcolors.to_hex(v): k for k, v in mcolors.CSS4_COLORS.items()}
+# hex -> CSS name; where two names share a colour (gray / grey) the first in sorted order wins
+_NAMES = {}
+for _k, _v in sorted(mcolors.CSS4_COLORS.items()):
+    _NAMES.setdefault(mcolors.to_hex(_v), _k)
 _NAMES.update({mcolors.to_hex(mcolors.BASE_COLORS[k]): n for k, n in
                dict(r="red", g="green", b="blue", k="black", w="white").items()})
 
@@ -108,7 +111,7 @@ class ColorSpec:
         from matplotlib.ticker import MaxNLocator
         t = MaxNLocator(nbins=n - 1).tick_values(self.vmin, self.vmax)
         eps = 1e-9 * (self.vmax - self.vmin)
-        return [float(x) for x in t if self.vmin - eps <= x <= self.vmax + eps]
+        return [float(f"{x:.12g}") for x in t if self.vmin - eps <= x <= self.vmax + eps]
 
     def summary(self, element="vertex"):
         """Short deterministic text, e.g. 'per-vertex scalar -0.191..0.209, viridis'."""
@@ -145,14 +148,21 @@ def quantize(values, vmin, vmax):
     """
     values = np.asarray(values, dtype=np.float64)
     finite = np.isfinite(values)
+    all_finite = bool(finite.all())
     if vmax > vmin:
-        t = (values - vmin) * ((LEVELS - 1) / (vmax - vmin))
+        t = np.subtract(values, vmin)
+        t *= (LEVELS - 1) / (vmax - vmin)
         np.clip(t, 0, LEVELS - 1, out=t)
-        np.nan_to_num(t, copy=False, nan=0.0, posinf=0.0, neginf=0.0)
-        codes = np.rint(t).astype(np.uint8)
+        np.rint(t, out=t)
+        if all_finite:
+            codes = t.astype(np.uint8)
+        else:
+            codes = np.full(values.shape, NAN_CODE, dtype=np.uint8)
+            np.copyto(codes, t, casting="unsafe", where=finite)
     else:
         codes = np.full(values.shape, (LEVELS - 1) // 2, dtype=np.uint8)
-    codes[~finite] = NAN_CODE
+    if not all_finite:
+        codes[~finite] = NAN_CODE
     return codes
 
 
@@ -160,8 +170,10 @@ def scalar_range(values, normalize=(None, None)):
     """(vmin, vmax): the finite data's min and max, replaced by any end of ``normalize`` given."""
     lo, hi = normalize
     if lo is None or hi is None:
-        finite = values[np.isfinite(values)]
-        dmin, dmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 0.0)
+        dmin, dmax = (float(values.min()), float(values.max())) if values.size else (0.0, 0.0)
+        if not (np.isfinite(dmin) and np.isfinite(dmax)):  # NaN or inf present: finite ones only
+            finite = values[np.isfinite(values)]
+            dmin, dmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 0.0)
         lo = dmin if lo is None else lo
         hi = dmax if hi is None else hi
     if lo > hi:  # one end given beyond the data's other end
@@ -185,7 +197,7 @@ def resolve(c, counts, *, default, colormap_name="viridis", normalize=(None, Non
     nan_rgb = rgb(nan_color, "nan_color")
     if c is None:
         return ColorSpec("uniform", color=rgb(default), colormap=colormap_name, nan_color=nan_rgb)
-    if isinstance(c, str) or (isinstance(c, (tuple, list)) and len(c) in (3, 4)
+    if isinstance(c, str) or (location == "auto" and isinstance(c, (tuple, list)) and len(c) in (3, 4)
                               and all(isinstance(x, (int, float)) for x in c)
                               and _looks_like_one_color(c, counts)):
         return ColorSpec("uniform", color=rgb(c, name), colormap=colormap_name, nan_color=nan_rgb)
@@ -219,7 +231,8 @@ def _location(k, counts, location, name):
         if location not in counts:
             raise ValueError(f"color_location must be one of {['auto', *counts]}, got {location!r}")
         if counts[location] != k:
-            raise ValueError(f"{name} has {k} entries but there are {counts[location]} {location}s")
+            plural = "vertices" if location == "vertex" else location + "s"
+            raise ValueError(f"{name} has {k} entries but there are {counts[location]} {plural}")
         return location
     for where, count in counts.items():
         if count == k:

@@ -10,6 +10,7 @@ Arrays are stored as they are shipped to the browser: positions float32
 (k, 3), triangle and segment indices uint32.
 """
 
+import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -116,10 +117,42 @@ def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0)):
 
 def _positions(V, name):
     """Validated (k, 2|3) points as float32 (k, 3); 2-D input gets z = 0."""
+    if isinstance(V, np.ndarray) and V.ndim == 2 and V.shape[1] == 3 and len(V) \
+            and V.dtype in (np.float64, np.float32):
+        # fast path (no float64 temporaries): cast, then check finiteness on the copy;
+        # anything odd goes through the shared validator for its precise message
+        out = V.astype(np.float32)
+        if np.isfinite(out.reshape(-1)).all():
+            return out
     V = _validate.vertices(V, name, dims=(2, 3))
     if V.shape[1] == 2:
         V = np.column_stack([V, np.zeros(len(V))])
-    return V.astype(np.float32)
+    out = V.astype(np.float32)
+    if not np.isfinite(out).all():
+        raise ValueError(f"{name} has coordinates too large for float32 (|x| > 3.4e38)")
+    return out
+
+
+_BOX_CACHE = {}  # id(array) -> (weak reference to the array, lo, hi)
+
+
+def box(V):
+    """(lo, hi) float64 (3,) of the points V (k, 3), column by column (fast), cached per array.
+
+    ``V.min(axis=0)`` on a C-ordered (k, 3) array is ~10x slower than three
+    strided column reductions. The cache holds a weak reference, so it keeps
+    no array alive and a new array at a recycled address is never confused
+    with an old one.
+    """
+    hit = _BOX_CACHE.get(id(V))
+    if hit is not None and hit[0]() is V:
+        return hit[1], hit[2]
+    lo = np.array([V[:, i].min() for i in range(V.shape[1])], dtype=float)
+    hi = np.array([V[:, i].max() for i in range(V.shape[1])], dtype=float)
+    for key in [k for k, h in _BOX_CACHE.items() if h[0]() is None]:
+        del _BOX_CACHE[key]
+    _BOX_CACHE[id(V)] = (weakref.ref(V), lo, hi)
+    return lo, hi
 
 
 def _interleave(beginning, ending):
@@ -324,9 +357,8 @@ class Scene:
         """(lo, hi) corners of the box around every object; a unit box when empty."""
         if not self.objects:
             return np.zeros(3), np.ones(3)
-        los = [o.vertices.min(axis=0) for o in self.objects.values()]
-        his = [o.vertices.max(axis=0) for o in self.objects.values()]
-        return np.min(los, axis=0).astype(float), np.max(his, axis=0).astype(float)
+        boxes = [box(o.vertices) for o in self.objects.values()]
+        return (np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0))
 
     def view_camera(self):
         """The camera to use: the one set from code, else one framing the objects."""

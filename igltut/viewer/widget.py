@@ -272,7 +272,10 @@ class SceneView:
         self.scene = scene
         o = scene.options
         cam = scene.view_camera()
-        self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT, position=(0, 0, 0))
+        # An explicit (unused) shadow: without it pythreejs's front end logs
+        # "Error setting state: t.on is not a function" for every light.
+        self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT, position=(0, 0, 0),
+                                      shadow=three.LightShadow(camera=three.PerspectiveCamera()))
         self.camera = three.PerspectiveCamera(
             position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
             aspect=o["width"] / o["height"], children=(self.light,),
