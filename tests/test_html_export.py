@@ -37,7 +37,18 @@ def array(blob, ref):
     assert ref["offset"] % 4 == 0
     dt = np.dtype(ref["dtype"]).newbyteorder("<")
     a = np.frombuffer(blob, dtype=dt, count=ref["length"], offset=ref["offset"])
-    return a.reshape(ref["shape"])
+    a = a.reshape(ref["shape"])
+    if "quant" in ref:   # uint16 steps: x = lo + q * step
+        assert a.dtype == np.uint16
+        a = (np.array(ref["quant"]["lo"]) + a * np.array(ref["quant"]["step"])).astype(np.float32)
+    return a
+
+
+def close_to(got, want, ref):
+    """Quantised positions lie within half a step (plus float32 rounding) of the scene's."""
+    step = np.array(ref["quant"]["step"]) if "quant" in ref else np.zeros(3)
+    assert got.shape == want.shape
+    assert np.all(np.abs(got - want) <= step / 2 + 1e-6 * (1 + np.abs(want)))
 
 
 @pytest.fixture
@@ -67,8 +78,12 @@ def test_payload_round_trip(sphere):
         for oid, obj in s.objects.items():
             o = objs[oid]
             assert o["kind"] == obj.kind
-            np.testing.assert_array_equal(array(blob, o["positions"]), obj.vertices)
-            assert array(blob, o["positions"]).dtype == np.float32
+            if compress:   # 16-bit steps of the box
+                assert o["positions"]["dtype"] == "uint16"
+                close_to(array(blob, o["positions"]), obj.vertices, o["positions"])
+            else:
+                np.testing.assert_array_equal(array(blob, o["positions"]), obj.vertices)
+                assert array(blob, o["positions"]).dtype == np.float32
         m0 = s.objects[0]
         np.testing.assert_array_equal(array(blob, objs[0]["faces"]), m0.faces)
         assert array(blob, objs[0]["faces"]).dtype == np.uint32
@@ -229,8 +244,9 @@ def test_fallback_iframe(sphere, monkeypatch):
     doc = std_html.unescape(re.search(r'srcdoc="([^"]*)"', frag).group(1))
     assert doc == html.page([s], compress=True)
     [(meta, blob)] = decode_views(doc)
-    np.testing.assert_array_equal(array(blob, meta["views"][0]["objects"][0]["positions"]),
-                                  s.objects[0].vertices)
+    ref = meta["views"][0]["objects"][0]["positions"]
+    close_to(array(blob, ref), s.objects[0].vertices, ref)
+    assert max(ref["quant"]["step"]) < 2.0 / 65535 + 1e-12   # the icosphere spans [-1, 1]
     w, h = meta["size"]
     assert f'width="{w}" height="{h}"' in frag
     # the code part is the same for every view: deflated three.js + renderer

@@ -10,7 +10,7 @@ import pytest
 
 import igltut
 from igltut import site
-from test_html_export import array, decode_views
+from test_html_export import array, close_to, decode_views
 
 CELLS = [
     ("markdown", "# Curvature, offline\n\nThe angle defect $K_i = 2\\pi - \\sum_j \\theta_{ij}$.\n\n"
@@ -81,7 +81,7 @@ def test_site_page_embeds_the_views_offline(built):
     V, F = igltut.read_mesh(igltut.data_path("bunny_small.off"))
     meta, blob = views[0]
     obj = meta["views"][0]["objects"][0]
-    np.testing.assert_array_equal(array(blob, obj["positions"]), V.astype(np.float32))
+    close_to(array(blob, obj["positions"]), V.astype(np.float32), obj["positions"])
     np.testing.assert_array_equal(array(blob, obj["faces"]), F.astype(np.uint32))
     assert meta["views"][0]["title"] == "bunny <y>"
     anim = views[1][0]["views"][0]["animations"][0]

@@ -55,9 +55,30 @@ class ScreenshotUnavailable(RuntimeError):
 class _Blob:
     """Arrays appended to one byte string, each aligned to 4 bytes; refs describe them."""
 
-    def __init__(self):
+    def __init__(self, quantize=False):
         self.parts = []
         self.size = 0
+        self.quantize = quantize
+
+    def positions(self, a):
+        """(..., 3) coordinates: float32, or with ``quantize`` uint16 steps of 1/65535 of the box per axis.
+
+        A quantised ref carries ``quant = {lo: [3], step: [3]}``: x = lo + q * step,
+        within step / 2 of the value (a 1 m model: 8 micrometres).
+        """
+        if a is None:
+            return None
+        if not self.quantize:
+            return self.add(a, np.float32)
+        a = np.asarray(a, dtype=np.float64)
+        flat = a.reshape(-1, 3)
+        lo, hi = (flat.min(axis=0), flat.max(axis=0)) if len(flat) else (np.zeros(3), np.zeros(3))
+        step = (hi - lo) / 65535.0
+        safe = np.where(step > 0, step, 1.0)
+        q = np.clip(np.rint((a - lo) / safe), 0, 65535).astype(np.uint16)
+        ref = self.add(q, np.uint16)
+        ref["quant"] = {"lo": [float(x) for x in lo], "step": [float(x) for x in step]}
+        return ref
 
     def add(self, a, dtype):
         if a is None:
@@ -149,7 +170,7 @@ def _colorbar(spec, luts, height):
 def _object(scene, oid, obj, blob, luts):
     st = obj.style
     o = {"id": int(oid), "kind": obj.kind, "opacity": float(st["opacity"]),
-         "positions": blob.add(obj.vertices, np.float32), "color": _color(obj.color, blob, luts)}
+         "positions": blob.positions(obj.vertices), "color": _color(obj.color, blob, luts)}
     if obj.kind == "mesh":
         o.update(faces=blob.add(obj.faces, np.uint32), normals=blob.add(obj.normals, np.float32),
                  flat=bool(st["flat"]), side=st["side"], wireframe=bool(st["wireframe"]),
@@ -166,7 +187,7 @@ def _animation(anim, obj, blob, luts):
     a = {"oid": int(anim.oid), "frames": int(anim.frames), "vertices": None, "codes": None,
          "rgb": None, "uniform": None, "color": None}
     if anim.vertices is not None:
-        a["vertices"] = blob.add(np.stack(anim.vertices), np.float32)
+        a["vertices"] = blob.positions(np.stack(anim.vertices))
     if anim.colors is not None:
         first = anim.colors[0]
         a["color"] = {"kind": first.kind, "location": first.location}
@@ -212,7 +233,7 @@ def _lights():
     return {"ambient": float(AMBIENT), "headlight": float(HEADLIGHT)}
 
 
-def payload(scenes, grid=None, link_cameras=False):
+def payload(scenes, grid=None, link_cameras=False, quantize=False):
     """The page's data: ``(meta, blob)``, a JSON-able dict and the bytes its refs point into.
 
     meta: ``format``, ``grid`` [rows, cols], ``link_cameras``, ``luts`` (refs of
@@ -224,7 +245,7 @@ def payload(scenes, grid=None, link_cameras=False):
     dtype, shape}`` into ``blob`` (little-endian, offsets multiples of 4).
     """
     cells, rows, cols = _as_grid(scenes, grid)
-    blob = _Blob()
+    blob = _Blob(quantize)
     luts = _Luts(blob)
     any_title = any(s is not None and s.options["title"] is not None for s in cells)
     views = [None if s is None else _view(s, blob, luts, any_title) for s in cells]
@@ -317,7 +338,7 @@ def _wrap(text, compress, width=100):
 # --------------------------------------------------------------------------- pages
 def snippet(scenes, grid=None, link_cameras=False, compress=False):
     """One view as a ``<div class="igltut-view">`` with its data; the page must load :func:`runtime`."""
-    return _snippet(*payload(scenes, grid, link_cameras), compress)
+    return _snippet(*payload(scenes, grid, link_cameras, quantize=compress), compress)
 
 
 def _snippet(meta, blob, compress):
@@ -355,12 +376,12 @@ def page(scenes, grid=None, link_cameras=False, compress=False):
 
     ``compress=False`` (files from :func:`save`): three.js and the renderer
     inline as plain scripts, the data base64; opens in any WebGL browser.
-    ``compress=True`` (notebook fallbacks): code and data deflated, then
-    base64, inflated by the browser's DecompressionStream (Chrome 80, Firefox
+    ``compress=True`` (notebook fallbacks): positions quantised to 16 bits
+    per axis (1/65535 of the box), code and data deflated, then base64, inflated by the browser's DecompressionStream (Chrome 80, Firefox
     113, Safari 16.4); about a third of the size. The output depends only on
     the scenes: no random ids, no dates.
     """
-    return _page(*payload(scenes, grid, link_cameras), compress)
+    return _page(*payload(scenes, grid, link_cameras, quantize=compress), compress)
 
 
 def _page(meta, blob, compress):
@@ -403,7 +424,7 @@ def fallback_html(scenes, grid=None, link_cameras=False, max_bytes=None):
     # deflated mesh data is ~0.45 of raw, base64 4/3 of that: past 2.5 x the limit it cannot fit
     if limit is not None and raw > 2.5 * limit:
         return _omitted(summary, raw, limit, "its data is")
-    meta, blob = payload(cells, grid, link_cameras)
+    meta, blob = payload(cells, grid, link_cameras, quantize=True)
     doc = _page(meta, blob, compress=True)
     w, h = meta["size"]
     if limit is not None and len(doc) > limit:

@@ -49,12 +49,19 @@
     return Promise.resolve(bytes);
   }
 
-  var DTYPES = { float32: Float32Array, uint32: Uint32Array, uint8: Uint8Array };
+  var DTYPES = { float32: Float32Array, uint32: Uint32Array, uint16: Uint16Array, uint8: Uint8Array };
 
+  // A typed-array view of one ref; quantised positions (uint16 steps) come back as float32.
   function arr(blob, ref) {
     if (ref === null || ref === undefined) return null;
     var T = DTYPES[ref.dtype];
-    return new T(blob.buffer, blob.byteOffset + ref.offset, ref.length);
+    var a = new T(blob.buffer, blob.byteOffset + ref.offset, ref.length);
+    if (!ref.quant) return a;
+    var lo = ref.quant.lo, step = ref.quant.step, out = new Float32Array(a.length);
+    for (var i = 0; i < a.length; i += 3) {
+      out[i] = lo[0] + a[i] * step[0]; out[i + 1] = lo[1] + a[i + 1] * step[1]; out[i + 2] = lo[2] + a[i + 2] * step[2];
+    }
+    return out;
   }
 
   function hexColor(s) { return new THREE.Color(s); }
