@@ -15,7 +15,8 @@ pages and ``index.html`` are written to OUT_DIR; they ask the network for
 nothing (MathJax, require.js and the widget manager are left out, so TeX
 shows as source), and work from file:// or any static host.
 
-A cell that fails stops the build (nbclient's CellExecutionError), as in CI.
+A cell that fails stops the build (nbclient's CellExecutionError), as in CI;
+``--allow-errors`` keeps going and shows the tracebacks in the pages.
 """
 
 import argparse
@@ -68,14 +69,14 @@ def network_references(page_html):
     return [m.group(0) for m in _NETWORK.finditer(stripped)]
 
 
-def execute(nb, cwd, timeout=1200, kernel_name="python3"):
+def execute(nb, cwd, timeout=1200, kernel_name="python3", allow_errors=False):
     """Run every cell of ``nb`` (in place) in a fresh kernel whose igltut views carry inline HTML."""
     from nbclient import NotebookClient
     saved = os.environ.get("IGLTUT_FALLBACK")
     os.environ["IGLTUT_FALLBACK"] = "inline"
     try:
         NotebookClient(nb, timeout=timeout, kernel_name=kernel_name, store_widget_state=False,
-                       resources={"metadata": {"path": str(cwd)}}).execute()
+                       allow_errors=allow_errors, resources={"metadata": {"path": str(cwd)}}).execute()
     finally:
         if saved is None:
             os.environ.pop("IGLTUT_FALLBACK", None)
@@ -146,7 +147,7 @@ def index_page(chapters):
             f"<ol>\n{items}\n</ol></body></html>\n")
 
 
-def build(notebook_dir, out_dir, timeout=1200, log=print):
+def build(notebook_dir, out_dir, timeout=1200, log=print, allow_errors=False):
     """Execute and convert every notebook of ``notebook_dir``; write the site to ``out_dir``.
 
     Returns the list of (page file name, title, number of views).
@@ -161,7 +162,7 @@ def build(notebook_dir, out_dir, timeout=1200, log=print):
     for path in paths:
         log(f"executing {path}")
         nb = nbformat.read(path, as_version=4)
-        execute(nb, path.parent.resolve(), timeout=timeout)
+        execute(nb, path.parent.resolve(), timeout=timeout, allow_errors=allow_errors)
         views = offline_outputs(nb)
         title = title_of(nb, path.stem)
         name = path.stem + ".html"
@@ -179,8 +180,10 @@ def main(argv=None):
     ap.add_argument("notebooks", help="directory of the chapter notebooks (*.ipynb)")
     ap.add_argument("out", help="output directory, e.g. build/site")
     ap.add_argument("--timeout", type=int, default=1200, help="seconds per cell (default 1200)")
+    ap.add_argument("--allow-errors", action="store_true",
+                    help="keep going past failing cells (their tracebacks go into the page)")
     args = ap.parse_args(argv)
-    build(args.notebooks, args.out, timeout=args.timeout)
+    build(args.notebooks, args.out, timeout=args.timeout, allow_errors=args.allow_errors)
     return 0
 
 
