@@ -81,13 +81,14 @@ def shipped_bytes(widget):
 
 @contextlib.contextmanager
 def recorded_messages():
-    """Record (bytes, msg) of every message any widget sends inside the block."""
+    """Record (total bytes, msg, buffer bytes) of every message any widget sends inside the block."""
     from ipywidgets import Widget
     log = []
     original = Widget._send
 
     def _send(self, msg, buffers=None):
-        log.append((_message_bytes(msg, buffers or []), msg))
+        log.append((_message_bytes(msg, buffers or []), msg,
+                    sum(memoryview(b).nbytes for b in buffers or [])))
         return original(self, msg, buffers)
 
     Widget._send = _send
@@ -101,7 +102,7 @@ def sent_bytes(fn):
     """Bytes of every widget message sent while calling ``fn()``."""
     with recorded_messages() as log:
         fn()
-    return sum(n for n, _ in log)
+    return sum(entry[0] for entry in log)
 
 
 # -- meshes ----------------------------------------------------------------------

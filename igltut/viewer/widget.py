@@ -235,38 +235,58 @@ def _points(obj, size):
 
 
 # -- colorbar ---------------------------------------------------------------------
+_TICK_CLASS = "igltut-cbt"
+
+
+def _bar_height(height):
+    return max(int(height * 0.7), 40)
+
+
 def colorbar_html(spec, height):
-    """Light HTML colorbar: a CSS gradient of the LUT, tick labels, NaN swatch if any."""
+    """The static part of the colorbar: a CSS gradient of the LUT, the colormap name, a NaN swatch.
+
+    It changes only with the colormap (or when NaN appears), so a colour
+    update ships only :func:`colorbar_ticks_html`.
+    """
     if spec is None:
         return ""
     table = spec.lut()
     stops = ", ".join(
         f"#{r:02x}{g:02x}{b:02x} {100 * i / 16:.4g}%"
         for i, (r, g, b, _a) in enumerate(table[np.linspace(0, _colors.LEVELS - 1, 17).round().astype(int)]))
-    bar = max(int(height * 0.7), 40)
-    ticks = []
-    span = spec.vmax - spec.vmin
-    for t in spec.ticks():
-        frac = 0.5 if span == 0 else (t - spec.vmin) / span
-        ticks.append(f'<div style="position:absolute;left:0;bottom:{100 * frac:.3f}%;'
-                     f'transform:translateY(50%);white-space:nowrap">&#8211; {_colors.fmt(t)}</div>')
+    bar = _bar_height(height)
     nan = ""
     if np.any(spec.codes == _colors.NAN_CODE):
         r, g, b = table[_colors.NAN_CODE, :3]
         nan = (f'<div style="margin-top:6px"><span style="display:inline-block;width:14px;'
                f'height:10px;background:#{r:02x}{g:02x}{b:02x}"></span> NaN</div>')
     return (
-        f'<div class="igltut-colorbar" style="font:11px sans-serif;padding:{(height - bar) // 2}px 4px 0 4px">'
-        f'<div style="display:flex;height:{bar}px">'
-        f'<div style="width:14px;background:linear-gradient(to top, {stops})"></div>'
-        f'<div style="position:relative;width:{COLORBAR_WIDTH - 22}px;margin-left:2px">{"".join(ticks)}</div>'
-        f'</div><div style="margin-top:4px">{_html.escape(spec.colormap)}</div>{nan}</div>')
+        f'<style>.{_TICK_CLASS}{{position:relative;font:11px sans-serif}}'
+        f'.{_TICK_CLASS} div{{position:absolute;left:0;transform:translateY(50%);'
+        f'white-space:nowrap}}</style>'
+        f'<div class="igltut-colorbar" style="font:11px sans-serif;padding-top:{(height - bar) // 2}px">'
+        f'<div style="width:14px;height:{bar}px;background:linear-gradient(to top, {stops})"></div>'
+        f'<div style="margin-top:4px">{_html.escape(spec.colormap)}</div>{nan}</div>')
+
+
+def colorbar_ticks_html(spec, height):
+    """The tick labels beside the bar: what a change of range updates (a few hundred bytes)."""
+    if spec is None:
+        return ""
+    bar = _bar_height(height)
+    span = spec.vmax - spec.vmin
+    ticks = "".join(
+        f'<div style="bottom:{100 * (0.5 if span == 0 else (t - spec.vmin) / span):.4g}%">'
+        f'&#8211; {_colors.fmt(t)}</div>' for t in spec.ticks())
+    return (f'<div class="{_TICK_CLASS}" style="height:{bar}px;margin-top:{(height - bar) // 2}px">'
+            f'{ticks}</div>')
 
 
 # -- one view -----------------------------------------------------------------------
 class SceneView:
     """The widgets drawing one Scene: a Renderer (with camera, head light and orbit
-    controls) and a colorbar, in one HBox (``.widget``), titled when the scene is."""
+    controls) and a colorbar (HBox of the static gradient and the tick labels),
+    in one HBox (``.widget``), in a VBox under a title when the scene has one."""
 
     def __init__(self, scene):
         self.scene = scene
@@ -287,7 +307,11 @@ class SceneView:
         self.renderer = three.Renderer(
             camera=self.camera, scene=self.three_scene, controls=[self.controls],
             width=o["width"], height=o["height"], antialias=True)
-        self.colorbar = widgets.HTML(layout=widgets.Layout(width=f"{COLORBAR_WIDTH}px"))
+        self.colorbar_bar = widgets.HTML(layout=widgets.Layout(width="22px", margin="0 0 0 4px"))
+        self.colorbar_ticks = widgets.HTML(layout=widgets.Layout(width=f"{COLORBAR_WIDTH - 26}px",
+                                                                 margin="0"))
+        self.colorbar = widgets.HBox([self.colorbar_bar, self.colorbar_ticks],
+                                     layout=widgets.Layout(width=f"{COLORBAR_WIDTH}px"))
         self.body = widgets.HBox([self.renderer, self.colorbar])
         if o["title"]:
             title = widgets.HTML(f"<b>{_html.escape(o['title'])}</b>")
@@ -353,10 +377,14 @@ class SceneView:
     # -- view
     def refresh_colorbar(self):
         spec = self.scene.colorbar()
-        value = colorbar_html(spec, self.scene.options["height"])
-        if self.colorbar.value != value:
-            self.colorbar.value = value
-        self.colorbar.layout.display = None if spec is not None else "none"
+        height = self.scene.options["height"]
+        for widget, text in ((self.colorbar_bar, colorbar_html(spec, height)),
+                             (self.colorbar_ticks, colorbar_ticks_html(spec, height))):
+            if widget.value != text:  # unchanged text sends nothing
+                widget.value = text
+        display = None if spec is not None else "none"
+        if self.colorbar.layout.display != display:
+            self.colorbar.layout.display = display
 
     def set_camera(self, cam):
         """Move the camera (position, target, up, near, far) from code."""

@@ -1,0 +1,386 @@
+"""The pythreejs backend and the meshplot-compatible API, headless (no kernel, no browser).
+
+Bytes are measured as a front end receives them (bench/bench_viewer.py's helpers).
+"""
+
+import importlib.util
+import subprocess
+import sys
+import types
+from pathlib import Path
+
+import ipywidgets
+import numpy as np
+import pytest
+import pythreejs as three
+
+import igltut
+from _meshes import grid, icosphere
+from igltut.viewer import Subplot, Viewer, colors, interact, plot, subplot
+from igltut.viewer import viewer as viewer_module
+
+ROOT = Path(__file__).resolve().parents[1]
+_spec = importlib.util.spec_from_file_location("bench_viewer", ROOT / "bench" / "bench_viewer.py")
+bench = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(bench)
+
+V, F = icosphere(2)  # 162 vertices, 320 faces
+
+
+def drawn(viewer, oid=0):
+    return viewer._view.drawn[oid]
+
+
+def test_plot_returns_a_viewer_whose_text_is_the_summary():
+    p = plot(V, F, V[:, 0])
+    assert isinstance(p, Viewer)
+    text = "Viewer 600x600: mesh 0 (162 vertices, 320 faces; per-vertex scalar -1..1, viridis)"
+    assert repr(p) == text and p.summary() == text
+    bundle = p._repr_mimebundle_()
+    assert bundle["text/plain"] == text
+    assert bundle["application/vnd.jupyter.widget-view+json"]["model_id"] == p.widget.model_id
+    assert plot(V, F, return_plot=False) is None
+    assert igltut.plot is plot and igltut.Viewer is Viewer and igltut.interact is ipywidgets.interact
+    assert interact is ipywidgets.interact
+
+
+def test_scalar_mesh_ships_positions_index_and_one_byte_codes_no_normals():
+    p = plot(V, F, V[:, 0])
+    d = drawn(p)
+    attrs = d.geometry.attributes
+    assert set(attrs) == {"position", "uv"}  # no normals, no colours
+    assert attrs["position"].array.dtype == np.float32 and attrs["position"].array.shape == (162, 3)
+    assert d.geometry.index.array.dtype == np.uint32 and d.geometry.index.array.shape == (960,)
+    uv = attrs["uv"]
+    assert uv.array.dtype == np.uint8 and uv.array.shape == (162,) and uv.normalized is True
+    assert uv.array.tolist() == p.scene.get(0).color.codes.tolist()
+    material = d.nodes[0].material
+    assert isinstance(material, three.MeshStandardMaterial) and material.flatShading is True
+    tex = material.map
+    assert isinstance(tex, three.DataTexture)
+    assert tex.data.shape == (1, 256, 4) and np.array_equal(tex.data[0], colors.lut("viridis"))
+    assert (tex.magFilter, tex.minFilter) == ("NearestFilter", "NearestFilter")
+    assert material.color == "#ffffff"
+
+
+def test_per_face_scalars_are_unindexed():
+    p = plot(V, F, np.arange(320.0))
+    d = drawn(p)
+    assert d.geometry.index is None
+    assert d.geometry.attributes["position"].array.shape == (960, 3)
+    assert np.array_equal(d.geometry.attributes["position"].array[3:6], V[F[1]].astype(np.float32))
+    codes = d.geometry.attributes["uv"].array
+    assert codes.shape == (960,) and codes[:3].tolist() == [0, 0, 0] and codes[-1] == 254
+
+
+def test_rgb_and_uniform_colours():
+    rgb = np.zeros((162, 3))
+    rgb[:, 0] = 1
+    d = drawn(plot(V, F, rgb))
+    col = d.geometry.attributes["color"]
+    assert col.array.dtype == np.uint8 and col.array.shape == (162, 3) and col.normalized
+    assert d.nodes[0].material.vertexColors == "VertexColors"
+    u = drawn(plot(V, F, "red"))
+    assert set(u.geometry.attributes) == {"position"} and u.nodes[0].material.color == "#ff0000"
+    assert drawn(plot(V, F)).nodes[0].material.color == "#f2c84b"
+
+
+def test_wrong_colour_length_raises_with_the_accepted_sizes():
+    with pytest.raises(ValueError, match=r"expected 162 \(one per vertex\) or 320 \(one per face\)"):
+        plot(V, F, np.zeros(7))
+
+
+def test_wireframe_shares_the_geometry():
+    p = plot(V, F, V[:, 0], shading={"wireframe": True, "wire_color": "blue"})
+    d = drawn(p)
+    assert len(d.nodes) == 2 and d.nodes[1].geometry is d.nodes[0].geometry
+    assert d.nodes[1].material.wireframe is True and d.nodes[1].material.color == "#0000ff"
+
+
+def test_options_opacity_side_smooth_and_no_leak():
+    p = plot(V, F, opacity=0.4, side="front", flat=False, wireframe=True)
+    m = drawn(p).nodes[0].material
+    assert (m.opacity, m.transparent, m.side, m.flatShading) == (0.4, True, "FrontSide", False)
+    q = plot(V, F)
+    m = drawn(q).nodes[0].material
+    assert (m.opacity, m.transparent, m.side, m.flatShading, len(drawn(q).nodes)) == \
+        (1.0, False, "DoubleSide", True, 1)
+    with pytest.raises(ValueError, match="unknown option 'opactiy'; did you mean 'opacity'"):
+        plot(V, F, opactiy=0.5)
+    with pytest.raises(ValueError, match="did you mean 'wireframe'"):
+        plot(V, F, shading={"wirefram": True})
+
+
+def test_f_none_draws_points_and_two_columns_draw_edges():
+    p = plot(V, c=V[:, 2], point_size=0.1)
+    node = drawn(p).nodes[0]
+    assert isinstance(node, three.Points) and node.material.size == 0.1
+    assert node.geometry.attributes["color"].array.shape == (162, 3)
+    E = np.array([[0, 1], [1, 2], [2, 3]])
+    q = plot(V, E)
+    assert isinstance(drawn(q).nodes[0], three.LineSegments)
+    assert q.summary() == "Viewer 600x600: lines 0 (3 segments, red)"
+
+
+def test_add_methods_return_ids_and_lines_take_colour_and_width():
+    p = Viewer()
+    assert p.add_mesh(V, F) == 0
+    assert p.add_lines(V, V * 1.2, c=np.arange(162.0), shading={"line_width": 3}) == 1
+    assert p.add_edges(V, [[0, 1]], c="blue") == 2
+    assert p.add_points(V[:4], c="green") == 3
+    lines = drawn(p, 1).nodes[0]
+    assert lines.material.linewidth == 3.0
+    col = lines.geometry.attributes["color"].array
+    assert col.shape == (324, 3) and col[0].tolist() == colors.lut("viridis")[0, :3].tolist()
+    assert col[-1].tolist() == colors.lut("viridis")[254, :3].tolist()
+    assert drawn(p, 2).nodes[0].material.color == "#0000ff"
+
+
+def test_colour_update_ships_one_byte_per_vertex_and_the_colorbar_follows():
+    V6, F6 = icosphere(5)  # 10242 vertices
+    n = len(V6)
+    p = plot(V6, F6, V6[:, 0])
+    assert "&#8211; -1</div>" in p._view.colorbar_ticks.value
+    with bench.recorded_messages() as log:
+        p.update_object(colors=V6[:, 1] ** 2 * 5)
+    assert sum(entry[2] for entry in log) == n  # one byte per vertex
+    assert sum(entry[0] for entry in log) <= 1.04 * n  # with the JSON and the colorbar's ticks
+    assert "&#8211; 4.5</div>" in p._view.colorbar_ticks.value  # new range in the tick labels
+    assert p.scene.get(0).color.vmax == pytest.approx(5.0)
+    with bench.recorded_messages() as log:  # the same codes again: nothing travels
+        p.update_object(colors=V6[:, 1] ** 2 * 5)
+    assert log == []
+    assert drawn(p).geometry.attributes["uv"].array.tolist() == p.scene.get(0).color.codes.tolist()
+
+
+def test_vertex_update_ships_float32_positions_and_leaves_the_camera():
+    V6, F6 = icosphere(5)
+    n = len(V6)
+    p = plot(V6, F6, V6[:, 0])
+    p._view.camera.position = (1.0, 2.0, 9.0)  # as if the user had turned the view
+    with bench.recorded_messages() as log:
+        p.update_object(vertices=V6 * 1.5)
+    assert sum(entry[2] for entry in log) == 12 * n
+    assert sum(entry[0] for entry in log) <= 12 * n + 500
+    senders = {entry[1].get("state", {}).get("array") is not None for entry in log}
+    assert senders == {True}  # only the position buffer, nothing for the camera
+    assert p._view.camera.position == (1.0, 2.0, 9.0)
+    assert np.allclose(drawn(p).geometry.attributes["position"].array, V6 * 1.5)
+    assert drawn(p).geometry.attributes["position"].array.dtype == np.float32
+
+
+def test_first_display_bytes_within_five_percent_of_the_floor():
+    V7, F7 = icosphere(6)  # 40962 vertices, 81920 faces
+    n, m = len(V7), len(F7)
+    p = plot(V7, F7, V7[:, 1])
+    total, js, buf, count = bench.shipped_bytes(p.widget)
+    assert buf == 12 * n + 12 * m + n + 1024  # positions, index, codes, the LUT texture
+    assert total <= 1.05 * (12 * n + 12 * m + n)
+
+
+def test_smooth_vertex_update_recomputes_normals_in_the_browser():
+    p = plot(V, F, flat=False)
+    with bench.recorded_messages() as log:
+        p.update_object(vertices=V * 2)
+    calls = [e[1]["content"] for e in log if e[1].get("method") == "custom"]
+    assert all(c["type"] == "exec_three_obj_method" for c in calls)
+    assert [c["method_name"] for c in calls] == ["computeVertexNormals"]
+
+
+def test_faces_update_redraws_with_the_new_index():
+    p = plot(V, F, V[:, 0], wireframe=True)
+    old = drawn(p).geometry
+    G, T = grid(4, 4)
+    p.update_object(0, vertices=G, faces=T, colors=G[:, 0])
+    d = drawn(p)
+    assert d.geometry is not old and d.geometry.index.array.shape == (3 * len(T),)
+    assert d.nodes[1].geometry is d.geometry
+    assert set(p._view.three_scene.children[2:]) == set(d.nodes)
+
+
+def test_update_lines_and_points_like_meshes():
+    p = Viewer()
+    a = p.add_lines(V[:3], V[:3] * 2)
+    b = p.add_points(V[:3], c=np.arange(3.0))
+    p.update_object(a, vertices=(V[:3] * 3, V[:3] * 4))
+    assert np.allclose(drawn(p, a).geometry.attributes["position"].array[1], 4 * V[0])
+    p.update_object(a, colors=np.arange(3.0))  # uniform -> per segment: new layout
+    assert drawn(p, a).geometry.attributes["color"].array.shape == (6, 3)
+    p.update_object(b, colors=[2.0, 1.0, 0.0])
+    assert drawn(p, b).geometry.attributes["color"].array[0].tolist() == \
+        colors.lut("viridis")[254, :3].tolist()
+    with pytest.raises(ValueError, match="vertices has 2 rows but the object has 3"):
+        p.update_object(b, vertices=V[:2])
+
+
+def test_remove_and_reset_update_the_three_scene():
+    p = plot(V, F)
+    p.add_points(V)
+    assert len(p._view.three_scene.children) == 4  # camera, ambient light, mesh, points
+    p.remove_object(0)
+    assert len(p._view.three_scene.children) == 3 and p.summary().endswith("points 1 (162 points, red)")
+    p.reset()
+    assert len(p._view.three_scene.children) == 2 and p.summary() == "Viewer 600x600: empty"
+    with pytest.raises(ValueError, match=r"no object with id 5; ids in this view: \[\]"):
+        p.remove_object(5)
+
+
+def test_colorbar_only_for_scalar_views():
+    assert plot(V, F)._view.colorbar.layout.display == "none"
+    p = plot(V, F, np.where(V[:, 0] > 0.5, np.nan, V[:, 0]), colormap="magma")
+    html = p._view.colorbar_bar.value
+    assert p._view.colorbar.layout.display is None
+    assert "linear-gradient" in html and "magma" in html and "NaN" in html
+    lut = colors.lut("magma")
+    assert f"#{lut[0, 0]:02x}{lut[0, 1]:02x}{lut[0, 2]:02x} 0%" in html
+    assert plot(V, F, V[:, 0], colorbar=False)._view.colorbar.layout.display == "none"
+
+
+def test_camera_frames_the_scene_and_is_settable():
+    p = plot(V * 1000 + 5000, F)
+    cam = p._view.camera
+    assert np.allclose(p._view.controls.target, (5000, 5000, 5000))
+    assert cam.near > 1 and cam.far < 1e5 and cam.far > np.linalg.norm(np.subtract(cam.position, 5000))
+    p.set_camera(position=(5000, 5000, 20000), target=(5000, 5000, 5000), up=(0, 1, 0))
+    assert cam.position == (5000.0, 5000.0, 20000.0) and tuple(p._view.controls.target) == (5000, 5000, 5000)
+    assert cam.quaternion == pytest.approx((0, 0, 0, 1))
+    p.add_points(V * 10)  # after set_camera the view stays
+    assert cam.position == (5000.0, 5000.0, 20000.0)
+    q = plot(V, F)
+    q.set_camera(position=(0, 10, 0), up=(0, 0, 1))
+    # looking down -y with z up: the camera's -z axis must map to -y
+    x, y, z, w = q._view.camera.quaternion
+    R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                  [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    assert R @ [0, 0, -1] == pytest.approx([0, -1, 0], abs=1e-9)
+    assert R @ [0, 1, 0] == pytest.approx([0, 0, 1], abs=1e-9)
+
+
+def test_plot_onto_an_existing_viewer():
+    p = plot(V, F)
+    assert plot(V * 2, F, plot=p) is p
+    assert list(p.scene.objects) == [0, 1]
+    with pytest.raises(TypeError, match="plot= must be a Viewer"):
+        plot(V, F, plot="nope")
+
+
+def test_subplot_grid():
+    d = subplot(V, F, V[:, 0], s=[1, 4, 0])
+    assert isinstance(d, Subplot) and d.shape == (1, 4)
+    for i in range(1, 4):
+        assert subplot(V, F, V[:, i % 3] * i, s=[1, 4, i], data=d) is d
+    grid_box = d.widget
+    assert isinstance(grid_box, ipywidgets.GridBox)
+    assert grid_box.layout.grid_template_columns == "repeat(4, max-content)"
+    assert list(grid_box.children) == [c.widget for c in d.cells]
+    assert d[0].scene.options["width"] == 300
+    assert d.summary().splitlines() == [
+        "Subplot 1x4:",
+        "  [0] Viewer 300x300: mesh 0 (162 vertices, 320 faces; per-vertex scalar -1..1, viridis)",
+        "  [1] Viewer 300x300: mesh 0 (162 vertices, 320 faces; per-vertex scalar -1..1, viridis)",
+        "  [2] Viewer 300x300: mesh 0 (162 vertices, 320 faces; per-vertex scalar -2..2, viridis)",
+        "  [3] Viewer 300x300: mesh 0 (162 vertices, 320 faces; per-vertex scalar -3..3, viridis)",
+    ]
+    assert repr(d) == d.summary()
+    with pytest.raises(ValueError, match=r"subplot index 4 is outside the 1x4 grid \(valid: 0..3\)"):
+        subplot(V, F, s=[1, 4, 4], data=d)
+    with pytest.raises(ValueError, match=r"does not match the grid's shape \(1, 4\)"):
+        subplot(V, F, s=[2, 2, 0], data=d)
+    with pytest.raises(ValueError, match="outside the 2x2 grid"):
+        subplot(V, F, s=[2, 2, -1])
+
+
+def test_subplot_empty_cells_and_linked_cameras():
+    d = subplot(V, F, s=[2, 2, 3], link=True)
+    assert d.summary().splitlines()[:2] == ["Subplot 2x2 (linked cameras):", "  [0] empty"]
+    subplot(V * 3, F, s=[2, 2, 0], data=d)
+    assert len(d._links) == 4  # position, quaternion, up, target
+    pairs = {(l.source[1], l.target[1]) for l in d._links}
+    assert pairs == {("position", "position"), ("quaternion", "quaternion"), ("up", "up"),
+                     ("target", "target")}
+    # linked views start from one camera framing the union of the cells
+    assert d[0]._view.camera.position == d[3]._view.camera.position
+    assert d[0]._view.camera.position[2] > 3 * 2
+
+
+def test_add_animation_is_not_in_the_widget_yet():
+    p = plot(V, F)
+    with pytest.raises(NotImplementedError, match="in-browser frame slider"):
+        p.add_animation(vertices=[V, V * 2])
+
+
+def test_save_and_screenshot_delegate_to_the_html_backend(monkeypatch):
+    calls = []
+    fake = types.ModuleType("igltut.viewer.html")
+    fake.save = lambda path, scenes, grid: calls.append(("save", path, scenes, grid))
+    fake.screenshot = lambda path, scenes, grid: calls.append(("png", path, scenes, grid))
+    monkeypatch.setitem(sys.modules, "igltut.viewer.html", fake)
+    import igltut.viewer as pkg
+    monkeypatch.setattr(pkg, "html", fake, raising=False)
+    p = plot(V, F)
+    p.save("a.html")
+    p.screenshot("a.png")
+    d = subplot(V, F, s=[1, 2, 1])
+    d.save("g.html")
+    assert calls[0] == ("save", "a.html", [p.scene], (1, 1))
+    assert calls[1] == ("png", "a.png", [p.scene], (1, 1))
+    assert calls[2] == ("save", "g.html", [None, d[1].scene], (1, 2))
+
+
+class _FakeShell:
+    execution_count = 7
+
+
+def test_display_convention(monkeypatch):
+    shown = []
+    handles = []
+
+    class Handle:
+        def update(self, obj, raw=False):
+            shown.append(("update", obj["text/plain"]))
+
+    def display(obj, raw=False, display_id=None):
+        shown.append(("display", obj["text/plain"]))
+        if display_id:
+            handles.append(Handle())
+            return handles[-1]
+
+    import IPython.display
+    shell = _FakeShell()
+    monkeypatch.setattr(viewer_module, "_shell", lambda: shell)
+    monkeypatch.setattr(IPython.display, "display", display)
+    p = plot(V, F)
+    assert shown == [("display", "Viewer 600x600: mesh 0 (162 vertices, 320 faces; #f2c84b)")]
+    p._ipython_display_()  # the cell's result: shown already, nothing more
+    assert len(shown) == 1
+    p.add_points(V[:2])  # same cell: the first output is refreshed in place
+    assert shown[-1] == ("update", "Viewer 600x600: mesh 0 (162 vertices, 320 faces; #f2c84b); "
+                                   "points 1 (2 points, red)")
+    shell.execution_count = 8  # a later cell showing p again
+    p._ipython_display_()
+    assert shown[-1][0] == "display"
+    p.update_object(0, vertices=V * 2)  # data updates leave the stored text alone
+    assert shown[-1][0] == "display"
+
+
+def test_works_in_a_plain_script_without_a_kernel():
+    code = ("import sys; sys.path.insert(0, 'tests'); import numpy as np, igltut, _meshes\n"
+            "V, F = _meshes.icosphere(1)\n"
+            "p = igltut.plot(V, F, V[:, 0]); p.add_lines(V, V * 2)\n"
+            "p.update_object(0, colors=V[:, 1])\n"
+            "d = igltut.subplot(V, F, s=[1, 2, 0]); igltut.subplot(V, F, s=[1, 2, 1], data=d)\n"
+            "print(p); print(d)\n")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines()[0] == ("Viewer 600x600: mesh 0 (42 vertices, 80 faces; per-vertex "
+                                          "scalar -1..1, viridis); lines 1 (42 segments, red)")
+    assert out.stdout.splitlines()[1] == "Subplot 1x2:"
+
+
+def test_viewer_does_not_import_the_operators():
+    code = "import sys, igltut.viewer; print('igltut.operators' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                         timeout=120)
+    assert out.stdout.strip() == "False", out.stderr
