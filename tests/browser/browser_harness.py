@@ -1,0 +1,793 @@
+"""A real Jupyter server and headless Chromium, driven from pytest.
+
+The pieces, used by ``conftest.py`` (see its fixtures) and directly by tests:
+
+* :class:`JupyterServer`: one ``jupyter lab`` process on a free localhost port,
+  with a token, isolated config/data/runtime/settings directories, announcements
+  and update checks off, ``window.jupyterapp`` exposed in both front ends
+  (JupyterLab at ``/lab``, Notebook 7 at ``/notebooks``: the notebook server
+  extension is loaded by the same process).
+* :func:`run_notebook`: opens a notebook in a fresh browser context, runs all its
+  cells through the front end's own ``notebook:run-all-cells`` command, waits for
+  every cell to finish and every widget view to render, and returns a
+  :class:`NotebookRun` with the cell errors, console messages and the 3-D views.
+* :func:`make_notebook`: writes a notebook from a list of cell sources.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from dataclasses import dataclass, field
+from pathlib import Path
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+BUILD_DIR = REPO_ROOT / "build" / "browser"
+
+# Console messages whose source is pythreejs / three.js itself; they are listed
+# in the report, never treated as failures of our code.
+PYTHREEJS_MARKERS = ("jupyter-threejs", "pythreejs", "THREE.", "three.module", "three.js")
+
+# Console errors of the Jupyter front ends themselves, seen on every page load
+# with nothing of ours involved (Notebook 7.6.6: its shortcut settings handler
+# reads the schema of a plugin it has not loaded; its file browser restore
+# calls a command the single-document page does not register). Listed in the
+# report, not failures.
+JUPYTER_NOISE = (
+    r"Cannot read properties of undefined \(reading 'schema'\)",
+    r"Failed to restore the file browser",
+    r"Unsatisfied version .* of shared singleton module",
+)
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _write_json(path: Path, data) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(data, indent=2))
+
+
+# --------------------------------------------------------------------------- server
+
+
+class JupyterServer:
+    """One ``jupyter lab`` process serving JupyterLab and Notebook 7.
+
+    ``home`` is a temporary directory that receives the isolated Jupyter
+    directories and ``root`` (the server's root dir, where notebooks go).
+    """
+
+    def __init__(self, home: Path):
+        self.home = Path(home)
+        self.root = self.home / "root"
+        self.token = secrets.token_hex(16)
+        self.port = None
+        self.proc = None
+        self.log_path = self.home / "server.log"
+        self.env = self._make_env()
+
+    # -- set-up ------------------------------------------------------------------
+    def _make_env(self) -> dict:
+        h = self.home
+        dirs = {
+            "JUPYTER_CONFIG_DIR": h / "config",
+            "JUPYTER_DATA_DIR": h / "data",
+            "JUPYTER_RUNTIME_DIR": h / "runtime",
+            "JUPYTERLAB_SETTINGS_DIR": h / "lab-settings",
+            "JUPYTERLAB_WORKSPACES_DIR": h / "lab-workspaces",
+            "IPYTHONDIR": h / "ipython",
+            "MPLCONFIGDIR": h / "mpl",
+        }
+        for d in dirs.values():
+            d.mkdir(parents=True, exist_ok=True)
+        self.root.mkdir(parents=True, exist_ok=True)
+        env = dict(os.environ)
+        env.update({k: str(v) for k, v in dirs.items()})
+        # The venv's own share/jupyter (labextensions jupyter-threejs and the
+        # widget manager) stays on the data path: sys.prefix is always searched.
+        env.pop("JUPYTER_PATH", None)
+        env.pop("JUPYTER_CONFIG_PATH", None)
+        env["JUPYTER_PLATFORM_DIRS"] = "1"
+        # The kernel imports igltut from this working tree.
+        env["PYTHONPATH"] = os.pathsep.join(
+            [str(REPO_ROOT)] + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p]
+        )
+        env["PYDEVD_DISABLE_FILE_VALIDATION"] = "1"
+        self._write_config(dirs)
+        return env
+
+    def _write_config(self, dirs) -> None:
+        no_news = {
+            "LabApp": {
+                "expose_app_in_browser": True,
+                "news_url": None,
+                "check_for_updates_class": "jupyterlab.handlers.announcements.NeverCheckForUpdate",
+            },
+            "JupyterNotebookApp": {"expose_app_in_browser": True},
+            "ServerApp": {
+                # No terminals (nothing uses them). The language-server extension
+                # stays: without it the front ends log a 404 for /lsp/status.
+                "jpserver_extensions": {"jupyter_server_terminals": False},
+                "terminals_enabled": False,
+            },
+            "LanguageServerManager": {"autodetect": False},
+        }
+        _write_json(dirs["JUPYTER_CONFIG_DIR"] / "jupyter_server_config.json", no_news)
+        settings = dirs["JUPYTERLAB_SETTINGS_DIR"]
+        _write_json(
+            settings / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings",
+            {"fetchNews": "false", "checkForUpdates": False},
+        )
+        # Tests work on temporary copies; nothing should be saved behind our back
+        # (a "file changed on disk" dialog would block the run).
+        _write_json(
+            settings / "@jupyterlab" / "docmanager-extension" / "plugin.jupyterlab-settings",
+            {"autosave": False},
+        )
+        _write_json(
+            settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings",
+            {"kernelShutdown": True},
+        )
+        _write_json(
+            settings / "@jupyterlab" / "lsp-extension" / "plugin.jupyterlab-settings",
+            {"activate": "off"},
+        )
+
+    # -- life cycle --------------------------------------------------------------
+    def start(self, timeout: float = 90.0) -> "JupyterServer":
+        last_error = None
+        for _attempt in range(3):
+            self.port = free_port()
+            cmd = [
+                sys.executable, "-m", "jupyterlab",
+                "--no-browser",
+                "--ServerApp.ip=127.0.0.1",
+                f"--ServerApp.port={self.port}",
+                "--ServerApp.port_retries=0",
+                f"--IdentityProvider.token={self.token}",
+                f"--ServerApp.root_dir={self.root}",
+                "--ServerApp.open_browser=False",
+                "--ServerApp.allow_remote_access=False",
+            ]
+            if hasattr(os, "geteuid") and os.geteuid() == 0:
+                cmd.append("--allow-root")  # CI containers run as root
+            log_start = self.log_path.stat().st_size if self.log_path.exists() else 0
+            log = open(self.log_path, "ab")
+            self.proc = subprocess.Popen(
+                cmd, env=self.env, cwd=self.root, stdout=log, stderr=subprocess.STDOUT,
+                start_new_session=True,
+            )
+            log.close()
+            try:
+                self._wait_ready(timeout)
+                return self
+            except RuntimeError as exc:
+                last_error = exc
+                self.stop()
+                log = self.log_path.read_text(errors="replace")[log_start:]
+                if not re.search(r"already in use|not available|Errno 98", log):
+                    break  # only a port taken in between is worth another try
+        raise RuntimeError(f"Jupyter server did not start: {last_error}\n{self.log_tail()}")
+
+    def _wait_ready(self, timeout: float) -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"server exited with {self.proc.returncode}")
+            try:
+                status = self.api("GET", "/api/status")
+                if "started" in status:
+                    # The lab handler is ready too (it is loaded after the API).
+                    with urllib.request.urlopen(self.url("/lab"), timeout=10) as r:
+                        if r.status == 200:
+                            return
+            except (urllib.error.URLError, ConnectionError, OSError):
+                pass
+            time.sleep(0.25)
+        raise RuntimeError(f"not ready after {timeout:.0f} s")
+
+    def stop(self) -> None:
+        if self.proc is None or self.proc.poll() is not None:
+            self.proc = None
+            return
+        try:
+            self.api("POST", "/api/shutdown")
+            self.proc.wait(timeout=15)
+        except Exception:
+            pass
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait(timeout=10)
+        self.proc = None
+
+    def log_tail(self, n: int = 40) -> str:
+        try:
+            return "\n".join(self.log_path.read_text(errors="replace").splitlines()[-n:])
+        except OSError:
+            return ""
+
+    # -- HTTP --------------------------------------------------------------------
+    @property
+    def base_url(self) -> str:
+        return f"http://127.0.0.1:{self.port}"
+
+    def url(self, path: str, **query) -> str:
+        query = {"token": self.token, **query}
+        q = "&".join(f"{k}={v}" if v is not None else k for k, v in query.items())
+        return f"{self.base_url}{path}?{q}"
+
+    def api(self, method: str, path: str, body=None):
+        data = None if body is None else json.dumps(body).encode()
+        req = urllib.request.Request(
+            f"{self.base_url}{path}", data=data, method=method,
+            headers={"Authorization": f"token {self.token}", "Content-Type": "application/json"},
+        )
+        with urllib.request.urlopen(req, timeout=10) as r:
+            text = r.read().decode() or "null"
+        return json.loads(text)
+
+    def shutdown_session(self, rel_path: str) -> None:
+        """Shut down the kernel of the notebook at ``rel_path`` (if any)."""
+        try:
+            for s in self.api("GET", "/api/sessions"):
+                if s.get("path") == rel_path:
+                    self.api("DELETE", f"/api/sessions/{s['id']}")
+        except Exception:
+            pass
+
+    def shutdown_kernels(self) -> None:
+        """Delete every session and kernel, so the next notebook starts clean."""
+        try:
+            for s in self.api("GET", "/api/sessions"):
+                self.api("DELETE", f"/api/sessions/{s['id']}")
+            for k in self.api("GET", "/api/kernels"):
+                self.api("DELETE", f"/api/kernels/{k['id']}")
+        except Exception:
+            pass
+
+    # -- notebooks ---------------------------------------------------------------
+    def add_notebook(self, path, subdir: str = "", name: str | None = None) -> str:
+        """Copy a notebook under the root and sign it; return its path relative to root.
+
+        Signing (with the server's own notary) makes a notebook with stored
+        outputs trusted, so no output is sanitised and no trust prompt appears.
+        """
+        path = Path(path)
+        dest_dir = self.root / subdir
+        dest_dir.mkdir(parents=True, exist_ok=True)
+        dest = dest_dir / (name or path.name)
+        if dest.resolve() != path.resolve():
+            shutil.copyfile(path, dest)
+        self.sign(dest)
+        return dest.relative_to(self.root).as_posix()
+
+    def sign(self, path: Path) -> None:
+        import nbformat
+        from nbformat.sign import NotebookNotary
+
+        notary = NotebookNotary(data_dir=self.env["JUPYTER_DATA_DIR"])
+        nb = nbformat.read(path, as_version=4)
+        notary.sign(nb)
+        notary.store.close()
+
+
+def make_notebook(path, cells, kernel="python3") -> Path:
+    """Write a notebook of code cells (strings) or ("markdown", text) pairs."""
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    for c in cells:
+        if isinstance(c, tuple) and c[0] == "markdown":
+            nb.cells.append(nbformat.v4.new_markdown_cell(c[1]))
+        else:
+            nb.cells.append(nbformat.v4.new_code_cell(c))
+    nb.metadata["kernelspec"] = {"name": kernel, "display_name": "Python 3", "language": "python"}
+    nb.metadata["language_info"] = {"name": "python"}
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.write(nb, path)
+    return path
+
+
+# --------------------------------------------------------------------------- browser side
+
+_JS_FIND_PANEL = """
+(path) => {
+  const app = window.jupyterapp;
+  if (!app) return null;
+  for (const w of app.shell.widgets('main')) {
+    if (w.context && w.context.path === path && w.content && w.content.widgets) {
+      return w.id;
+    }
+  }
+  return null;
+}
+"""
+
+_JS_PREPARE = """
+async ([id, timeoutMs]) => {
+  const app = window.jupyterapp;
+  const w = Array.from(app.shell.widgets('main')).find(x => x.id === id);
+  app.shell.activateById(id);
+  await w.context.ready;
+  await w.sessionContext.ready;
+  const t0 = Date.now();
+  while (Date.now() - t0 < timeoutMs) {
+    const k = w.sessionContext.session && w.sessionContext.session.kernel;
+    if (k && k.connectionStatus === 'connected' && k.status === 'idle') return true;
+    await new Promise(r => setTimeout(r, 100));
+  }
+  return false;
+}
+"""
+
+_JS_RUN_ALL = """
+async (id) => {
+  const app = window.jupyterapp;
+  app.shell.activateById(id);
+  const ok = await app.commands.execute('notebook:run-all-cells');
+  return ok === undefined ? null : ok;
+}
+"""
+
+# State of every cell, read from the notebook model (same in Lab and Notebook 7).
+_JS_CELLS = """
+(id) => {
+  const app = window.jupyterapp;
+  const w = Array.from(app.shell.widgets('main')).find(x => x.id === id);
+  const k = w.sessionContext.session && w.sessionContext.session.kernel;
+  const cells = w.content.widgets.map((c, i) => {
+    const m = c.model;
+    const out = { index: i, type: m.type, source: m.sharedModel.getSource() };
+    if (m.type === 'code') {
+      out.execution_count = m.executionCount;
+      out.execution_state = m.executionState || null;
+      const prompt = c.node.querySelector('.jp-InputPrompt');
+      out.prompt = prompt ? prompt.textContent.trim() : '';
+      out.outputs = m.outputs.toJSON();
+    }
+    return out;
+  });
+  return { kernel: k ? k.status : null, cells };
+}
+"""
+
+# Mark every pythreejs view (its element carries the class 'jupyter-threejs')
+# with data-igltut-view so that Playwright locators can address it.
+_JS_VIEWS = """
+(id) => {
+  const app = window.jupyterapp;
+  const w = Array.from(app.shell.widgets('main')).find(x => x.id === id);
+  const cells = w.content.widgets;
+  const views = [];
+  const pending = [];
+  cells.forEach((c, ci) => {
+    c.node.querySelectorAll('.jp-OutputArea-output').forEach(o => {
+      const t = o.textContent || '';
+      if (o.getAttribute('data-mime-type') === 'application/vnd.jupyter.widget-view+json') {
+        if (!o.querySelector('.jupyter-widgets')) pending.push({cell: ci, text: t.slice(0, 200)});
+      }
+    });
+    c.node.querySelectorAll('.jupyter-threejs').forEach(el => {
+      const k = views.length;
+      el.setAttribute('data-igltut-view', String(k));
+      const child = el.querySelector('canvas, img');
+      views.push({
+        index: k, cell: ci,
+        kind: child ? child.tagName.toLowerCase() : null,
+        width: child ? child.width : 0, height: child ? child.height : 0,
+      });
+    });
+  });
+  const widgetErrors = Array.from(w.node.querySelectorAll('.jp-OutputArea-output'))
+    .map(o => o.textContent || '')
+    .filter(t => /Error displaying widget|Failed to load model class|model not found/i.test(t))
+    .map(t => t.slice(0, 500));
+  return { views, pending, widgetErrors };
+}
+"""
+
+# A cheap in-page look at a view's pixels (canvas or frozen <img>): the number of
+# distinct colours in a 48 x 48 sample. Used only to wait for the first frame;
+# the assertions use real screenshots.
+_JS_SIGNATURE = """
+(el) => {
+  const src = el.querySelector('canvas, img');
+  if (!src) return null;
+  const w = 48, h = 48;
+  const c = document.createElement('canvas');
+  c.width = w; c.height = h;
+  const ctx = c.getContext('2d');
+  try { ctx.drawImage(src, 0, 0, w, h); } catch (e) { return null; }
+  const d = ctx.getImageData(0, 0, w, h).data;
+  const seen = new Set();
+  let hash = 0;
+  for (let i = 0; i < d.length; i += 4) {
+    const v = (d[i] << 16) | (d[i+1] << 8) | d[i+2];
+    seen.add(v);
+    hash = (hash * 31 + v + d[i+3]) | 0;
+  }
+  return { colours: seen.size, hash };
+}
+"""
+
+
+@dataclass
+class View:
+    """One pythreejs renderer view in the page."""
+
+    index: int
+    cell: int
+    kind: str | None  # "canvas" (live WebGL) or "img" (frozen by pythreejs's renderer pool)
+    locator: object  # the view's element (div.jupyter-threejs)
+    run: "NotebookRun" = field(repr=False)
+
+    @property
+    def surface(self):
+        """The canvas (or frozen img) inside the view: what gets screenshotted."""
+        return self.locator.locator("canvas, img").first
+
+    def box(self) -> dict:
+        self.locator.scroll_into_view_if_needed()
+        return self.surface.bounding_box()
+
+    def signature(self):
+        return self.locator.evaluate(_JS_SIGNATURE)
+
+    def screenshot(self, name: str | None = None):
+        """PIL image of the view as composited on the page; also saved under build/browser/."""
+        from io import BytesIO
+        from PIL import Image
+
+        self.locator.scroll_into_view_if_needed()
+        png = self.surface.screenshot()
+        img = Image.open(BytesIO(png)).convert("RGB")
+        self.run.save_image(img, name or f"view{self.index}")
+        return img
+
+
+@dataclass
+class NotebookRun:
+    """What a run of all cells left behind."""
+
+    page: object
+    context: object
+    server: "JupyterServer"
+    frontend: str
+    path: str
+    panel_id: str
+    label: str
+    cells: list = field(default_factory=list)
+    kernel_status: str | None = None
+    console: list = field(default_factory=list)  # dicts: type, text, url
+    page_errors: list = field(default_factory=list)
+    widget_errors: list = field(default_factory=list)
+    pending_widgets: list = field(default_factory=list)
+    views: list = field(default_factory=list)
+    timings: dict = field(default_factory=dict)
+
+    # -- results -----------------------------------------------------------------
+    @property
+    def errors(self) -> list:
+        """Error outputs of every cell: dicts with cell, ename, evalue."""
+        found = []
+        for c in self.cells:
+            for o in c.get("outputs", []) or []:
+                if o.get("output_type") == "error":
+                    found.append({"cell": c["index"], "ename": o.get("ename"),
+                                  "evalue": o.get("evalue")})
+        return found
+
+    @property
+    def unexecuted(self) -> list:
+        return [c["index"] for c in self.cells
+                if c["type"] == "code" and c["source"].strip() and c.get("execution_count") is None]
+
+    def outputs_text(self, cell: int) -> str:
+        parts = []
+        for o in self.cells[cell].get("outputs", []) or []:
+            if o.get("output_type") == "stream":
+                parts.append("".join(o.get("text", "")))
+            elif "data" in o and "text/plain" in o["data"]:
+                parts.append("".join(o["data"]["text/plain"]))
+        return "".join(parts)
+
+    @property
+    def console_errors(self) -> list:
+        return [m for m in self.console if m["type"] == "error"]
+
+    @staticmethod
+    def classify(m: dict) -> str:
+        """'pythreejs', 'jupyter' (known front-end noise) or 'other'."""
+        blob = f"{m.get('text', '')} {m.get('url', '')} {m.get('stack', '')}"
+        if any(s in blob for s in PYTHREEJS_MARKERS):
+            return "pythreejs"
+        if any(re.search(p, m.get("text", "")) for p in JUPYTER_NOISE):
+            return "jupyter"
+        return "other"
+
+    def _errors_of(self, kind: str) -> list:
+        return [m for m in self.console_errors + self.page_errors if self.classify(m) == kind]
+
+    @property
+    def pythreejs_console_errors(self) -> list:
+        return self._errors_of("pythreejs")
+
+    @property
+    def jupyter_console_errors(self) -> list:
+        return self._errors_of("jupyter")
+
+    @property
+    def other_console_errors(self) -> list:
+        """Errors neither from pythreejs nor known Jupyter noise: ours, or new."""
+        return self._errors_of("other")
+
+    def assert_clean(self) -> None:
+        """No cell error, every code cell ran, every widget displayed, no foreign console error."""
+        problems = []
+        if self.errors:
+            problems.append(f"cell errors: {self.errors}")
+        if self.unexecuted:
+            problems.append(f"cells not executed: {self.unexecuted}")
+        if self.widget_errors:
+            problems.append(f"widget display errors: {self.widget_errors}")
+        if self.pending_widgets:
+            problems.append(f"widgets never displayed: {self.pending_widgets}")
+        if self.other_console_errors:
+            problems.append(f"console errors: {self.other_console_errors}")
+        assert not problems, f"{self.label}:\n  " + "\n  ".join(problems)
+
+    # -- helpers -----------------------------------------------------------------
+    def save_image(self, img, name: str) -> Path:
+        BUILD_DIR.mkdir(parents=True, exist_ok=True)
+        safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{self.label}-{name}")
+        path = BUILD_DIR / f"{safe}.png"
+        img.save(path)
+        return path
+
+    def refresh(self) -> None:
+        """Re-read cells and views (after an interaction ran more code)."""
+        state = self.page.evaluate(_JS_CELLS, self.panel_id)
+        self.cells, self.kernel_status = state["cells"], state["kernel"]
+        info = self.page.evaluate(_JS_VIEWS, self.panel_id)
+        self.widget_errors = info["widgetErrors"]
+        self.pending_widgets = info["pending"]
+        self.views = [
+            View(v["index"], v["cell"], v["kind"],
+                 self.page.locator(f'[data-igltut-view="{v["index"]}"]'), self)
+            for v in info["views"]
+        ]
+
+    def views_in_cell(self, cell: int) -> list:
+        return [v for v in self.views if v.cell == cell]
+
+    def wait_idle(self, timeout: float = 60.0) -> None:
+        """Wait until no cell is queued or running and the kernel is idle."""
+        deadline = time.monotonic() + timeout
+        while True:
+            self.refresh()
+            busy = [c["index"] for c in self.cells if c["type"] == "code" and
+                    ("*" in c.get("prompt", "") or c.get("execution_state") == "running")]
+            if not busy and self.kernel_status == "idle":
+                return
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"{self.label}: cells {busy} still running, kernel {self.kernel_status}")
+            time.sleep(0.2)
+
+    def wait_frames(self, timeout: float = 30.0, settle: float = 1.5) -> dict:
+        """Wait until every view has drawn: its pixels are not one colour, or
+        have not changed for ``settle`` seconds (a blank view stays blank).
+
+        Returns {view index: seconds from the call to its first non-blank frame}.
+        """
+        t0 = time.monotonic()
+        first = {}
+        last = {}
+        stable_since = {}
+        while True:
+            self.refresh()
+            now = time.monotonic()
+            done = True
+            for v in self.views:
+                sig = v.signature()
+                if sig is None:
+                    done = False
+                    continue
+                if sig["colours"] > 1 and v.index not in first:
+                    first[v.index] = now - t0
+                if last.get(v.index) != sig["hash"]:
+                    last[v.index] = sig["hash"]
+                    stable_since[v.index] = now
+                if v.index not in first and now - stable_since[v.index] < settle:
+                    done = False
+                if v.index in first and now - stable_since[v.index] < 0.3:
+                    done = False
+            if done and self.views:
+                return first
+            if now - t0 > timeout:
+                return first
+            time.sleep(0.1)
+
+    def kernel_execute(self, code: str, timeout: float = 30.0) -> str:
+        """Run ``code`` in this notebook's kernel from the test (a second client on the
+        same kernel; the page does not show it) and return its stdout and result
+        text. Handy for reading what the front end synced back (a camera position)."""
+        from jupyter_client import BlockingKernelClient
+
+        server = self.server
+        kid = next(s["kernel"]["id"] for s in server.api("GET", "/api/sessions")
+                   if s.get("path") == self.path)
+        client = BlockingKernelClient(connection_file=str(
+            Path(server.env["JUPYTER_RUNTIME_DIR"]) / f"kernel-{kid}.json"))
+        client.load_connection_file()
+        client.start_channels()
+        try:
+            msg_id = client.execute(code, store_history=False)
+            out = []
+            deadline = time.monotonic() + timeout
+            while True:
+                msg = client.get_iopub_msg(timeout=max(deadline - time.monotonic(), 0.1))
+                if msg["parent_header"].get("msg_id") != msg_id:
+                    continue
+                t, c = msg["msg_type"], msg["content"]
+                if t == "stream":
+                    out.append(c["text"])
+                elif t in ("execute_result", "display_data"):
+                    out.append(c["data"].get("text/plain", "") + "\n")
+                elif t == "error":
+                    raise RuntimeError(f"{c['ename']}: {c['evalue']}")
+                elif t == "status" and c["execution_state"] == "idle":
+                    return "".join(out)
+        finally:
+            client.stop_channels()
+
+    def close(self) -> None:
+        try:
+            self.context.close()
+        except Exception:
+            pass
+
+
+def _console_entry(msg) -> dict:
+    loc = msg.location or {}
+    entry = {"type": msg.type, "text": msg.text, "url": loc.get("url", "")}
+    if msg.type == "error":
+        # The stack of an Error passed to console.error tells whose code threw it
+        # (the widget manager logs errors raised inside pythreejs's models).
+        stacks = []
+        for a in msg.args:
+            try:
+                st = a.evaluate("x => (x && x.stack) ? String(x.stack) : ''")
+            except Exception:
+                st = ""
+            if st:
+                stacks.append(st)
+        entry["stack"] = "\n".join(stacks)
+    return entry
+
+
+def open_notebook(browser, server: JupyterServer, rel_path: str, frontend: str = "lab",
+                  label: str | None = None, viewport=(1600, 1000)) -> NotebookRun:
+    """Open ``rel_path`` (relative to the server root) in a fresh browser context."""
+    context = browser.new_context(viewport={"width": viewport[0], "height": viewport[1]},
+                                  device_scale_factor=1)
+    # Nothing may come from outside the server (no CDN, no news feed).
+    context.route(re.compile(r"^(?!http://127\.0\.0\.1:%d/).*" % server.port),
+                  lambda route: route.abort())
+    page = context.new_page()
+    run = NotebookRun(page=page, context=context, server=server, frontend=frontend, path=rel_path,
+                      panel_id="", label=label or f"{frontend}-{Path(rel_path).stem}")
+    page.on("console", lambda m: run.console.append(_console_entry(m)))
+    page.on("pageerror", lambda e: run.page_errors.append(
+        {"type": "pageerror", "text": str(e), "url": "", "stack": getattr(e, "stack", "") or ""}))
+    if frontend == "lab":
+        url = server.url(f"/lab/tree/{rel_path}", reset=None)
+    elif frontend == "notebook":
+        url = server.url(f"/notebooks/{rel_path}")
+    else:
+        raise ValueError(f"frontend must be 'lab' or 'notebook', not {frontend!r}")
+    t0 = time.monotonic()
+    page.goto(url, wait_until="domcontentloaded")
+    page.wait_for_function("() => window.jupyterapp !== undefined", timeout=60_000)
+    page.wait_for_function(_JS_FIND_PANEL, arg=rel_path, timeout=60_000)
+    run.panel_id = page.evaluate(_JS_FIND_PANEL, rel_path)
+    if not page.evaluate(_JS_PREPARE, [run.panel_id, 60_000]):
+        raise TimeoutError(f"{run.label}: kernel did not become idle")
+    run.timings["open"] = time.monotonic() - t0
+    return run
+
+
+def run_all(run: NotebookRun, timeout: float = 180.0, frame_timeout: float = 30.0) -> NotebookRun:
+    """Run all cells with the front end's command, wait for cells, widgets and frames."""
+    t0 = time.monotonic()
+    run.page.set_default_timeout(timeout * 1000)
+    run.page.evaluate(_JS_RUN_ALL, run.panel_id)
+    run.timings["run_all"] = time.monotonic() - t0
+    run.wait_idle(timeout=timeout)
+    # Widget views attach asynchronously after the kernel is idle.
+    deadline = time.monotonic() + 30
+    while run.pending_widgets and time.monotonic() < deadline:
+        time.sleep(0.2)
+        run.refresh()
+    t1 = time.monotonic()
+    run.timings["first_frame"] = run.wait_frames(timeout=frame_timeout)
+    run.timings["frames"] = time.monotonic() - t1
+    run.timings["total"] = time.monotonic() - t0 + run.timings.get("open", 0.0)
+    run.page.set_default_timeout(30_000)
+    return run
+
+
+class NotebookRunner:
+    """Runs notebooks on one server and browser; closes what it opened."""
+
+    def __init__(self, browser, server: JupyterServer, on_run=None):
+        self.browser, self.server, self.on_run = browser, server, on_run
+        self.opened: list[NotebookRun] = []
+
+    def run(self, path, frontend: str = "lab", subdir: str = "", label: str | None = None,
+            timeout: float = 180.0, frame_timeout: float = 30.0) -> NotebookRun:
+        """Copy ``path`` under the server root, open it in ``frontend`` ("lab" or
+        "notebook"), run all cells and wait for cells, widgets and first frames."""
+        rel = self.server.add_notebook(path, subdir=subdir)
+        r = run_notebook(self.browser, self.server, rel, frontend=frontend,
+                         label=label or f"{frontend}-{Path(rel).stem}",
+                         timeout=timeout, frame_timeout=frame_timeout)
+        self.opened.append(r)
+        if self.on_run:
+            self.on_run(r)
+        return r
+
+    def close(self, run: NotebookRun) -> None:
+        run.close()
+        self.server.shutdown_session(run.path)
+        if run in self.opened:
+            self.opened.remove(run)
+
+    def close_all(self) -> None:
+        for r in list(self.opened):
+            self.close(r)
+
+
+def run_notebook(browser, server: JupyterServer, rel_path: str, frontend: str = "lab",
+                 label: str | None = None, timeout: float = 180.0,
+                 frame_timeout: float = 30.0) -> NotebookRun:
+    run = open_notebook(browser, server, rel_path, frontend=frontend, label=label)
+    try:
+        return run_all(run, timeout=timeout, frame_timeout=frame_timeout)
+    except Exception:
+        run.close()
+        raise
+
+
+# --------------------------------------------------------------------------- interaction
+
+
+def drag(page, locator, dx: float = 120, dy: float = 40, steps: int = 12) -> None:
+    """Press the left button at the centre of ``locator`` and drag by (dx, dy)."""
+    locator.scroll_into_view_if_needed()
+    box = locator.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.move(x + 1, y + 1)  # mouseenter: a frozen pythreejs view grabs a renderer
+    page.wait_for_timeout(150)
+    page.mouse.down()
+    page.mouse.move(x + dx, y + dy, steps=steps)
+    page.mouse.up()
