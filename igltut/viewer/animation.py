@@ -191,7 +191,10 @@ class FramePlayer(_Base):
 
 
 class FramePlayerBox(widgets.HBox):
-    """``HBox(Play, IntSlider, FramePlayer)``; ``.play``, ``.slider``, ``.player`` name them."""
+    """``HBox(Play, IntSlider, FramePlayer)``; ``.play``, ``.slider``, ``.player`` name them,
+    ``.links`` holds the two browser-side links (play -> slider -> player frame)."""
+
+    links = ()
 
     @property
     def play(self):
@@ -327,6 +330,7 @@ def frame_player(frames, *, geometry=None, fps=5, description="frame"):
                         description="play", show_repeat=True)
     slider = widgets.IntSlider(value=0, min=0, max=count - 1, step=1,
                                description=str(description), continuous_update=True)
-    widgets.jslink((play, "value"), (slider, "value"))
-    widgets.jslink((slider, "value"), (player, "frame"))
-    return FramePlayerBox([play, slider, player])
+    box = FramePlayerBox([play, slider, player])
+    box.links = (widgets.jslink((play, "value"), (slider, "value")),
+                 widgets.jslink((slider, "value"), (player, "frame")))
+    return box

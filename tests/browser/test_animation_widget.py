@@ -280,13 +280,14 @@ def test_slider_and_play_switch_frames_with_the_kernel_dead(frontend, notebook_f
     assert not _our_errors(run), _our_errors(run)
 
 
-def test_reopened_from_saved_widget_state(tmp_path, browser, jupyter_server, record_timing):
+@pytest.mark.parametrize("frontend", ["lab", "notebook"])
+def test_reopened_from_saved_widget_state(frontend, tmp_path, browser, jupyter_server, record_timing):
     import nbclient
     import nbformat
 
     from browser_harness import make_notebook
 
-    src = make_notebook(tmp_path / "animation_saved.ipynb", CELLS)
+    src = make_notebook(tmp_path / f"animation_saved_{frontend}.ipynb", CELLS)
     nb = nbformat.read(src, as_version=4)
     t0 = time.monotonic()
     nbclient.NotebookClient(nb, timeout=120, kernel_name="python3", store_widget_state=True,
@@ -301,7 +302,7 @@ def test_reopened_from_saved_widget_state(tmp_path, browser, jupyter_server, rec
     print(f"[animation] saved notebook with widget state: {size} bytes")
 
     rel = jupyter_server.add_notebook(src)
-    run = open_notebook(browser, jupyter_server, rel, frontend="lab", label="lab-reopened")
+    run = open_notebook(browser, jupyter_server, rel, frontend=frontend, label=f"{frontend}-reopened")
     try:
         deadline = time.monotonic() + 60
         while True:
@@ -315,8 +316,10 @@ def test_reopened_from_saved_widget_state(tmp_path, browser, jupyter_server, rec
         assert not run.widget_errors, run.widget_errors
         assert [c["execution_count"] for c in run.cells if c["type"] == "code"] == [1, 2], \
             "the notebook was not opened as saved"
-        m = _drive_without_kernel(run, jupyter_server, "lab-reopened")
-        _check(m, "lab, reopened from saved state, kernel shut down")
+        m = _drive_without_kernel(run, jupyter_server, f"{frontend}-reopened")
+        _check(m, f"{frontend}, reopened from saved state, kernel shut down")
+        # Restored models have no comm: nothing even tries to reach a kernel.
+        assert m["sync_failures"] == 0
         assert not _our_errors(run), _our_errors(run)
     finally:
         run.close()
