@@ -125,6 +125,12 @@ async function initialize({ model }) {
     let moved = false;
     targets.forEach((t, i) => {
       const attr = t.obj;
+      if (attr.array.length !== frames[i][k].length) {
+        // Python gave the attribute an array of another size since: leave it alone.
+        console.warn(`igltut frame player: attribute ${t.model_id} now holds ` +
+          `${attr.array.length} values, a frame ${frames[i][k].length}; not switched`);
+        return;
+      }
       attr.array.set(frames[i][k]);
       attr.needsUpdate = true;
       moved = moved || positions[i];

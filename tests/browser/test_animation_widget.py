@@ -189,11 +189,22 @@ def _kill_kernel_in_page(run, jupyter_server) -> None:
         time.sleep(0.2)
 
 
-def _drive_without_kernel(run, jupyter_server, tag: str) -> dict:
-    """Kernel off, then keyboard on the slider and the play button; returns measurements."""
+def _drive_without_kernel(run, jupyter_server, tag: str, live: bool = False) -> dict:
+    """Kernel off, then the mouse on the slider and the play button; returns measurements.
+
+    ``live``: first move the slider while the kernel is still there (its echoes
+    of the linked values must not get in the way), and back to frame 0.
+    """
     page = run.page
     view = run.views[0]
     _wait_shown(page, 0)
+    if live:
+        _drag_slider(page, 2)
+        _wait_shown(page, 2)
+        _drag_slider(page, 0)
+        _wait_shown(page, 0)
+        page.wait_for_timeout(500)  # the kernel's echoes arrive
+        _wait_shown(page, 0)
     before = _settle(run, view)
     run.save_image(_pil(before), f"{tag}-frame0")
     assert _coloured(before) > 20, "the view does not show the pseudocoloured sphere"
@@ -275,7 +286,7 @@ def test_slider_and_play_switch_frames_with_the_kernel_dead(frontend, notebook_f
     assert "2002 vertices" in run.outputs_text(1)
     assert f"{2002 * 13} bytes per frame" in run.outputs_text(2)
     assert len(run.views) == 1
-    m = _drive_without_kernel(run, jupyter_server, f"{frontend}-live")
+    m = _drive_without_kernel(run, jupyter_server, f"{frontend}-live", live=True)
     _check(m, f"{frontend}, kernel shut down")
     assert not _our_errors(run), _our_errors(run)
 
