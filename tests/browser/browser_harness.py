@@ -327,6 +327,8 @@ async ([id, timeoutMs]) => {
   const app = window.jupyterapp;
   const w = Array.from(app.shell.widgets('main')).find(x => x.id === id);
   app.shell.activateById(id);
+  // More room for wide subplot grids: JupyterLab's file browser folds away.
+  if (app.shell.collapseLeft) app.shell.collapseLeft();
   await w.context.ready;
   await w.sessionContext.ready;
   const t0 = Date.now();
@@ -575,6 +577,18 @@ class NotebookRun:
                  self.page.locator(f'[data-igltut-view="{v["index"]}"]'), self)
             for v in info["views"]
         ]
+
+    def boxes(self, views) -> list:
+        """Bounding boxes (page pixels) of ``views``' canvases, read in one go so that
+        they are consistent (scrolling between reads would shift them)."""
+        views = list(views)
+        views[0].locator.scroll_into_view_if_needed()
+        return self.page.evaluate("""(ids) => ids.map(i => {
+            const el = document.querySelector(`[data-igltut-view="${i}"]`);
+            const s = el.querySelector('canvas, img') || el;
+            const r = s.getBoundingClientRect();
+            return {x: r.x, y: r.y, width: r.width, height: r.height};
+        })""", [v.index for v in views])
 
     def views_in_cell(self, cell: int) -> list:
         return [v for v in self.views if v.cell == cell]

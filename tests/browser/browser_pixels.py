@@ -191,3 +191,9 @@ def assert_grid(boxes, rows: int, cols: int, what: str = "subplot") -> None:
     shape = grid_shape(boxes)
     assert shape == [cols] * rows, (
         f"{what}: expected {rows} x {cols} views, got rows of {shape} (boxes {boxes})")
+
+
+def assert_coloured_view(img, min_fraction: float = 0.01, min_hues: int = 4, what: str = "view") -> dict:
+    """What every pseudocoloured view must pass: not blank, and several hues."""
+    assert_not_blank(img, min_fraction=min_fraction, what=what)
+    return assert_pseudocolour(img, min_hues=min_hues, what=what)

@@ -49,7 +49,7 @@ def view(v=None, f=None, normals=None, colors=None, color="#d0d0d0", lines=(), w
         children.append(p3.LineSegments(lg, p3.LineBasicMaterial(color=col, linewidth=2)))
     if camera is None:
         camera = p3.PerspectiveCamera(position=[0.0, -1.2, 4.2], up=[0, 0, 1], fov=40,
-                                      aspect=width / height)
+                                      aspect=width / height, quaternion=look_at([0.0, -1.2, 4.2]))
     if light:
         children += [p3.AmbientLight(intensity=0.45),
                      # Explicit target and shadow: pythreejs 2.4.2 under ipywidgets 8 logs
@@ -60,6 +60,18 @@ def view(v=None, f=None, normals=None, colors=None, color="#d0d0d0", lines=(), w
     scene = p3.Scene(children=children + [camera], background=background)
     controls = p3.OrbitControls(controlling=camera)
     return p3.Renderer(camera=camera, scene=scene, controls=[controls], width=width, height=height)
+
+def look_at(position, target=(0, 0, 0), up=(0, 0, 1)):
+    """three.js quaternion (x, y, z, w) of a camera at ``position`` looking at ``target``.
+    Given explicitly so that the camera model and the three.js camera agree from the
+    start (linked cameras copy the model's quaternion)."""
+    z = np.subtract(position, target); z = z / np.linalg.norm(z)
+    x = np.cross(up, z); x = x / np.linalg.norm(x)
+    y = np.cross(z, x)
+    m = np.column_stack([x, y, z])
+    w = np.sqrt(max(1 + m[0, 0] + m[1, 1] + m[2, 2], 1e-12)) / 2
+    return (float((m[2, 1] - m[1, 2]) / (4 * w)), float((m[0, 2] - m[2, 0]) / (4 * w)),
+            float((m[1, 0] - m[0, 1]) / (4 * w)), float(w))
 
 def big_grid(n):
     x, y = np.meshgrid(np.linspace(-1, 1, n), np.linspace(-1, 1, n))
