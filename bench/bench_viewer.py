@@ -155,8 +155,11 @@ def raw_pythreejs(V, F):
 
 
 def igltut_view(V, F, c):
+    """plot(V, F, c) with its widgets built (plot() builds them when it displays in IPython)."""
     from igltut.viewer import plot
-    return plot(V, F, c)
+    viewer = plot(V, F, c)
+    viewer.widget
+    return viewer
 
 
 def best_times(fns, repeat=7):

@@ -180,6 +180,7 @@ def test_first_display_bytes_within_five_percent_of_the_floor():
 
 def test_smooth_vertex_update_recomputes_normals_in_the_browser():
     p = plot(V, F, flat=False)
+    p.widget  # built (plot() builds it when it displays; outside IPython on first use)
     with bench.recorded_messages() as log:
         p.update_object(vertices=V * 2)
     calls = [e[1]["content"] for e in log if e[1].get("method") == "custom"]

@@ -34,8 +34,8 @@ OPTIONS = {
     "wireframe": Option(False, (MESH,), "draw the mesh edges on top"),
     "wire_color": Option("black", (MESH,), "colour of the wireframe"),
     "side": Option("double", (MESH,), "faces drawn: 'front', 'back' or 'double'"),
-    "roughness": Option(0.5, (MESH,), "material roughness, 0..1"),
-    "metalness": Option(0.25, (MESH,), "material metalness, 0..1"),
+    "roughness": Option(0.8, (MESH,), "material roughness, 0..1 (high: no glare over pseudocolour)"),
+    "metalness": Option(0.0, (MESH,), "material metalness, 0..1"),
     "color_location": Option(
         "auto", (MESH,),
         "'vertex' or 'face' for scalar/RGB colours; 'auto' decides by length, "

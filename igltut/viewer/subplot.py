@@ -82,6 +82,7 @@ def subplot(v, f=None, c=None, uv=None, n=None, shading=None, s=(1, 1, 0), data=
     grid.check_index(index)
     cell = grid.viewer(index, merged)
     cell.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
+    grid._place(index)
     if data is None:
         grid.show()
     return grid
@@ -100,6 +101,8 @@ class Subplot(_Displayed):
         self.link = bool(link)
         self.cells = [None] * (rows * cols)
         self._links = []
+        self._link_root = None
+        self._linked = []
         self._placeholders = [widgets.Box(layout=widgets.Layout(width=f"{CELL_SIZE}px",
                                                                  height=f"{CELL_SIZE}px"))
                               for _ in self.cells]
@@ -131,20 +134,28 @@ class Subplot(_Displayed):
             cell = Viewer(settings=view)
             cell._on_structure.append(self._cell_changed)
             self.cells[index] = cell
-            self._relayout()
-            if self.link:
-                self._relink()
         return self.cells[index]
+
+    def _place(self, index):
+        """Put cell ``index``'s widgets in the grid (built now, with the camera framing its objects)."""
+        if self.link:
+            self._frame_linked()
+        self._relayout()
+        if self.link:
+            self._link_cell(self.cells[index])
+        self._refresh_display()
 
     def _relayout(self):
         self.widget.children = [c.widget if c is not None else p
                                 for c, p in zip(self.cells, self._placeholders)]
 
-    def _relink(self):
-        for link in self._links:
-            link.unlink()
-        views = [c._view for c in self.cells if c is not None]
-        self._links = link_cameras(views) if len(views) > 1 else []
+    def _link_cell(self, cell):
+        """Link a newly placed cell's camera with the first placed cell's (links are never redone)."""
+        if self._link_root is None:
+            self._link_root = cell
+        elif cell is not self._link_root and cell not in self._linked:
+            self._links += link_cameras([self._link_root._view, cell._view])
+            self._linked.append(cell)
 
     def _cell_changed(self, cell):
         if self.link and self._fresh():
@@ -162,7 +173,8 @@ class Subplot(_Displayed):
         for c in full:
             if not c._camera_fixed:
                 c.scene.camera = frame(lo, hi, fov=c.scene.options["fov"])
-                c._view.set_camera(c.scene.camera)
+                if c._built is not None:
+                    c._built.set_camera(c.scene.camera)
 
     def summary(self):
         """A header line with the grid's shape, then one line per cell."""

@@ -108,9 +108,16 @@ class Viewer(_Displayed):
     def __init__(self, settings=None, **options):
         merged = _merge(settings, options)
         self.scene = Scene(**{k: v for k, v in merged.items() if opts.VIEW in opts.OPTIONS[k].scopes})
-        self._view = SceneView(self.scene)
+        self._built = None          # the SceneView, built on first use of .widget
         self._camera_fixed = False  # set_camera() called: adding objects keeps the camera
         self._on_structure = []     # callbacks after add/remove/reset (the subplot grid listens)
+
+    @property
+    def _view(self):
+        """The pythreejs widgets, built on first use, so that they start with the final camera."""
+        if self._built is None:
+            self._built = SceneView(self.scene)
+        return self._built
 
     @property
     def widget(self):
@@ -126,14 +133,17 @@ class Viewer(_Displayed):
 
     # -- adding ----------------------------------------------------------------
     def _added(self, oid):
-        self._view.add(oid)
+        if self._built is not None:
+            self._built.add(oid)
         self._reframe()
         self._structure_changed()
         return oid
 
     def _reframe(self):
         if not self._camera_fixed and self._fresh():
-            self._view.set_camera(self.scene.frame_camera())
+            cam = self.scene.frame_camera()
+            if self._built is not None:
+                self._built.set_camera(cam)
 
     def _structure_changed(self):
         self._refresh_display()
@@ -190,19 +200,22 @@ class Viewer(_Displayed):
         meshes, lines (``faces`` = segments) and points alike.
         """
         changed = self.scene.update_object(oid, vertices=vertices, colors=colors, faces=faces)
-        self._view.update(int(oid), changed)
+        if self._built is not None:
+            self._built.update(int(oid), changed)
         return None
 
     def remove_object(self, oid):
         """Remove object ``oid`` (ValueError naming the existing ids if there is none)."""
         self.scene.remove_object(oid)
-        self._view.remove(int(oid))
+        if self._built is not None:
+            self._built.remove(int(oid))
         self._structure_changed()
 
     def reset(self):
         """Remove every object; ids start again at 0."""
         self.scene.reset()
-        self._view.clear()
+        if self._built is not None:
+            self._built.clear()
         self._structure_changed()
 
     def add_animation(self, vertices=None, colors=None, oid=0):
@@ -221,14 +234,16 @@ class Viewer(_Displayed):
         Note: the orbit axis of the mouse controls is the ``up`` the view was created with.
         """
         cam = self.scene.set_camera(position, target, up)
-        self._view.set_camera(cam)
+        if self._built is not None:
+            self._built.set_camera(cam)
         self._camera_fixed = True
         return cam
 
     def frame(self):
         """Move the camera to frame every object again; return the Camera."""
         cam = self.scene.frame_camera()
-        self._view.set_camera(cam)
+        if self._built is not None:
+            self._built.set_camera(cam)
         return cam
 
     def get_camera(self):

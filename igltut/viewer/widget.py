@@ -318,6 +318,9 @@ class SceneView:
             self.widget = widgets.VBox([title, self.body])
         else:
             self.widget = self.body
+        # pythreejs's front end builds OrbitControls with target (0, 0, 0) and aims the
+        # camera there before the model's target arrives: re-aim once it has.
+        self.controls.exec_three_obj_method("update")
         self.drawn = {}
         for oid in scene.objects:
             self._draw(oid)
