@@ -91,10 +91,14 @@ def mesh(V, F):
 
 
 def surface(V, F):
-    """Check a triangle mesh for the operators: :func:`mesh`, and no face repeats a vertex.
+    """Check a triangle mesh for the operators: :func:`mesh`, and every face has three distinct corners.
 
-    A face such as ``[4, 4, 7]`` has no area and no angles; libigl turns it into
-    NaN in every operator and ``exact_geodesic`` crashes on it.
+    Rejected: a face that repeats an index, such as ``[4, 4, 7]`` (libigl
+    turns it into NaN everywhere and ``exact_geodesic`` crashes on it), and a
+    face with two corners at the same position (``principal_curvature`` can
+    segfault and ``exact_geodesic`` can hang on such a zero-length edge).
+    Faces of zero area with three distinct corners (collinear) are allowed;
+    cotangent-based operators give inf or NaN next to them.
     """
     V, F = mesh(V, F)
     repeated = (F[:, 0] == F[:, 1]) | (F[:, 1] == F[:, 2]) | (F[:, 2] == F[:, 0])
@@ -104,6 +108,15 @@ def surface(V, F):
             f"F has {int(repeated.sum())} face(s) that repeat a vertex, first F[{i}] = "
             f"{F[i].tolist()}: each triangle needs three different vertices"
         )
+    for a, b in ((0, 1), (1, 2), (2, 0)):
+        same = (V[F[:, a]] == V[F[:, b]]).all(axis=1)
+        if same.any():
+            i = int(np.flatnonzero(same)[0])
+            j, k = int(F[i, a]), int(F[i, b])
+            raise ValueError(
+                f"F[{i}] = {F[i].tolist()} has two corners at the same position "
+                f"(V[{j}] == V[{k}] == {V[j].tolist()}): merge duplicate vertices or remove the face"
+            )
     return V, F
 
 
@@ -116,6 +129,47 @@ def manifold_edges(F, name="F"):
         raise ValueError(
             f"{name} is not edge-manifold: edge {E[i].tolist()} is shared by {int(counts[i])} "
             f"faces (at most 2 allowed; duplicated faces cause this too)"
+        )
+
+
+def _face_cross(V, F):
+    """(m, 3) cross products (v1 - v0) x (v2 - v0): twice the area times the unit normal."""
+    return np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+
+
+def positive_areas(V, F, purpose):
+    """Check that no face of a validated mesh has (numerically) zero area; ``purpose`` names the caller.
+
+    A face counts as flat when twice its area is below 1e-12 times its
+    longest edge squared (collinear corners, up to rounding).
+    """
+    twice_area = np.linalg.norm(_face_cross(V, F), axis=1)
+    edges = [V[F[:, (k + 1) % 3]] - V[F[:, k]] for k in range(3)]
+    longest2 = np.max([np.einsum("ij,ij->i", e, e) for e in edges], axis=0)
+    flat = twice_area <= 1e-12 * longest2
+    if flat.any():
+        i = int(np.flatnonzero(flat)[0])
+        raise ValueError(
+            f"F has {int(flat.sum())} face(s) of zero area (collinear corners), first F[{i}] = "
+            f"{F[i].tolist()}: {purpose} needs every triangle to have a positive area"
+        )
+
+
+def vertex_normals_defined(V, F, purpose):
+    """Check that at every vertex used by ``F`` the area-weighted face normals do not cancel out."""
+    cross = _face_cross(V, F)
+    total = np.zeros_like(V)
+    size = np.zeros(len(V))
+    for k in range(3):
+        np.add.at(total, F[:, k], cross)
+        np.add.at(size, F[:, k], np.linalg.norm(cross, axis=1))
+    used = size > 0
+    cancel = used & (np.linalg.norm(total, axis=1) <= 1e-12 * size)
+    if cancel.any():
+        i = int(np.flatnonzero(cancel)[0])
+        raise ValueError(
+            f"the normals of the faces around vertex {i} cancel out (faces oriented inconsistently, "
+            f"or the surface folds onto itself there): {purpose} needs a normal at every vertex"
         )
 
 

@@ -50,6 +50,16 @@ CASES = {
     "F ragged lists": ("op.gaussian_curvature(V, [[0, 1, 2], [0, 1]])", ValueError, ["F"]),
     "F face repeats a vertex": ("op.exact_geodesic(V, np.vstack([F, [[0, 0, 1]]]), 0)", ValueError, ["F", "repeat"]),
     "F repeated vertex in curvature": ("op.gaussian_curvature(V, np.vstack([F, [[5, 7, 5]]]))", ValueError, ["F", "F[80]"]),
+    "F corners at one position (curvature)": ("Vc = V.copy(); Vc[F[0, 1]] = Vc[F[0, 0]]; op.principal_curvature(Vc, F)", ValueError, ["F[0]", "same position"]),
+    "F corners at one position (geodesic)": ("Gc = G.copy(); Gc[6] = Gc[7]; op.exact_geodesic(Gc, GF, 0)", ValueError, ["F[", "V[6] == V[7]"]),
+    # found by fuzzing libigl 2.6.3 directly: a segfault, then a call that never returns
+    "F flipped faces on a flat grid (curvature)": ("rng = np.random.default_rng(25); rng.integers(0, 4); G4, F4 = _meshes.grid(4, 4); "
+                                                   "flip = rng.random(len(F4)) < 0.3; F4[flip] = F4[flip][:, ::-1]; op.principal_curvature(G4, F4)",
+                                                   ValueError, ["vertex", "cancel"]),
+    "F two faces facing apart (curvature)": ("Q, QF = _meshes.grid(1, 1); op.principal_curvature(Q, [QF[0], QF[1, ::-1]])", ValueError, ["vertex 0", "cancel"]),
+    "F flat face (curvature)": ("Vz = V.copy(); Vz[F[0, 2]] = (Vz[F[0, 0]] + Vz[F[0, 1]]) / 2; op.principal_curvature(Vz, F)", ValueError, ["F[0]", "zero area"]),
+    "F flat face (geodesic)": ("S, SF = _meshes.obtuse_strip(); S[:, 2] = 0; op.exact_geodesic(S, np.vstack([SF, [[4, 3, 1], [9, 0, 13]]]), 0)",
+                               ValueError, ["F[16]", "zero area"]),
     # --- vertices
     "V NaN": ("V2 = V.copy(); V2[5, 1] = np.nan; op.gaussian_curvature(V2, F)", ValueError, ["V", "row 5"]),
     "V inf": ("V2 = V.copy(); V2[0, 0] = np.inf; op.mean_curvature_flow(V2, F)", ValueError, ["V", "non-finite"]),

@@ -23,8 +23,9 @@ def exact_geodesic(V, F, sources, targets=None):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
-        An edge-manifold mesh (no edge in more than two faces; libigl crashes
-        otherwise, so this is checked).
+        An edge-manifold mesh (no edge in more than two faces) whose faces all
+        have a positive area: libigl 2.6.3 crashes or never returns
+        otherwise, so both are checked.
     sources : int or (s,) array_like of int
         Source vertices (at least one; each must belong to a face).
     targets : int or (t,) array_like of int, optional
@@ -39,6 +40,7 @@ def exact_geodesic(V, F, sources, targets=None):
     """
     V, F = _validate.surface(V, F)
     _validate.manifold_edges(F)
+    _validate.positive_areas(V, F, "exact_geodesic")  # libigl 2.6.3 can loop forever on a flat face
     n = len(V)
     sources = _validate.vertex_ids(sources, n, "sources")
     targets = np.arange(n) if targets is None else _validate.vertex_ids(targets, n, "targets")

@@ -44,6 +44,10 @@ def principal_curvature(V, F, radius=5):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
+        Every face must have a positive area, and the faces around each
+        vertex must not have normals that cancel out (inconsistently oriented
+        or folded faces): libigl 2.6.3 can crash on either, so both raise
+        ``ValueError`` here.
     radius : int, >= 2
         Size of the neighbourhood, in rings of vertices. libigl silently
         replaces values below 2 by 2 (printing a warning), so they are
@@ -58,5 +62,8 @@ def principal_curvature(V, F, radius=5):
     """
     V, F = _validate.surface(V, F)
     radius = _validate.integer(radius, "radius", 2)
+    # libigl 2.6.3 segfaults where its vertex normals are NaN (found by fuzzing)
+    _validate.positive_areas(V, F, "principal_curvature")
+    _validate.vertex_normals_defined(V, F, "principal_curvature")
     d1, d2, k1, k2, bad = igl.principal_curvature(V, F, radius=radius)
     return PrincipalCurvature(d1, d2, k1, k2, np.array(sorted(bad), dtype=np.int64))
