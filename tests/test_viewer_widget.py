@@ -305,17 +305,11 @@ def test_subplot_empty_cells_and_linked_cameras():
     assert d[0]._view.camera.position[2] > 3 * 2
 
 
-def test_add_animation_is_not_in_the_widget_yet():
-    p = plot(V, F)
-    with pytest.raises(NotImplementedError, match="in-browser frame slider"):
-        p.add_animation(vertices=[V, V * 2])
-
-
 def test_save_and_screenshot_delegate_to_the_html_backend(monkeypatch):
     calls = []
     fake = types.ModuleType("igltut.viewer.html")
-    fake.save = lambda path, scenes, grid: calls.append(("save", path, scenes, grid))
-    fake.screenshot = lambda path, scenes, grid: calls.append(("png", path, scenes, grid))
+    fake.save = lambda path, scenes, grid, link_cameras: calls.append(("save", path, scenes, grid))
+    fake.screenshot = lambda path, scenes, grid, link_cameras: calls.append(("png", path, scenes, grid))
     monkeypatch.setitem(sys.modules, "igltut.viewer.html", fake)
     import igltut.viewer as pkg
     monkeypatch.setattr(pkg, "html", fake, raising=False)
@@ -327,42 +321,6 @@ def test_save_and_screenshot_delegate_to_the_html_backend(monkeypatch):
     assert calls[0] == ("save", "a.html", [p.scene], (1, 1))
     assert calls[1] == ("png", "a.png", [p.scene], (1, 1))
     assert calls[2] == ("save", "g.html", [None, d[1].scene], (1, 2))
-
-
-class _FakeShell:
-    execution_count = 7
-
-
-def test_display_convention(monkeypatch):
-    shown = []
-    handles = []
-
-    class Handle:
-        def update(self, obj, raw=False):
-            shown.append(("update", obj["text/plain"]))
-
-    def display(obj, raw=False, display_id=None):
-        shown.append(("display", obj["text/plain"]))
-        if display_id:
-            handles.append(Handle())
-            return handles[-1]
-
-    import IPython.display
-    shell = _FakeShell()
-    monkeypatch.setattr(viewer_module, "_shell", lambda: shell)
-    monkeypatch.setattr(IPython.display, "display", display)
-    p = plot(V, F)
-    assert shown == [("display", "Viewer 600x600: mesh 0 (162 vertices, 320 faces; #f2c84b)")]
-    p._ipython_display_()  # the cell's result: shown already, nothing more
-    assert len(shown) == 1
-    p.add_points(V[:2])  # same cell: the first output is refreshed in place
-    assert shown[-1] == ("update", "Viewer 600x600: mesh 0 (162 vertices, 320 faces; #f2c84b); "
-                                   "points 1 (2 points, red)")
-    shell.execution_count = 8  # a later cell showing p again
-    p._ipython_display_()
-    assert shown[-1][0] == "display"
-    p.update_object(0, vertices=V * 2)  # data updates leave the stored text alone
-    assert shown[-1][0] == "display"
 
 
 def test_works_in_a_plain_script_without_a_kernel():

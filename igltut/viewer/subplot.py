@@ -189,15 +189,18 @@ class Subplot(_Displayed):
         """The cells' scenes in row-major order (None for an empty cell)."""
         return [c.scene if c is not None else None for c in self.cells]
 
+    def _export(self):
+        return self.scenes(), self.shape, self.link
+
     def save(self, path):
         """Write the grid as one self-contained offline HTML file (see igltut.viewer.html)."""
         from . import html
-        return html.save(path, self.scenes(), grid=self.shape)
+        return html.save(path, self.scenes(), grid=self.shape, link_cameras=self.link)
 
     def screenshot(self, path):
         """Write a PNG of the grid (headless Chromium; see igltut.viewer.html)."""
         from . import html
-        return html.screenshot(path, self.scenes(), grid=self.shape)
+        return html.screenshot(path, self.scenes(), grid=self.shape, link_cameras=self.link)
 
 
 # keep COLORBAR_WIDTH importable from here for layout code that sizes cells

@@ -1,19 +1,22 @@
 """The Viewer: a scene model drawn by the pythreejs backend, with meshplot's methods.
 
-Display convention (notebooks checked by nbval)
------------------------------------------------
-- ``plot(...)`` and the first ``subplot(...)`` display the view at once (as
-  meshplot does) and return the Viewer / Subplot. The displayed output holds
-  the widget view and a ``text/plain`` summary (``Viewer.summary()``).
-- The returned object's own display is a no-op in the cell that already
-  showed it, so ``plot(v, f)`` as the last line of a cell shows ONE view and
-  ONE summary, exactly like ``p = plot(v, f)``. Shown in a later cell (``p``
-  or ``display(p)``) it displays again: another view of the same widgets.
-- Structural changes (``add_*``, ``remove_object``, ``reset``, later
-  ``subplot(..., data=d)`` calls) refresh that first output in place, so the
-  stored ``text/plain`` always lists everything the view shows. Data updates
-  (``update_object``, e.g. from an ``interact`` slider) patch the widgets only
-  and leave the stored text alone (they change no structure).
+Display convention (like matplotlib's inline figures)
+-----------------------------------------------------
+- ``plot(...)`` and the first ``subplot(...)`` of a cell show their view
+  when the cell has finished running, with everything added to it by then:
+  ``p = plot(v, f); p.add_lines(...)`` shows one view with its lines. A view
+  shown explicitly (``p`` as the cell's last line, or ``display(p)``) is
+  shown at that point instead, and not a second time at the end of the cell.
+- The output carries the widget view, a deterministic ``text/plain``
+  summary (:meth:`Viewer.summary`: objects, sizes, colour ranges), which is
+  what nbval compares, and, depending on :mod:`igltut.viewer.config`, a
+  self-contained ``text/html`` fallback for front ends without the widget
+  extension.
+- A stored output is never rewritten afterwards: what later cells change
+  (``update_object``, ``add_*``) reaches the live widget, not the text of the
+  earlier output. (nbval cannot replay display updates, so a summary that
+  changed in place could never be checked.) Shown again in a later cell, a
+  view displays again: another view of the same widgets.
 - Outside IPython (a plain script, the tests) nothing is displayed; the view
   is built all the same, and ``repr(viewer)`` is the summary.
 """
@@ -41,16 +44,53 @@ def _merge(shading, options):
     return merged
 
 
+_cell = [0]          # serial number of the cell being run (IPython's pre_execute)
+_pending = []        # views to show when the current cell ends, in creation order
+_hooked = []         # the shells whose events call _cell_started / _cell_finished
+
+
+def _cell_started():
+    _cell[0] += 1
+
+
+def _cell_finished():
+    while _pending:
+        view = _pending.pop(0)
+        if view._shown_in != _cell[0]:
+            view._display_now()
+
+
+def _hook(ip):
+    if ip not in _hooked:
+        ip.events.register("pre_execute", _cell_started)
+        ip.events.register("post_execute", _cell_finished)
+        _hooked.append(ip)
+        _cell[0] += 1  # the cell running now is a new one
+
+
+def _show_widget(widget):
+    from IPython.display import display
+    if _shell() is not None:
+        display(widget)
+
+
 class _Displayed:
     """Shared display logic (see the module docstring)."""
 
-    _handle = None
-    _shown_in = None
+    _shown_in = None     # the cell whose output shows this view, if any
+
+    def _export(self):
+        """(scenes, grid, link_cameras) for :mod:`igltut.viewer.html`."""
+        raise NotImplementedError
 
     def _bundle(self):
-        return {"text/plain": self.summary(),
-                "application/vnd.jupyter.widget-view+json": {
-                    "version_major": 2, "version_minor": 0, "model_id": self.widget.model_id}}
+        from . import html
+        bundle = {"text/plain": self.summary(),
+                  "application/vnd.jupyter.widget-view+json": {
+                      "version_major": 2, "version_minor": 0, "model_id": self.widget.model_id}}
+        scenes, grid, link = self._export()
+        bundle.update(html.mimebundle(scenes, grid=grid, link_cameras=link))
+        return bundle
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         return self._bundle()
@@ -60,31 +100,37 @@ class _Displayed:
 
     def _ipython_display_(self):
         ip = _shell()
-        if ip is not None and self._handle is not None and self._shown_in == ip.execution_count:
-            return  # plot() already showed it in this cell
+        if ip is not None:
+            _hook(ip)
+            if self._shown_in == _cell[0]:
+                return  # already shown in this cell
+        self._display_now()
+
+    def _display_now(self):
         from IPython.display import display
         display(self._bundle(), raw=True)
+        self._shown_in = _cell[0]
+        if self in _pending:
+            _pending.remove(self)
 
     def show(self):
-        """Display the view now (what plot() does); return the display handle, or None outside IPython."""
+        """Show the view in this cell's output once the cell has finished (what plot() does).
+
+        Outside IPython this does nothing.
+        """
         ip = _shell()
         if ip is None:
-            return None
-        from IPython.display import display
-        self._handle = display(self._bundle(), raw=True, display_id=True)
-        self._shown_in = ip.execution_count
-        return self._handle
+            return
+        _hook(ip)
+        if self._shown_in != _cell[0] and self not in _pending:
+            _pending.append(self)
 
     def _fresh(self):
         """True until the cell that showed the view has finished (the user cannot have turned it yet)."""
-        if self._handle is None:
-            return True
-        ip = _shell()
-        return ip is not None and self._shown_in == ip.execution_count
+        return self._shown_in is None or self._shown_in == _cell[0]
 
     def _refresh_display(self):
-        if self._handle is not None:
-            self._handle.update(self._bundle(), raw=True)
+        """Stored outputs are never rewritten (see the module docstring)."""
 
 
 class Viewer(_Displayed):
@@ -111,6 +157,8 @@ class Viewer(_Displayed):
         self._built = None          # the SceneView, built on first use of .widget
         self._camera_fixed = False  # set_camera() called: adding objects keeps the camera
         self._on_structure = []     # callbacks after add/remove/reset (the subplot grid listens)
+        self._players = []          # frame players shown below the view (add_animation)
+        self._box = None
 
     @property
     def _view(self):
@@ -121,7 +169,13 @@ class Viewer(_Displayed):
 
     @property
     def widget(self):
-        return self._view.widget
+        """The ipywidgets container: renderer and colorbar, with any frame players below."""
+        if not self._players:
+            return self._view.widget
+        if self._box is None or self._box.children[1:] != tuple(self._players):
+            import ipywidgets
+            self._box = ipywidgets.VBox([self._view.widget, *self._players])
+        return self._box
 
     @property
     def renderer(self):
@@ -219,11 +273,50 @@ class Viewer(_Displayed):
         self._structure_changed()
 
     def add_animation(self, vertices=None, colors=None, oid=0):
-        """Frames for object ``oid``, switched by a slider in the browser (not implemented yet)."""
-        raise NotImplementedError(
-            "add_animation: the in-browser frame slider is not implemented in the widget yet "
-            "(the scene model supports it: viewer.scene.add_animation); use interact with "
-            "update_object meanwhile")
+        """Precomputed frames for object ``oid``, switched in the browser by a slider and a play button.
+
+        Parameters
+        ----------
+        vertices : list of (n, 3) float arrays, one per frame, or None
+        colors : list of colour arguments (as ``c=``), one per frame, or None.
+            Scalar frames share one colour range (``normalize``, else the min
+            and max over all frames), so the colorbar holds for every frame.
+        oid : the object to animate (default 0, the first mesh)
+
+        All frames travel to the browser once, as raw bytes (float32
+        positions, one byte per scalar); moving the slider then needs no
+        kernel, so it also works in a notebook reopened later and in the
+        exported HTML. The object shows frame 0. Returns the player widget
+        (``.slider``, ``.play``); shown below the view, or in the current
+        cell's output when the view was shown in an earlier cell.
+        """
+        from dataclasses import replace
+        from .animation import frame_player
+        from .widget import _line_arrays, _mesh_arrays, _point_arrays
+
+        anim = self.scene.add_animation(vertices=vertices, colors=colors, oid=oid)
+        oid = int(oid)
+        obj = self.scene.objects[oid]
+        view = self._view
+        view.update(oid, {"vertices", "colors"})     # the object now shows frame 0
+        drawn = view.drawn[oid]
+        arrays_of = {"mesh": _mesh_arrays, "lines": _line_arrays, "points": _point_arrays}[obj.kind]
+        names = (["position"] if anim.vertices is not None else []) + \
+            ([n for n in ("uv", "color") if n in drawn.attrs] if anim.colors is not None else [])
+        frames = {drawn.attrs[n]: [] for n in names}
+        for k in range(anim.frames):
+            frame_obj = replace(obj, **({"vertices": anim.vertices[k]} if anim.vertices else {}),
+                                **({"color": anim.colors[k]} if anim.colors else {}))
+            arrays = arrays_of(frame_obj)
+            for n in names:
+                frames[drawn.attrs[n]].append(arrays[n])
+        geometry = drawn.geometry if anim.vertices is not None and obj.kind == "mesh" else None
+        player = frame_player(frames, geometry=geometry, description="frame")
+        if self._shown_in is not None and not self._fresh():
+            _show_widget(player)   # the view is in an earlier cell's output
+        else:
+            self._players.append(player)
+        return player
 
     # -- camera --------------------------------------------------------------------
     def set_camera(self, position=None, target=None, up=None):
@@ -251,12 +344,17 @@ class Viewer(_Displayed):
         return self._view.camera_state()
 
     # -- output ---------------------------------------------------------------------
+    def _export(self):
+        return [self.scene], (1, 1), False
+
     def save(self, path):
         """Write the view as one self-contained offline HTML file (see igltut.viewer.html)."""
         from . import html
-        return html.save(path, [self.scene], grid=(1, 1))
+        scenes, grid, link = self._export()
+        return html.save(path, scenes, grid=grid, link_cameras=link)
 
     def screenshot(self, path):
         """Write a PNG of the view (headless Chromium; see igltut.viewer.html)."""
         from . import html
-        return html.screenshot(path, [self.scene], grid=(1, 1))
+        scenes, grid, link = self._export()
+        return html.screenshot(path, scenes, grid=grid, link_cameras=link)
