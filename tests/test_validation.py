@@ -128,11 +128,12 @@ VALID = {
 }
 
 
-def run_cases(cases, tmp_path):
+def run_cases(cases, tmp_path, timeout=60):
     """Run ``{name: code}`` in as few child processes as possible; return ``{name: result dict}``.
 
     A child prints a JSON line before and after each case. If it dies, the case
-    it started last is reported as a crash and a new child runs the rest.
+    it started last is reported as a crash (its return code, or "timeout" if
+    the batch ran longer than ``timeout`` seconds) and a new child runs the rest.
     """
     results = {}
     todo = list(cases)
@@ -151,10 +152,15 @@ def run_cases(cases, tmp_path):
     script = SETUP.format(root=str(ROOT), tests=str(ROOT / "tests")) + child
     while todo:
         payload = json.dumps([(name, cases[name]) for name in todo])
-        p = subprocess.run([sys.executable, "-c", script], input=payload, capture_output=True,
-                           text=True, cwd=tmp_path, timeout=120)
+        try:
+            p = subprocess.run([sys.executable, "-c", script], input=payload, capture_output=True,
+                               text=True, cwd=tmp_path, timeout=timeout)
+            stdout, stderr, returncode = p.stdout, p.stderr, p.returncode
+        except subprocess.TimeoutExpired as e:  # the child was killed: a case never returned
+            stdout = (e.stdout or b"").decode() if isinstance(e.stdout, bytes) else (e.stdout or "")
+            stderr, returncode = f"no result after {timeout} s (killed)", "timeout"
         started = None
-        for line in p.stdout.splitlines():
+        for line in stdout.splitlines():
             if not line.startswith("{"):
                 results.setdefault("_stdout", []).append(line)
                 continue
@@ -164,10 +170,10 @@ def run_cases(cases, tmp_path):
             else:
                 results[record["name"]] = record
                 started = None
-        if p.returncode != 0:
+        if returncode != 0:
             if started is None:  # died in the set-up
-                raise RuntimeError(f"child failed before any case (rc={p.returncode}): {p.stderr[-2000:]}")
-            results[started] = {"crash": p.returncode, "stderr": p.stderr[-2000:]}
+                raise RuntimeError(f"child failed before any case (rc={returncode}): {stderr[-2000:]}")
+            results[started] = {"crash": returncode, "stderr": stderr[-2000:]}
         todo = [name for name in todo if name not in results]
     return results
 
@@ -197,13 +203,59 @@ def test_unusual_but_valid_input_works(name, tmp_path):
     assert p.stdout.strip().splitlines()[-1] == expected
 
 
-def test_the_runner_attributes_a_crash_to_its_case(tmp_path):
+def test_the_runner_attributes_a_crash_or_a_hang_to_its_case(tmp_path):
     crash = "import os, signal; os.kill(os.getpid(), signal.SIGSEGV)"
-    results = run_cases({"fine before": "1 / 0", "crashes": crash, "fine after": "int('x')"}, tmp_path)
+    hang = "import time; time.sleep(60)"
+    cases = {"fine before": "1 / 0", "crashes": crash, "hangs": hang, "fine after": "int('x')"}
+    results = run_cases(cases, tmp_path, timeout=5)
     assert results["fine before"]["raised"] == "ZeroDivisionError"
-    assert results["crashes"]["crash"] != 0
+    assert results["crashes"]["crash"] == -11
+    assert results["hangs"]["crash"] == "timeout"
     assert results["fine after"]["raised"] == "ValueError"
 
 
 def test_there_are_enough_hostile_cases():
     assert len(CASES) >= 30
+
+
+FUZZ = """
+rng = np.random.default_rng({seed})
+if {seed} % 2:  # random triangles over random points, sometimes flat, sometimes with a duplicated point
+    nv = int(rng.integers(3, 12))
+    Vr = rng.standard_normal((nv, 3))
+    if rng.random() < 0.3: Vr[:, 2] = 0
+    if rng.random() < 0.3: Vr[1] = Vr[0]
+    Fr = np.array([rng.choice(nv, 3, replace=False) for _ in range(int(rng.integers(1, 20)))])
+else:  # a good mesh, damaged
+    Vr, Fr = [_meshes.icosphere(1), _meshes.grid(4, 4), _meshes.torus(8, 5), _meshes.obtuse_strip()][({seed} // 2) % 4]
+    k = rng.integers(0, 4)
+    if k == 0:
+        i, j = rng.choice(len(Vr), 2, replace=False); Vr[i] = Vr[j]
+    elif k == 1:
+        Fr = Fr[rng.random(len(Fr)) > 0.3]
+    elif k == 2:
+        flip = rng.random(len(Fr)) < 0.3; Fr[flip] = Fr[flip][:, ::-1]
+    else:
+        Fr = np.vstack([Fr, [rng.choice(len(Vr), 3, replace=False) for _ in range(3)]])
+    if rng.random() < 0.3: Vr[:, 2] = 0
+calls = [lambda: op.principal_curvature(Vr, Fr), lambda: op.exact_geodesic(Vr, Fr, [int(Fr[0, 0])]),
+         lambda: op.mean_curvature_flow(Vr, Fr, 2, 1e-2), lambda: op.mean_curvature(Vr, Fr),
+         lambda: op.laplacian_from_gradient(Vr, Fr), lambda: op.gaussian_curvature(Vr, Fr)]
+for call in calls:
+    try:
+        call()
+    except (ValueError, TypeError) as e:  # a clear refusal is fine; anything else, or a crash, is not
+        pass
+"""
+
+
+@pytest.mark.slow
+def test_random_and_damaged_meshes_never_crash(tmp_path):
+    """Fuzzing libigl 2.6.3 through igltut: 240 random or damaged meshes through six operators."""
+    cases = {f"seed {seed}": FUZZ.format(seed=seed) for seed in range(240)}
+    results = run_cases(cases, tmp_path)
+    crashed = {k: r["crash"] for k, r in results.items() if "crash" in r}
+    raised = {k: f"{r['raised']}: {r['message']}" for k, r in results.items()
+              if not k.startswith("_") and "crash" not in r and r["raised"]}
+    assert not crashed, f"child process died: {crashed}"
+    assert not raised, f"unexpected exceptions: {raised}"
