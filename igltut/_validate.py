@@ -229,3 +229,52 @@ def matrix(A, name):
             or a.dtype == np.bool_):
         raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
     return np.asarray(a, dtype=np.float64)
+
+
+# -- fast variants for the viewer: the same checks and errors, fewer passes over big arrays
+_CHUNK = 1 << 18  # elements per block: the check and the copy of a block share the cache
+
+
+def vertices_float32(V, name="V", dims=(3,)):
+    """:func:`vertices`, returning float32 (n, d) C-contiguous for the viewer, in fewer passes.
+
+    A float32 or float64 array is cast once; its finiteness is checked with one
+    sum over the float32 copy (NaN and inf propagate; only a sum that overflows
+    from huge finite values needs the element-wise test). Values beyond
+    float32's range (|x| > 3.4e38) are rejected. Anything else, and every
+    error, goes through :func:`vertices` for its precise message.
+    """
+    with np.errstate(over="ignore", invalid="ignore"):
+        if isinstance(V, np.ndarray) and V.ndim == 2 and V.shape[1] in dims and V.shape[0] \
+                and V.dtype in (np.float64, np.float32):
+            out = V.astype(np.float32)
+            # the cast keeps NaN and inf and turns too large finite values into inf
+            if np.isfinite(np.add.reduce(out.reshape(-1))) or np.isfinite(out).all():
+                return out
+        a = vertices(V, name, dims)
+        out = a.astype(np.float32)
+    if not np.isfinite(out).all():
+        raise ValueError(f"{name} has coordinates too large for float32 (|x| > 3.4e38)")
+    return out
+
+
+def faces_uint32(F, n_vertices, name="F", columns=3):
+    """:func:`faces`, returning uint32 (m, columns) C-contiguous for the viewer, in one pass.
+
+    For an integer array, viewing it as unsigned makes every negative index
+    huge, so one maximum checks both ends of the range; it is taken block by
+    block together with the cast, while the block is in cache. Anything else,
+    and every error, goes through :func:`faces` for its precise message.
+    """
+    if isinstance(F, np.ndarray) and F.ndim == 2 and F.shape[1] == columns and F.shape[0] \
+            and F.dtype.kind in "iu" and 0 < n_vertices <= 2 ** 32:
+        a = np.ascontiguousarray(F).reshape(-1)
+        u = a.view(np.dtype(f"u{a.dtype.itemsize}"))
+        out = np.empty(a.shape, dtype=np.uint32)
+        top = 0
+        for s in range(0, a.size, _CHUNK):
+            top = max(top, int(u[s:s + _CHUNK].max()))
+            np.copyto(out[s:s + _CHUNK], a[s:s + _CHUNK], casting="unsafe")
+        if top < n_vertices:
+            return out.reshape(F.shape)
+    return faces(F, n_vertices, name, columns).astype(np.uint32)

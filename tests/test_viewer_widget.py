@@ -140,12 +140,12 @@ def test_colour_update_ships_one_byte_per_vertex_and_the_colorbar_follows():
     V6, F6 = icosphere(5)  # 10242 vertices
     n = len(V6)
     p = plot(V6, F6, V6[:, 0])
-    assert "&#8211; -1</div>" in p._view.colorbar_ticks.value
+    assert ">-1</i>" in p._view.colorbar_ticks.value
     with bench.recorded_messages() as log:
         p.update_object(colors=V6[:, 1] ** 2 * 5)
     assert sum(entry[2] for entry in log) == n  # one byte per vertex
     assert sum(entry[0] for entry in log) <= 1.04 * n  # with the JSON and the colorbar's ticks
-    assert "&#8211; 4.5</div>" in p._view.colorbar_ticks.value  # new range in the tick labels
+    assert ">4.5</i>" in p._view.colorbar_ticks.value  # new range in the tick labels
     assert p.scene.get(0).color.vmax == pytest.approx(5.0)
     with bench.recorded_messages() as log:  # the same codes again: nothing travels
         p.update_object(colors=V6[:, 1] ** 2 * 5)
@@ -296,13 +296,33 @@ def test_subplot_empty_cells_and_linked_cameras():
     d = subplot(V, F, s=[2, 2, 3], link=True)
     assert d.summary().splitlines()[:2] == ["Subplot 2x2 (linked cameras):", "  [0] empty"]
     subplot(V * 3, F, s=[2, 2, 0], data=d)
-    assert len(d._links) == 4  # position, quaternion, up, target
-    pairs = {(l.source[1], l.target[1]) for l in d._links}
-    assert pairs == {("position", "position"), ("quaternion", "quaternion"), ("up", "up"),
-                     ("target", "target")}
     # linked views start from one camera framing the union of the cells
     assert d[0]._view.camera.position == d[3]._view.camera.position
     assert d[0]._view.camera.position[2] > 3 * 2
+    # one camera and one set of controls for every cell (the browser moves one three.js camera)
+    a, b = d[0]._view, d[3]._view
+    assert a.camera is b.camera and a.controls is b.controls
+    assert a.renderer.camera is b.renderer.camera and a.renderer.controls == b.renderer.controls
+    # the camera is in no scene; each cell has its own head light, following the camera's position
+    for view in (a, b):
+        assert view.camera not in view.three_scene.children and view.light in view.three_scene.children
+        (link,) = view.links
+        assert (link.source, link.target) == ((view.camera, "position"), (view.light, "position"))
+        assert view.light.position == view.camera.position
+    # get_camera / set_camera act on the one camera
+    d[3].set_camera(position=(0, 0, 20), target=(0, 0, 0))
+    assert d[0].get_camera()[0] == (0.0, 0.0, 20.0) and a.light.position == (0.0, 0.0, 20.0)
+    with pytest.raises(ValueError, match="same width:height ratio"):
+        subplot(V, F, s=[2, 2, 1], data=d, width=400, height=300)
+    d2 = subplot(V, F, s=[1, 2, 0], link=True, width=200, height=150)
+    subplot(V, F, s=[1, 2, 1], data=d2, width=400, height=300)  # same ratio: fine
+    assert d2[1]._view.renderer.width == 400 and d2[0]._view.camera.aspect == pytest.approx(4 / 3)
+    # unlinked cells keep their own camera (with the head light as its child)
+    d3 = subplot(V, F, s=[1, 2, 0])
+    subplot(V, F, s=[1, 2, 1], data=d3)
+    assert d3[0]._view.camera is not d3[1]._view.camera
+    assert d3[0]._view.camera.children == (d3[0]._view.light,)
+    assert d3[0]._view.light.shadow.camera is d3[0]._view.camera
 
 
 def test_save_and_screenshot_delegate_to_the_html_backend(monkeypatch):

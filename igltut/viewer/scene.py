@@ -117,19 +117,9 @@ def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0)):
 
 def _positions(V, name):
     """Validated (k, 2|3) points as float32 (k, 3); 2-D input gets z = 0."""
-    if isinstance(V, np.ndarray) and V.ndim == 2 and V.shape[1] == 3 and len(V) \
-            and V.dtype in (np.float64, np.float32):
-        # fast path (no float64 temporaries): cast, then check finiteness on the copy;
-        # anything odd goes through the shared validator for its precise message
-        out = V.astype(np.float32)
-        if np.isfinite(out.reshape(-1)).all():
-            return out
-    V = _validate.vertices(V, name, dims=(2, 3))
-    if V.shape[1] == 2:
-        V = np.column_stack([V, np.zeros(len(V))])
-    out = V.astype(np.float32)
-    if not np.isfinite(out).all():
-        raise ValueError(f"{name} has coordinates too large for float32 (|x| > 3.4e38)")
+    out = _validate.vertices_float32(V, name, dims=(2, 3))
+    if out.shape[1] == 2:
+        out = np.column_stack([out, np.zeros(len(out), dtype=np.float32)])
     return out
 
 
@@ -147,12 +137,27 @@ def box(V):
     hit = _BOX_CACHE.get(id(V))
     if hit is not None and hit[0]() is V:
         return hit[1], hit[2]
-    lo = np.array([V[:, i].min() for i in range(V.shape[1])], dtype=float)
-    hi = np.array([V[:, i].max() for i in range(V.shape[1])], dtype=float)
+    lo, hi = _box(V)
     for key in [k for k, h in _BOX_CACHE.items() if h[0]() is None]:
         del _BOX_CACHE[key]
     _BOX_CACHE[id(V)] = (weakref.ref(V), lo, hi)
     return lo, hi
+
+
+def _box(V, rows=1024):
+    """Column minima and maxima of (k, d) V: the bulk as (k / rows, rows * d) blocks
+    reduced along axis 0 (contiguous, vectorised), then the rows and the rest."""
+    d = V.shape[1]
+    bulk = len(V) // rows * rows
+    parts_lo, parts_hi = [], []
+    if bulk:
+        a = np.ascontiguousarray(V[:bulk]).reshape(-1, rows * d)
+        parts_lo.append(np.minimum.reduce(a, axis=0).reshape(rows, d).min(axis=0))
+        parts_hi.append(np.maximum.reduce(a, axis=0).reshape(rows, d).max(axis=0))
+    if bulk < len(V):
+        parts_lo.append(V[bulk:].min(axis=0))
+        parts_hi.append(V[bulk:].max(axis=0))
+    return (np.min(parts_lo, axis=0).astype(float), np.max(parts_hi, axis=0).astype(float))
 
 
 def _interleave(beginning, ending):
@@ -192,7 +197,7 @@ class Scene:
         """Add a triangle mesh; return its integer id. See :func:`colors.resolve` for ``c``."""
         style = opts.resolve(opts.MESH, shading, options)
         V = _positions(v, "v")
-        F = _validate.faces(f, len(V), "f").astype(np.uint32)
+        F = _validate.faces_uint32(f, len(V), "f")
         normals = None if n is None else _validate.vertices(n, "n").astype(np.float32)
         if normals is not None:
             _check_same_count(normals, V, "n")
@@ -211,7 +216,7 @@ class Scene:
     def add_edges(self, vertices, edges, c=None, shading=None, **options):
         """Add the edges ``edges`` (k, 2) between rows of ``vertices`` (n, 3); return the id."""
         V = _positions(vertices, "vertices")
-        S = _validate.faces(edges, len(V), "edges", columns=2).astype(np.uint32)
+        S = _validate.faces_uint32(edges, len(V), "edges", columns=2)
         return self._add_lines(V, S, c, shading, options)
 
     def _add_lines(self, V, S, c, shading, options):
@@ -263,7 +268,7 @@ class Scene:
             if obj.kind == "points":
                 raise ValueError("faces= does not apply to points")
             cols = 3 if obj.kind == "mesh" else 2
-            F = _validate.faces(faces, len(V), "faces", columns=cols).astype(np.uint32)
+            F = _validate.faces_uint32(faces, len(V), "faces", columns=cols)
         else:
             F = obj.faces if obj.kind == "mesh" else getattr(obj, "segments", None)
         counts = self._counts(obj.kind, V, F)

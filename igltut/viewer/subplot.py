@@ -12,7 +12,7 @@ from ipywidgets import interact  # noqa: F401  (re-exported, as meshplot does)
 
 from . import options as opts
 from .viewer import Viewer, _Displayed, _merge
-from .widget import COLORBAR_WIDTH, link_cameras
+from .widget import COLORBAR_WIDTH, SceneView, SharedCamera
 
 #: default cell size of a subplot grid (a 1 x 4 strip fits a notebook's width)
 CELL_SIZE = 300
@@ -100,9 +100,7 @@ class Subplot(_Displayed):
         self.shape = (int(rows), int(cols))
         self.link = bool(link)
         self.cells = [None] * (rows * cols)
-        self._links = []
-        self._link_root = None
-        self._linked = []
+        self._shared = None  # the SharedCamera of a linked grid, made with its first view
         self._placeholders = [widgets.Box(layout=widgets.Layout(width=f"{CELL_SIZE}px",
                                                                  height=f"{CELL_SIZE}px"))
                               for _ in self.cells]
@@ -131,31 +129,45 @@ class Subplot(_Displayed):
             view = {k: v for k, v in (options or {}).items() if opts.VIEW in opts.OPTIONS[k].scopes}
             view.setdefault("width", CELL_SIZE)
             view.setdefault("height", CELL_SIZE)
+            if self.link:
+                self._check_aspect(index, view["width"], view["height"])
             cell = Viewer(settings=view)
             cell._on_structure.append(self._cell_changed)
             self.cells[index] = cell
         return self.cells[index]
 
+    def _check_aspect(self, index, width, height):
+        """Linked cells share one camera, hence one aspect ratio: a cell of another raises."""
+        for i, c in enumerate(self.cells):
+            if c is not None and i != index:
+                w, h = c.scene.options["width"], c.scene.options["height"]
+                if w * height != h * width:
+                    raise ValueError(
+                        f"linked cameras share one camera, so every cell needs the same width:height "
+                        f"ratio: cell {index} would be {width}x{height}, cell {i} is {w}x{h} "
+                        "(pass the same width/height, or link=False)")
+                return
+
     def _place(self, index):
         """Put cell ``index``'s widgets in the grid (built now, with the camera framing its objects)."""
         if self.link:
             self._frame_linked()
+            self._build_linked()
         self._relayout()
-        if self.link:
-            self._link_cell(self.cells[index])
         self._refresh_display()
+
+    def _build_linked(self):
+        """Build unbuilt cells on the grid's one camera and controls (made from the first cell's)."""
+        for c in self.cells:
+            if c is not None and c._built is None:
+                if self._shared is None:
+                    o = c.scene.options
+                    self._shared = SharedCamera(c.scene.view_camera(), o["width"], o["height"])
+                c._built = SceneView(c.scene, shared=self._shared)
 
     def _relayout(self):
         self.widget.children = [c.widget if c is not None else p
                                 for c, p in zip(self.cells, self._placeholders)]
-
-    def _link_cell(self, cell):
-        """Link a newly placed cell's camera with the first placed cell's (links are never redone)."""
-        if self._link_root is None:
-            self._link_root = cell
-        elif cell is not self._link_root and cell not in self._linked:
-            self._links += link_cameras([self._link_root._view, cell._view])
-            self._linked.append(cell)
 
     def _cell_changed(self, cell):
         if self.link and self._fresh():

@@ -31,6 +31,8 @@ import pythreejs as three
 
 from . import colors as _colors
 
+_HTMLStyle = type(widgets.HTML().style)  # ipywidgets 8: HTMLStyle (not exported at top level)
+
 #: Light set-up: a head light that travels with the camera, plus ambient light.
 AMBIENT = 0.55
 HEADLIGHT = 0.5
@@ -236,6 +238,7 @@ def _points(obj, size):
 
 # -- colorbar ---------------------------------------------------------------------
 _TICK_CLASS = "igltut-cbt"
+BAR_WIDTH = 22  # the gradient column (with a 4 px gap before it); the tick labels take the rest
 
 
 def _bar_height(height):
@@ -246,7 +249,8 @@ def colorbar_html(spec, height):
     """The static part of the colorbar: a CSS gradient of the LUT, the colormap name, a NaN swatch.
 
     It changes only with the colormap (or when NaN appears), so a colour
-    update ships only :func:`colorbar_ticks_html`.
+    update ships only :func:`colorbar_ticks_html`. Its ``<style>`` also
+    places the tick labels (rules per view height), so they stay short.
     """
     if spec is None:
         return ""
@@ -255,6 +259,7 @@ def colorbar_html(spec, height):
         f"#{r:02x}{g:02x}{b:02x} {100 * i / 16:.4g}%"
         for i, (r, g, b, _a) in enumerate(table[np.linspace(0, _colors.LEVELS - 1, 17).round().astype(int)]))
     bar = _bar_height(height)
+    pad = (height - bar) // 2
     nan = ""
     if np.any(spec.codes == _colors.NAN_CODE):
         r, g, b = table[_colors.NAN_CODE, :3]
@@ -262,65 +267,125 @@ def colorbar_html(spec, height):
                f'height:10px;background:#{r:02x}{g:02x}{b:02x}"></span> NaN</div>')
     return (
         f'<style>.{_TICK_CLASS}{{position:relative;font:11px sans-serif}}'
-        f'.{_TICK_CLASS} div{{position:absolute;left:0;transform:translateY(50%);'
-        f'white-space:nowrap}}</style>'
-        f'<div class="igltut-colorbar" style="font:11px sans-serif;padding-top:{(height - bar) // 2}px">'
+        f'.{_TICK_CLASS} i{{position:absolute;left:0;transform:translateY(50%);'
+        f'white-space:nowrap;font-style:normal}}.{_TICK_CLASS} i:before{{content:"\\2013  "}}'
+        f'.{_TICK_CLASS}{height}{{height:{bar}px;margin-top:{pad}px}}</style>'
+        f'<div class="igltut-colorbar" style="font:11px sans-serif;padding-top:{pad}px;'
+        f'width:{BAR_WIDTH}px;margin-left:4px">'
         f'<div style="width:14px;height:{bar}px;background:linear-gradient(to top, {stops})"></div>'
         f'<div style="margin-top:4px">{_html.escape(spec.colormap)}</div>{nan}</div>')
 
 
 def colorbar_ticks_html(spec, height):
-    """The tick labels beside the bar: what a change of range updates (a few hundred bytes)."""
+    """The tick labels beside the bar: what a change of range updates (about 25 bytes a tick)."""
     if spec is None:
         return ""
-    bar = _bar_height(height)
     span = spec.vmax - spec.vmin
     ticks = "".join(
-        f'<div style="bottom:{100 * (0.5 if span == 0 else (t - spec.vmin) / span):.4g}%">'
-        f'&#8211; {_colors.fmt(t)}</div>' for t in spec.ticks())
-    return (f'<div class="{_TICK_CLASS}" style="height:{bar}px;margin-top:{(height - bar) // 2}px">'
-            f'{ticks}</div>')
+        f'<i style=bottom:{100 * (0.5 if span == 0 else (t - spec.vmin) / span):.3g}%>'
+        f'{_colors.fmt(t)}</i>' for t in spec.ticks())
+    return (f'<div class="{_TICK_CLASS} {_TICK_CLASS}{height}" '
+            f'style=width:{COLORBAR_WIDTH - BAR_WIDTH - 4}px>{ticks}</div>')
+
+
+class SharedCamera:
+    """One camera and one set of orbit controls for every cell of a linked grid.
+
+    Every cell's Renderer uses these same two models, so the browser moves one
+    three.js camera and every renderer view redraws on the controls' change
+    events: turning one cell turns all, while the mouse moves, with no link
+    and no kernel. The camera is in no three.js scene (the renderer then
+    updates its matrices itself); each cell has its own head light in its
+    scene, placed at the camera by a ``jsdlink`` of the camera's position.
+    One camera has one aspect ratio: linked cells share a width:height ratio
+    (:class:`igltut.viewer.subplot.Subplot` checks it).
+    """
+
+    def __init__(self, cam, width, height):
+        self.size = (int(width), int(height))
+        self.camera = three.PerspectiveCamera(
+            position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
+            aspect=width / height, quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
+        self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
+        self.lights = []  # the cells' head lights
+        # re-aim once the target has arrived (see SceneView)
+        self.controls.exec_three_obj_method("update")
+
+    @property
+    def aspect(self):
+        return self.size[0] / self.size[1]
 
 
 # -- one view -----------------------------------------------------------------------
+class _Colorbar:
+    """The colorbar's two HTML widgets and their shared Layout (``display`` hides both)."""
+
+    def __init__(self, layout, children):
+        self.layout, self.children = layout, children
+
+
 class SceneView:
     """The widgets drawing one Scene: a Renderer (with camera, head light and orbit
-    controls) and a colorbar (HBox of the static gradient and the tick labels),
-    in one HBox (``.widget``), in a VBox under a title when the scene has one."""
+    controls) and a colorbar (the static gradient and the tick labels, two HTML
+    widgets sharing one Layout, ``.colorbar.layout``, and one style), in one HBox
+    (``.widget``), in a VBox under a title when the scene has one.
 
-    def __init__(self, scene):
+    ``shared``: a :class:`SharedCamera` of a linked grid; the view then uses
+    its camera and controls, and has its own head light in its scene.
+
+    Widgets are few (a first display builds about 20): the Renderer and the
+    HBox share one (empty) Layout, the colorbar has no box of its own, and the
+    head light's (never used) shadow reuses the view's camera.
+    """
+
+    def __init__(self, scene, shared=None):
         self.scene = scene
+        self.shared = shared
         o = scene.options
         cam = scene.view_camera()
-        # An explicit (unused) shadow: without it pythreejs's front end logs
-        # "Error setting state: t.on is not a function" for every light.
-        self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT, position=(0, 0, 0),
-                                      shadow=three.LightShadow(camera=three.PerspectiveCamera()))
-        self.camera = three.PerspectiveCamera(
-            position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
-            aspect=o["width"] / o["height"], children=(self.light,),
-            quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
-        self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
-        self.three_scene = three.Scene(
-            children=(self.camera, three.AmbientLight(color="#ffffff", intensity=AMBIENT)),
-            background=_colors.hex_color(o["background"]))
+        ambient = three.AmbientLight(color="#ffffff", intensity=AMBIENT)
+        self.links = []
+        if shared is None:
+            self.camera = three.PerspectiveCamera(
+                position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
+                aspect=o["width"] / o["height"],
+                quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
+            # An explicit (unused) shadow: without it pythreejs's front end logs
+            # "Error setting state: t.on is not a function" for every light.
+            self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT, position=(0, 0, 0),
+                                          shadow=three.LightShadow(camera=self.camera))
+            self.camera.children = (self.light,)
+            self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
+            fixed = (self.camera, ambient)
+        else:
+            self.camera, self.controls = shared.camera, shared.controls
+            self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT,
+                                          position=tuple(self.camera.position),
+                                          shadow=three.LightShadow(camera=self.camera))
+            self.links.append(widgets.jsdlink((self.camera, "position"), (self.light, "position")))
+            shared.lights.append(self.light)
+            fixed = (self.light, ambient)
+        self.three_scene = three.Scene(children=fixed, background=_colors.hex_color(o["background"]))
+        box_layout = widgets.Layout()
         self.renderer = three.Renderer(
             camera=self.camera, scene=self.three_scene, controls=[self.controls],
-            width=o["width"], height=o["height"], antialias=True)
-        self.colorbar_bar = widgets.HTML(layout=widgets.Layout(width="22px", margin="0 0 0 4px"))
-        self.colorbar_ticks = widgets.HTML(layout=widgets.Layout(width=f"{COLORBAR_WIDTH - 26}px",
-                                                                 margin="0"))
-        self.colorbar = widgets.HBox([self.colorbar_bar, self.colorbar_ticks],
-                                     layout=widgets.Layout(width=f"{COLORBAR_WIDTH}px"))
-        self.body = widgets.HBox([self.renderer, self.colorbar])
+            width=o["width"], height=o["height"], antialias=True, layout=box_layout)
+        bar_layout = widgets.Layout(margin="0", width="max-content")
+        style = _HTMLStyle()
+        self.colorbar_bar = widgets.HTML(layout=bar_layout, style=style)
+        self.colorbar_ticks = widgets.HTML(layout=bar_layout, style=style)
+        self.colorbar = _Colorbar(bar_layout, (self.colorbar_bar, self.colorbar_ticks))
+        self.body = widgets.HBox([self.renderer, self.colorbar_bar, self.colorbar_ticks],
+                                 layout=box_layout)
         if o["title"]:
-            title = widgets.HTML(f"<b>{_html.escape(o['title'])}</b>")
+            title = widgets.HTML(f"<b>{_html.escape(o['title'])}</b>", style=style)
             self.widget = widgets.VBox([title, self.body])
         else:
             self.widget = self.body
-        # pythreejs's front end builds OrbitControls with target (0, 0, 0) and aims the
-        # camera there before the model's target arrives: re-aim once it has.
-        self.controls.exec_three_obj_method("update")
+        if shared is None:
+            # pythreejs's front end builds OrbitControls with target (0, 0, 0) and aims the
+            # camera there before the model's target arrives: re-aim once it has.
+            self.controls.exec_three_obj_method("update")
         self.drawn = {}
         for oid in scene.objects:
             self._draw(oid)
@@ -397,6 +462,9 @@ class SceneView:
             self.camera.near, self.camera.far, self.camera.fov = cam.near, cam.far, cam.fov
             self.camera.quaternion = look_at_quaternion(cam.position, cam.target, cam.up)
         self.controls.target = cam.target
+        if self.shared is not None:  # the front end's link does it too; keep the kernel's copy equal
+            for light in self.shared.lights:
+                light.position = tuple(cam.position)
 
     def camera_state(self):
         """(position, target, up) as the front end last reported them."""
