@@ -322,7 +322,6 @@ def test_subplot_empty_cells_and_linked_cameras():
     subplot(V, F, s=[1, 2, 1], data=d3)
     assert d3[0]._view.camera is not d3[1]._view.camera
     assert d3[0]._view.camera.children == (d3[0]._view.light,)
-    assert d3[0]._view.light.shadow.camera is d3[0]._view.camera
 
 
 def test_save_and_screenshot_delegate_to_the_html_backend(monkeypatch):

@@ -334,8 +334,8 @@ class SceneView:
     its camera and controls, and has its own head light in its scene.
 
     Widgets are few (a first display builds about 20): the Renderer and the
-    HBox share one (empty) Layout, the colorbar has no box of its own, and the
-    head light's (never used) shadow reuses the view's camera.
+    HBox share one (empty) Layout and the colorbar has no box of its own; in a
+    linked grid the head light's (never used) shadow reuses the shared camera.
     """
 
     def __init__(self, scene, shared=None):
@@ -352,8 +352,10 @@ class SceneView:
                 quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
             # An explicit (unused) shadow: without it pythreejs's front end logs
             # "Error setting state: t.on is not a function" for every light.
+            # (its own shadow camera: the view's camera would make a cycle camera -> light ->
+            # shadow -> camera, which overflows the front end's stack)
             self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT, position=(0, 0, 0),
-                                          shadow=three.LightShadow(camera=self.camera))
+                                          shadow=three.LightShadow(camera=three.PerspectiveCamera()))
             self.camera.children = (self.light,)
             self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
             fixed = (self.camera, ambient)
