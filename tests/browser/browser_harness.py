@@ -48,6 +48,11 @@ JUPYTER_NOISE = (
     r"Failed to restore the file browser",
     r"Unsatisfied version .* of shared singleton module",
 )
+# (message, url) pairs: Notebook 7.6.6 references MathJax fonts it does not ship
+# (the server answers 403 "not in root static directory").
+JUPYTER_NOISE_URLS = (
+    (r"status of 403", r"/static/notebook/[0-9a-f]+\.woff2?$"),
+)
 
 
 def free_port() -> int:
@@ -460,9 +465,46 @@ class View:
         from PIL import Image
 
         self.locator.scroll_into_view_if_needed()
-        png = self.surface.screenshot()
+        # A page screenshot clipped to the canvas (or frozen <img>) box, not an
+        # element screenshot of the child: pythreejs swaps the canvas for an <img>
+        # (and back) when its pool of 8 WebGL contexts changes hands, which would
+        # detach the child in the middle of an element screenshot; and the view's
+        # own div is as wide as the output area in Notebook 7.
+        box = self.locator.evaluate("""(el) => {
+            const s = el.querySelector('canvas, img') || el;
+            const r = s.getBoundingClientRect();
+            return {x: r.x, y: r.y, width: r.width, height: r.height};
+        }""")
+        x0, y0 = round(box["x"]), round(box["y"])
+        clip = {"x": x0, "y": y0, "width": round(box["x"] + box["width"]) - x0,
+                "height": round(box["y"] + box["height"]) - y0}
+        png = self.run.page.screenshot(clip=clip)
         img = Image.open(BytesIO(png)).convert("RGB")
         self.run.save_image(img, name or f"view{self.index}")
+        return img
+
+
+    def wait_changed(self, before, timeout: float = 15.0, min_fraction: float = 0.005,
+                     name: str | None = None):
+        """Screenshot until the picture differs from ``before`` (then once more after
+        it settles); return the last image (unchanged if ``timeout`` ran out)."""
+        from browser_pixels import changed_fraction
+
+        name = name or f"view{self.index}-after"
+        deadline = time.monotonic() + timeout
+        while True:
+            img = self.screenshot(name)
+            if changed_fraction(before, img) >= min_fraction:
+                break
+            if time.monotonic() > deadline:
+                return img
+            time.sleep(0.2)
+        for _ in range(20):  # settle: two equal frames in a row
+            time.sleep(0.2)
+            again = self.screenshot(name)
+            if changed_fraction(img, again) == 0:
+                return again
+            img = again
         return img
 
 
@@ -524,7 +566,18 @@ class NotebookRun:
             return "pythreejs"
         if any(re.search(p, m.get("text", "")) for p in JUPYTER_NOISE):
             return "jupyter"
+        if any(re.search(t, m.get("text", "")) and re.search(u, m.get("url", ""))
+               for t, u in JUPYTER_NOISE_URLS):
+            return "jupyter"
         return "other"
+
+    @property
+    def renderer_views_created(self) -> int:
+        """How many pythreejs renderer views the page created (each logs
+        "TV(<id>): unfreeze" at its first render; console.debug is captured)."""
+        ids = {m["text"].split(")")[0] for m in self.console
+               if m["type"] == "debug" and re.match(r"TV\(\d+\): unfreeze", m["text"])}
+        return len(ids)
 
     def _errors_of(self, kind: str) -> list:
         return [m for m in self.console_errors + self.page_errors if self.classify(m) == kind]
@@ -589,6 +642,40 @@ class NotebookRun:
             const r = s.getBoundingClientRect();
             return {x: r.x, y: r.y, width: r.width, height: r.height};
         })""", [v.index for v in views])
+
+    def cell(self, index: int):
+        """Locator of cell ``index`` (its input and outputs)."""
+        return self.page.locator(".jp-Notebook .jp-Cell").nth(index)
+
+    def move_slider(self, cell: int, presses: int = 1, key: str = "ArrowRight", nth: int = 0) -> str:
+        """Move the ``nth`` ipywidgets slider of ``cell`` with the keyboard, wait for the
+        kernel to handle it; return the slider's readout."""
+        slider = self.cell(cell).locator(".widget-slider").nth(nth)
+        handle = slider.locator(".noUi-handle").first
+        readout = slider.locator(".widget-readout").first
+        handle.scroll_into_view_if_needed()
+        start = readout.inner_text().strip()
+        handle.click()  # focus (a click on the handle itself does not move it)
+        for _ in range(presses):
+            handle.press(key)
+        self.page.wait_for_timeout(200)
+        if readout.inner_text().strip() == start:
+            # Notebook 7 does not hand the arrow keys to the slider: drag the
+            # handle by ``presses`` steps instead (noUiSlider's aria range).
+            lo = float(handle.get_attribute("aria-valuemin"))
+            hi = float(handle.get_attribute("aria-valuemax"))
+            track = slider.locator(".noUi-target, .noUi-base").first.bounding_box()
+            hb = handle.bounding_box()
+            sign = -1 if key in ("ArrowLeft", "ArrowDown") else 1
+            x, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
+            dx = sign * presses * track["width"] / max(hi - lo, 1)
+            self.page.mouse.move(x, y)
+            self.page.mouse.down()
+            self.page.mouse.move(x + dx, y, steps=8)
+            self.page.mouse.up()
+            self.page.wait_for_timeout(200)
+        self.wait_idle()
+        return readout.inner_text().strip()
 
     def views_in_cell(self, cell: int) -> list:
         return [v for v in self.views if v.cell == cell]
@@ -743,7 +830,10 @@ def run_all(run: NotebookRun, timeout: float = 180.0, frame_timeout: float = 30.
         run.refresh()
     t1 = time.monotonic()
     run.timings["first_frame"] = run.wait_frames(timeout=frame_timeout)
+    # seconds from the run-all command to each view's first non-blank frame
+    run.timings["first_frame_from_run"] = {i: t1 - t0 + dt for i, dt in run.timings["first_frame"].items()}
     run.timings["frames"] = time.monotonic() - t1
+    run.timings["stable_from_run"] = time.monotonic() - t0  # every view drawn and settled
     run.timings["total"] = time.monotonic() - t0 + run.timings.get("open", 0.0)
     run.page.set_default_timeout(30_000)
     return run

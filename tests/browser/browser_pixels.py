@@ -197,3 +197,10 @@ def assert_coloured_view(img, min_fraction: float = 0.01, min_hues: int = 4, wha
     """What every pseudocoloured view must pass: not blank, and several hues."""
     assert_not_blank(img, min_fraction=min_fraction, what=what)
     return assert_pseudocolour(img, min_hues=min_hues, what=what)
+
+
+def mask_iou(a, b, tol: int = 12) -> float:
+    """Intersection over union of two views' foregrounds: 1.0 for the same silhouette
+    (the same pose of the same shape), whatever the colours."""
+    ma, mb = foreground_mask(a, tol=tol), foreground_mask(b, tol=tol)
+    return float((ma & mb).sum() / max((ma | mb).sum(), 1))

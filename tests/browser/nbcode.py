@@ -163,8 +163,9 @@ import time
 n = {n}
 t0 = time.perf_counter()
 BV, BF, BN, BZ = big_grid(n)
-big = view(BV, BF, BN, colors=viridis(BZ), width=480, height=400)
-big.camera.position = [0.0, -2.2, 2.2]
+eye = [0.0, -1.9, 1.9]
+cam = p3.PerspectiveCamera(position=eye, up=[0, 0, 1], fov=40, aspect=480 / 400, quaternion=look_at(eye))
+big = view(BV, BF, BN, colors=viridis(BZ), width=480, height=400, camera=cam)
 print(f"{{len(BV)}} vertices, {{len(BF)}} faces")
 big
 '''

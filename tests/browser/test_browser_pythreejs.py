@@ -25,23 +25,6 @@ def gallery(notebook_runner, tmp_path_factory):
     notebook_runner.close(run)
 
 
-def wait_changed(view, before, timeout=15.0, min_fraction=0.005):
-    """Screenshot ``view`` until it differs from ``before``; return the new image."""
-    import time
-
-    deadline = time.monotonic() + timeout
-    while True:
-        img = view.screenshot(f"view{view.index}-after")
-        if px.changed_fraction(before, img) >= min_fraction or time.monotonic() > deadline:
-            return img
-        time.sleep(0.2)
-
-
-def mask_iou(a, b):
-    ma, mb = px.foreground_mask(a), px.foreground_mask(b)
-    return (ma & mb).sum() / max((ma | mb).sum(), 1)
-
-
 def test_notebook_ran_clean(gallery):
     gallery.assert_clean()
     assert "setup (3200, 3) (6162, 3)" in gallery.outputs_text(0)
@@ -90,7 +73,7 @@ def test_drag_turns_the_view(gallery):
     (v,) = gallery.views_in_cell(C_PSEUDO)
     before = v.screenshot("pseudocolour-before-drag")
     drag(gallery.page, v.surface, dx=80, dy=0)
-    after = wait_changed(v, before)
+    after = v.wait_changed(before)
     frac = px.assert_changed(before, after, min_fraction=0.05)
     px.assert_pseudocolour(after)
     print(f"drag changed {frac:.1%} of the pixels")
@@ -102,22 +85,15 @@ def test_slider_redraws_and_camera_stays(gallery):
     first = v.screenshot("slider-0")
     # Turn the view first: the redraw must keep the turned camera.
     drag(page, v.surface, dx=60, dy=0)
-    turned = wait_changed(v, first)
-    assert mask_iou(first, turned) < 0.95  # the silhouette of the ellipsoid moved
-    handle = page.locator(f'[data-igltut-view="{v.index}"]').locator(
-        "xpath=ancestor::div[contains(@class,'jp-OutputArea-output')]").locator(".noUi-handle").first
-    handle.focus()
-    handle.press("ArrowRight")
-    handle.press("ArrowRight")
-    gallery.wait_idle()
-    stepped = wait_changed(v, turned)
+    turned = v.wait_changed(first)
+    assert px.mask_iou(first, turned) < 0.95  # the silhouette of the ellipsoid moved
+    readout = gallery.move_slider(C_SLIDER, presses=2)
+    assert readout == "2"
+    stepped = v.wait_changed(turned)
     px.assert_changed(turned, stepped, min_fraction=0.05)
     px.assert_pseudocolour(stepped)
-    iou = mask_iou(turned, stepped)
+    iou = px.mask_iou(turned, stepped)
     assert iou > 0.97, f"the camera moved on a colour update (silhouette IoU {iou:.3f})"
-    text = page.locator(f'[data-igltut-view="{v.index}"]').locator(
-        "xpath=ancestor::div[contains(@class,'jp-OutputArea-output')]").locator(".widget-readout").first
-    assert text.inner_text().strip() == "2"
 
 
 def test_linked_cameras_follow(gallery):
@@ -125,8 +101,8 @@ def test_linked_cameras_follow(gallery):
     px.assert_grid(gallery.boxes([a, b]), rows=1, cols=2)
     a0, b0 = a.screenshot("linked-a0"), b.screenshot("linked-b0")
     drag(gallery.page, a.surface, dx=60, dy=0)
-    a1 = wait_changed(a, a0)
-    b1 = wait_changed(b, b0)
+    a1 = a.wait_changed(a0)
+    b1 = b.wait_changed(b0)
     px.assert_changed(a0, a1, min_fraction=0.05, what="dragged view")
     px.assert_changed(b0, b1, min_fraction=0.05, what="linked view")
     # With raw pythreejs the linked view does not always end up with the same
@@ -134,7 +110,7 @@ def test_linked_cameras_follow(gallery):
     # a stale quaternion (pythreejs 2.4.2's OrbitControls sync), so jslink
     # copies a wrong orientation. igltut's linked subplot is held to the strict
     # version of this check (test_browser_igltut.py); here it is only reported.
-    print(f"linked views: silhouette IoU {mask_iou(a1, b1):.3f} (1.0 = same pose)")
+    print(f"linked views: silhouette IoU {px.mask_iou(a1, b1):.3f} (1.0 = same pose)")
 
 
 def test_pixel_helpers_on_synthetic_images():
