@@ -12,8 +12,14 @@ widget views and the widget state are then dropped (their JavaScript would
 come from a CDN), nbconvert's lab template renders the rest, and the page gets
 three.js and igltut-view.js inline, once, which mount every view. The chapter
 pages and ``index.html`` are written to OUT_DIR; they ask the network for
-nothing (MathJax, require.js and the widget manager are left out, so TeX
-shows as source), and work from file:// or any static host.
+nothing (require.js and the widget manager are left out), and work from
+file:// or any static host.
+
+TeX in the Markdown (``$...$``, ``$$...$$``, ``\\(...\\)``, ``\\[...\\]``) is typeset
+by MathJax 2.7 from the ``jupyter-server-mathjax`` wheel: the files it needs
+(TeX input, HTML-CSS output, STIX-Web fonts; about 2 MB) are copied to
+OUT_DIR/mathjax/ and each page loads them with a relative ``<script src>``.
+When MathJax has finished, it sets ``data-mathjax="done"`` on ``<html>``.
 
 A cell that fails stops the build (nbclient's CellExecutionError), as in CI;
 ``--allow-errors`` keeps going and shows the tracebacks in the pages.
@@ -23,6 +29,7 @@ import argparse
 import html as _html
 import os
 import re
+import shutil
 import sys
 from pathlib import Path
 
@@ -32,7 +39,12 @@ WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 TEMPLATE = r"""{%- extends 'lab/index.html.j2' -%}
 {%- block html_head_js_requirejs -%}{%- endblock html_head_js_requirejs -%}
 {% block jupyter_widgets %}{% endblock jupyter_widgets %}
-{%- block html_head_js_mathjax -%}{%- endblock html_head_js_mathjax -%}
+{%- block html_head_js_mathjax -%}
+{%- if resources.igltut.mathjax %}
+<script type="text/x-mathjax-config">{{ resources.igltut.mathjax_config }}</script>
+<script src="{{ resources.igltut.mathjax }}"></script>
+{%- endif -%}
+{%- endblock html_head_js_mathjax -%}
 {%- block html_head_js_mermaidjs -%}{%- endblock html_head_js_mermaidjs -%}
 {% block extra_css %}<style type="text/css">{{ resources.igltut.css }}
 .igltut-view { margin: 4px 0; }
@@ -61,6 +73,73 @@ _NETWORK = re.compile(
     r"<script[^>]*\ssrc\s*=\s*[\"']?(https?:)?//|<link[^>]*\shref\s*=\s*[\"']?(https?:)?//"
     r"|<(img|iframe|source|video|audio|embed)[^>]*\ssrc\s*=\s*[\"']?(https?:)?//"
     r"|@import\s+(url\()?[\"']?(https?:)?//|url\(\s*[\"']?(https?:)?//", re.I)
+
+
+# MathJax 2.7.9 as the jupyter-server-mathjax wheel ships it (trimmed to STIX-Web
+# fonts, HTML-CSS output, one combined configuration). What the site copies:
+# the loader, the configuration (which holds the TeX input, HTML-CSS output,
+# menus and AMS extensions), and what that configuration loads on demand: TeX
+# extensions (\boldsymbol, \color, \cancel, ...), the MathML operator tables,
+# the font metrics and the woff fonts. Left out: localization (English is
+# built in), the a11y explorer (0.9 MB speech engine; only the math menu's
+# Accessibility items load it), MathML input, and the SVG fonts (no SVG output
+# in the wheel).
+MATHJAX_CONFIG_FILE = "TeX-AMS-MML_HTMLorMML-full"
+MATHJAX_FILES = [
+    "MathJax.js", "LICENSE", f"config/{MATHJAX_CONFIG_FILE}.js", "extensions/*.js", "extensions/TeX",
+    "extensions/HTML-CSS", "jax/input/TeX", "jax/element/mml", "jax/output/HTML-CSS",
+    "fonts/HTML-CSS/STIX-Web/woff",
+]
+MATHJAX_DIR = "mathjax"
+MATHJAX_SRC = f"{MATHJAX_DIR}/MathJax.js?config={MATHJAX_CONFIG_FILE}"
+
+# As nbconvert's and the classic notebook's: $...$ and \(...\) inline, $$...$$ and
+# \[...\] displayed, \$ for a dollar sign, \begin{align} etc. without dollars;
+# STIX-Web web fonts only (the wheel has no TeX fonts), no image fonts, no
+# loading messages.
+MATHJAX_INLINE_CONFIG = r"""
+MathJax.Hub.Config({
+  tex2jax: {inlineMath: [["$", "$"], ["\\(", "\\)"]], displayMath: [["$$", "$$"], ["\\[", "\\]"]],
+            processEscapes: true, processEnvironments: true},
+  TeX: {equationNumbers: {autoNumber: "AMS", useLabelIds: true}},
+  "HTML-CSS": {availableFonts: [], preferredFont: null, webFont: "STIX-Web", imageFont: null,
+               linebreaks: {automatic: true}},
+  MathMenu: {showRenderer: false, showFontMenu: false, showLocale: false},
+  displayAlign: "center",
+  messageStyle: "none"
+});
+MathJax.Hub.Queue(function () { document.documentElement.dataset.mathjax = "done"; });
+"""
+
+
+def mathjax_static():
+    """The directory of MathJax's files in the installed jupyter-server-mathjax wheel."""
+    import importlib.util
+    spec = importlib.util.find_spec("jupyter_server_mathjax")   # without importing jupyter_server
+    static = Path(spec.submodule_search_locations[0]) / "static" if spec else None
+    if static is None or not (static / "MathJax.js").is_file():
+        raise RuntimeError("the site typesets TeX with MathJax from the jupyter-server-mathjax package: "
+                           "pip install 'jupyter-server-mathjax>=0.2.6,<0.3'")
+    return static
+
+
+def copy_mathjax(out_dir):
+    """Copy the MathJax files that the pages load into ``out_dir``/mathjax (replacing it); returns bytes copied."""
+    static, dest = mathjax_static(), Path(out_dir) / MATHJAX_DIR
+    if dest.exists():
+        shutil.rmtree(dest)
+    for pattern in MATHJAX_FILES:
+        matches = sorted(static.glob(pattern))
+        if not matches:
+            raise RuntimeError(f"jupyter-server-mathjax at {static} has no {pattern}")
+        for src in matches:
+            target = dest / src.relative_to(static)
+            if src.is_dir():
+                shutil.copytree(src, target)
+            else:
+                target.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(src, target)
+    return sum(f.stat().st_size for f in dest.rglob("*") if f.is_file())
 
 
 def network_references(page_html):
@@ -117,15 +196,19 @@ def title_of(nb, default):
     return default
 
 
-def render(nb, nav="", views=True):
-    """The chapter page (str) from an executed notebook, with the views' runtime inline if ``views``."""
+def render(nb, nav="", views=True, mathjax=True):
+    """The chapter page (str) from an executed notebook, with the views' runtime inline if ``views``.
+
+    With ``mathjax`` the page loads MathJax from ``mathjax/`` beside it (see :func:`copy_mathjax`).
+    """
     import jinja2
     from nbconvert import HTMLExporter
     from .viewer import html as view_html
     exporter = HTMLExporter(extra_loaders=[jinja2.DictLoader({"igltut_site.html.j2": TEMPLATE})],
                             template_file="igltut_site.html.j2")
     body, _ = exporter.from_notebook_node(
-        nb, resources={"igltut": {"runtime": view_html.runtime() if views else "", "css": view_html.css(), "nav": nav}})
+        nb, resources={"igltut": {"runtime": view_html.runtime() if views else "", "css": view_html.css(), "nav": nav,
+                              "mathjax": MATHJAX_SRC if mathjax else "", "mathjax_config": MATHJAX_INLINE_CONFIG}})
     bad = network_references(body)
     if bad:
         raise RuntimeError(f"the page would load from the network: {bad[:3]}")
@@ -157,6 +240,8 @@ def build(notebook_dir, out_dir, timeout=1200, log=print, allow_errors=False):
     if not notebook_dir.is_dir():
         raise FileNotFoundError(f"no notebook directory {notebook_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)
+    size = copy_mathjax(out_dir)
+    log(f"copied MathJax to {out_dir / MATHJAX_DIR} ({size / 1e6:.2f} MB)")
     paths = sorted(p for p in notebook_dir.glob("*.ipynb") if not p.name.startswith("."))
     chapters = []
     for path in paths:

@@ -62,16 +62,36 @@ def test_site_pages_and_index(built):
     index = (out / "index.html").read_text()
     assert '<a href="01-curvature.html">Curvature, offline</a>' in index
     assert '<a href="02-empty.html">02-empty</a>' in index
-    assert sorted(p.name for p in out.iterdir()) == ["01-curvature.html", "02-empty.html", "index.html"]
+    assert sorted(p.name for p in out.iterdir()) == ["01-curvature.html", "02-empty.html", "index.html", "mathjax"]
     assert any("01-curvature.html" in line and "2 views" in line for line in log)
+    assert any("copied MathJax" in line for line in log)
+
+
+def test_site_copies_only_the_mathjax_it_loads(built):
+    out, _, _ = built
+    mj = out / "mathjax"
+    for name in ("MathJax.js", "config/TeX-AMS-MML_HTMLorMML-full.js", "extensions/TeX/boldsymbol.js",
+                 "jax/output/HTML-CSS/fonts/STIX-Web/fontdata.js", "jax/element/mml/optable/Arrows.js",
+                 "fonts/HTML-CSS/STIX-Web/woff/STIXMathJax_Main-Regular.woff", "LICENSE"):
+        assert (mj / name).is_file(), name
+    for name in ("localization", "extensions/a11y", "jax/output/SVG", "config/Safe.js"):
+        assert not (mj / name).exists(), name
+    size = sum(f.stat().st_size for f in mj.rglob("*") if f.is_file())
+    assert 1e6 < size < 3e6, size
+    # a rebuild replaces the copy rather than piling up stale files
+    (mj / "stale.js").write_text("")
+    site.copy_mathjax(out)
+    assert not (mj / "stale.js").exists()
 
 
 def test_site_page_embeds_the_views_offline(built):
     out, _, _ = built
     page = (out / "01-curvature.html").read_text()
     assert site.network_references(page) == []
-    assert not re.search(r"<script[^>]*\ssrc\s*=", page, re.I)
-    for marker in ("cdnjs", "unpkg", "jsdelivr", "require.min.js", "MathJax.js", "tex-chtml"):
+    # the one script loaded from a file is the site's own MathJax, by a relative URL
+    assert re.findall(r"<script[^>]*\ssrc\s*=\s*[\"']?([^\"' >]+)", page, re.I) == [
+        "mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full"]
+    for marker in ("cdnjs", "unpkg", "jsdelivr", "require.min.js", "tex-chtml", "mathjax.org"):
         assert marker not in page
     assert "application/vnd.jupyter.widget-state+json" not in page
     assert page.count('REVISION="97"') == 1          # three.js once per page
@@ -89,8 +109,8 @@ def test_site_page_embeds_the_views_offline(built):
     # the kernel ran with inline views; the slider widget fell back to its text
     assert ">inline" in page
     assert "IntSlider(value=3" in page
-    # TeX stays readable as source
-    assert "K_i = 2" in page
+    # the TeX reaches the page as source, for MathJax to typeset
+    assert "$K_i = 2\\pi - \\sum_j \\theta_{ij}$" in page
 
 
 def test_network_reference_guard():
@@ -98,7 +118,10 @@ def test_network_reference_guard():
     assert site.network_references('<link rel="stylesheet" href="//fonts.x/css">') != []
     assert site.network_references('<img src="http://x/y.png">') != []
     assert site.network_references("<style>@import url('https://x/a.css');</style>") != []
+    assert site.network_references("<script src='//cdn.x/y.js'></script>") != []
+    assert site.network_references('<script type="text/javascript" src=HTTPS://cdn.x/y.js></script>') != []
     assert site.network_references('<a href="https://libigl.github.io">libigl</a>') == []
+    assert site.network_references('<script src="mathjax/MathJax.js?config=X"></script>') == []
     assert site.network_references('<script>var u = "https://x/y.js";</script>') == []
 
 
@@ -112,10 +135,20 @@ def test_failing_cell_stops_the_build(tmp_path):
     assert os.environ.get("IGLTUT_FALLBACK") in (None, "html", "none", "inline")
 
 
-def test_site_pages_draw_offline_in_chromium(built):
+def _needs_chromium():
     from igltut import _browser
     if _browser.chromium_path() is None and not os.environ.get("CI"):
         pytest.skip("no Chromium at /usr/bin/chromium (apt-get install chromium)")
+
+
+# Where a page may "request" from: its own files, data: URLs, and about:blank
+# (MathJax's HTML-CSS output declares a blank @font-face at url(about:blank)).
+LOCAL = ("file:", "data:", "about:blank")
+
+
+def test_site_pages_draw_offline_in_chromium(built):
+    _needs_chromium()
+    from igltut import _browser
     from playwright.sync_api import sync_playwright
     out, _, _ = built
     with sync_playwright() as p:
@@ -140,7 +173,50 @@ def test_site_pages_draw_offline_in_chromium(built):
             page.goto((out / "index.html").as_uri())
             page.click("text=Curvature, offline")
             page.wait_for_function("document.body.dataset.ready === '1'", timeout=20_000)
-            assert all(u.startswith(("file:", "data:")) for u in requests), requests
+            assert all(u.startswith(LOCAL) for u in requests), requests
+            assert errors == []
+        finally:
+            browser.close()
+
+
+def test_site_typesets_tex_offline_in_chromium(tmp_path):
+    _needs_chromium()
+    from igltut import _browser
+    from playwright.sync_api import sync_playwright
+    nbdir = tmp_path / "nb"
+    nbdir.mkdir()
+    make_notebook(nbdir / "math.ipynb", [(
+        "markdown", "# Gauss\n\nThe Gaussian curvature $K = \\kappa_1 \\kappa_2$ integrates to\n\n"
+                    "$$\\int_S K \\, dA = 2\\pi \\chi(S).$$\n")])
+    out = tmp_path / "site"
+    site.build(nbdir, out, timeout=120, log=lambda m: None)
+    with sync_playwright() as p:
+        browser = _browser.launch(p)
+        try:
+            page = browser.new_page()
+            requests, errors = [], []
+            page.route("**/*", lambda r: r.continue_() if r.request.url.startswith("file:") else r.abort())
+            page.on("request", lambda r: requests.append(r.url))
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.goto((out / "math.html").as_uri())
+            page.wait_for_function("document.documentElement.dataset.mathjax === 'done'", timeout=20_000)
+            assert page.locator(".MathJax").count() == 2          # inline and displayed
+            assert page.locator(".MathJax_Display .MathJax").count() == 1
+            assert page.locator(".MathJax .merror").count() == 0
+            box = page.locator(".MathJax_Display").bounding_box()
+            assert box["width"] > 100 and box["height"] > 20
+            text = page.inner_text("body")
+            assert "The Gaussian curvature" in text
+            for raw in ("\\kappa", "\\int", "\\chi", "$"):
+                assert raw not in text
+            # drawn in MathJax's STIX web fonts, read from the site's mathjax/ directory
+            assert page.evaluate("MathJax.OutputJax['HTML-CSS'].fontInUse") == "STIX-Web"
+            assert page.evaluate("[...document.fonts].some(f => f.family.includes('STIX')"
+                                 " && f.status === 'loaded')")
+            mj = (out / "mathjax").as_uri()
+            assert any(u.startswith(mj + "/MathJax.js") for u in requests)
+            assert any(u.startswith(mj + "/fonts/HTML-CSS/STIX-Web/woff/") for u in requests)
+            assert all(u.startswith(LOCAL) for u in requests), requests
             assert errors == []
         finally:
             browser.close()
