@@ -43,8 +43,9 @@ execute: $(STAMP)
 binder-check:
 	bash binder/check.sh
 
+# Speed and size figures (printed, never asserted).
 bench: $(STAMP)
-	$(PY) bench/run_all.py
+	for script in bench/bench_*.py; do $(PY) $$script || exit 1; done
 
 html: $(STAMP)
 	$(PY) -m igltut.site notebooks build/site
