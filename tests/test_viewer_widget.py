@@ -18,6 +18,7 @@ import igltut
 from _meshes import grid, icosphere
 from igltut.viewer import Subplot, Viewer, colors, interact, plot, subplot
 from igltut.viewer import viewer as viewer_module
+from igltut.viewer.widget import HEAD_DISTANCE
 
 ROOT = Path(__file__).resolve().parents[1]
 _spec = importlib.util.spec_from_file_location("bench_viewer", ROOT / "bench" / "bench_viewer.py")
@@ -196,7 +197,7 @@ def test_faces_update_redraws_with_the_new_index():
     d = drawn(p)
     assert d.geometry is not old and d.geometry.index.array.shape == (3 * len(T),)
     assert d.nodes[1].geometry is d.geometry
-    assert set(p._view.three_scene.children[2:]) == set(d.nodes)
+    assert set(p._view.three_scene.children[1:]) == set(d.nodes)
 
 
 def test_update_lines_and_points_like_meshes():
@@ -217,11 +218,11 @@ def test_update_lines_and_points_like_meshes():
 def test_remove_and_reset_update_the_three_scene():
     p = plot(V, F)
     p.add_points(V)
-    assert len(p._view.three_scene.children) == 4  # camera, ambient light, mesh, points
+    assert len(p._view.three_scene.children) == 3  # camera (with the head light), mesh, points
     p.remove_object(0)
-    assert len(p._view.three_scene.children) == 3 and p.summary().endswith("points 1 (162 points, red)")
+    assert len(p._view.three_scene.children) == 2 and p.summary().endswith("points 1 (162 points, red)")
     p.reset()
-    assert len(p._view.three_scene.children) == 2 and p.summary() == "Viewer 600x600: empty"
+    assert len(p._view.three_scene.children) == 1 and p.summary() == "Viewer 600x600: empty"
     with pytest.raises(ValueError, match=r"no object with id 5; ids in this view: \[\]"):
         p.remove_object(5)
 
@@ -303,15 +304,19 @@ def test_subplot_empty_cells_and_linked_cameras():
     a, b = d[0]._view, d[3]._view
     assert a.camera is b.camera and a.controls is b.controls
     assert a.renderer.camera is b.renderer.camera and a.renderer.controls == b.renderer.controls
-    # the camera is in no scene; each cell has its own head light, following the camera's position
+    # the camera is in no scene; each cell has its own head light on a rig following the camera
     for view in (a, b):
-        assert view.camera not in view.three_scene.children and view.light in view.three_scene.children
-        (link,) = view.links
-        assert (link.source, link.target) == ((view.camera, "position"), (view.light, "position"))
-        assert view.light.position == view.camera.position
+        assert view.camera not in view.three_scene.children and view.rig in view.three_scene.children
+        assert view.rig.children == (view.light,) and view.light.position == (0.0, 0.0, HEAD_DISTANCE)
+        assert [(link.source, link.target) for link in view.links] == [
+            ((view.camera, "position"), (view.rig, "position")),
+            ((view.camera, "quaternion"), (view.rig, "quaternion"))]
+        assert view.rig.position == view.camera.position
+        assert view.rig.quaternion == view.camera.quaternion
     # get_camera / set_camera act on the one camera
     d[3].set_camera(position=(0, 0, 20), target=(0, 0, 0))
-    assert d[0].get_camera()[0] == (0.0, 0.0, 20.0) and a.light.position == (0.0, 0.0, 20.0)
+    assert d[0].get_camera()[0] == (0.0, 0.0, 20.0) and a.rig.position == (0.0, 0.0, 20.0)
+    assert a.rig.quaternion == a.camera.quaternion
     with pytest.raises(ValueError, match="same width:height ratio"):
         subplot(V, F, s=[2, 2, 1], data=d, width=400, height=300)
     d2 = subplot(V, F, s=[1, 2, 0], link=True, width=200, height=150)

@@ -17,6 +17,7 @@ or of faces / segments (per-element colour, flat). When both counts are
 equal the caller's ``location`` decides, and ``"auto"`` means per vertex.
 """
 
+import functools
 from dataclasses import dataclass, field
 
 import matplotlib
@@ -72,7 +73,8 @@ class ColorSpec:
     kind : "uniform" | "scalar" | "rgb"
     location : None (uniform) | "vertex" | "face" (faces, segments or points)
     color : (3,) float, the uniform colour (kind "uniform")
-    values : (k,) float64, the scalars as given (kind "scalar")
+    values : (k,) float64, the scalars as given, never written (kind "scalar"; may be
+             the caller's own float64 array)
     codes : (k,) uint8, quantised scalars, NAN_CODE for non-finite (kind "scalar")
     rgb : (k, 3) uint8 colours (kind "rgb")
     vmin, vmax : the colour range (kind "scalar")
@@ -132,38 +134,61 @@ def fmt(x):
 
 
 def lut(colormap_name, nan_color="#ff00ff"):
-    """(256, 4) uint8 RGBA: LEVELS samples of the colormap, then the NaN colour."""
+    """(256, 4) uint8 RGBA: LEVELS samples of the colormap, then the NaN colour.
+
+    Read-only and cached per (colormap, NaN colour): sampling a matplotlib
+    colormap costs about 0.1 ms, and every view needs the table twice (the
+    texture and the colorbar).
+    """
+    return _lut(colormap_name, tuple(float(x) for x in rgb(nan_color, "nan_color")))
+
+
+@functools.lru_cache(maxsize=64)
+def _lut(colormap_name, nan_rgb):
     table = np.empty((256, 4), dtype=np.uint8)
     samples = colormap(colormap_name)(np.linspace(0.0, 1.0, LEVELS))
     table[:LEVELS] = np.round(samples * 255)
-    table[NAN_CODE, :3] = np.round(rgb(nan_color) * 255)
+    table[NAN_CODE, :3] = np.round(np.asarray(nan_rgb) * 255)
     table[NAN_CODE, 3] = 255
+    table.flags.writeable = False
     return table
+
+
+_QUANT_BLOCK = 1 << 15  # values per block: the block and its float64 temporary stay in cache
 
 
 def quantize(values, vmin, vmax):
     """Scalars -> uint8 codes: round((x - vmin) / (vmax - vmin) * 254), clipped; NaN/inf -> 255.
 
     A constant range (vmin == vmax) maps every finite value to the middle level.
+    Computed block by block in one float64 buffer (subtract, scale, clip, round,
+    cast while the block is in cache); a block's finiteness is checked with one
+    sum (NaN and inf propagate; a sum that overflows only takes the exact test).
     """
     values = np.asarray(values, dtype=np.float64)
-    finite = np.isfinite(values)
-    all_finite = bool(finite.all())
-    if vmax > vmin:
-        t = np.subtract(values, vmin)
-        t *= (LEVELS - 1) / (vmax - vmin)
-        np.clip(t, 0, LEVELS - 1, out=t)
-        np.rint(t, out=t)
-        if all_finite:
-            codes = t.astype(np.uint8)
+    flat = values.reshape(-1)
+    codes = np.empty(flat.shape, dtype=np.uint8)
+    with np.errstate(invalid="ignore", over="ignore"):
+        if vmax > vmin:
+            scale = (LEVELS - 1) / (vmax - vmin)
+            buf = np.empty(min(flat.size, _QUANT_BLOCK))
+            for s in range(0, flat.size, _QUANT_BLOCK):
+                v = flat[s:s + _QUANT_BLOCK]
+                t = buf[:len(v)]
+                np.subtract(v, vmin, out=t)
+                t *= scale
+                np.clip(t, 0, LEVELS - 1, out=t)
+                np.rint(t, out=t)
+                c = codes[s:s + len(v)]
+                np.copyto(c, t, casting="unsafe")  # NaN casts to garbage, replaced below
+                if not np.isfinite(np.add.reduce(v)):
+                    c[~np.isfinite(v)] = NAN_CODE
         else:
-            codes = np.full(values.shape, NAN_CODE, dtype=np.uint8)
-            np.copyto(codes, t, casting="unsafe", where=finite)
-    else:
-        codes = np.full(values.shape, (LEVELS - 1) // 2, dtype=np.uint8)
-    if not all_finite:
-        codes[~finite] = NAN_CODE
-    return codes
+            codes.fill((LEVELS - 1) // 2)
+            finite = np.isfinite(flat)
+            if not finite.all():
+                codes[~finite] = NAN_CODE
+    return codes.reshape(values.shape)
 
 
 def scalar_range(values, normalize=(None, None)):
@@ -208,7 +233,7 @@ def resolve(c, counts, *, default, colormap_name="viridis", normalize=(None, Non
         a = a[:, 0]
     if a.ndim == 1:
         where = _location(len(a), counts, location, name)
-        values = a.astype(np.float64)
+        values = np.asarray(a, dtype=np.float64)  # no copy of float64 scalars: nothing writes them
         vmin, vmax = scalar_range(values, normalize)
         return ColorSpec("scalar", where, values=values, codes=quantize(values, vmin, vmax),
                          vmin=vmin, vmax=vmax, colormap=colormap_name, nan_color=nan_rgb)

@@ -225,12 +225,14 @@ def _view(scene, blob, luts, any_title):
 
 
 def _lights():
-    # The same lights as the widget backend, so that both draw alike.
+    # The same light as the widget backend, so that both draw alike: one HemisphereLight,
+    # a child of the camera on its +z axis (see widget.HEMI_INTENSITY and HEAD_DISTANCE).
     try:
-        from .widget import AMBIENT, HEADLIGHT
+        from .widget import HEAD_DISTANCE, HEMI_GROUND, HEMI_INTENSITY, HEMI_SKY
     except ImportError:  # pragma: no cover - the widget module needs pythreejs, a dependency
-        AMBIENT, HEADLIGHT = 0.55, 0.5
-    return {"ambient": float(AMBIENT), "headlight": float(HEADLIGHT)}
+        HEAD_DISTANCE, HEMI_GROUND, HEMI_INTENSITY, HEMI_SKY = 1e12, "#0c0c0c", 1.05, "#ffffff"
+    return {"sky": HEMI_SKY, "ground": HEMI_GROUND, "intensity": float(HEMI_INTENSITY),
+            "distance": float(HEAD_DISTANCE)}
 
 
 def payload(scenes, grid=None, link_cameras=False, quantize=False):

@@ -116,7 +116,21 @@ def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0)):
 
 
 def _positions(V, name):
-    """Validated (k, 2|3) points as float32 (k, 3); 2-D input gets z = 0."""
+    """Validated (k, 2|3) points as float32 (k, 3); 2-D input gets z = 0.
+
+    A float (k, 3) array is cast once and its bounding box (needed anyway to
+    frame the camera, and cached) checks finiteness: NaN and inf propagate into
+    the box, and the cast turns values too large for float32 into inf. Anything
+    else, and every error, goes through :func:`igltut._validate.vertices_float32`.
+    """
+    if isinstance(V, np.ndarray) and V.ndim == 2 and V.shape[1] == 3 and V.shape[0] \
+            and V.dtype in (np.float64, np.float32):
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = V.astype(np.float32)
+            lo, hi = _box(out)
+        if np.isfinite(lo).all() and np.isfinite(hi).all():
+            _remember_box(out, lo, hi)
+            return out
     out = _validate.vertices_float32(V, name, dims=(2, 3))
     if out.shape[1] == 2:
         out = np.column_stack([out, np.zeros(len(out), dtype=np.float32)])
@@ -124,6 +138,12 @@ def _positions(V, name):
 
 
 _BOX_CACHE = {}  # id(array) -> (weak reference to the array, lo, hi)
+
+
+def _remember_box(V, lo, hi):
+    for key in [k for k, h in _BOX_CACHE.items() if h[0]() is None]:
+        del _BOX_CACHE[key]
+    _BOX_CACHE[id(V)] = (weakref.ref(V), lo, hi)
 
 
 def box(V):
@@ -138,9 +158,7 @@ def box(V):
     if hit is not None and hit[0]() is V:
         return hit[1], hit[2]
     lo, hi = _box(V)
-    for key in [k for k, h in _BOX_CACHE.items() if h[0]() is None]:
-        del _BOX_CACHE[key]
-    _BOX_CACHE[id(V)] = (weakref.ref(V), lo, hi)
+    _remember_box(V, lo, hi)
     return lo, hi
 
 

@@ -33,10 +33,30 @@ from . import colors as _colors
 
 _HTMLStyle = type(widgets.HTML().style)  # ipywidgets 8: HTMLStyle (not exported at top level)
 
-#: Light set-up: a head light that travels with the camera, plus ambient light.
+#: Light set-up: ambient light plus a head light that travels with the camera, as
+#: irradiance AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis).
 AMBIENT = 0.55
 HEADLIGHT = 0.5
 COLORBAR_WIDTH = 78
+
+#: Both are drawn by ONE three.js ``HemisphereLight`` (no shadow, so no LightShadow and
+#: shadow camera widgets, and no AmbientLight): its irradiance is
+#: I * mix(ground, sky, (1 + cos) / 2) = I (sky + ground) / 2 + I (sky - ground) / 2 * cos,
+#: which with a white sky is AMBIENT + HEADLIGHT * cos for I = AMBIENT + HEADLIGHT and
+#: ground = (AMBIENT - HEADLIGHT) / (AMBIENT + HEADLIGHT) (grey #0c0c0c: 0.5497 + 0.5003 cos).
+HEMI_INTENSITY = AMBIENT + HEADLIGHT
+HEMI_SKY = "#ffffff"
+HEMI_GROUND = "#{0:02x}{0:02x}{0:02x}".format(round(255 * (AMBIENT - HEADLIGHT) / (AMBIENT + HEADLIGHT)))
+#: three.js r97 takes a hemisphere light's direction from its WORLD position (rotated
+#: into view space), so the light sits on the camera's +z axis, this far behind it: the
+#: camera's own offset from the origin then tilts the direction by |position| / 1e12.
+HEAD_DISTANCE = 1e12
+
+
+def head_light():
+    """The head light: a camera child (or rig child) on the view axis, behind the camera."""
+    return three.HemisphereLight(color=HEMI_SKY, groundColor=HEMI_GROUND,
+                                 intensity=HEMI_INTENSITY, position=(0.0, 0.0, HEAD_DISTANCE))
 
 
 def look_at_quaternion(position, target, up):
@@ -66,8 +86,31 @@ def look_at_quaternion(position, target, up):
     return tuple(float(c) for c in q)
 
 
+class _ArrayTrait(three.traits.WebGLDataUnion):
+    """pythreejs's array trait, without the element-wise comparison of an array with itself.
+
+    traitlets' ``HasTraits.__init__`` sets every keyword twice (the second time
+    after cross-validation, with the value already stored), and ipydatawidgets'
+    ``DataUnion.set`` decides whether to notify with ``np.array_equal(old, new)``:
+    building a BufferAttribute compared its whole array with itself (2.5 ms for
+    an 892k-vertex mesh). Setting the very object that is already stored is a
+    no-op here, as it is upstream (equal, so silent); everything else is upstream's.
+    """
+
+    def set(self, obj, value):
+        if obj._trait_values.get(self.name, None) is value and value is not None:
+            return
+        super().set(obj, value)
+
+
+class BufferAttribute(three.BufferAttribute):
+    """``pythreejs.BufferAttribute`` (same model) with :class:`_ArrayTrait`."""
+
+    array = _ArrayTrait().tag(sync=True)
+
+
 def _attr(array, normalized=False):
-    return three.BufferAttribute(array=array, normalized=normalized)
+    return BufferAttribute(array=array, normalized=normalized)
 
 
 def lut_texture(spec):
@@ -296,7 +339,7 @@ class SharedCamera:
     events: turning one cell turns all, while the mouse moves, with no link
     and no kernel. The camera is in no three.js scene (the renderer then
     updates its matrices itself); each cell has its own head light in its
-    scene, placed at the camera by a ``jsdlink`` of the camera's position.
+    scene, on a rig placed like the camera by ``jsdlink`` of its position and quaternion.
     One camera has one aspect ratio: linked cells share a width:height ratio
     (:class:`igltut.viewer.subplot.Subplot` checks it).
     """
@@ -307,7 +350,7 @@ class SharedCamera:
             position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
             aspect=width / height, quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
         self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
-        self.lights = []  # the cells' head lights
+        self.lights = []  # the cells' head-light rigs (Object3D following the camera)
         # re-aim once the target has arrived (see SceneView)
         self.controls.exec_three_obj_method("update")
 
@@ -333,9 +376,11 @@ class SceneView:
     ``shared``: a :class:`SharedCamera` of a linked grid; the view then uses
     its camera and controls, and has its own head light in its scene.
 
-    Widgets are few (a first display builds about 20): the Renderer and the
-    HBox share one (empty) Layout and the colorbar has no box of its own; in a
-    linked grid the head light's (never used) shadow reuses the shared camera.
+    Widgets are few (a first display of a scalar-coloured mesh builds 19): the
+    Renderer and the HBox share one (empty) Layout, the colorbar has no box of
+    its own, and one HemisphereLight is both the ambient and the head light.
+    In a linked grid the head light rides on an Object3D "rig" whose position
+    and quaternion follow the shared camera (``jsdlink``).
     """
 
     def __init__(self, scene, shared=None):
@@ -343,39 +388,45 @@ class SceneView:
         self.shared = shared
         o = scene.options
         cam = scene.view_camera()
-        ambient = three.AmbientLight(color="#ffffff", intensity=AMBIENT)
         self.links = []
+        self.drawn = {}
+        for oid in scene.objects:
+            self._draw(oid)
+        # every widget gets its final state in its constructor: a trait set afterwards
+        # is one more state serialisation and message
+        self.light = head_light()
         if shared is None:
             self.camera = three.PerspectiveCamera(
                 position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
                 aspect=o["width"] / o["height"],
-                quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
-            # An explicit (unused) shadow: without it pythreejs's front end logs
-            # "Error setting state: t.on is not a function" for every light.
-            # (its own shadow camera: the view's camera would make a cycle camera -> light ->
-            # shadow -> camera, which overflows the front end's stack)
-            self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT, position=(0, 0, 0),
-                                          shadow=three.LightShadow(camera=three.PerspectiveCamera()))
-            self.camera.children = (self.light,)
+                quaternion=look_at_quaternion(cam.position, cam.target, cam.up),
+                children=(self.light,))
             self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
-            fixed = (self.camera, ambient)
+            self._fixed = (self.camera,)
         else:
+            # the shared camera is in no scene: the head light rides on a rig that follows it
             self.camera, self.controls = shared.camera, shared.controls
-            self.light = three.PointLight(color="#ffffff", intensity=HEADLIGHT,
-                                          position=tuple(self.camera.position),
-                                          shadow=three.LightShadow(camera=self.camera))
-            self.links.append(widgets.jsdlink((self.camera, "position"), (self.light, "position")))
-            shared.lights.append(self.light)
-            fixed = (self.light, ambient)
-        self.three_scene = three.Scene(children=fixed, background=_colors.hex_color(o["background"]))
+            self.rig = three.Object3D(position=tuple(self.camera.position),
+                                      quaternion=tuple(self.camera.quaternion),
+                                      children=(self.light,))
+            for name in ("position", "quaternion"):
+                self.links.append(widgets.jsdlink((self.camera, name), (self.rig, name)))
+            shared.lights.append(self.rig)
+            self._fixed = (self.rig,)
+        self.three_scene = three.Scene(children=self._fixed + self._nodes(),
+                                       background=_colors.hex_color(o["background"]))
         box_layout = widgets.Layout()
         self.renderer = three.Renderer(
             camera=self.camera, scene=self.three_scene, controls=[self.controls],
             width=o["width"], height=o["height"], antialias=True, layout=box_layout)
-        bar_layout = widgets.Layout(margin="0", width="max-content")
+        spec = scene.colorbar()
+        height = o["height"]
+        bar_layout = widgets.Layout(margin="0", width="max-content",
+                                    display=None if spec is not None else "none")
         style = _HTMLStyle()
-        self.colorbar_bar = widgets.HTML(layout=bar_layout, style=style)
-        self.colorbar_ticks = widgets.HTML(layout=bar_layout, style=style)
+        self.colorbar_bar = widgets.HTML(colorbar_html(spec, height), layout=bar_layout, style=style)
+        self.colorbar_ticks = widgets.HTML(colorbar_ticks_html(spec, height), layout=bar_layout,
+                                           style=style)
         self.colorbar = _Colorbar(bar_layout, (self.colorbar_bar, self.colorbar_ticks))
         self.body = widgets.HBox([self.renderer, self.colorbar_bar, self.colorbar_ticks],
                                  layout=box_layout)
@@ -388,11 +439,6 @@ class SceneView:
             # pythreejs's front end builds OrbitControls with target (0, 0, 0) and aims the
             # camera there before the model's target arrives: re-aim once it has.
             self.controls.exec_three_obj_method("update")
-        self.drawn = {}
-        for oid in scene.objects:
-            self._draw(oid)
-        self._sync_children()
-        self.refresh_colorbar()
 
     # -- objects
     def _draw(self, oid):
@@ -404,10 +450,11 @@ class SceneView:
         else:
             self.drawn[oid] = _points(obj, self.scene.point_size(obj))
 
+    def _nodes(self):
+        return tuple(n for d in self.drawn.values() for n in d.nodes)
+
     def _sync_children(self):
-        fixed = tuple(self.three_scene.children[:2])
-        nodes = tuple(n for d in self.drawn.values() for n in d.nodes)
-        self.three_scene.children = fixed + nodes
+        self.three_scene.children = self._fixed + self._nodes()
 
     def add(self, oid):
         self._draw(oid)
@@ -464,9 +511,11 @@ class SceneView:
             self.camera.near, self.camera.far, self.camera.fov = cam.near, cam.far, cam.fov
             self.camera.quaternion = look_at_quaternion(cam.position, cam.target, cam.up)
         self.controls.target = cam.target
-        if self.shared is not None:  # the front end's link does it too; keep the kernel's copy equal
-            for light in self.shared.lights:
-                light.position = tuple(cam.position)
+        if self.shared is not None:  # the front end's links do it too; keep the kernel's copy equal
+            for rig in self.shared.lights:
+                with rig.hold_sync():
+                    rig.position = tuple(self.camera.position)
+                    rig.quaternion = tuple(self.camera.quaternion)
 
     def camera_state(self):
         """(position, target, up) as the front end last reported them."""

@@ -421,9 +421,12 @@
     this.background = hexColor(view.background);
     this.camera = new THREE.PerspectiveCamera(view.camera.fov, w / h, view.camera.near, view.camera.far);
     this.scene.add(this.camera);
-    // the widget's lights (igltut/viewer/widget.py AMBIENT, HEADLIGHT): ambient plus a head light
-    this.scene.add(new THREE.AmbientLight(0xffffff, meta.lights.ambient));
-    this.camera.add(new THREE.PointLight(0xffffff, meta.lights.headlight));
+    // the widget's light (igltut/viewer/widget.py HEMI_*): ambient plus a head light in one
+    // HemisphereLight, which takes its direction from its world position: on the camera's axis
+    var head = new THREE.HemisphereLight(hexColor(meta.lights.sky), hexColor(meta.lights.ground),
+                                         meta.lights.intensity);
+    head.position.set(0, 0, meta.lights.distance);
+    this.camera.add(head);
     this.objects = {};
     view.objects.forEach(function (o) {
       var built = o.kind === "mesh" ? buildMesh(o, blob, luts)
