@@ -64,9 +64,18 @@ def views(notebook_runner, tmp_path_factory):
 
 
 def colorbar(run, cell):
+    """The colorbar's gradient (with the colormap name): the first of its two HTML widgets."""
     bars = run.cell(cell).locator(".igltut-colorbar")
     assert bars.count() >= 1, f"no colorbar in cell {cell}"
     return bars.first
+
+
+def colorbar_ticks(run, cell) -> list:
+    """The tick labels of the colorbar of ``cell``: the second HTML widget
+    (``.igltut-cbt``, one ``<i>`` per tick), as text."""
+    ticks = run.cell(cell).locator(".igltut-cbt")
+    assert ticks.count() >= 1, f"no colorbar tick labels (.igltut-cbt) in cell {cell}"
+    return [t.strip() for t in ticks.first.locator("i").all_text_contents()]
 
 
 def test_runs_clean_and_summarises(views):
@@ -100,10 +109,10 @@ def test_plot_pseudocolour_and_colorbar(views):
     bar_img = Image.open(BytesIO(bar.screenshot())).convert("RGB")
     views.save_image(bar_img, "plot-colorbar")
     px.assert_pseudocolour(bar_img, min_hues=4, what="colorbar")
-    text = bar.text_content()
-    assert "viridis" in text
-    ticks = [t for t in text.replace("\u2013", " ").split() if t.replace(".", "").replace("-", "").isdigit()]
-    assert len(ticks) >= 3, f"colorbar ticks: {text!r}"
+    assert "viridis" in bar.text_content()
+    labels = colorbar_ticks(views, C_PLOT)
+    values = [float(t) for t in labels]  # every label is a number
+    assert len(values) >= 3 and values == sorted(values), f"colorbar ticks: {labels}"
 
 
 def test_lines_red_and_green(views):
@@ -148,14 +157,15 @@ def test_interact_slider_updates_and_camera_stays(views):
     drag(views.page, v.surface, dx=60, dy=0)
     turned = v.wait_changed(first)
     assert px.mask_iou(first, turned) < 0.95, "the drag did not turn the view"
-    bar_before = colorbar(views, C_SLIDER).text_content()
+    ticks = views.cell(C_SLIDER).locator(".igltut-cbt").first
+    ticks_before = ticks.inner_html()  # labels and their positions (the range's nice ticks may stay)
     assert views.move_slider(C_SLIDER, presses=3) == "3"
     stepped = v.wait_changed(turned)
     px.assert_changed(turned, stepped, min_fraction=0.05, what="view after update_object")
     px.assert_coloured_view(stepped)
     iou = px.mask_iou(turned, stepped)
     assert iou > 0.97, f"update_object moved the camera (silhouette IoU {iou:.3f})"
-    assert colorbar(views, C_SLIDER).text_content() != bar_before, "the colorbar did not follow"
+    assert ticks.inner_html() != ticks_before, f"the colorbar's ticks did not follow: {ticks_before}"
 
 
 def test_all_nan_colours_are_caught(views):
