@@ -310,7 +310,6 @@ def test_lab_no_new_errors_after_interaction(lab):
 
 def test_notebook7_runs_clean_and_draws(nb7):
     report_console(nb7)
-    nb7.assert_clean()
     found = find_cells(nb7)
     assert len(nb7.views) == sum(CELLS[n][1] for n in found), \
         f"{len(nb7.views)} views in Notebook 7"
@@ -319,3 +318,7 @@ def test_notebook7_runs_clean_and_draws(nb7):
                                 what=f"cell {v.cell} view {v.index} ({v.kind})")
     px.assert_grid(nb7.boxes(views(nb7, "flow_grid")), rows=1, cols=4,
                    what="flow subplot in Notebook 7")
+    # last, so that the pixel checks above have run: cell errors and console errors
+    # (anywidget 0.11 rejects a model whose initialize() takes over 2 s: the frame
+    # player's, which waits for pythreejs models, sometimes does under load)
+    nb7.assert_clean()
