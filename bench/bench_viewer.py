@@ -164,14 +164,19 @@ def igltut_view(V, F, c):
 
 def best_times(fns, repeat=7):
     """Best-of-``repeat`` wall time of each function, runs interleaved (a shared machine is noisy)."""
-    best = [float("inf")] * len(fns)
+    return [min(t) for t in run_times(fns, repeat)]
+
+
+def run_times(fns, repeat=7):
+    """Every wall time of ``repeat`` interleaved runs of each function: a list per function."""
+    times = [[] for _ in fns]
     for _ in range(repeat):
         for i, fn in enumerate(fns):
             t0 = time.perf_counter()
             result = fn()
-            best[i] = min(best[i], time.perf_counter() - t0)
+            times[i].append(time.perf_counter() - t0)
             _close(result)
-    return best
+    return times
 
 
 def _close(obj):
@@ -189,7 +194,8 @@ def main():
     import igltut.viewer  # noqa: F401  (import time is not build time)
     rows = []
     print(f"{'vertices':>9} {'faces':>9} | {'first B/v':>9} {'floor B/v':>9} {'ratio':>6} | "
-          f"{'colour B/v':>10} {'vertex B/v':>10} | {'igltut ms':>9} {'raw ms':>7} {'ratio':>6}")
+          f"{'colour B/v':>10} {'vertex B/v':>10} | {'igltut ms':>9} {'raw ms':>7} {'ratio':>6} | "
+          f"{'median ratio':>12}")
     for V, F in ladder():
         n, m = len(V), len(F)
         c = V[:, 1] + 0.1 * np.sin(7 * V[:, 0])
@@ -199,15 +205,22 @@ def main():
         colour = sent_bytes(lambda: viewer.update_object(colors=np.cos(3 * c)))
         vertex = sent_bytes(lambda: viewer.update_object(vertices=V * 1.01))
         _close(viewer)
-        t_ours, t_raw = best_times([lambda: igltut_view(V, F, c), lambda: raw_pythreejs(V, F)])
+        runs = run_times([lambda: igltut_view(V, F, c), lambda: raw_pythreejs(V, F)])
+        t_ours, t_raw = min(runs[0]), min(runs[1])
+        median = statistics.median(runs[0]) / statistics.median(runs[1])
         rows.append((n, m, first, floor, colour, vertex, t_ours, t_raw))
         print(f"{n:9d} {m:9d} | {first / n:9.2f} {floor / n:9.2f} {first / floor:6.3f} | "
               f"{colour / n:10.3f} {vertex / n:10.3f} | {1e3 * t_ours:9.1f} {1e3 * t_raw:7.1f} "
-              f"{t_ours / t_raw:6.2f}")
+              f"{t_ours / t_raw:6.2f} | {median:12.2f}")
         print(f"{'':9} {'':9}   first display: {count} widgets, {js} B JSON + {buf} B buffers")
-    ok = all(r[2] <= 1.05 * r[3] and r[4] <= r[0] and r[5] <= 12 * r[0] and r[6] <= 1.5 * r[7]
-             for r in rows)
-    print("all floors met" if ok else "SOME FLOOR MISSED")
+    checks = {"first display <= 1.05 x floor": lambda r: r[2] <= 1.05 * r[3],
+              "colour update <= 1 B/vertex": lambda r: r[4] <= r[0],
+              "vertex update <= 12 B/vertex": lambda r: r[5] <= 12 * r[0],
+              "build time <= 1.5 x raw (best of 7)": lambda r: r[6] <= 1.5 * r[7]}
+    missed = {name: [r[0] for r in rows if not check(r)] for name, check in checks.items()}
+    missed = {name: sizes for name, sizes in missed.items() if sizes}
+    print("all floors met" if not missed else "SOME FLOOR MISSED: " + "; ".join(
+        f"{name} at n = {', '.join(map(str, sizes))}" for name, sizes in missed.items()))
     return rows
 
 

@@ -128,3 +128,47 @@ def test_bad_colour_argument():
         C.resolve(["a", "b", "c", "d"], COUNTS, default="red")
     with pytest.raises(ValueError, match="is not a colour: 'notacolour'"):
         C.resolve("notacolour", COUNTS, default="red")
+
+
+def _quantize_reference(values, vmin, vmax):
+    """The one-shot formula quantize implements block by block."""
+    v = np.asarray(values, dtype=np.float64)
+    finite = np.isfinite(v)
+    if vmax > vmin:
+        with np.errstate(over="ignore"):
+            t = np.rint(np.clip((np.where(finite, v, vmin) - vmin) * (C.LEVELS - 1) / (vmax - vmin),
+                                0, C.LEVELS - 1)).astype(np.uint8)
+    else:
+        t = np.full(v.shape, (C.LEVELS - 1) // 2, dtype=np.uint8)
+    t[~finite] = C.NAN_CODE
+    return t
+
+
+def test_quantize_blockwise_equals_the_formula_across_block_edges():
+    rng = np.random.default_rng(3)
+    n = 2 * C._QUANT_BLOCK + 17
+    v = rng.normal(size=n) * 3
+    v[[0, C._QUANT_BLOCK - 1, C._QUANT_BLOCK, n - 1]] = [np.nan, np.inf, -np.inf, np.nan]
+    v[5] = 1e308  # finite, but a block sum overflows: the exact test then runs
+    v[6] = 1e308
+    for vmin, vmax in ((-2.0, 2.0), (0.0, 0.0), (-1e-3, 1e-3)):
+        assert np.array_equal(C.quantize(v, vmin, vmax), _quantize_reference(v, vmin, vmax))
+    clean = rng.random(n)
+    assert np.array_equal(C.quantize(clean, 0.0, 1.0), _quantize_reference(clean, 0.0, 1.0))
+    assert C.quantize(np.zeros((0,)), 0.0, 1.0).shape == (0,)
+
+
+def test_lut_is_cached_and_read_only():
+    a = C.lut("viridis", "#ff00ff")
+    assert C.lut("viridis", (1.0, 0.0, 1.0)) is a
+    assert not a.flags.writeable
+    with pytest.raises(ValueError):
+        a[0, 0] = 1
+    assert C.lut("viridis", "red")[C.NAN_CODE].tolist() == [255, 0, 0, 255]
+
+
+def test_scalar_values_are_not_copied_nor_written():
+    c = np.linspace(0.0, 1.0, 12)
+    before = c.copy()
+    spec = C.resolve(c, {"vertex": 12}, default="gold")
+    assert np.shares_memory(spec.values, c) and np.array_equal(c, before)

@@ -367,3 +367,81 @@ def test_viewer_does_not_import_the_operators():
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
                          timeout=120)
     assert out.stdout.strip() == "False", out.stderr
+
+
+def _views_of_every_kind():
+    yield plot(V, F, V[:, 0])
+    yield plot(V, F, V[:, 0], wireframe=True, title="t", flat=False, colormap="magma")
+    yield plot(V, F, np.linspace(0, 1, len(F)))
+    yield plot(V, F, np.random.default_rng(0).random((len(V), 3)))
+    p = plot(V, F)
+    p.add_lines(V[:5], V[5:10], c="red")
+    p.add_points(V, c=V[:, 1])
+    yield p
+    d = subplot(V, F, s=[1, 2, 0], link=True)
+    subplot(V, F, V[:, 2], s=[1, 2, 1], data=d)
+    yield d
+
+
+def _reachable(widget):
+    from ipywidgets.widgets.widget import _instances
+    return [_instances[mid] for mid in bench.reachable_states(widget)]
+
+
+def test_widget_states_equal_upstreams_key_for_key():
+    # _FastState takes untouched defaults from a per-class cache: the state must be
+    # exactly what ipywidgets' own get_state computes, for every widget, on repeated builds
+    from ipywidgets import Widget
+    for _ in range(2):
+        for v in _views_of_every_kind():
+            for w in _reachable(v.widget):
+                assert w.get_state() == Widget.get_state(w), type(w).__name__
+    # and after a trait changed, a state (and a partial one) still follows it
+    p = plot(V, F, V[:, 0])
+    mesh = drawn(p).nodes[0]
+    mesh.position = (1.0, 2.0, 3.0)
+    assert mesh.get_state()["position"] == [1.0, 2.0, 3.0] == Widget.get_state(mesh)["position"]
+    assert mesh.get_state("position") == {"position": [1.0, 2.0, 3.0]}
+
+
+def test_widgets_are_pythreejs_models():
+    from igltut.viewer.widget import BufferAttribute
+    p = plot(V, F, V[:, 0])
+    for w in _reachable(p.widget):
+        base = next(c for c in type(w).__mro__ if c.__module__.split(".")[0] in ("pythreejs", "ipywidgets"))
+        assert isinstance(w, base) and w._model_name == base._model_name.default_value
+        assert type(w).__name__ == base.__name__
+    assert isinstance(drawn(p).attrs["position"], three.BufferAttribute)
+    assert isinstance(drawn(p).attrs["position"], BufferAttribute)
+
+
+def test_buffer_attribute_does_not_compare_its_array_with_itself(monkeypatch):
+    from igltut.viewer.widget import BufferAttribute
+    calls = []
+    real = np.array_equal
+    monkeypatch.setattr(np, "array_equal", lambda a, b, *k, **kw: calls.append(a is b) or real(a, b, *k, **kw))
+    a = np.arange(12, dtype=np.float32).reshape(4, 3)
+    attr = BufferAttribute(array=a)
+    assert True not in calls and attr.array is a
+    # an update still compares (and an equal array sends nothing)
+    with bench.recorded_messages() as log:
+        attr.array = a.copy()
+    assert log == []
+    with bench.recorded_messages() as log:
+        attr.array = a + 1
+    assert len(log) == 1 and log[0][2] == 48
+
+
+def test_one_hemisphere_light_is_ambient_plus_head_light():
+    from igltut.viewer import widget as W
+    p = plot(V, F, V[:, 0])
+    view = p._view
+    (light,) = view.camera.children
+    assert isinstance(light, three.HemisphereLight) and light.position == (0.0, 0.0, W.HEAD_DISTANCE)
+    assert not any(isinstance(c, (three.AmbientLight, three.PointLight)) for c in view.three_scene.children)
+    g = int(light.groundColor[1:3], 16) / 255
+    # irradiance I * mix(ground, sky, (1 + cos) / 2) = AMBIENT + HEADLIGHT * cos (to a grey level)
+    assert light.color == "#ffffff"
+    assert light.intensity * (1 + g) / 2 == pytest.approx(W.AMBIENT, abs=2e-3)
+    assert light.intensity * (1 - g) / 2 == pytest.approx(W.HEADLIGHT, abs=2e-3)
+    assert len(bench.reachable_states(p.widget)) == 19

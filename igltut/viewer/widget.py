@@ -55,7 +55,7 @@ HEAD_DISTANCE = 1e12
 
 def head_light():
     """The head light: a camera child (or rig child) on the view axis, behind the camera."""
-    return three.HemisphereLight(color=HEMI_SKY, groundColor=HEMI_GROUND,
+    return _3.HemisphereLight(color=HEMI_SKY, groundColor=HEMI_GROUND,
                                  intensity=HEMI_INTENSITY, position=(0.0, 0.0, HEAD_DISTANCE))
 
 
@@ -86,6 +86,93 @@ def look_at_quaternion(position, target, up):
     return tuple(float(c) for c in q)
 
 
+class _FastState:
+    """Mixin: a full ``get_state()`` that serialises only the traits this instance holds.
+
+    ``ipywidgets.Widget.open`` (run by every constructor) serialises every synced
+    trait; for a pythreejs object most of them (matrix, matrixWorld, scale,
+    castShadow, ... 30 to 70 a class) still hold their class default, and
+    generating, validating and converting those defaults is most of a widget's
+    construction time. A trait that this instance has never set or read is
+    still at its default, so its JSON is the same for every instance of the
+    class: it is taken from the first instance's state (per class, once). Left
+    out of that cache: defaults that are widgets (``IPY_MODEL_`` references:
+    a new Layout or WebGLShadowMap per instance) and anything that is not plain
+    JSON. The state is the same, key for key, as upstream's
+    (tests/test_viewer_widget.py compares them for every widget of a view).
+    """
+
+    def get_state(self, key=None, drop_defaults=False):
+        cls = type(self)
+        plan = cls.__dict__.get("_igltut_plan")
+        if key is not None or drop_defaults or plan is None:
+            untouched = [k for k in self.keys if k not in self._trait_values]
+            state = super().get_state(key, drop_defaults)
+            if key is None and not drop_defaults and plan is None:
+                cls._igltut_plan = _state_plan(self, state, untouched)
+            return state
+        to_json_of, defaults = plan
+        values = self._trait_values
+        state = {}
+        for k, to_json in to_json_of:
+            if k in values or k not in defaults:
+                state[k] = (to_json or self._trait_to_json)(getattr(self, k), self)
+            else:
+                state[k] = defaults[k]
+        return state
+
+
+def _plain_json(value):
+    """True when ``value`` is plain JSON (None, bool, numbers, strings, lists, dicts) without
+    widget references."""
+    if value is None or isinstance(value, (bool, int, float)):
+        return True
+    if isinstance(value, str):
+        return not value.startswith("IPY_MODEL_")
+    if isinstance(value, (list, tuple)):
+        return all(_plain_json(v) for v in value)
+    if isinstance(value, dict):
+        return all(isinstance(k, str) and _plain_json(v) for k, v in value.items())
+    return False
+
+
+def _state_plan(widget, state, untouched):
+    """(key, to_json) in ``keys`` order, and the cacheable JSON of the defaults in ``untouched``."""
+    cls = type(widget)
+    to_json_of = tuple((k, getattr(cls, k).metadata.get("to_json")) for k in widget.keys)
+    defaults = {}
+    for k in untouched:
+        if k in state and _plain_json(state[k]):
+            defaults[k] = state[k]  # shared by the class's states: nothing writes into a state
+    return to_json_of, defaults
+
+
+_FAST_CLASSES = {}
+
+
+def _fast(cls):
+    """The subclass of widget class ``cls`` (same model, same name) with :class:`_FastState`."""
+    sub = _FAST_CLASSES.get(cls)
+    if sub is None:
+        sub = _FAST_CLASSES[cls] = type(cls.__name__, (_FastState, cls), {"__module__": __name__})
+    return sub
+
+
+class _Namespace:
+    def __init__(self, module, names):
+        for name in names:
+            setattr(self, name, _fast(getattr(module, name)))
+
+
+#: the widget classes SceneView builds, with :class:`_FastState`
+_3 = _Namespace(three, ("PerspectiveCamera", "OrbitControls", "HemisphereLight", "Object3D", "Scene",
+                        "Renderer", "Mesh", "LineSegments", "Points", "BufferGeometry", "DataTexture",
+                        "MeshStandardMaterial", "MeshBasicMaterial", "LineBasicMaterial",
+                        "PointsMaterial"))
+_w = _Namespace(widgets, ("HTML", "HBox", "VBox", "Layout"))
+_w.HTMLStyle = _fast(_HTMLStyle)
+
+
 class _ArrayTrait(three.traits.WebGLDataUnion):
     """pythreejs's array trait, without the element-wise comparison of an array with itself.
 
@@ -103,8 +190,8 @@ class _ArrayTrait(three.traits.WebGLDataUnion):
         super().set(obj, value)
 
 
-class BufferAttribute(three.BufferAttribute):
-    """``pythreejs.BufferAttribute`` (same model) with :class:`_ArrayTrait`."""
+class BufferAttribute(_FastState, three.BufferAttribute):
+    """``pythreejs.BufferAttribute`` (same model) with :class:`_ArrayTrait` and :class:`_FastState`."""
 
     array = _ArrayTrait().tag(sync=True)
 
@@ -115,7 +202,7 @@ def _attr(array, normalized=False):
 
 def lut_texture(spec):
     """The 256 x 1 RGBA colormap texture of a scalar ColorSpec (1 KiB)."""
-    return three.DataTexture(
+    return _3.DataTexture(
         data=spec.lut().reshape(1, 256, 4), format="RGBAFormat", type="UnsignedByteType",
         magFilter="NearestFilter", minFilter="NearestFilter",
         wrapS="ClampToEdgeWrapping", wrapT="ClampToEdgeWrapping")
@@ -125,7 +212,7 @@ def _checker_texture():
     c = (np.indices((8, 8)).sum(axis=0) % 2).astype(np.uint8)
     data = np.where(c[..., None], np.uint8(230), np.uint8(90)).repeat(4, axis=2)
     data[..., 3] = 255
-    return three.DataTexture(data=np.ascontiguousarray(data), format="RGBAFormat",
+    return _3.DataTexture(data=np.ascontiguousarray(data), format="RGBAFormat",
                              type="UnsignedByteType", magFilter="NearestFilter",
                              minFilter="NearestFilter", wrapS="RepeatWrapping",
                              wrapT="RepeatWrapping")
@@ -197,8 +284,8 @@ def _mesh(obj):
     arrays = _mesh_arrays(obj)
     attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in arrays.items()}
     index = attrs.pop("index", None)
-    geometry = three.BufferGeometry(attributes=attrs, index=index) if index is not None \
-        else three.BufferGeometry(attributes=attrs)
+    geometry = _3.BufferGeometry(attributes=attrs, index=index) if index is not None \
+        else _3.BufferGeometry(attributes=attrs)
     if index is not None:
         attrs["index"] = index
     material = dict(side=_side(style["side"]), flatShading=bool(style["flat"]),
@@ -213,13 +300,13 @@ def _mesh(obj):
         material.update(color="#ffffff", map=_checker_texture())
     else:
         material.update(color=_colors.hex_color(spec.color))
-    surface = three.Mesh(geometry=geometry, material=three.MeshStandardMaterial(**material),
+    surface = _3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(**material),
                          frustumCulled=False)
     nodes = [surface]
     if style["wireframe"]:
-        wire = three.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]),
+        wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]),
                                        wireframe=True, **_opacity(style))
-        nodes.append(three.Mesh(geometry=geometry, material=wire, frustumCulled=False))
+        nodes.append(_3.Mesh(geometry=geometry, material=wire, frustumCulled=False))
     drawn = _Drawn(nodes, geometry, _layout(obj), attrs)
     _compute_normals(drawn, obj)
     return drawn
@@ -252,8 +339,8 @@ def _lines(obj):
     arrays = _line_arrays(obj)
     attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in arrays.items()}
     index = attrs.pop("index", None)
-    geometry = three.BufferGeometry(attributes=attrs, index=index) if index is not None \
-        else three.BufferGeometry(attributes=attrs)
+    geometry = _3.BufferGeometry(attributes=attrs, index=index) if index is not None \
+        else _3.BufferGeometry(attributes=attrs)
     if index is not None:
         attrs["index"] = index
     mat = dict(linewidth=float(style["line_width"]), **_opacity(style))
@@ -261,7 +348,7 @@ def _lines(obj):
         mat["color"] = _colors.hex_color(spec.color)
     else:
         mat.update(color="#ffffff", vertexColors="VertexColors")
-    node = three.LineSegments(geometry=geometry, material=three.LineBasicMaterial(**mat),
+    node = _3.LineSegments(geometry=geometry, material=_3.LineBasicMaterial(**mat),
                               frustumCulled=False)
     return _Drawn([node], geometry, _layout(obj), attrs)
 
@@ -269,13 +356,13 @@ def _lines(obj):
 def _points(obj, size):
     spec, style = obj.color, obj.style
     attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in _point_arrays(obj).items()}
-    geometry = three.BufferGeometry(attributes=attrs)
+    geometry = _3.BufferGeometry(attributes=attrs)
     mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
     else:
         mat.update(color="#ffffff", vertexColors="VertexColors")
-    node = three.Points(geometry=geometry, material=three.PointsMaterial(**mat), frustumCulled=False)
+    node = _3.Points(geometry=geometry, material=_3.PointsMaterial(**mat), frustumCulled=False)
     return _Drawn([node], geometry, _layout(obj), attrs)
 
 
@@ -346,10 +433,10 @@ class SharedCamera:
 
     def __init__(self, cam, width, height):
         self.size = (int(width), int(height))
-        self.camera = three.PerspectiveCamera(
+        self.camera = _3.PerspectiveCamera(
             position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
             aspect=width / height, quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
-        self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
+        self.controls = _3.OrbitControls(controlling=self.camera, target=cam.target)
         self.lights = []  # the cells' head-light rigs (Object3D following the camera)
         # re-aim once the target has arrived (see SceneView)
         self.controls.exec_three_obj_method("update")
@@ -396,43 +483,43 @@ class SceneView:
         # is one more state serialisation and message
         self.light = head_light()
         if shared is None:
-            self.camera = three.PerspectiveCamera(
+            self.camera = _3.PerspectiveCamera(
                 position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
                 aspect=o["width"] / o["height"],
                 quaternion=look_at_quaternion(cam.position, cam.target, cam.up),
                 children=(self.light,))
-            self.controls = three.OrbitControls(controlling=self.camera, target=cam.target)
+            self.controls = _3.OrbitControls(controlling=self.camera, target=cam.target)
             self._fixed = (self.camera,)
         else:
             # the shared camera is in no scene: the head light rides on a rig that follows it
             self.camera, self.controls = shared.camera, shared.controls
-            self.rig = three.Object3D(position=tuple(self.camera.position),
+            self.rig = _3.Object3D(position=tuple(self.camera.position),
                                       quaternion=tuple(self.camera.quaternion),
                                       children=(self.light,))
             for name in ("position", "quaternion"):
                 self.links.append(widgets.jsdlink((self.camera, name), (self.rig, name)))
             shared.lights.append(self.rig)
             self._fixed = (self.rig,)
-        self.three_scene = three.Scene(children=self._fixed + self._nodes(),
+        self.three_scene = _3.Scene(children=self._fixed + self._nodes(),
                                        background=_colors.hex_color(o["background"]))
-        box_layout = widgets.Layout()
-        self.renderer = three.Renderer(
+        box_layout = _w.Layout()
+        self.renderer = _3.Renderer(
             camera=self.camera, scene=self.three_scene, controls=[self.controls],
             width=o["width"], height=o["height"], antialias=True, layout=box_layout)
         spec = scene.colorbar()
         height = o["height"]
-        bar_layout = widgets.Layout(margin="0", width="max-content",
+        bar_layout = _w.Layout(margin="0", width="max-content",
                                     display=None if spec is not None else "none")
-        style = _HTMLStyle()
-        self.colorbar_bar = widgets.HTML(colorbar_html(spec, height), layout=bar_layout, style=style)
-        self.colorbar_ticks = widgets.HTML(colorbar_ticks_html(spec, height), layout=bar_layout,
+        style = _w.HTMLStyle()
+        self.colorbar_bar = _w.HTML(colorbar_html(spec, height), layout=bar_layout, style=style)
+        self.colorbar_ticks = _w.HTML(colorbar_ticks_html(spec, height), layout=bar_layout,
                                            style=style)
         self.colorbar = _Colorbar(bar_layout, (self.colorbar_bar, self.colorbar_ticks))
-        self.body = widgets.HBox([self.renderer, self.colorbar_bar, self.colorbar_ticks],
+        self.body = _w.HBox([self.renderer, self.colorbar_bar, self.colorbar_ticks],
                                  layout=box_layout)
         if o["title"]:
-            title = widgets.HTML(f"<b>{_html.escape(o['title'])}</b>", style=style)
-            self.widget = widgets.VBox([title, self.body])
+            title = _w.HTML(f"<b>{_html.escape(o['title'])}</b>", style=style)
+            self.widget = _w.VBox([title, self.body])
         else:
             self.widget = self.body
         if shared is None:
