@@ -396,6 +396,7 @@ def test_widget_states_equal_upstreams_key_for_key():
         for v in _views_of_every_kind():
             for w in _reachable(v.widget):
                 assert w.get_state() == Widget.get_state(w), type(w).__name__
+                assert w.keys == list(w.traits(sync=True)), type(w).__name__
     # and after a trait changed, a state (and a partial one) still follows it
     p = plot(V, F, V[:, 0])
     mesh = drawn(p).nodes[0]

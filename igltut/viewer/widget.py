@@ -102,6 +102,15 @@ class _FastState:
     (tests/test_viewer_widget.py compares them for every widget of a view).
     """
 
+    def _keys_default(self):
+        # traitlets' name for the default of ``keys`` (the mixin is no HasTraits, so no @default):
+        # ipywidgets lists the synced traits per instance (``traits(sync=True)``); once per class here
+        cls = type(self)
+        names = cls.__dict__.get("_igltut_keys")
+        if names is None:
+            names = cls._igltut_keys = tuple(self.traits(sync=True))
+        return list(names)
+
     def get_state(self, key=None, drop_defaults=False):
         cls = type(self)
         plan = cls.__dict__.get("_igltut_plan")
