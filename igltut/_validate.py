@@ -232,7 +232,7 @@ def matrix(A, name):
 
 
 # -- fast variants for the viewer: the same checks and errors, fewer passes over big arrays
-_CHUNK = 1 << 18  # elements per block: the check and the copy of a block share the cache
+_FACE_CHUNK = 1 << 16  # elements per block: the cast and the check of a block share the cache
 
 
 def vertices_float32(V, name="V", dims=(3,)):
@@ -272,9 +272,9 @@ def faces_uint32(F, n_vertices, name="F", columns=3):
         u = a.view(np.dtype(f"u{a.dtype.itemsize}"))
         out = np.empty(a.shape, dtype=np.uint32)
         top = 0
-        for s in range(0, a.size, _CHUNK):
-            top = max(top, int(u[s:s + _CHUNK].max()))
-            np.copyto(out[s:s + _CHUNK], a[s:s + _CHUNK], casting="unsafe")
+        for s in range(0, a.size, _FACE_CHUNK):  # cast a block, then its maximum while it is in cache
+            out[s:s + _FACE_CHUNK] = a[s:s + _FACE_CHUNK]  # (unsafe cast: wrapped values are caught below)
+            top = max(top, int(u[s:s + _FACE_CHUNK].max()))
         if top < n_vertices:
             return out.reshape(F.shape)
     return faces(F, n_vertices, name, columns).astype(np.uint32)
