@@ -99,7 +99,7 @@ function splitFrames(buf, dtype, count) {
   return frames;
 }
 
-async function initialize({ model }) {
+async function setup(model) {
   const manager = model.widget_manager;
   const count = model.get("count");
   const dtypes = model.get("dtypes");
@@ -147,8 +147,17 @@ async function initialize({ model }) {
     if (geometry) geometry.trigger("childchange", geometry);
     model.set("shown", k);
   }
-  model.on("change:frame", show);
-  show();
+  return show;
+}
+
+// anywidget gives initialize() a fixed time (2 s in 0.11) before it gives the model
+// up; building many pythreejs views can take longer. So initialize returns at once
+// and the frame switching starts when the pythreejs models are ready.
+function initialize({ model }) {
+  let show = null;
+  model.on("change:frame", () => { if (show) show(); });
+  setup(model).then((fn) => { show = fn; show(); })
+    .catch((e) => console.error("igltut frame player:", e));
 }
 
 // The view shows nothing; it carries the frame on screen as data-shown (for tests).

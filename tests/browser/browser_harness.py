@@ -145,7 +145,8 @@ class JupyterServer:
         )
         _write_json(
             settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings",
-            {"kernelShutdown": True},
+            # every cell stays in the page, so views off-screen are found and drawn
+            {"kernelShutdown": True, "windowingMode": "none"},
         )
         _write_json(
             settings / "@jupyterlab" / "lsp-extension" / "plugin.jupyterlab-settings",
