@@ -288,15 +288,23 @@ def _mesh_arrays(obj):
     return out
 
 
-def _mesh(obj):
-    spec, style = obj.color, obj.style
-    arrays = _mesh_arrays(obj)
+def _geometry(arrays):
+    """A BufferGeometry of ``arrays`` (name -> array; 'index' is the index buffer, if any).
+
+    Returns the geometry and name -> BufferAttribute (the index under 'index'),
+    the buffers that updates patch. uint8 arrays (colour codes, RGB) are normalized.
+    """
     attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in arrays.items()}
     index = attrs.pop("index", None)
-    geometry = _3.BufferGeometry(attributes=attrs, index=index) if index is not None \
-        else _3.BufferGeometry(attributes=attrs)
-    if index is not None:
-        attrs["index"] = index
+    if index is None:
+        return _3.BufferGeometry(attributes=attrs), attrs
+    geometry = _3.BufferGeometry(attributes=attrs, index=index)
+    return geometry, {**attrs, "index": index}
+
+
+def _mesh(obj):
+    spec, style = obj.color, obj.style
+    geometry, attrs = _geometry(_mesh_arrays(obj))
     material = dict(side=_side(style["side"]), flatShading=bool(style["flat"]),
                     roughness=float(style["roughness"]), metalness=float(style["metalness"]),
                     polygonOffset=True, polygonOffsetFactor=1, polygonOffsetUnits=1,
@@ -345,13 +353,7 @@ def _point_arrays(obj):
 
 def _lines(obj):
     spec, style = obj.color, obj.style
-    arrays = _line_arrays(obj)
-    attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in arrays.items()}
-    index = attrs.pop("index", None)
-    geometry = _3.BufferGeometry(attributes=attrs, index=index) if index is not None \
-        else _3.BufferGeometry(attributes=attrs)
-    if index is not None:
-        attrs["index"] = index
+    geometry, attrs = _geometry(_line_arrays(obj))
     mat = dict(linewidth=float(style["line_width"]), **_opacity(style))
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
@@ -364,8 +366,7 @@ def _lines(obj):
 
 def _points(obj, size):
     spec, style = obj.color, obj.style
-    attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in _point_arrays(obj).items()}
-    geometry = _3.BufferGeometry(attributes=attrs)
+    geometry, attrs = _geometry(_point_arrays(obj))
     mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
