@@ -37,14 +37,12 @@ pytestmark = pytest.mark.browser
 
 
 @pytest.fixture(scope="module")
-def browser():
+def browser(playwright_instance):
     if _REASON:
         pytest.fail(f"CI is set, so the browser tests must run, but {_REASON}")
-    from playwright.sync_api import sync_playwright
-    with sync_playwright() as p:
-        b = _browser.launch(p)
-        yield b
-        b.close()
+    b = _browser.launch(playwright_instance)
+    yield b
+    b.close()
 
 
 class Opened:

@@ -1,5 +1,6 @@
 """The static site: notebooks executed, converted, views embedded; nothing asks the network."""
 
+import contextlib
 import json
 import os
 import re
@@ -146,12 +147,11 @@ def _needs_chromium():
 LOCAL = ("file:", "data:", "about:blank")
 
 
-def test_site_pages_draw_offline_in_chromium(built):
+def test_site_pages_draw_offline_in_chromium(built, playwright_instance):
     _needs_chromium()
     from igltut import _browser
-    from playwright.sync_api import sync_playwright
     out, _, _ = built
-    with sync_playwright() as p:
+    with contextlib.nullcontext(playwright_instance) as p:
         browser = _browser.launch(p)
         try:
             page = browser.new_page(device_scale_factor=1)
@@ -179,10 +179,9 @@ def test_site_pages_draw_offline_in_chromium(built):
             browser.close()
 
 
-def test_site_typesets_tex_offline_in_chromium(tmp_path):
+def test_site_typesets_tex_offline_in_chromium(tmp_path, playwright_instance):
     _needs_chromium()
     from igltut import _browser
-    from playwright.sync_api import sync_playwright
     nbdir = tmp_path / "nb"
     nbdir.mkdir()
     make_notebook(nbdir / "math.ipynb", [(
@@ -190,7 +189,7 @@ def test_site_typesets_tex_offline_in_chromium(tmp_path):
                     "$$\\int_S K \\, dA = 2\\pi \\chi(S).$$\n")])
     out = tmp_path / "site"
     site.build(nbdir, out, timeout=120, log=lambda m: None)
-    with sync_playwright() as p:
+    with contextlib.nullcontext(playwright_instance) as p:
         browser = _browser.launch(p)
         try:
             page = browser.new_page()

@@ -101,17 +101,14 @@ def jupyter_server(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def browser():
+def browser(playwright_instance):
     """One headless Chromium (SwiftShader WebGL) for the whole session."""
     require_browser()
-    from playwright.sync_api import sync_playwright
-
     from igltut._browser import launch
 
-    with sync_playwright() as p:
-        b = launch(p)
-        yield b
-        b.close()
+    b = launch(playwright_instance)
+    yield b
+    b.close()
 
 
 @pytest.fixture(scope="session")

@@ -69,11 +69,29 @@ def find_cells(run) -> dict:
     return found
 
 
-def _run(notebook_runner, frontend):
+def _without_outputs(tmp_dir):
+    """A copy of chapter 1 with no stored outputs or widget state: what running it shows.
+
+    (Opening the stored outputs first makes Notebook 7 log "widget model not
+    found" now and then, before its widget manager has restored the saved
+    state; reopening from saved state is tested in test_animation_widget.py.)
+    """
+    import nbformat
+    nb = nbformat.read(CHAPTER1, as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nb.metadata.pop("widgets", None)
+    path = tmp_dir / CHAPTER1.name
+    nbformat.write(nb, path)
+    return path
+
+
+def _run(notebook_runner, frontend, tmp_dir):
     if not CHAPTER1.exists():
         pytest.skip("notebooks/chapter1.ipynb does not exist")
     # subdir keeps ../data reachable (the server root links data/ to the repo's).
-    run = notebook_runner.run(CHAPTER1, frontend=frontend, subdir="notebooks",
+    run = notebook_runner.run(_without_outputs(tmp_dir), frontend=frontend, subdir="notebooks",
                               label=f"chapter1-{frontend}", timeout=TIMEOUT,
                               frame_timeout=FRAME_TIMEOUT)
     run.cell_of = None
@@ -85,15 +103,15 @@ def _run(notebook_runner, frontend):
 
 
 @pytest.fixture(scope="module")
-def lab(notebook_runner):
-    run = _run(notebook_runner, "lab")
+def lab(notebook_runner, tmp_path_factory):
+    run = _run(notebook_runner, "lab", tmp_path_factory.mktemp("chapter1-lab"))
     yield run
     notebook_runner.close(run)
 
 
 @pytest.fixture(scope="module")
-def nb7(notebook_runner):
-    run = _run(notebook_runner, "notebook")
+def nb7(notebook_runner, tmp_path_factory):
+    run = _run(notebook_runner, "notebook", tmp_path_factory.mktemp("chapter1-nb7"))
     yield run
     notebook_runner.close(run)
 

@@ -1,0 +1,19 @@
+"""Fixtures shared by every test directory.
+
+Playwright's sync API runs an event loop in the thread that starts it, and a
+second ``sync_playwright()`` in the same thread fails ("Sync API inside the
+asyncio loop"). So the whole test session shares ONE Playwright instance:
+the browser tests under tests/browser, the export tests and the site tests
+all launch their Chromium through it.
+"""
+
+import pytest
+
+
+@pytest.fixture(scope="session")
+def playwright_instance():
+    """The session's Playwright (sync API), started on first use."""
+    sync_api = pytest.importorskip("playwright.sync_api")
+    pw = sync_api.sync_playwright().start()
+    yield pw
+    pw.stop()
