@@ -154,7 +154,6 @@ class Subplot(_Displayed):
             self._frame_linked()
             self._build_linked()
         self._relayout()
-        self._refresh_display()
 
     def _build_linked(self):
         """Build unbuilt cells on the grid's one camera and controls (made from the first cell's)."""
@@ -172,7 +171,6 @@ class Subplot(_Displayed):
     def _cell_changed(self, cell):
         if self.link and self._fresh():
             self._frame_linked()
-        self._refresh_display()
 
     def _frame_linked(self):
         """Linked cameras start from one view framing the union of all cells."""

@@ -23,7 +23,7 @@ Display convention (like matplotlib's inline figures)
 
 from . import options as opts
 from .scene import Scene
-from .widget import SceneView, link_cameras
+from .widget import SceneView
 
 
 def _shell():
@@ -129,9 +129,6 @@ class _Displayed:
         """True until the cell that showed the view has finished (the user cannot have turned it yet)."""
         return self._shown_in is None or self._shown_in == _cell[0]
 
-    def _refresh_display(self):
-        """Stored outputs are never rewritten (see the module docstring)."""
-
 
 class Viewer(_Displayed):
     """One 3-D view: meshes, lines and points, drawn with pythreejs.
@@ -200,7 +197,6 @@ class Viewer(_Displayed):
                 self._built.set_camera(cam)
 
     def _structure_changed(self):
-        self._refresh_display()
         for callback in self._on_structure:
             callback(self)
 

@@ -617,20 +617,3 @@ class SceneView:
     def camera_state(self):
         """(position, target, up) as the front end last reported them."""
         return (tuple(self.camera.position), tuple(self.controls.target), tuple(self.camera.up))
-
-
-def link_cameras(views):
-    """Link the cameras of ``views`` in the browser: turning one turns all.
-
-    Each view keeps its own camera (its head light is a child of it); the
-    cameras' position, quaternion and up, and the controls' targets, are
-    linked pairwise with the first view's by ``ipywidgets.jslink`` (two-way,
-    no kernel needed).
-    """
-    links = []
-    first = views[0]
-    for v in views[1:]:
-        for name in ("position", "quaternion", "up"):
-            links.append(widgets.jslink((first.camera, name), (v.camera, name)))
-        links.append(widgets.jslink((first.controls, "target"), (v.controls, "target")))
-    return links
