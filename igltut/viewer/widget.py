@@ -28,10 +28,9 @@ import html as _html
 import numpy as np
 import ipywidgets as widgets
 import pythreejs as three
+from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
 from . import colors as _colors
-
-_HTMLStyle = type(widgets.HTML().style)  # ipywidgets 8: HTMLStyle (not exported at top level)
 
 #: Light set-up: ambient light plus a head light that travels with the camera, as
 #: irradiance AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis).
