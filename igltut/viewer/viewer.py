@@ -288,7 +288,7 @@ class Viewer(_Displayed):
         """
         from dataclasses import replace
         from .animation import frame_player
-        from .widget import _line_arrays, _mesh_arrays, _point_arrays
+        from .widget import object_arrays
 
         anim = self.scene.add_animation(vertices=vertices, colors=colors, oid=oid)
         oid = int(oid)
@@ -296,14 +296,13 @@ class Viewer(_Displayed):
         view = self._view
         view.update(oid, {"vertices", "colors"})     # the object now shows frame 0
         drawn = view.drawn[oid]
-        arrays_of = {"mesh": _mesh_arrays, "lines": _line_arrays, "points": _point_arrays}[obj.kind]
         names = (["position"] if anim.vertices is not None else []) + \
             ([n for n in ("uv", "color") if n in drawn.attrs] if anim.colors is not None else [])
         frames = {drawn.attrs[n]: [] for n in names}
         for k in range(anim.frames):
             frame_obj = replace(obj, **({"vertices": anim.vertices[k]} if anim.vertices else {}),
                                 **({"color": anim.colors[k]} if anim.colors else {}))
-            arrays = arrays_of(frame_obj)
+            arrays = object_arrays(frame_obj)
             for n in names:
                 frames[drawn.attrs[n]].append(arrays[n])
         geometry = drawn.geometry if anim.vertices is not None and obj.kind == "mesh" else None

@@ -350,6 +350,11 @@ def _point_arrays(obj):
     return out
 
 
+def object_arrays(obj):
+    """name -> array of the buffers an object of any kind ships (index under 'index')."""
+    return {"mesh": _mesh_arrays, "lines": _line_arrays, "points": _point_arrays}[obj.kind](obj)
+
+
 def _lines(obj):
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_line_arrays(obj))
@@ -576,7 +581,7 @@ class SceneView:
             self._draw(oid)
             self._sync_children()
         else:
-            arrays = {"mesh": _mesh_arrays, "lines": _line_arrays, "points": _point_arrays}[obj.kind](obj)
+            arrays = object_arrays(obj)
             parts = {"vertices": ("position",), "colors": ("uv", "color")}
             for part in sorted(changed):
                 for name in parts.get(part, ()):
