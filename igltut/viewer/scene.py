@@ -194,6 +194,10 @@ def _check_same_count(new, old, name):
                          "pass faces= too to change the vertex count")
 
 
+#: the option holding each kind of object's colour when no ``c=`` is given
+DEFAULT_COLOR_OPTION = {"mesh": "color", "lines": "line_color", "points": "point_color"}
+
+
 class Scene:
     """Objects of one view, with ids in insertion order, the view's options and camera."""
 
@@ -254,6 +258,11 @@ class Scene:
                               normalize=style["normalize"], nan_color=style["nan_color"],
                               location=style.get("color_location", "auto"))
 
+    def _recolor(self, obj, c, counts):
+        """Resolve a new colour argument for an existing object, with its style and default colour."""
+        default = obj.style[DEFAULT_COLOR_OPTION[obj.kind]]
+        return self._color(c, counts, obj.style, default)
+
     # -- changing -------------------------------------------------------------
     def get(self, oid):
         """The object with id ``oid``; KeyError-free: a ValueError naming the ids that exist."""
@@ -291,8 +300,7 @@ class Scene:
             F = obj.faces if obj.kind == "mesh" else getattr(obj, "segments", None)
         counts = self._counts(obj.kind, V, F)
         if colors is not None:
-            default = {"mesh": "color", "lines": "line_color", "points": "point_color"}[obj.kind]
-            new_color = self._color(colors, counts, obj.style, obj.style[default])
+            new_color = self._recolor(obj, colors, counts)
             changed.add("colors")
         else:
             new_color = obj.color
@@ -360,9 +368,8 @@ class Scene:
         return self.animations[int(oid)]
 
     def _color_frames(self, obj, frames):
-        default = {"mesh": "color", "lines": "line_color", "points": "point_color"}[obj.kind]
         counts = obj.counts()
-        specs = [self._color(c, counts, obj.style, obj.style[default]) for c in frames]
+        specs = [self._recolor(obj, c, counts) for c in frames]
         kinds = {(s.kind, s.location) for s in specs}
         if len(kinds) != 1:
             raise ValueError("every colour frame must be of one kind (all scalars, all RGB, ...)")
