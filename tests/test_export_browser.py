@@ -70,7 +70,7 @@ class Opened:
         page.on("dialog", dialog)
         page.goto(path.as_uri())
         if wait:
-            page.wait_for_function("document.body.dataset.ready === '1' || document.body.dataset.error",
+            page.wait_for_function("document.body && (document.body.dataset.ready === '1' || document.body.dataset.error)",
                                    timeout=20_000)
             assert page.evaluate("document.body.dataset.error || null") is None
 

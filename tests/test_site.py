@@ -161,7 +161,7 @@ def test_site_pages_draw_offline_in_chromium(built, playwright_instance):
             page.on("request", lambda r: requests.append(r.url))
             page.on("pageerror", lambda e: errors.append(str(e)))
             page.goto((out / "01-curvature.html").as_uri())
-            page.wait_for_function("document.body.dataset.ready === '1'", timeout=20_000)
+            page.wait_for_function("document.body && document.body.dataset.ready === '1'", timeout=20_000)
             assert page.locator("canvas.igltut-canvas").count() == 3
             from PIL import Image
             import io
@@ -172,7 +172,7 @@ def test_site_pages_draw_offline_in_chromium(built, playwright_instance):
             assert page.locator("input.igltut-slider").count() == 1
             page.goto((out / "index.html").as_uri())
             page.click("text=Curvature, offline")
-            page.wait_for_function("document.body.dataset.ready === '1'", timeout=20_000)
+            page.wait_for_function("document.body && document.body.dataset.ready === '1'", timeout=20_000)
             assert all(u.startswith(LOCAL) for u in requests), requests
             assert errors == []
         finally:
