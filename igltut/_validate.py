@@ -278,3 +278,33 @@ def faces_uint32(F, n_vertices, name="F", columns=3):
         if top < n_vertices:
             return out.reshape(F.shape)
     return faces(F, n_vertices, name, columns).astype(np.uint32)
+
+
+# -- chapters 0 and 2: switches, polygon faces (write_mesh), boundaries and quadratic problems
+
+def flag(x, name):
+    """Check a switch: ``True`` or ``False`` (Python or numpy bool); return bool."""
+    if not isinstance(x, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {x!r}")
+    return bool(x)
+
+
+def polygon_faces(F, n_vertices, name="F"):
+    """Check polygon faces into ``range(n_vertices)``, as :func:`igltut.read_mesh` returns them.
+
+    ``F`` is an (m, k) integer array with k >= 3 (triangles, quads, ...) or a
+    non-empty list of 1-D index sequences of length >= 3 (mixed polygons).
+    Returns an (m, k) int64 array or a list of 1-D int64 arrays.
+    """
+    if isinstance(F, (list, tuple)) and F and any(np.ndim(f) != 1 or len(f) != len(F[0]) for f in F):
+        out = []
+        for i, f in enumerate(F):
+            a = _as_array(f, f"{name}[{i}]")
+            if a.ndim != 1 or a.size < 3:
+                raise ValueError(f"{name}[{i}] must be a 1-D list of at least 3 vertex indices, got shape {a.shape}")
+            out.append(indices(a, n_vertices, f"{name}[{i}]"))
+        return out
+    a = _as_array(F, name)
+    if a.ndim != 2 or a.shape[1] < 3:
+        raise ValueError(f"{name} must have shape (m, k) with k >= 3 corners per face, got {a.shape}")
+    return faces(a, n_vertices, name, columns=a.shape[1])

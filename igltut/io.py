@@ -1,4 +1,4 @@
-"""Reading triangle meshes (OFF, OBJ) and DMAT matrices, with precise errors.
+"""Reading and writing meshes (OFF, OBJ) and DMAT matrices, with precise errors.
 
 igltut parses these text formats itself, in plain Python and numpy, instead of
 calling libigl's readers: those raise one bare ``RuntimeError`` for every
@@ -10,6 +10,7 @@ file is a ``FileNotFoundError``.
 
 import math
 import os
+import pathlib
 
 import numpy as np
 
@@ -18,25 +19,41 @@ from . import _validate
 MESH_FORMATS = (".off", ".obj")
 
 
-def read_mesh(path):
-    """Read a triangle mesh from an OFF or OBJ file.
+def read_mesh(path, polygons=False):
+    """Read a mesh from an OFF or OBJ file.
 
-    Polygons with more than three corners are split into a fan of triangles
-    around their first corner. Colours, normals and texture coordinates are
-    ignored.
+    By default every polygon with more than three corners is split into a fan
+    of triangles around its first corner (corners ``0, k, k + 1``), the same
+    split as libigl's ``read_triangle_mesh``. With ``polygons=True`` the faces
+    come back as the file lists them (quads stay quads). Colours, normals and
+    texture coordinates are ignored.
+
+    OFF is read as libigl reads it: a keyword line (``OFF``, ``COFF``,
+    ``NOFF``, ...), the counts ``vertices faces edges``, one vertex per line
+    (extra numbers on the line, such as colours, are ignored), then the faces
+    as a stream of numbers: each face is its corner count followed by that
+    many indices, which may continue over several lines; whatever follows the
+    last index on its line (a face colour) is ignored.
 
     Parameters
     ----------
     path : str or os.PathLike
         A ``.off`` or ``.obj`` file (the extension decides the format, case
         insensitive).
+    polygons : bool, default False
+        False: return triangles. True: return the polygons unchanged.
 
     Returns
     -------
     V : (n, 3) float64, C-contiguous
         Vertex positions.
-    F : (m, 3) int64, C-contiguous
+    F : (m, 3) int64, C-contiguous, when ``polygons`` is False
         Triangles as 0-based indices into ``V``.
+        With ``polygons=True``: an (m, k) int64 array when every face has the
+        same number ``k`` of corners (a pure quad mesh gives (m, 4)), otherwise
+        a list of m 1-D int64 arrays, one per face, in file order. Either way
+        ``F[i]`` is face i's corners in order, and :func:`write_mesh` writes it
+        back.
 
     Raises
     ------
@@ -47,20 +64,36 @@ def read_mesh(path):
         range, a non-finite coordinate, or no faces at all. The message names
         the file and, where it applies, the line.
     TypeError
-        ``path`` is not a str or path.
+        ``path`` is not a str or path, or ``polygons`` is not a bool.
     """
     path = _validate.path(path, "path")
+    polygons = _validate.flag(polygons, "polygons")
+    ext = _mesh_extension(path)
+    lines = _text_lines(path)
+    V, faces = _parse_off(path, lines) if ext == ".off" else _parse_obj(path, lines)
+    if len(faces) == 0:
+        raise ValueError(f"{path}: the file has no faces")
+    V = np.ascontiguousarray(V, dtype=np.float64)
+    if isinstance(faces, np.ndarray):  # the fast path: already an (m, 3) triangle array
+        return V, np.ascontiguousarray(faces, dtype=np.int64)
+    if polygons:
+        sizes = {len(f) for f in faces}
+        if len(sizes) == 1:
+            return V, np.array(faces, dtype=np.int64).reshape(len(faces), sizes.pop())
+        return V, [np.array(f, dtype=np.int64) for f in faces]
+    F = [[f[0], f[k], f[k + 1]] for f in faces for k in range(1, len(f) - 1)]
+    return V, np.array(F, dtype=np.int64).reshape(-1, 3)
+
+
+def _mesh_extension(path):
+    """The lower-case extension of a mesh file name, checked against :data:`MESH_FORMATS`."""
     ext = os.path.splitext(path)[1].lower()
     if ext not in MESH_FORMATS:
         raise ValueError(
             f"{path}: unknown mesh format {ext or '(no extension)'!r}; "
-            f"igltut reads {', '.join(MESH_FORMATS)}"
+            f"igltut reads and writes {', '.join(MESH_FORMATS)}"
         )
-    lines = _text_lines(path)
-    V, F = _parse_off(path, lines) if ext == ".off" else _parse_obj(path, lines)
-    if len(F) == 0:
-        raise ValueError(f"{path}: the file has no faces")
-    return np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64)
+    return ext
 
 
 def _text_lines(path):
@@ -94,8 +127,8 @@ def _check_vertex(path, number, xyz, index):
     return xyz[:3]
 
 
-def _fan(path, number, corners, n_vertices, index):
-    """Check a polygon's 0-based corners and split it into triangles (a fan around corner 0)."""
+def _check_polygon(path, number, corners, n_vertices, index):
+    """Check a polygon's 0-based corners: at least three, each in ``range(n_vertices)``; return them."""
     if len(corners) < 3:
         raise ValueError(f"{path}: line {number}: face {index} needs at least 3 corners, got {len(corners)}")
     for c in corners:
@@ -104,11 +137,11 @@ def _fan(path, number, corners, n_vertices, index):
                 f"{path}: line {number}: face {index} refers to vertex {c}, but the file has "
                 f"{n_vertices} vertices (valid indices 0..{n_vertices - 1})"
             )
-    return [[corners[0], corners[k], corners[k + 1]] for k in range(1, len(corners) - 1)]
+    return corners
 
 
 def _parse_off(path, lines):
-    """Parse OFF: a keyword line (OFF, COFF, NOFF, ...), counts 'nv nf ne', vertices, faces."""
+    """Parse OFF into ``(V, faces)``: faces an (m, 3) array (fast path) or a list of corner lists."""
     if not lines or not lines[0][1][0].upper().endswith("OFF"):
         first = " ".join(lines[0][1]) if lines else "(empty file)"
         raise ValueError(f"{path}: not an OFF file: the first line should be 'OFF', got {first!r}")
@@ -124,28 +157,50 @@ def _parse_off(path, lines):
     if len(counts) < 2 or min(counts[:2]) < 0:
         raise ValueError(f"{path}: line {number}: expected counts 'vertices faces edges', got {' '.join(head)!r}")
     nv, nf = counts[0], counts[1]
-    if len(rest) < nv + nf:
+    if len(rest) < nv + (1 if nf else 0):
         raise ValueError(
             f"{path}: truncated: the header promises {nv} vertices and {nf} faces "
-            f"({nv + nf} lines) but only {len(rest)} data lines follow"
+            f"but only {len(rest)} data lines follow"
         )
-    if len(rest) > nv + nf:
-        raise ValueError(
-            f"{path}: line {rest[nv + nf][0]}: unexpected content after the {nf} faces the header promises"
-        )
-    fast = _fast_off(rest, nv)
-    if fast is not None:
-        return fast
+    if len(rest) == nv + nf:
+        fast = _fast_off(rest, nv)
+        if fast is not None:
+            return fast
     V = [_check_vertex(path, n, _numbers(path, n, t, float, "vertex coordinates"), i)
          for i, (n, t) in enumerate(rest[:nv])]
-    F = []
-    for i, (n, tokens) in enumerate(rest[nv:]):
-        size = _numbers(path, n, tokens[:1], int, "the corner count")[0]
-        if len(tokens) < 1 + size:
-            raise ValueError(f"{path}: line {n}: face {i} promises {size} corners but lists {len(tokens) - 1}")
-        corners = _numbers(path, n, tokens[1:1 + size], int, "face indices")
-        F.extend(_fan(path, n, corners, nv, i))
-    return np.array(V, dtype=np.float64).reshape(-1, 3), np.array(F, dtype=np.int64).reshape(-1, 3)
+    return np.array(V, dtype=np.float64).reshape(-1, 3), _off_faces(path, rest[nv:], nv, nf)
+
+
+def _off_faces(path, lines, nv, nf):
+    """Read ``nf`` faces from OFF's face section, a stream of numbers (see :func:`read_mesh`)."""
+    faces = []
+    row = 0
+    for i in range(nf):
+        if row == len(lines):
+            raise ValueError(
+                f"{path}: truncated: the header promises {nv} vertices and {nf} faces "
+                f"but the file ends after {i} faces"
+            )
+        start, tokens = lines[row]
+        size = _numbers(path, start, tokens[:1], int, "the corner count")[0]
+        corners = tokens[1:1 + size]
+        while len(corners) < size:  # the face continues on the next line
+            row += 1
+            if row == len(lines):
+                raise ValueError(
+                    f"{path}: line {start}: face {i} promises {size} corners but the file ends "
+                    f"after {len(corners)}"
+                )
+            corners = corners + lines[row][1][:size - len(corners)]
+        number = lines[row][0]
+        corners = _numbers(path, number, corners, int, "face indices")
+        faces.append(_check_polygon(path, number, corners, nv, i))
+        row += 1  # the rest of the face's last line (a face colour) is ignored
+    if row < len(lines):
+        raise ValueError(
+            f"{path}: line {lines[row][0]}: unexpected content after the {nf} faces the header promises"
+        )
+    return faces
 
 
 def _fast_off(rest, nv):
@@ -169,8 +224,11 @@ def _fast_off(rest, nv):
 
 
 def _parse_obj(path, lines):
-    """Parse OBJ 'v x y z' and 'f a b c ...' lines (1-based or negative relative indices, 'a/t/n' corners)."""
-    V, F = [], []
+    """Parse OBJ 'v x y z' and 'f a b c ...' lines (1-based or negative relative indices, 'a/t/n' corners).
+
+    Returns ``(V, faces)``, faces a list of 0-based corner lists.
+    """
+    V, faces = [], []
     face_lines = []
     for number, tokens in lines:
         if tokens[0] == "v":
@@ -184,8 +242,8 @@ def _parse_obj(path, lines):
         if 0 in corners:
             raise ValueError(f"{path}: line {number}: face {i} uses index 0, but OBJ indices start at 1")
         zero_based = [c - 1 if c > 0 else seen + c for c in corners]
-        F.extend(_fan(path, number, zero_based, n, i))
-    return np.array(V, dtype=np.float64).reshape(-1, 3), np.array(F, dtype=np.int64).reshape(-1, 3)
+        faces.append(_check_polygon(path, number, zero_based, n, i))
+    return np.array(V, dtype=np.float64).reshape(-1, 3), faces
 
 
 def read_dmat(path):
@@ -272,3 +330,54 @@ def write_dmat(path, array):
     body = "".join(repr(x) + "\n" for x in A.T.ravel().tolist())
     with open(path, "w", encoding="ascii") as f:
         f.write(f"{cols} {rows}\n{body}")
+
+
+def write_mesh(path, V, F):
+    """Write a mesh to an OFF or OBJ file (read back exactly by :func:`read_mesh`).
+
+    Coordinates are written with Python's shortest representation that reads
+    back to the same float64 (``repr``), so ``read_mesh(path)`` returns ``V``
+    bit for bit. OFF faces are written 0-based with their corner count
+    (``3 i j k``), OBJ faces 1-based (``f i j k``), one face per line.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.off`` or ``.obj`` file name (the extension decides the format).
+    V : (n, 3) array_like of real numbers
+        Vertex positions, finite; converted to float64.
+    F : (m, k) array_like of int, or a list of 1-D index sequences
+        Faces as 0-based indices into ``V``: triangles (k = 3), quads, or any
+        polygons with at least three corners, as ``read_mesh(path, polygons=True)``
+        returns them.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written, so that ``read_mesh(write_mesh(p, V, F))`` reads it.
+
+    Raises
+    ------
+    ValueError
+        Unknown extension, bad shapes, non-finite coordinates, a face index out
+        of range (the message names the argument).
+    TypeError
+        ``path`` is not a path, or ``V`` / ``F`` are not numbers.
+    OSError
+        The file cannot be written (for example, its folder does not exist).
+    """
+    path = _validate.path(path, "path")
+    ext = _mesh_extension(path)
+    V = _validate.vertices(V, "V")
+    F = _validate.polygon_faces(F, V.shape[0], "F")
+    vertex_lines = [f"{x!r} {y!r} {z!r}\n" for x, y, z in V.tolist()]
+    rows = F.tolist() if isinstance(F, np.ndarray) else [f.tolist() for f in F]
+    if ext == ".off":
+        text = [f"OFF\n{len(V)} {len(rows)} 0\n", *vertex_lines]
+        text += [f"{len(f)} {' '.join(map(str, f))}\n" for f in rows]
+    else:
+        text = ["v " + line for line in vertex_lines]
+        text += ["f " + " ".join(str(c + 1) for c in f) + "\n" for f in rows]
+    with open(path, "w", encoding="ascii") as f:
+        f.write("".join(text))
+    return pathlib.Path(path)

@@ -22,6 +22,11 @@ SHA256 = {
     "cheburashka-scalar.dmat": "f853fb74c66ff8a811f89b8c065347b273ed6d08061e82619cfdf5e1734be569",
     "cheburashka.off": "f9b087181fbc0c407ab1ae0df4441cc83f31717ab98a0c99e436d35cef8151b1",
     "cow.off": "8834713b505f9bf78c7f7c8b719d51d885d7d059952698da006813d292d84e95",
+    "2triangles.off": "6b73483dd4cf602332373adcc73338706815bfab25855a4b3d50001b51e5850c",
+    "camelhead.off": "bdafbd6330d698483b7b12945bbeee689a1bf998882e7baa61e00de963afd301",
+    "beetle.off": "aaddee826c2ebec84ab5da51e3fbec47def4909db18cdfd7000d7b5d9c635cf1",
+    "inspired_mesh_quads_Conjugate.off": "1ef89805916a18b27d6e2df17fa5dded82927c74821071863cd118442b41b285",
+    "horse_quad.obj": "f266409b006dd339125dab91c3ca6aefe7289a03c7cf5848b985fcb19ae3de93",
 }
 
 
@@ -36,7 +41,7 @@ def test_shipped_file_is_unchanged(name):
     assert sha256(path) == SHA256[name]
 
 
-def test_available_lists_exactly_the_five_files():
+def test_available_lists_exactly_the_shipped_files():
     assert data.available() == sorted(SHA256)
 
 

@@ -34,6 +34,64 @@ def test_read_mesh_matches_libigl_on_shipped_meshes(name):
     np.testing.assert_array_equal(F, F2)
 
 
+SHIPPED_MESHES = [n for n in igltut.data.available() if n.endswith((".off", ".obj"))]
+
+
+@pytest.mark.parametrize("name", SHIPPED_MESHES)
+def test_every_shipped_mesh_reads_as_libigl_reads_it(name):
+    """Triangle and polygon files alike: polygons are split into the same fans as libigl's."""
+    import igl
+
+    path = igltut.data_path(name)
+    V, F = igltut.read_mesh(path)
+    V2, F2 = igl.read_triangle_mesh(str(path))
+    assert V.dtype == np.float64 and F.dtype == np.int64 and F.shape[1] == 3
+    np.testing.assert_array_equal(V, V2)
+    np.testing.assert_array_equal(F, F2)
+
+
+def test_quad_off_with_faces_over_several_lines():
+    """inspired_mesh_quads_Conjugate.off lists each quad as '4 a' then b, c, d on their own lines."""
+    V, Q = igltut.read_mesh(igltut.data_path("inspired_mesh_quads_Conjugate.off"), polygons=True)
+    assert V.shape == (1749, 3) and Q.shape == (1633, 4) and Q.dtype == np.int64
+    np.testing.assert_array_equal(Q[0], [887, 46, 888, 0])
+    np.testing.assert_array_equal(Q[-1], [1744, 1710, 1709, 1708])
+    _, F = igltut.read_mesh(igltut.data_path("inspired_mesh_quads_Conjugate.off"))
+    np.testing.assert_array_equal(F[:2], [[887, 46, 888], [887, 888, 0]])  # the fan of quad 0
+    assert len(F) == 2 * len(Q)
+
+
+def test_quad_obj_as_polygons():
+    V, Q = igltut.read_mesh(igltut.data_path("horse_quad.obj"), polygons=True)
+    assert V.shape == (2400, 3) and Q.shape == (2398, 4)
+    np.testing.assert_array_equal(Q[0], [0, 1, 2, 3])
+
+
+def test_off_face_stream_variants(tmp_path):
+    """Counts and corners split anywhere across lines, comments between them, colours after the last corner."""
+    text = ("OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 2 0 0.5 0.5 0.5\n"
+            "4\n0 1\n# a comment inside a face\n2 3 255 0 0\n"
+            "3 1 4 2\n"
+            "5 0 1 4\n\n2 3\n")
+    V, P = igltut.read_mesh(write(tmp_path, "s.off", text), polygons=True)
+    assert V.shape == (5, 3)
+    assert isinstance(P, list) and [p.tolist() for p in P] == [[0, 1, 2, 3], [1, 4, 2], [0, 1, 4, 2, 3]]
+    assert all(p.dtype == np.int64 for p in P)
+    _, F = igltut.read_mesh(write(tmp_path, "s.off", text))
+    np.testing.assert_array_equal(F, [[0, 1, 2], [0, 2, 3], [1, 4, 2], [0, 1, 4], [0, 4, 2], [0, 2, 3]])
+
+
+def test_triangle_file_as_polygons_is_its_triangles():
+    V, F = igltut.read_mesh(igltut.data_path("2triangles.off"), polygons=True)
+    np.testing.assert_array_equal(F, [[0, 1, 2], [1, 3, 2]])
+    np.testing.assert_array_equal(V, [[0, 0, 0], [1, 0, 0], [1, 1, 1], [2, 1, 0]])
+
+
+def test_polygons_must_be_a_bool():
+    with pytest.raises(TypeError, match="polygons"):
+        igltut.read_mesh(igltut.data_path("2triangles.off"), polygons="yes")
+
+
 def test_careful_and_fast_off_parsers_agree(tmp_path):
     """A face colour on the last line sends the whole file through the line-by-line parser."""
     text = igltut.data_path("cow.off").read_text().rstrip("\n") + " 255 0 0\n"
@@ -89,7 +147,10 @@ def test_read_mesh_accepts_path_objects_and_strings(tmp_path):
     ("OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", ["line 4", "vertex 1", "3 coordinates"]),
     ("OFF\n3 1 0\n0 0 nan\n1 0 0\n0 1 0\n3 0 1 2\n", ["line 3", "non-finite"]),
     ("OFF\n3 1 0\n0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n", ["line 4", "non-finite"]),
-    ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", ["line 6", "promises 4 corners"]),
+    ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", ["line 6", "promises 4 corners", "ends after 3"]),
+    ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1\n2\n", ["line 6", "promises 4 corners", "ends after 3"]),
+    ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0\n1\n9\n", ["line 8", "vertex 9"]),
+    ("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0\n1 2\n", ["truncated", "2 faces", "after 1 faces"]),
     ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", ["line 6", "at least 3"]),
     ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", ["line 7", "unexpected"]),
     ("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", ["no faces"]),
@@ -253,6 +314,83 @@ def test_write_dmat_bad_arguments(tmp_path):
         igltut.write_dmat(tmp_path / "no" / "such" / "dir.dmat", [1.0])
 
 
+# --- write_mesh -----------------------------------------------------------------
+
+@pytest.mark.parametrize("ext", [".off", ".obj", ".OFF"])
+def test_write_mesh_round_trip_is_exact(tmp_path, ext):
+    rng = np.random.default_rng(3)
+    V = rng.standard_normal((50, 3)) * 10.0 ** rng.integers(-300, 300, (50, 3))
+    V[0] = [-0.0, 5e-324, 1.7976931348623157e308]
+    V[1] = [0.1, 1 / 3, np.pi]
+    F = rng.integers(0, 50, (80, 3))
+    p = igltut.write_mesh(tmp_path / f"m{ext}", V, F)
+    assert p == tmp_path / f"m{ext}"
+    V2, F2 = igltut.read_mesh(p)
+    np.testing.assert_array_equal(V2, V)
+    assert np.array_equal(np.signbit(V2), np.signbit(V))
+    np.testing.assert_array_equal(F2, F)
+
+
+@pytest.mark.parametrize("name", ["cheburashka.off", "horse_quad.obj", "inspired_mesh_quads_Conjugate.off"])
+def test_shipped_meshes_round_trip_through_both_formats(tmp_path, name):
+    V, P = igltut.read_mesh(igltut.data_path(name), polygons=True)
+    for ext in (".off", ".obj"):
+        V2, P2 = igltut.read_mesh(igltut.write_mesh(tmp_path / f"copy{ext}", V, P), polygons=True)
+        np.testing.assert_array_equal(V2, V)
+        np.testing.assert_array_equal(P2, P)
+
+
+def test_write_mesh_formats(tmp_path):
+    V, F = [[0, 0, 0], [1, 0, 0], [0, 1, 0.5]], np.array([[0, 1, 2]], dtype=np.int32)
+    assert igltut.write_mesh(tmp_path / "t.off", V, F).read_text() == (
+        "OFF\n3 1 0\n0.0 0.0 0.0\n1.0 0.0 0.0\n0.0 1.0 0.5\n3 0 1 2\n")
+    assert igltut.write_mesh(tmp_path / "t.obj", np.float32(V), F).read_text() == (
+        "v 0.0 0.0 0.0\nv 1.0 0.0 0.0\nv 0.0 1.0 0.5\nf 1 2 3\n")
+
+
+def test_write_mesh_mixed_polygons(tmp_path):
+    V = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [2, 0, 0]]
+    P = [[0, 1, 2, 3], [1, 4, 2]]
+    p = igltut.write_mesh(tmp_path / "p.obj", V, P)
+    assert p.read_text().splitlines()[-2:] == ["f 1 2 3 4", "f 2 5 3"]
+    _, P2 = igltut.read_mesh(p, polygons=True)
+    assert [q.tolist() for q in P2] == P
+    _, F = igltut.read_mesh(p)
+    np.testing.assert_array_equal(F, [[0, 1, 2], [0, 2, 3], [1, 4, 2]])
+
+
+@pytest.mark.parametrize("V, F, error, words", [
+    (np.zeros((3, 2)), [[0, 1, 2]], ValueError, ["V", "(n, 3)"]),
+    ([[0, 0, np.nan]] * 3, [[0, 1, 2]], ValueError, ["V", "non-finite"]),
+    (np.zeros((3, 3)), [[0, 1, 3]], ValueError, ["F", "index 3"]),
+    (np.zeros((3, 3)), [[0, 1, -1]], ValueError, ["F", "index -1"]),
+    (np.zeros((3, 3)), [[0, 1]], ValueError, ["F", "k >= 3"]),
+    (np.zeros((3, 3)), np.zeros((0, 3), int), ValueError, ["F", "empty"]),
+    (np.zeros((3, 3)), [[0, 1, 2], [0, 1]], ValueError, ["F[1]", "at least 3"]),
+    (np.zeros((3, 3)), [[0, 1, 2.5]], TypeError, ["F", "integer"]),
+    (np.zeros((3, 3)), None, TypeError, ["F"]),
+    ([["a", "b", "c"]] * 3, [[0, 1, 2]], TypeError, ["V"]),
+])
+def test_write_mesh_bad_arguments(tmp_path, V, F, error, words):
+    p = tmp_path / "bad.off"
+    with pytest.raises(error) as e:
+        igltut.write_mesh(p, V, F)
+    for w in words:
+        assert w in str(e.value)
+    assert not p.exists()
+
+
+def test_write_mesh_bad_path(tmp_path):
+    V, F = np.eye(3), [[0, 1, 2]]
+    with pytest.raises(ValueError, match=r"unknown mesh format '\.ply'.*\.off.*\.obj"):
+        igltut.write_mesh(tmp_path / "m.ply", V, F)
+    with pytest.raises(TypeError, match="path"):
+        igltut.write_mesh(None, V, F)
+    with pytest.raises(FileNotFoundError):
+        igltut.write_mesh(tmp_path / "no" / "dir.off", V, F)
+
+
 def test_io_module_exports():
+    assert igltut.write_mesh is io.write_mesh and "write_mesh" in igltut.__all__
     assert igltut.read_mesh is io.read_mesh
     assert igltut.read_dmat is io.read_dmat and igltut.write_dmat is io.write_dmat
