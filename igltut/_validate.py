@@ -11,13 +11,22 @@ raises an exception whose message names the argument and what was expected:
 
 The helpers are plain functions; callers pass the argument's name so that the
 message says which argument was wrong.
+
+The operators also run libigl at a safe size: :func:`scale_normalized` (below,
+with :func:`normalize` and :func:`rescale`) divides the coordinates by a power
+of two before libigl sees them and multiplies the result back, so that
+coordinates from 1e-150 to 1e150 give the same (scaled) answers. Results that
+libigl can still spoil (needle triangles, folded faces) are checked for NaN
+and inf by :func:`finite_result` instead of being returned silently.
 """
 
+import functools
 import math
 import numbers
 import os
 
 import numpy as np
+import scipy.sparse as sp
 
 
 def _as_array(x, name):
@@ -97,8 +106,10 @@ def surface(V, F):
     turns it into NaN everywhere and ``exact_geodesic`` crashes on it), and a
     face with two corners at the same position (``principal_curvature`` can
     segfault and ``exact_geodesic`` can hang on such a zero-length edge).
-    Faces of zero area with three distinct corners (collinear) are allowed;
-    cotangent-based operators give inf or NaN next to them.
+    Faces of zero area with three distinct corners (collinear) are allowed
+    here; the operators that cannot handle them (cotangents, curvature
+    fitting, geodesics) reject them with :func:`positive_areas` or
+    :func:`cotangents_defined`.
     """
     V, F = mesh(V, F)
     repeated = (F[:, 0] == F[:, 1]) | (F[:, 1] == F[:, 2]) | (F[:, 2] == F[:, 0])
@@ -115,7 +126,7 @@ def surface(V, F):
             j, k = int(F[i, a]), int(F[i, b])
             raise ValueError(
                 f"F[{i}] = {F[i].tolist()} has two corners at the same position "
-                f"(V[{j}] == V[{k}] == {V[j].tolist()}): merge duplicate vertices or remove the face"
+                f"(V[{j}] == V[{k}]): merge duplicate vertices or remove the face"
             )
     return V, F
 
@@ -137,21 +148,65 @@ def _face_cross(V, F):
     return np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
 
 
-def positive_areas(V, F, purpose):
-    """Check that no face of a validated mesh has (numerically) zero area; ``purpose`` names the caller.
+def relative_heights(V, F):
+    """(m,) twice each face's area over its longest edge squared: its height over that edge, per unit of it.
 
-    A face counts as flat when twice its area is below 1e-12 times its
-    longest edge squared (collinear corners, up to rounding).
+    0 for collinear corners, ``sqrt(3) / 2`` for an equilateral triangle; a
+    needle or a cap (one angle near 180 degrees) has a tiny value. It does not
+    change when the mesh is scaled, so it measures shape, not size.
     """
     twice_area = np.linalg.norm(_face_cross(V, F), axis=1)
     edges = [V[F[:, (k + 1) % 3]] - V[F[:, k]] for k in range(3)]
     longest2 = np.max([np.einsum("ij,ij->i", e, e) for e in edges], axis=0)
-    flat = twice_area <= 1e-12 * longest2
+    return twice_area / longest2
+
+
+def positive_areas(V, F, purpose):
+    """Check that no face of a validated mesh has (numerically) zero area; ``purpose`` names the caller.
+
+    A face counts as flat when its :func:`relative_heights` is at most 1e-12
+    (collinear corners, up to rounding).
+    """
+    q = relative_heights(V, F)
+    flat = q <= 1e-12
     if flat.any():
         i = int(np.flatnonzero(flat)[0])
         raise ValueError(
             f"F has {int(flat.sum())} face(s) of zero area (collinear corners), first F[{i}] = "
             f"{F[i].tolist()}: {purpose} needs every triangle to have a positive area"
+        )
+
+
+# Thinnest triangle (relative height, see relative_heights) whose cotangents libigl still gets right.
+MIN_RELATIVE_HEIGHT = 1e-6
+
+
+def cotangents_defined(V, F, purpose):
+    """Check that no face is too thin for libigl's cotangent weights (``cotmatrix``).
+
+    libigl 2.6.3 computes the cotangents from the edge lengths (Heron's
+    formula for the area), not from the coordinates. For a needle or a cap
+    whose height is ``q`` times its longest edge that loses accuracy like
+    ``eps / q**2`` (eps = 2.2e-16). Measured on 3000 random needles and caps
+    (rotated, non-planar fans; ``bench/needle_cotangents.py``): the largest
+    error of ``cotmatrix``, relative to its largest entry, stays below
+    ``0.25 eps / q**2`` -- 2.2e-5 for q in [1e-6, 1e-5), 1.9e-3 in [1e-7,
+    1e-6), 27 % in [1e-8, 1e-7) -- and below ``q = 1e-8`` the entries are NaN,
+    inf or meaningless (for example a 1 x 1e-9 cap gives NaN). So faces with
+    ``q < 1e-6`` (:data:`MIN_RELATIVE_HEIGHT`) are refused: above it the
+    cotangents keep about 5 correct digits. No shipped mesh comes near
+    (their thinnest face has q = 0.011).
+    """
+    q = relative_heights(V, F)
+    thin = q < MIN_RELATIVE_HEIGHT
+    if thin.any():
+        i = int(np.flatnonzero(thin)[0])
+        raise ValueError(
+            f"F has {int(thin.sum())} triangle(s) too thin for cotangent weights, first F[{i}] = "
+            f"{F[i].tolist()}, whose height is {q[i]:.2g} times its longest edge: {purpose} needs at "
+            f"least {MIN_RELATIVE_HEIGHT:g} (libigl's cotangents lose about 1e-16 / height**2 of accuracy "
+            f"and turn NaN below 1e-8); remove the needle, e.g. by collapsing its short edge or "
+            f"flipping its long one"
         )
 
 
@@ -191,12 +246,17 @@ def choice(value, name, allowed):
     return value
 
 
-def integer(x, name, minimum):
-    """Check a whole number ``>= minimum`` (Python or numpy int, not bool or float); return int."""
+def integer(x, name, minimum, maximum=None, why=""):
+    """Check a whole number in ``minimum..maximum`` (Python or numpy int, not bool or float); return int.
+
+    ``why`` (optional) is appended to the message when ``x > maximum``.
+    """
     if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Integral):
         raise TypeError(f"{name} must be an integer >= {minimum}, got {x!r}")
     if x < minimum:
         raise ValueError(f"{name} must be an integer >= {minimum}, got {x}")
+    if maximum is not None and x > maximum:
+        raise ValueError(f"{name} must be an integer <= {maximum}, got {x}{why}")
     return int(x)
 
 
@@ -229,6 +289,150 @@ def matrix(A, name):
             or a.dtype == np.bool_):
         raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
     return np.asarray(a, dtype=np.float64)
+
+
+def finite_result(x, purpose, rows=None, why="the mesh is degenerate there"):
+    """Raise ValueError if a result holds NaN or inf (in the given ``rows`` only, if any).
+
+    ``x``: ndarray, scipy sparse matrix or float. ``rows``: optional (n,)
+    bool mask of the rows that must be finite, for results whose other rows
+    are NaN or inf by design (vertices in no face). The message names
+    ``purpose`` (the operator), the first bad row and ``why``.
+    """
+    a = x.tocoo() if sp.issparse(x) else np.asarray(x, dtype=np.float64)
+    if sp.issparse(x):
+        bad_rows = a.row[~np.isfinite(a.data)]
+    else:
+        bad = ~np.isfinite(a)
+        bad_rows = np.flatnonzero(bad.reshape(len(a), -1).any(axis=1)) if a.ndim else np.flatnonzero(bad.reshape(1))
+    if rows is not None:
+        bad_rows = bad_rows[rows[bad_rows]]
+    if len(bad_rows):
+        raise ValueError(
+            f"{purpose} produced NaN or inf in {len(np.unique(bad_rows))} row(s), first row "
+            f"{int(bad_rows.min())}: {why}"
+        )
+
+
+# -- scale: run libigl on coordinates of size about 1 -----------------------------------
+# libigl squares and multiplies lengths (areas from edge lengths take their fourth power),
+# so coordinates beyond about 1e+-77 overflow to inf or underflow to 0, and some of its
+# algorithms (exact geodesics below 1e-40) stop returning. The operators therefore compute
+# on V / 2**e with max|V / 2**e| in [0.5, 1) and scale the result back.
+
+
+def normalize(V, name="V"):
+    """Check vertex positions with :func:`vertices` and divide them by a power of two near their size.
+
+    Returns ``(U, e)``, ``U = V / 2**e`` (float64 (n, 3)) with
+    ``0.5 <= max |U| < 1`` (``e = 0`` if every coordinate is 0). Dividing by a
+    power of two only changes the exponents, never the digits, so ``U`` is
+    exactly ``V`` in another unit of length (unless a coordinate is below
+    1e-308 times the largest one, which then becomes 0). There is no
+    translation: it would round every coordinate, and it is not needed,
+    since after the scaling every coordinate and every difference of
+    coordinates is at most 2.
+    """
+    V = vertices(V, name)
+    top = float(np.abs(V).max())
+    e = math.frexp(top)[1] if top > 0 else 0
+    return (np.ldexp(V, -e) if e else V), e
+
+
+def rescale(x, e, power, what):
+    """Convert a result computed on ``V / 2**e`` back to the units of ``V``: multiply by ``2**(e * power)``.
+
+    ``power`` is the result's dimension in units of length: 0 for angles,
+    curvature integrals, unit vectors and the 3-D cotangent Laplacian (then
+    ``x`` is returned unchanged), 1 for positions and distances, 2 for areas
+    and time steps of a curvature flow, -1 for curvatures and gradients.
+    ``x``: ndarray, scipy sparse matrix (its stored entries are scaled), a
+    Python or numpy float, or a list of those. The multiplication is exact;
+    NaN and inf stay as they are. A finite, nonzero value that the scaling
+    would take beyond float64's range (above 1.8e308, or below 2.2e-308
+    where digits are lost) raises a ValueError that names ``what``.
+    """
+    k = e * power
+    if k == 0:
+        return x
+    if isinstance(x, list):
+        return [rescale(a, e, power, what) for a in x]
+    if sp.issparse(x):
+        y = x.copy()
+        y.data = _ldexp(y.data, k, what, e)
+        return y
+    if isinstance(x, np.ndarray):
+        return _ldexp(x, k, what, e)
+    return float(_ldexp(np.float64(x), k, what, e))
+
+
+def _ldexp(a, k, what, e):
+    a = np.asarray(a, dtype=np.float64)
+    with np.errstate(over="ignore", under="ignore"):
+        out = np.ldexp(a, k)
+    finite = np.isfinite(a) & (a != 0)
+    lost = finite & ((np.abs(out) == np.inf) | (np.abs(out) < np.finfo(np.float64).tiny))
+    if np.any(lost):
+        worst = np.abs(a[lost]).max() if k > 0 else np.abs(a[lost]).min()
+        reach = math.log10(worst) + k * math.log10(2)
+        raise ValueError(
+            f"{what} does not fit in float64 at this scale: V's coordinates reach about "
+            f"{2.0 ** e:.0e}, where {what} would reach 1e{reach:.0f}, outside 2.2e-308..1.8e308; "
+            f"scale V to a size nearer 1"
+        )
+    return out
+
+
+def scale_normalized(power, *, finite=True):
+    """Decorator: run an operator ``f(V, ...)`` on ``V / 2**e`` (:func:`normalize`) and rescale its result.
+
+    The one mechanism by which every operator gives scale-correct values for
+    coordinates from 1e-150 to 1e150. Adopt it with one line::
+
+        @_validate.scale_normalized(-1)      # the result is a curvature: 1 / length
+        def my_curvature(V, F, ...):
+            V, F = _validate.surface(V, F)   # as before; V arrives already scaled
+            ...
+
+    ``power``: the result's dimension in units of length (see
+    :func:`rescale`: 0 invariant, 1 lengths and positions, 2 areas, -1
+    curvatures and gradients), or, for a tuple result (including a
+    NamedTuple), a tuple of one power per element, ``None`` for elements that
+    are not measured in length (indices, flags). The operator's first
+    argument must be ``V``; its other arguments are passed on unchanged, so
+    an argument that has a unit of length (a radius in space, a time step)
+    must be converted inside the operator; such operators use
+    :func:`normalize` and :func:`rescale` directly instead of the decorator
+    (see ``mean_curvature_flow``). The validation inside the operator runs on
+    the scaled ``V``, which is what makes its area and angle tests
+    independent of the size.
+
+    ``finite=True`` (default): the result must not hold NaN or inf, and a
+    ValueError says so if it does (no silent NaN). Operators whose result has
+    NaN or inf by design somewhere (vertices in no face, unreachable targets)
+    pass ``finite=False`` and check the rest themselves with
+    :func:`finite_result`.
+    """
+    def decorate(operator):
+        name = operator.__name__
+
+        @functools.wraps(operator)
+        def scaled(V, *args, **kwargs):
+            U, e = normalize(V)
+            out = operator(U, *args, **kwargs)
+            if isinstance(power, tuple):
+                parts = [part if p is None else rescale(part, e, p, f"{name}(...)[{i}]")
+                         for i, (part, p) in enumerate(zip(out, power))]
+                if finite:
+                    for part, p in zip(parts, power):
+                        if p is not None:
+                            finite_result(part, name)
+                return type(out)(*parts)
+            if finite:
+                finite_result(out, name)
+            return rescale(out, e, power, name)
+        return scaled
+    return decorate
 
 
 # -- fast variants for the viewer: the same checks and errors, fewer passes over big arrays

@@ -3,6 +3,7 @@ import igl
 from .. import _validate
 
 
+@_validate.scale_normalized(1)  # a length
 def average_edge_length(V, F):
     """Mean length of the mesh's edges.
 

@@ -3,6 +3,7 @@ import igl
 from .. import _validate
 
 
+@_validate.scale_normalized(0)  # cotangents of angles: the same at every scale
 def cotangent_laplacian(V, F):
     r"""The cotangent Laplacian (stiffness matrix), with libigl's sign convention.
 
@@ -23,10 +24,15 @@ def cotangent_laplacian(V, F):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
+        No triangle may be thinner than 1e-6 (height over longest edge):
+        libigl's cotangents of such needles lose their digits, then turn NaN,
+        so they raise ``ValueError`` (see
+        :func:`igltut._validate.cotangents_defined` for the measurements).
 
     Returns
     -------
     L : (n, n) scipy.sparse.csc_matrix of float64
     """
     V, F = _validate.surface(V, F)
+    _validate.cotangents_defined(V, F, "cotangent_laplacian")
     return igl.cotmatrix(V, F)

@@ -6,6 +6,7 @@ from scipy.sparse.csgraph import connected_components
 from .. import _validate
 
 
+@_validate.scale_normalized(1, finite=False)  # distances; inf where unreachable
 def exact_geodesic(V, F, sources, targets=None):
     """Exact geodesic distances on the surface from a set of source vertices.
 

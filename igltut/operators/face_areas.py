@@ -3,6 +3,7 @@ import igl
 from .. import _validate
 
 
+@_validate.scale_normalized(2)  # areas
 def face_areas(V, F):
     """Area of every triangle.
 

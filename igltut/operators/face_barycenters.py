@@ -3,6 +3,7 @@ import igl
 from .. import _validate
 
 
+@_validate.scale_normalized(1)  # positions
 def face_barycenters(V, F):
     """Centroid of every triangle.
 

@@ -4,6 +4,7 @@ import numpy as np
 from .. import _validate
 
 
+@_validate.scale_normalized(0)  # unit vectors
 def face_normals(V, F):
     """Unit normal of every triangle.
 

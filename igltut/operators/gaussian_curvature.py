@@ -3,6 +3,7 @@ import igl
 from .. import _validate
 
 
+@_validate.scale_normalized(0)  # an angle: the same at every scale
 def gaussian_curvature(V, F):
     r"""Integrated Gaussian curvature at every vertex: the angle defect.
 

@@ -4,6 +4,7 @@ import numpy as np
 from .. import _validate
 
 
+@_validate.scale_normalized(-1)  # a gradient: 1 / length
 def gradient(V, F):
     r"""The gradient operator of piecewise-linear functions, per face.
 
@@ -27,12 +28,14 @@ def gradient(V, F):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
+        Every face must have a positive area (the gradient divides by it).
 
     Returns
     -------
     G : (3 m, n) scipy.sparse.csc_matrix of float64
     """
     V, F = _validate.surface(V, F)
+    _validate.positive_areas(V, F, "gradient")
     return igl.grad(V, F)
 
 

@@ -5,6 +5,7 @@ import scipy.sparse as sp
 from .. import _validate
 
 
+@_validate.scale_normalized(0)  # (1 / length)**2 times areas: the same at every scale
 def laplacian_from_gradient(V, F):
     r"""The cotangent Laplacian assembled from the gradient: ``-G^T T G``.
 
@@ -20,12 +21,14 @@ def laplacian_from_gradient(V, F):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
+        Every face must have a positive area (the gradient divides by it).
 
     Returns
     -------
     L : (n, n) scipy.sparse.csc_matrix of float64
     """
     V, F = _validate.surface(V, F)
+    _validate.positive_areas(V, F, "laplacian_from_gradient")
     G = igl.grad(V, F)
     area = igl.doublearea(V, F) / 2.0
     T = sp.diags(np.tile(area, 3))

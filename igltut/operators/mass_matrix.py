@@ -10,6 +10,7 @@ _KINDS = {
 }
 
 
+@_validate.scale_normalized(2)  # areas
 def mass_matrix(V, F, kind="voronoi"):
     r"""Diagonal mass (area) matrix: the surface area each vertex stands for.
 

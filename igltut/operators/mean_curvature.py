@@ -5,6 +5,7 @@ from .mean_curvature_normal import mean_curvature_normal
 from .vertex_normals import vertex_normals
 
 
+@_validate.scale_normalized(-1, finite=False)  # a curvature: 1 / length
 def mean_curvature(V, F):
     r"""Signed mean curvature ``H = (k1 + k2) / 2`` at every vertex.
 
@@ -25,6 +26,8 @@ def mean_curvature(V, F):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
+        No triangle may be thinner than 1e-6 (height over longest edge), as
+        for :func:`cotangent_laplacian`.
 
     Returns
     -------
@@ -33,4 +36,6 @@ def mean_curvature(V, F):
     V, F = _validate.surface(V, F)
     HN = mean_curvature_normal(V, F)
     N = vertex_normals(V, F)
-    return 0.5 * np.einsum("ij,ij->i", HN, N)
+    H = 0.5 * np.einsum("ij,ij->i", HN, N)
+    _validate.finite_result(H, "mean_curvature", rows=np.bincount(F.ravel(), minlength=len(V)) > 0)
+    return H

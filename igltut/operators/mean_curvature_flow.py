@@ -29,10 +29,17 @@ def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
     steps : int, >= 0
-        Number of time steps.
+        Number of time steps; at most as many as keep the frames within
+        4 GiB (``(steps + 1) * n * 24`` bytes).
     dt : float, > 0
         Time step, in units of length squared (compare with
         ``average_edge_length(V, F) ** 2``; the tutorial uses 1e-3 on cow.off).
+        A very large ``dt`` shrinks the surface to a point in one step.
+    V, F
+        No triangle may be thinner than 1e-6 (height over longest edge), as
+        for :func:`cotangent_laplacian`. Any size works: the flow runs on
+        ``V / s`` with ``dt / s**2`` (``s`` a power of two, see
+        :func:`igltut._validate.normalize`) and the frames are scaled back.
     kind : {"barycentric", "voronoi"}, keyword only
         Mass matrix recomputed each step (see :func:`mass_matrix`).
 
@@ -45,12 +52,17 @@ def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
     Raises
     ------
     ValueError
-        Also if a step produces non-finite positions (a degenerate mesh).
+        Also if a step produces non-finite positions (a degenerate mesh), or
+        if ``dt`` is so small or large for the mesh's size that ``dt / s**2``
+        leaves float64's range.
     """
+    V, e = _validate.normalize(V)  # lengths in units of s = 2**e, so dt in units of s**2
     V, F = _validate.surface(V, F)
-    steps = _validate.integer(steps, "steps", 0)
-    dt = _validate.positive_float(dt, "dt")
+    most = max(1, 2**32 // (24 * len(V)) - 1)
+    steps = _validate.integer(steps, "steps", 0, most, f" (the {len(V)}-vertex frames would not fit in 4 GiB)")
+    dt = _validate.rescale(_validate.positive_float(dt, "dt"), e, -2, "dt / size**2")
     _validate.choice(kind, "kind", _KINDS)
+    _validate.cotangents_defined(V, F, "mean_curvature_flow")
     L = igl.cotmatrix(V, F)
     unused = np.bincount(F.ravel(), minlength=len(V)) == 0
     frames = [V.copy()]
@@ -62,6 +74,6 @@ def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
         U_next = np.ascontiguousarray(U_next.reshape(U.shape))
         if not np.isfinite(U_next).all():
             raise ValueError(f"mean_curvature_flow: step {k + 1} produced non-finite positions "
-                             f"(degenerate faces?); try a smaller dt than {dt}")
+                             f"(degenerate faces?); try a smaller dt than {_validate.rescale(dt, e, 2, 'dt')}")
         frames.append(U_next)
-    return frames
+    return _validate.rescale(frames, e, 1, "mean_curvature_flow")

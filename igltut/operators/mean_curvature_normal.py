@@ -5,6 +5,7 @@ from .. import _validate
 from .mass_matrix import vertex_areas
 
 
+@_validate.scale_normalized(-1, finite=False)  # a curvature: 1 / length
 def mean_curvature_normal(V, F):
     r"""Mean curvature normal at every vertex, ``-M^{-1} L V``.
 
@@ -25,15 +26,19 @@ def mean_curvature_normal(V, F):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
+        No triangle may be thinner than 1e-6 (height over longest edge), as
+        for :func:`cotangent_laplacian`.
 
     Returns
     -------
     HN : (n, 3) float64
     """
     V, F = _validate.surface(V, F)
+    _validate.cotangents_defined(V, F, "mean_curvature_normal")
     L = igl.cotmatrix(V, F)
     area = vertex_areas(V, F, "voronoi")
     LV = L @ V
     HN = np.full_like(V, np.nan)
     np.divide(-LV, area[:, None], out=HN, where=area[:, None] > 0)
+    _validate.finite_result(HN, "mean_curvature_normal", rows=area > 0)
     return HN

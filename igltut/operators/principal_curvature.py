@@ -21,6 +21,7 @@ class PrincipalCurvature(NamedTuple):
     """(b,) int64: sorted vertices where the fit failed (their values are 0)."""
 
 
+@_validate.scale_normalized((0, 0, -1, -1, None))  # unit directions, curvatures, indices
 def principal_curvature(V, F, radius=5):
     r"""Principal curvatures and directions by local quadric fitting.
 
@@ -48,10 +49,13 @@ def principal_curvature(V, F, radius=5):
         vertex must not have normals that cancel out (inconsistently oriented
         or folded faces): libigl 2.6.3 can crash on either, so both raise
         ``ValueError`` here.
-    radius : int, >= 2
+    radius : int, 2 <= radius <= 2**31 - 1
         Size of the neighbourhood, in rings of vertices. libigl silently
         replaces values below 2 by 2 (printing a warning), so they are
-        rejected here.
+        rejected here; it keeps the radius in a C ``int`` (2**31 wraps to a
+        negative number and gives zeros, larger values a binding error), so
+        larger values are rejected too. Any radius beyond the number of rings
+        of the mesh gives the same result as that number.
 
     Returns
     -------
@@ -61,7 +65,7 @@ def principal_curvature(V, F, radius=5):
         face); their curvatures and directions are 0.
     """
     V, F = _validate.surface(V, F)
-    radius = _validate.integer(radius, "radius", 2)
+    radius = _validate.integer(radius, "radius", 2, 2**31 - 1, " (libigl keeps it in a C int)")
     # libigl 2.6.3 segfaults where its vertex normals are NaN (found by fuzzing)
     _validate.positive_areas(V, F, "principal_curvature")
     _validate.vertex_normals_defined(V, F, "principal_curvature")

@@ -1,4 +1,5 @@
 import igl
+import numpy as np
 
 from .. import _validate
 
@@ -9,6 +10,7 @@ _WEIGHTING = {
 }
 
 
+@_validate.scale_normalized(0, finite=False)  # unit vectors; NaN in no face
 def vertex_normals(V, F, weighting="angle"):
     """Unit normal at every vertex: a weighted average of the adjacent face normals.
 
@@ -29,4 +31,8 @@ def vertex_normals(V, F, weighting="angle"):
     """
     V, F = _validate.surface(V, F)
     _validate.choice(weighting, "weighting", tuple(_WEIGHTING))
-    return igl.per_vertex_normals(V, F, _WEIGHTING[weighting])
+    N = igl.per_vertex_normals(V, F, _WEIGHTING[weighting])
+    _validate.finite_result(N, "vertex_normals", rows=np.bincount(F.ravel(), minlength=len(V)) > 0,
+                            why="the faces around that vertex have normals that cancel out "
+                                "(inconsistently oriented or folded faces)")
+    return N
