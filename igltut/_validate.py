@@ -186,16 +186,21 @@ def cotangents_defined(V, F, purpose):
 
     libigl 2.6.3 computes the cotangents from the edge lengths (Heron's
     formula for the area), not from the coordinates. For a needle or a cap
-    whose height is ``q`` times its longest edge that loses accuracy like
-    ``eps / q**2`` (eps = 2.2e-16). Measured on 3000 random needles and caps
-    (rotated, non-planar fans; ``bench/needle_cotangents.py``): the largest
-    error of ``cotmatrix``, relative to its largest entry, stays below
-    ``0.25 eps / q**2`` -- 2.2e-5 for q in [1e-6, 1e-5), 1.9e-3 in [1e-7,
-    1e-6), 27 % in [1e-8, 1e-7) -- and below ``q = 1e-8`` the entries are NaN,
-    inf or meaningless (for example a 1 x 1e-9 cap gives NaN). So faces with
-    ``q < 1e-6`` (:data:`MIN_RELATIVE_HEIGHT`) are refused: above it the
-    cotangents keep about 5 correct digits. No shipped mesh comes near
-    (their thinnest face has q = 0.011).
+    whose height is ``q`` times its longest edge (:func:`relative_heights`)
+    that loses accuracy like ``eps / q**2`` (eps = 2.2e-16). Measured by
+    ``bench/needle_cotangents.py`` on 3000 random needles and caps in
+    rotated, non-planar fans: the largest error of ``cotmatrix``, relative
+    to its largest entry, is about ``0.2 eps / q**2`` -- 2.4e-5 for q in
+    [1e-6, 1e-5), 2.6e-3 in [1e-7, 1e-6), 19 % in [1e-8, 1e-7) -- and below
+    ``q = 1e-8`` the entries are NaN or inf in 17 to 50 % of the cases and
+    wrong by about 100 % in the others (a 1 x 1e-9 cap gives NaN). Faces
+    with ``q < 1e-6`` (:data:`MIN_RELATIVE_HEIGHT`) are therefore refused:
+    from there up the cotangents keep at least 4 correct digits (5 from
+    1e-5). The mean curvature normal ``-M^-1 L V`` loses about as much. No
+    shipped mesh comes near: their thinnest face has q = 0.011
+    (cheburashka.off). Operators that do not use libigl's cotangents (angle
+    defect, areas, normals, gradient, curvature fitting, geodesics) stay
+    finite on such needles and do not need this check.
     """
     q = relative_heights(V, F)
     thin = q < MIN_RELATIVE_HEIGHT
