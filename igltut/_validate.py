@@ -202,6 +202,7 @@ def cotangents_defined(V, F, purpose):
     defect, areas, normals, gradient, curvature fitting, geodesics) stay
     finite on such needles and do not need this check.
     """
+    positive_areas(V, F, purpose)
     q = relative_heights(V, F)
     thin = q < MIN_RELATIVE_HEIGHT
     if thin.any():

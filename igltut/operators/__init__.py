@@ -5,6 +5,12 @@ are fine) and ``F`` ((m, 3) triangle indices; int32, int64 or integer-valued
 floats), checks them in :mod:`igltut._validate` before calling libigl, and
 returns numpy arrays or scipy sparse matrices. One function per module, named
 after it.
+
+Any size of mesh gives the same answers, scaled: each operator runs libigl on
+``V`` divided by a power of two near its size and multiplies the result back
+(:func:`igltut._validate.scale_normalized`), so coordinates from 1e-150 to
+1e150 work; a result that would leave float64's range, or come back as NaN
+or inf where it should not, raises ``ValueError`` instead.
 """
 
 from .average_edge_length import average_edge_length

@@ -28,18 +28,18 @@ def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
+        No triangle may be thinner than 1e-6 (height over longest edge), as
+        for :func:`cotangent_laplacian`.
     steps : int, >= 0
         Number of time steps; at most as many as keep the frames within
         4 GiB (``(steps + 1) * n * 24`` bytes).
     dt : float, > 0
         Time step, in units of length squared (compare with
         ``average_edge_length(V, F) ** 2``; the tutorial uses 1e-3 on cow.off).
-        A very large ``dt`` shrinks the surface to a point in one step.
-    V, F
-        No triangle may be thinner than 1e-6 (height over longest edge), as
-        for :func:`cotangent_laplacian`. Any size works: the flow runs on
-        ``V / s`` with ``dt / s**2`` (``s`` a power of two, see
-        :func:`igltut._validate.normalize`) and the frames are scaled back.
+        A very large ``dt`` shrinks the surface to a point in one step. Any
+        size of mesh works: the flow runs on ``V / s`` with ``dt / s**2``
+        (``s`` a power of two, see :func:`igltut._validate.normalize`) and the
+        frames are scaled back.
     kind : {"barycentric", "voronoi"}, keyword only
         Mass matrix recomputed each step (see :func:`mass_matrix`).
 
