@@ -161,13 +161,13 @@ def relative_heights(V, F):
     return twice_area / longest2
 
 
-def positive_areas(V, F, purpose):
+def positive_areas(V, F, purpose, q=None):
     """Check that no face of a validated mesh has (numerically) zero area; ``purpose`` names the caller.
 
-    A face counts as flat when its :func:`relative_heights` is at most 1e-12
-    (collinear corners, up to rounding).
+    A face counts as flat when its :func:`relative_heights` (``q``, computed
+    if not given) is at most 1e-12 (collinear corners, up to rounding).
     """
-    q = relative_heights(V, F)
+    q = relative_heights(V, F) if q is None else q
     flat = q <= 1e-12
     if flat.any():
         i = int(np.flatnonzero(flat)[0])
@@ -202,8 +202,8 @@ def cotangents_defined(V, F, purpose):
     defect, areas, normals, gradient, curvature fitting, geodesics) stay
     finite on such needles and do not need this check.
     """
-    positive_areas(V, F, purpose)
     q = relative_heights(V, F)
+    positive_areas(V, F, purpose, q)
     thin = q < MIN_RELATIVE_HEIGHT
     if thin.any():
         i = int(np.flatnonzero(thin)[0])
