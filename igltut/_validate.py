@@ -383,7 +383,7 @@ def _ldexp(a, k, what, e):
         reach = math.log10(worst) + k * math.log10(2)
         raise ValueError(
             f"{what} does not fit in float64 at this scale: V's coordinates reach about "
-            f"{2.0 ** e:.0e}, where {what} would reach 1e{reach:.0f}, outside 2.2e-308..1.8e308; "
+            f"1e{e * math.log10(2):.0f}, where {what} would reach 1e{reach:.0f}, outside 2.2e-308..1.8e308; "
             f"scale V to a size nearer 1"
         )
     return out
