@@ -123,11 +123,14 @@ def surface(V, F):
 def manifold_edges(F, name="F"):
     """Check that no undirected edge of the (m, 3) int64 faces ``F`` is shared by more than two faces."""
     E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
-    E, counts = np.unique(E, axis=0, return_counts=True)
+    size = int(E.max()) + 1 if E.size else 1
+    # one int64 key per edge: np.unique of a 1-D array is ~10x faster than with axis=0
+    keys, counts = np.unique(E[:, 0] * size + E[:, 1], return_counts=True)
     if (counts > 2).any():
         i = int(np.argmax(counts))
+        edge = [int(keys[i] // size), int(keys[i] % size)]
         raise ValueError(
-            f"{name} is not edge-manifold: edge {E[i].tolist()} is shared by {int(counts[i])} "
+            f"{name} is not edge-manifold: edge {edge} is shared by {int(counts[i])} "
             f"faces (at most 2 allowed; duplicated faces cause this too)"
         )
 

@@ -1,5 +1,7 @@
 """Operators: analytic values, cross-checks between operators, regression values on the shipped meshes."""
 
+import importlib
+
 import numpy as np
 import pytest
 
@@ -329,6 +331,98 @@ def test_geodesics_to_unreachable_vertices_are_infinite():
     assert np.isfinite(D[:n]).all() and D[0] == 0
     assert np.isinf(D[n:]).all()
     np.testing.assert_allclose(D[:n], op.exact_geodesic(V1, F1, 0), atol=1e-14)
+
+
+eg = importlib.import_module("igltut.operators.exact_geodesic")  # the module (the package exports the function)
+
+
+def libigl_geodesic(V, F, sources, targets):
+    import igl
+    return igl.exact_geodesic(V, F, VS=np.asarray(sources, np.int64), VT=np.asarray(targets, np.int64))
+
+
+@pytest.mark.parametrize("name", ["bunny_small.off", "cheburashka.off", "cow.off"])
+def test_pygeodesic_backend_equals_libigl_on_shipped_meshes(name):
+    """The default backend (pygeodesic) and libigl run the same exact algorithm: equal to 1e-12.
+
+    (Not on bumpy.off: see the next test.)
+    """
+    assert eg._pygeodesic() is not None  # a dependency: the fast backend is the one tested here
+    V, F = shipped(name)
+    n = len(V)
+    every = np.arange(n)
+    for s in (0, n // 2):
+        D = op.exact_geodesic(V, F, s)
+        assert D[s] == 0 and D.max() > 0
+        np.testing.assert_allclose(D, libigl_geodesic(V, F, [s], every), rtol=0, atol=1e-12)
+    sources, targets = [1, n // 3, n - 1], np.arange(0, n, 7)
+    D = op.exact_geodesic(V, F, sources, targets)
+    np.testing.assert_allclose(D, libigl_geodesic(V, F, sources, targets), rtol=0, atol=1e-12)
+    # several sources: the distance to the nearest, i.e. the minimum over one-source runs
+    each = np.min([op.exact_geodesic(V, F, s, targets) for s in sources], axis=0)
+    np.testing.assert_allclose(D, each, rtol=0, atol=1e-12)
+
+
+def test_on_bumpy_libigl_measures_traced_paths_and_pygeodesic_the_windows():
+    """libigl 2.6.3 returns the length of the path it traces back from each target, which on the
+    flat sides of bumpy.off comes out up to 3.3e-7 longer than the window distance pygeodesic
+    returns, and differs between the two directions; pygeodesic's value is symmetric."""
+    V, F = shipped("bumpy.off")
+    s, t = 300, 546
+    D = op.exact_geodesic(V, F, s)
+    L = libigl_geodesic(V, F, [s], np.arange(len(V)))
+    gap = L - D
+    assert gap.min() > -1e-12  # libigl's path lengths are never shorter
+    assert 2e-7 < gap.max() < 1e-6 and int(np.argmax(gap)) == t
+    assert op.exact_geodesic(V, F, t, targets=s)[0] == pytest.approx(D[t], abs=1e-12)
+    assert abs(libigl_geodesic(V, F, [t], [s])[0] - L[t]) > 1e-7
+    assert np.count_nonzero(gap > 1e-12) < 0.01 * len(V)  # elsewhere they agree
+
+
+@pytest.mark.slow
+def test_pygeodesic_backend_equals_libigl_on_camelhead():
+    """A mesh with a boundary (libigl takes about 2 s here)."""
+    V, F = shipped("camelhead.off")
+    D = op.exact_geodesic(V, F, 0)
+    np.testing.assert_allclose(D, libigl_geodesic(V, F, [0], np.arange(len(V))), rtol=0, atol=1e-12)
+    assert D.max() == pytest.approx(0.858759345263706, abs=1e-12)  # measured (pygeodesic 0.1.11)
+
+
+def test_libigl_backend_when_pygeodesic_is_missing(monkeypatch):
+    V, F = shipped("cow.off")
+    fast = op.exact_geodesic(V, F, [5, 900], targets=np.arange(0, len(V), 3))
+    calls = []
+    libigl = eg.igl.exact_geodesic
+    monkeypatch.setattr(eg, "_pygeodesic", lambda: None)
+    monkeypatch.setattr(eg.igl, "exact_geodesic", lambda *a, **k: calls.append(1) or libigl(*a, **k))
+    eg._last.clear()
+    slow = op.exact_geodesic(V, F, [5, 900], targets=np.arange(0, len(V), 3))
+    assert calls == [1]
+    np.testing.assert_allclose(slow, fast, rtol=0, atol=1e-12)
+
+
+def test_geodesic_set_up_is_reused_for_the_same_mesh_and_redone_for_a_changed_one():
+    V, F = shipped("bumpy.off")
+    D0 = op.exact_geodesic(V, F, 0)
+    (mesh,) = eg._last.values()
+    D1 = op.exact_geodesic(V, F, 17)
+    assert list(eg._last.values()) == [mesh] and len(mesh._solvers) == 1  # same checks, same solver
+    assert D1[17] == 0 and D1[0] == pytest.approx(D0[17], abs=1e-12)  # symmetric
+    V *= 2.0  # changed in place: the cache compares contents, not identities
+    np.testing.assert_allclose(op.exact_geodesic(V, F, 0), 2 * D0, rtol=1e-12)
+    assert list(eg._last.values()) != [mesh]
+
+
+def test_geodesics_from_sources_in_two_components():
+    V1, F1 = _meshes.icosphere(1)
+    n = len(V1)
+    V = np.vstack([V1, [[9.0, 9.0, 9.0]], V1 + 3.0])  # an isolated vertex between them
+    F = np.vstack([F1, F1 + n + 1])
+    D = op.exact_geodesic(V, F, [0, n + 1 + 4])
+    single = op.exact_geodesic(V1, F1, 0)
+    np.testing.assert_allclose(D[:n], single, atol=1e-14)
+    np.testing.assert_allclose(D[n + 1:], op.exact_geodesic(V1, F1, 4), atol=1e-14)
+    assert np.isinf(D[n])
 
 
 # --- Helpers --------------------------------------------------------------------
