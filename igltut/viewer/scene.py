@@ -90,6 +90,32 @@ class Animation:
 
 
 @dataclass
+class Pick:
+    """A picked surface point: mesh ``oid``, its ``face`` and nearest ``vertex``, the ``point``
+    (3,) float, and the scalar colour ``value`` there (None unless scalar-coloured)."""
+
+    oid: int
+    vertex: int
+    face: int
+    point: np.ndarray
+    value: float = None
+
+
+def _barycentric(P, x):
+    """Weights (3,) of ``x`` in triangle P (3, 3), projected onto its plane and clamped inside."""
+    e1, e2, d = P[1] - P[0], P[2] - P[0], x - P[0]
+    g = np.array([[e1 @ e1, e1 @ e2], [e1 @ e2, e2 @ e2]])
+    try:
+        b, c = np.linalg.solve(g, [d @ e1, d @ e2])
+    except np.linalg.LinAlgError:  # a degenerate triangle: the nearest corner alone
+        w = np.zeros(3)
+        w[np.argmin(np.linalg.norm(P - x, axis=1))] = 1.0
+        return w
+    w = np.clip([1.0 - b - c, b, c], 0.0, None)
+    return w / w.sum()
+
+
+@dataclass
 class Camera:
     """A perspective camera: position, target and up (3,) float; fov in degrees; near, far."""
 
@@ -443,6 +469,31 @@ class Scene:
             return None
         scalar = [o.color for o in self.objects.values() if o.color.kind == "scalar"]
         return scalar[-1] if scalar else None
+
+    def pick(self, oid, face, point):
+        """What lies under a picked surface point of mesh ``oid``: a :class:`Pick`, or None.
+
+        ``face`` is the index of the picked triangle, ``point`` (3,) the surface
+        point (the front end's ray hit). The vertex is the face's corner nearest
+        to the point; the value is the scalar colour there (per-vertex values
+        interpolated linearly across the face, as the shading does; a per-face
+        value as it is), None for RGB or single-colour meshes.
+        """
+        obj = self.objects.get(oid)
+        if obj is None or obj.kind != "mesh" or face is None or not 0 <= int(face) < len(obj.faces):
+            return None
+        face = int(face)
+        point = np.asarray(point, dtype=float).reshape(3)
+        corners = obj.faces[face].astype(np.int64)
+        P = obj.vertices[corners].astype(float)
+        w = _barycentric(P, point)
+        vertex = int(corners[np.argmin(np.linalg.norm(P - point, axis=1))])
+        value = None
+        spec = obj.color
+        if spec.kind == "scalar":
+            values = np.asarray(spec.values, dtype=float)
+            value = float(values[face]) if spec.location == "face" else float(w @ values[corners])
+        return Pick(oid=int(oid), vertex=vertex, face=face, point=point, value=value)
 
     def summary(self):
         """One deterministic line per view, e.g.

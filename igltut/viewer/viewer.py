@@ -156,13 +156,27 @@ class Viewer(_Displayed):
         self._on_structure = []     # callbacks after add/remove/reset (the subplot grid listens)
         self._players = []          # frame players shown below the view (add_animation)
         self._box = None
+        self._clicks = []           # on_click callbacks
+        self._click_event = None    # their DOM event, once set
+        self._readout = False       # hover_readout() asked for
+        self.last_pick = None       # the scene.Pick of the last click (its .oid says which mesh)
 
     @property
     def _view(self):
         """The pythreejs widgets, built on first use, so that they start with the final camera."""
         if self._built is None:
             self._built = SceneView(self.scene)
+            self._connect_picking()
         return self._built
+
+    def _connect_picking(self):
+        view = self._built
+        if view is None:
+            return
+        if self._click_event is not None:
+            view.enable_picking(self._clicked, event=self._click_event)
+        if self._readout:
+            view.enable_readout()
 
     @property
     def widget(self):
@@ -312,6 +326,61 @@ class Viewer(_Displayed):
         else:
             self._players.append(player)
         return player
+
+    # -- picking ---------------------------------------------------------------------
+    def on_click(self, callback, remove=False, event="dblclick", readout=True):
+        """Call ``callback(vertex=, face=, point=)`` when the user clicks a mesh of the view.
+
+        Parameters
+        ----------
+        callback : callable taking the keywords ``vertex`` (int: the corner of the
+            picked face nearest to the point), ``face`` (int: the picked triangle,
+            a row of the mesh's faces) and ``point`` ((3,) float: the surface point
+            under the mouse, in the mesh's coordinates).
+        remove : True removes ``callback`` instead (as ipywidgets' ``Button.on_click``).
+        event : "dblclick" (default: a plain click also ends every drag that turns
+            the view) or "click".
+        readout : also show the scalar value under the pointer next to the
+            colorbar (:meth:`hover_readout`).
+
+        The pick is made in the browser by pythreejs' Picker (a ray from the
+        camera through the mouse, against the meshes' triangles; lines, points
+        and wireframes are not picked) and handled in the kernel, so the
+        callback runs while the kernel is idle: a view in a notebook whose
+        kernel is gone, or a saved HTML page, does not pick. ``last_pick``
+        holds the last pick with the id of the mesh hit (``.oid``). In a
+        linked grid, each cell has its own ``on_click``.
+        """
+        if event not in ("click", "dblclick"):
+            raise ValueError(f"event must be 'click' or 'dblclick', got {event!r}")
+        if not callable(callback):
+            raise TypeError(f"callback must be callable, got {type(callback).__name__}")
+        if remove:
+            if callback in self._clicks:
+                self._clicks.remove(callback)
+            return
+        self._clicks.append(callback)
+        self._click_event = event
+        self._readout = self._readout or bool(readout)
+        self._connect_picking()
+
+    def hover_readout(self):
+        """Show the scalar value under the mouse pointer beside the colorbar, updated as it moves.
+
+        Per-vertex scalars are interpolated linearly across the face (as the
+        colours are); per-face scalars are the face's value. Empty off the
+        meshes; hidden with the colorbar. Like picking, it needs the kernel.
+        """
+        self._readout = True
+        self._connect_picking()
+
+    def _clicked(self, oid, face, point):
+        pick = self.scene.pick(oid, face, point)
+        if pick is None:
+            return
+        self.last_pick = pick
+        for callback in list(self._clicks):
+            callback(vertex=pick.vertex, face=pick.face, point=pick.point)
 
     # -- camera --------------------------------------------------------------------
     def set_camera(self, position=None, target=None, up=None):

@@ -198,6 +198,31 @@ class _ArrayTrait(three.traits.WebGLDataUnion):
         super().set(obj, value)
 
 
+class Picker(three.Picker):
+    """``pythreejs.Picker`` (same model) that calls ``self.handler(self)`` after every pick.
+
+    The front end sends each pick as one state update (point, faceIndex,
+    object, ...). A handler observing a trait would miss a second pick of the
+    same spot (no change, no notification), so the hook runs on every update
+    that carries a point.
+    """
+
+    handler = None
+
+    def set_state(self, sync_data):
+        super().set_state(sync_data)
+        if self.handler is not None and "point" in sync_data:
+            self.handler(self)
+
+
+def front_end_pick(picker, node, face, point):
+    """Deliver to ``picker`` the message the browser sends when ``face`` of ``node`` is hit at
+    ``point`` (tests and bench/ use it: the kernel's side of a click, without a browser)."""
+    picker.set_state({"point": [float(x) for x in point], "faceIndex": int(face),
+                      "object": f"IPY_MODEL_{node.model_id}", "distance": 1.0,
+                      "modifiers": [False, False, False, False]})
+
+
 class BufferAttribute(_FastState, three.BufferAttribute):
     """``pythreejs.BufferAttribute`` (same model) with :class:`_ArrayTrait` and :class:`_FastState`."""
 
@@ -432,6 +457,14 @@ def colorbar_ticks_html(spec, height):
             f'style=width:{COLORBAR_WIDTH - BAR_WIDTH - 4}px>{ticks}</div>')
 
 
+def readout_html(pick):
+    """The hover readout: the scalar value under the pointer (empty off the mesh or without scalars)."""
+    if pick is None or pick.value is None:
+        return ""
+    return (f'<div class="igltut-readout" style="font:11px sans-serif;margin-top:6px;white-space:nowrap">'
+            f'{_colors.fmt(pick.value) if np.isfinite(pick.value) else "NaN"}</div>')
+
+
 class SharedCamera:
     """One camera and one set of orbit controls for every cell of a linked grid.
 
@@ -491,6 +524,9 @@ class SceneView:
         cam = scene.view_camera()
         self.links = []
         self.drawn = {}
+        self.pickable = None   # the Object3D holding the mesh surfaces once picking is on
+        self.pickers = {}      # DOM event -> Picker
+        self.readout = None    # the HTML widget of the value under the pointer
         for oid in scene.objects:
             self._draw(oid)
         # every widget gets its final state in its constructor: a trait set afterwards
@@ -551,11 +587,70 @@ class SceneView:
         else:
             self.drawn[oid] = _points(obj, self.scene.point_size(obj))
 
+    def _surfaces(self):
+        """oid -> the surface node of each mesh (what a pick can hit)."""
+        return {oid: d.nodes[0] for oid, d in self.drawn.items() if self.scene.objects[oid].kind == "mesh"}
+
     def _nodes(self):
-        return tuple(n for d in self.drawn.values() for n in d.nodes)
+        if self.pickable is None:
+            return tuple(n for d in self.drawn.values() for n in d.nodes)
+        surfaces = set(self._surfaces().values())
+        rest = tuple(n for d in self.drawn.values() for n in d.nodes if n not in surfaces)
+        return (self.pickable,) + rest
 
     def _sync_children(self):
+        if self.pickable is not None:
+            self.pickable.children = tuple(self._surfaces().values())
         self.three_scene.children = self._fixed + self._nodes()
+
+    # -- picking
+    def enable_picking(self, on_pick, event="dblclick"):
+        """Call ``on_pick(oid, face, point)`` when the user ``event``s (a DOM mouse event) a mesh.
+
+        The meshes' surfaces move into one Object3D that pythreejs' Picker
+        casts its ray into, so that lines and points (which three.js r97 hits
+        from a whole scene unit away) and wireframes never catch the click.
+        Returns the Picker (one per event; calling again replaces the handler).
+        """
+        if self.pickable is None:
+            self.pickable = _3.Object3D()
+            self._sync_children()
+        picker = self.pickers.get(event)
+        if picker is None:
+            picker = self.pickers[event] = Picker(controlling=self.pickable, event=event)
+            self.renderer.controls = tuple(self.renderer.controls) + (picker,)
+
+        def handle(p):
+            oid = self._oid_of(p.object)
+            if oid is not None and p.faceIndex is not None:
+                on_pick(oid, int(p.faceIndex), np.asarray(p.point, dtype=float))
+            elif event == "mousemove":
+                on_pick(None, None, None)
+
+        picker.handler = handle
+        return picker
+
+    def _oid_of(self, node):
+        for oid, surface in self._surfaces().items():
+            if surface is node:
+                return oid
+        return None
+
+    def enable_readout(self):
+        """Show the scalar value under the pointer next to the colorbar (updated on mousemove)."""
+        if self.readout is not None:
+            return self.readout
+        self.readout = _w.HTML("", layout=self.colorbar.layout, style=self.colorbar_bar.style)
+        self.body.children = tuple(self.body.children) + (self.readout,)
+
+        def show(oid, face, point):
+            pick = self.scene.pick(oid, face, point) if oid is not None else None
+            text = readout_html(pick)
+            if self.readout.value != text:
+                self.readout.value = text
+
+        self.enable_picking(show, event="mousemove")
+        return self.readout
 
     def add(self, oid):
         self._draw(oid)
