@@ -48,7 +48,8 @@ CELLS = {
     "animation": ((r"add_animation\(",), 1),
     "live": ((r"\blive\s*=\s*plot\(",), 1),
     "interact": ((r"@interact\b", r"live\.update_object\("), 0),
-    "stripes": ((r"exact_geodesic\(", r"\bplot\("), 1),
+    "stripes": ((r"exact_geodesic\(", r"\bplot\(", r"farthest vertex is"), 1),
+    "click": ((r"\.on_click\(", r"update_object\("), 1),
 }
 SCALAR_VIEWS = ["gauss", "pointwise", "mean", "principal", "gradient", "stripes"]
 TIMEOUT, FRAME_TIMEOUT = 300, 60
@@ -314,6 +315,27 @@ def test_lab_interact_redraws_live_view_and_keeps_camera(lab):
           f"with the unturned view {reset:.3f}")
     assert kept > 0.97, (f"update_object moved the camera: silhouette IoU {kept:.3f} with the turned "
                          f"view (with the unturned view: {reset:.3f})")
+
+
+def test_lab_double_click_moves_the_geodesic_source(lab):
+    """A double click on the bunny runs the kernel's callback: new distances, new stripes, same camera."""
+    (v,) = views(lab, "click")
+    v.locator.evaluate("el => el.scrollIntoView({block: 'center'})")
+    first = v.screenshot("click-0")
+    box = v.surface.bounding_box()
+    x, y = box["x"] + 0.45 * box["width"], box["y"] + 0.55 * box["height"]  # on the bunny's body
+    lab.page.mouse.move(x, y)
+    lab.page.wait_for_timeout(200)
+    lab.page.mouse.dblclick(x, y)
+    moved = v.wait_changed(first, name="click-moved")
+    px.assert_changed(first, moved, min_fraction=0.02, what="stripes after the double click")
+    px.assert_coloured_view(moved, min_hues=3, what="stripes after the double click")
+    iou = px.mask_iou(first, moved)
+    assert iou > 0.97, f"the click moved the camera (silhouette IoU {iou:.3f})"
+    readout = lab.cell(cell(lab, "click")).locator(".igltut-readout")
+    lab.page.mouse.move(x + 3, y)
+    readout.first.wait_for(timeout=15000)
+    assert 0 <= float(readout.first.inner_text()) <= 1  # |sin|: the stripes' value under the pointer
 
 
 def test_lab_no_new_errors_after_interaction(lab):
