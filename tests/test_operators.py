@@ -408,8 +408,9 @@ def test_geodesic_set_up_is_reused_for_the_same_mesh_and_redone_for_a_changed_on
     D1 = op.exact_geodesic(V, F, 17)
     assert list(eg._last.values()) == [mesh] and len(mesh._solvers) == 1  # same checks, same solver
     assert D1[17] == 0 and D1[0] == pytest.approx(D0[17], abs=1e-12)  # symmetric
-    V *= 2.0  # changed in place: the cache compares contents, not identities
-    np.testing.assert_allclose(op.exact_geodesic(V, F, 0), 2 * D0, rtol=1e-12)
+    V *= 3.0  # changed in place: the cache compares contents, not identities
+    # (not a power of two: the operator divides V by one, so 2 * V would be the same mesh to it)
+    np.testing.assert_allclose(op.exact_geodesic(V, F, 0), 3 * D0, rtol=1e-12)
     assert list(eg._last.values()) != [mesh]
 
 
