@@ -52,7 +52,7 @@ def test_chapter1_has_stored_outputs_for_every_view():
     nb = json.loads(CHAPTER1.read_text())
     summaries = [t for c in nb["cells"] if c["cell_type"] == "code" for t in _outputs_text(c)
                  if t.startswith(("Viewer ", "Subplot "))]
-    assert len(summaries) == 9
+    assert len(summaries) == 10  # the click-to-move-the-source view included
     assert any("lines 1 (1250 segments, red); lines 2 (1250 segments, green)" in s for s in summaries)
     assert any("animated over 11 frames" in s for s in summaries)
 

@@ -19,9 +19,16 @@ def exact_geodesic(V, F, sources, targets=None):
     so a target's distance is final once every window still queued is
     farther. The implementation is Kirsanov's (Surazhsky et al. 2005),
     through pygeodesic when it is installed (a dependency of igltut), else
-    through libigl, which embeds the same code but runs it slower
-    (``bench/bench_geodesic.py`` prints both); the two agree to 1e-12.
-    Propagation stops as soon as every target is final.
+    through libigl, which embeds the same code. libigl 2.6.3 also traces a
+    path back from every target and returns that path's length, which
+    costs 3 to 7 times the propagation (``bench/bench_geodesic.py``); the
+    results agree to 1e-12 on the shipped meshes except ``bumpy.off``, whose
+    traced paths come out up to 3.3e-7 longer than the propagated distance
+    (which, unlike libigl's, is the same in both directions). Propagation
+    stops as soon as every target is final. The checks and pygeodesic's
+    mesh structure of the last mesh are kept, so that a second call on the
+    same ``V`` and ``F`` (equal contents), such as a click that moves the
+    source, skips them.
 
     libigl's signature is ``exact_geodesic(V, F, VS, FS, VT, FT)``: the
     libigl tutorial's positional call ``exact_geodesic(v, f, vs, vt)`` passes
