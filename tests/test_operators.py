@@ -425,6 +425,32 @@ def test_geodesics_from_sources_in_two_components():
     assert np.isinf(D[n])
 
 
+def test_geodesics_that_stall_at_a_non_manifold_vertex_raise():
+    """Faces meeting only at corners (found by the fuzz test, seed 209): pygeodesic leaves a
+    connected target without a source, which igltut reports instead of a wrong number."""
+    V = [[-0.35539281917646676, -1.4906312572267881, -0.14642892562190926],
+         [-0.09627431717848736, -2.2812013824359996, -0.06684317161619481],
+         [-1.2545595392330735, 0.5829623903081216, -0.8591506301003622],
+         [-1.6705758440229825, 1.1507213593117955, 1.1980341169884747],
+         [0.735548762636232, 0.30187174544744255, -1.1420317399172741],
+         [0.5357604578114669, -1.8145554026987276, 0.5020206408466943],
+         [0.19103149743130574, -0.013351743590225914, 0.34950745475816886],
+         [-1.9018336733882797, 0.9466493807591259, -0.16984687385673536],
+         [-1.0042124049296348, -0.16444788407865468, -0.6928853591104673]]
+    F = [[7, 4, 8], [5, 3, 0], [4, 5, 3], [0, 2, 6], [0, 6, 5], [1, 8, 6]]
+    with pytest.raises(ValueError, match="non-manifold vertex"):
+        op.exact_geodesic(V, F, 7)
+
+
+def test_a_bowtie_vertex_is_not_crossed():
+    """Two triangles sharing only vertex 0: the far one is beyond reach (inf), not 0 as libigl says."""
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0.1], [0, -1, 0.2]], float)
+    F = np.array([[0, 1, 2], [0, 3, 4]])
+    D = op.exact_geodesic(V, F, 1)
+    np.testing.assert_allclose(D[:3], [1, 0, np.sqrt(2)], atol=1e-12)
+    assert np.isinf(D[3:]).all()
+
+
 # --- Helpers --------------------------------------------------------------------
 
 def test_average_edge_length_of_bunny_small():

@@ -52,7 +52,10 @@ def exact_geodesic(V, F, sources, targets=None):
     D : (t,) float64
         Distance from each target to its nearest source (``(n,)`` by
         default). Targets that no path reaches (another connected
-        component, or a vertex in no face) get ``inf``.
+        component, or a vertex in no face) get ``inf``; so do targets beyond
+        a vertex where faces meet only at a corner, which the algorithm does
+        not cross (pygeodesic; libigl returns 0 there), or it raises
+        ``ValueError`` when pygeodesic leaves such a target without a source.
     """
     V, F = _validate.surface(V, F)
     mesh = _checked(V, F)
