@@ -278,3 +278,118 @@ def faces_uint32(F, n_vertices, name="F", columns=3):
         if top < n_vertices:
             return out.reshape(F.shape)
     return faces(F, n_vertices, name, columns).astype(np.uint32)
+
+
+# -- chapter 4: parametrization and quad meshes
+def _boundary_loops(F, n):
+    """The boundary loops of an edge-manifold (m, 3) int64 face array into ``range(n)``.
+
+    A boundary edge is a directed edge whose opposite is in no face; following
+    them from tail to head walks each loop. Returns a list of lists of vertex
+    ids, or ``None`` if some vertex has two outgoing boundary edges (the
+    boundary pinches there).
+    """
+    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    keys = D[:, 0] * n + D[:, 1]
+    boundary = D[~np.isin(D[:, 1] * n + D[:, 0], keys)]
+    if len(np.unique(boundary[:, 0])) != len(boundary):
+        return None
+    nxt = dict(boundary.tolist())
+    loops = []
+    while nxt:
+        v, loop = next(iter(nxt)), []
+        while v in nxt:
+            loop.append(v)
+            v = nxt.pop(v)
+        loops.append(loop)
+    return loops
+
+
+def disk(V, F, purpose):
+    """Check a mesh for a parametrization: :func:`surface`, and a topological disk.
+
+    A disk here is edge-manifold, uses every vertex, is connected, has exactly
+    one boundary loop without pinches, and Euler characteristic V - E + F = 1.
+    ``purpose`` names the caller in the messages. Returns ``(V, F, boundary)``,
+    the boundary as a 1-D int64 array of vertex ids in order (the mesh's
+    faces are on its left, counter-clockwise seen from the side the faces
+    point to).
+    """
+    V, F = surface(V, F)
+    n = len(V)
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    keys, counts = np.unique(E[:, 0] * n + E[:, 1], return_counts=True)
+    if (counts > 2).any():
+        i = int(np.argmax(counts))
+        raise ValueError(
+            f"F is not edge-manifold: edge {[int(keys[i] // n), int(keys[i] % n)]} is shared by "
+            f"{int(counts[i])} faces (at most 2 allowed; duplicated faces cause this too)")
+    used = np.bincount(F.ravel(), minlength=n) > 0
+    if not used.all():
+        i = int(np.flatnonzero(~used)[0])
+        raise ValueError(f"V has {int((~used).sum())} vertex(es) in no face, first {i}: {purpose} "
+                         f"gives every vertex a uv position, so each must be in a face "
+                         f"(remove unreferenced vertices)")
+    loops = _boundary_loops(F, n)
+    if loops is None:
+        raise ValueError(f"F's boundary touches itself at a vertex: {purpose} needs a disk, "
+                         f"whose boundary is one simple loop")
+    if len(loops) != 1:
+        raise ValueError(f"F has {len(loops)} boundary loops: {purpose} needs a topological disk "
+                         f"(exactly one boundary loop; cut a closed mesh open, fill extra holes)")
+    chi = n - len(keys) + len(F)
+    if chi != 1:
+        raise ValueError(f"F has Euler characteristic {chi}, not 1: {purpose} needs a topological "
+                         f"disk (one connected piece, genus 0, one boundary loop)")
+    return V, F, np.array(loops[0], dtype=np.int64)
+
+
+def uv_coordinates(UV, n, name="uv"):
+    """Check (n, 2) finite uv coordinates, one row per vertex; return float64 C-contiguous."""
+    a = vertices(UV, name, dims=(2,))
+    if len(a) != n:
+        raise ValueError(f"{name} must have one row per vertex ({n}), got {len(a)}")
+    return a
+
+
+def pins(pinned, pinned_uv, n):
+    """Check LSCM's pins: >= 2 distinct vertex ids and (k, 2) finite targets, not all at one point.
+
+    Returns ``(pinned, pinned_uv)`` as 1-D int64 and (k, 2) float64.
+    """
+    b = vertex_ids(pinned, n, "pinned")
+    if len(np.unique(b)) != len(b):
+        raise ValueError(f"pinned repeats a vertex: {b.tolist()}")
+    if len(b) < 2:
+        raise ValueError(f"pinned must hold at least 2 vertices (one fixes only a translation; "
+                         f"LSCM then collapses to a point), got {len(b)}")
+    bc = vertices(pinned_uv, "pinned_uv", dims=(2,))
+    if len(bc) != len(b):
+        raise ValueError(f"pinned_uv must have one row per pinned vertex ({len(b)}), got {len(bc)}")
+    if np.ptp(bc, axis=0).max() == 0:
+        raise ValueError("pinned_uv puts every pinned vertex at the same point: the map would "
+                         "collapse; give two different positions")
+    return b, bc
+
+
+def quads(V, Q):
+    """Check a quad mesh: V (n, 3) finite, Q (m, 4) indices, four distinct corners per quad.
+
+    Returns ``(V, Q)`` as float64 (n, 3) and int64 (m, 4).
+    """
+    V = vertices(V, "V")
+    Q = faces(Q, len(V), "Q", columns=4)
+    S = np.sort(Q, axis=1)
+    repeated = (S[:, 1:] == S[:, :-1]).any(axis=1)
+    if repeated.any():
+        i = int(np.flatnonzero(repeated)[0])
+        raise ValueError(f"Q has {int(repeated.sum())} quad(s) that repeat a vertex, first "
+                         f"Q[{i}] = {Q[i].tolist()}: each quad needs four different vertices")
+    d1 = np.linalg.norm(V[Q[:, 2]] - V[Q[:, 0]], axis=1)
+    d2 = np.linalg.norm(V[Q[:, 3]] - V[Q[:, 1]], axis=1)
+    short = (d1 == 0) | (d2 == 0)
+    if short.any():
+        i = int(np.flatnonzero(short)[0])
+        raise ValueError(f"Q[{i}] = {Q[i].tolist()} has a diagonal of length zero (two opposite "
+                         f"corners at the same position): its planarity is undefined")
+    return V, Q

@@ -17,6 +17,8 @@ ROOT = Path(__file__).resolve().parent.parent
 
 # from ../shared/data/SOURCES.md
 SHA256 = {
+    "camelhead.off": "bdafbd6330d698483b7b12945bbeee689a1bf998882e7baa61e00de963afd301",
+    "inspired_mesh_quads_Conjugate.off": "1ef89805916a18b27d6e2df17fa5dded82927c74821071863cd118442b41b285",
     "bumpy.off": "03d8c8ab6f80616b3615d7432f6d390c4ade3e9aacc4cc65d5cb2594b3809101",
     "bunny_small.off": "dda85ca6dc03ed83a0b754611d5c0b1a3c8ba5234e690479ac4a04063e6a7d4d",
     "cheburashka-scalar.dmat": "f853fb74c66ff8a811f89b8c065347b273ed6d08061e82619cfdf5e1734be569",
@@ -36,7 +38,7 @@ def test_shipped_file_is_unchanged(name):
     assert sha256(path) == SHA256[name]
 
 
-def test_available_lists_exactly_the_five_files():
+def test_available_lists_exactly_the_shipped_files():
     assert data.available() == sorted(SHA256)
 
 

@@ -1,4 +1,4 @@
-"""Discrete differential geometry operators on triangle meshes (chapter 1 of the tutorial).
+"""Discrete differential geometry operators on triangle meshes (chapters 1 and 4 of the tutorial).
 
 Every function takes ``V`` ((n, 3) vertex positions; lists, float32 and ints
 are fine) and ``F`` ((m, 3) triangle indices; int32, int64 or integer-valued
@@ -7,6 +7,7 @@ returns numpy arrays or scipy sparse matrices. One function per module, named
 after it.
 """
 
+from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
 from .cotangent_laplacian import cotangent_laplacian
 from .exact_geodesic import exact_geodesic
@@ -15,16 +16,22 @@ from .face_barycenters import face_barycenters
 from .face_normals import face_normals
 from .gaussian_curvature import gaussian_curvature
 from .gradient import face_vectors, gradient
+from .harmonic_parametrization import harmonic_parametrization
 from .laplacian_from_gradient import laplacian_from_gradient
+from .lscm import lscm
 from .mass_matrix import mass_matrix
 from .mean_curvature import mean_curvature
 from .mean_curvature_flow import mean_curvature_flow
 from .mean_curvature_normal import mean_curvature_normal
+from .planarize_quad_mesh import planarize_quad_mesh
 from .principal_curvature import PrincipalCurvature, principal_curvature
+from .quad_planarity import quad_planarity
+from .uv_distortion import uv_distortion
 from .vertex_normals import vertex_normals
 
 __all__ = [
     "PrincipalCurvature",
+    "arap_parametrization",
     "average_edge_length",
     "cotangent_laplacian",
     "exact_geodesic",
@@ -34,11 +41,16 @@ __all__ = [
     "face_vectors",
     "gaussian_curvature",
     "gradient",
+    "harmonic_parametrization",
     "laplacian_from_gradient",
+    "lscm",
     "mass_matrix",
     "mean_curvature",
     "mean_curvature_flow",
     "mean_curvature_normal",
+    "planarize_quad_mesh",
     "principal_curvature",
+    "quad_planarity",
+    "uv_distortion",
     "vertex_normals",
 ]

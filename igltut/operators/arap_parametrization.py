@@ -1,0 +1,68 @@
+import igl
+import numpy as np
+
+from .. import _validate
+
+
+def arap_parametrization(V, F, initial_uv, iterations=20):
+    r"""As-rigid-as-possible parametrization: a flat map whose triangles are as close to rigid copies as possible.
+
+    Starting from ``initial_uv`` (usually :func:`harmonic_parametrization`),
+    alternate a *local* step, which finds for every triangle ``t`` the
+    rotation ``R_t`` closest to the Jacobian ``J_t`` of the current map (from
+    the SVD of ``J_t``, reflections excluded), and a *global* step, which
+    solves the cotangent-weighted Poisson system for the uv that best fits
+    those rotations,
+
+    .. math:: \sum_{t \ni ij} \tfrac12 \cot\theta^t_{ij}\,(u_i - u_j)
+              = \sum_{t \ni ij} \tfrac12 \cot\theta^t_{ij}\, R_t (x^t_i - x^t_j)
+              \quad \text{for every vertex } i,
+
+    with ``x^t`` the triangle's corners in a flat frame of its own plane.
+    Neither step can raise
+
+    .. math:: E(u, R) = \sum_t A_t \, \| J_t(u) - R_t \|_F^2
+
+    (Liu, Zhang, Xu, Gotsman and Gortler 2008, "A local/global approach to
+    mesh parameterization", the ARAP variant). Lengths are kept, not only
+    angles, so the result is at the scale of the surface (unlike the unit
+    disk of the harmonic map) and its boundary is free. The energy does not
+    change under rigid motions; vertex 0 is held where ``initial_uv`` puts it,
+    which fixes the translation. Nothing prevents flipped triangles where the
+    surface is far from developable. This is libigl's
+    ``arap_precomputation`` / ``arap_solve`` with ``dim=2`` (per-triangle
+    energy) and no dynamics; ``tests/test_parametrization.py`` checks it
+    against a numpy implementation of the two steps.
+
+    Traps: the tutorial's ``igl.ARAP`` class is gone in libigl 2.6 (the two
+    functions take an ``igl.ARAPData`` object instead), and with no pinned
+    vertex at all, as in the tutorial, ``arap_precomputation`` raises
+    "failed" on some meshes (a flat grid in the xy plane), its system being
+    singular along translations.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+        A topological disk, triangles of positive area.
+    initial_uv : (n, 2) array_like of float
+        The starting map; its triangles should not be flipped.
+    iterations : int, >= 1
+        Local/global rounds (no early stop).
+
+    Returns
+    -------
+    uv : (n, 2) float64
+    """
+    V, F, _ = _validate.disk(V, F, "arap_parametrization")
+    _validate.positive_areas(V, F, "arap_parametrization")
+    start = _validate.uv_coordinates(initial_uv, len(V), "initial_uv")
+    iterations = _validate.integer(iterations, "iterations", 1)
+    data = igl.ARAPData()
+    data.with_dynamics = False
+    data.max_iter = iterations
+    igl.arap_precomputation(V, F, 2, np.zeros(1, dtype=np.int32), data)
+    uv = np.ascontiguousarray(igl.arap_solve(start[:1], data, start))
+    if not np.isfinite(uv).all():
+        raise ValueError("arap_parametrization: the solve produced non-finite uv (degenerate mesh?)")
+    return uv

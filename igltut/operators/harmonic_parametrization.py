@@ -1,0 +1,40 @@
+import igl
+import numpy as np
+
+from .. import _validate
+
+
+def harmonic_parametrization(V, F):
+    r"""Harmonic (Tutte-Floater style) parametrization of a disk onto the unit disk.
+
+    The boundary loop is placed on the unit circle, its vertices spaced by
+    arc length (the angle between consecutive boundary vertices is
+    proportional to the length of the edge joining them), and the interior
+    vertices solve the discrete Laplace equation with cotangent weights,
+
+    .. math:: \sum_{j \sim i} \tfrac12 (\cot\alpha_{ij} + \cot\beta_{ij})\,(u_j - u_i) = 0
+              \quad \text{for every interior vertex } i,
+
+    i.e. ``(L uv)_i = 0`` with ``L`` from :func:`cotangent_laplacian`: each
+    coordinate is the harmonic function with those boundary values (Eck et
+    al. 1995, "Multiresolution analysis of arbitrary meshes"; Floater 2003
+    for the convex-boundary embedding theorem, which holds for positive
+    weights; cotangent weights can be negative at obtuse angles, so a flip is
+    possible in principle). The map is neither conformal nor area preserving:
+    the interior is squeezed towards the middle where the surface bulges.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+        A topological disk: one boundary loop, connected, every vertex in a face.
+
+    Returns
+    -------
+    uv : (n, 2) float64
+        Boundary vertices on the unit circle (counter-clockwise when ``F`` is
+        counter-clockwise seen from its normals), interior vertices inside.
+    """
+    V, F, boundary = _validate.disk(V, F, "harmonic_parametrization")
+    circle = igl.map_vertices_to_circle(np.asfortranarray(V), boundary.astype(np.int32))
+    return np.ascontiguousarray(igl.harmonic(V, F, boundary, np.ascontiguousarray(circle), 1))

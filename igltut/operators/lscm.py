@@ -1,0 +1,49 @@
+import igl
+import numpy as np
+
+from .. import _validate
+
+
+def lscm(V, F, pinned, pinned_uv):
+    r"""Least squares conformal map of a disk, with a free boundary and a few pinned vertices.
+
+    A map is conformal when its Jacobian on each triangle is a similarity
+    (a rotation times a scale): the Cauchy-Riemann equations. LSCM minimises
+    their squared violation integrated over the surface,
+
+    .. math:: E(u) = \sum_{t} A_t \,\bigl\| \nabla u_t^{\perp} - \nabla v_t \bigr\|^2
+              = E_{\mathrm{Dirichlet}}(u, v) - \mathcal{A}(u, v),
+
+    the Dirichlet energy minus the (signed) area of the image (Lévy et al.
+    2002, "Least squares conformal maps for automatic texture atlas
+    generation"; Desbrun et al. 2002 for the same map from the other side).
+    ``E`` is quadratic; it vanishes on every similarity, so at least two
+    vertices must be pinned. The boundary is free: it takes the shape that
+    keeps angles best.
+
+    Trap: libigl 2.6's ``igl.lscm`` returns ``(uv, Q)``, the map and the
+    energy's sparse matrix; the published tutorial unpacks it as if it
+    returned ``(ok, uv)`` and so uses the matrix as uv.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+        A topological disk.
+    pinned : (k,) array_like of int, k >= 2
+        Distinct vertex ids held fixed (two boundary vertices far apart is usual).
+    pinned_uv : (k, 2) array_like of float
+        Their uv positions, not all equal.
+
+    Returns
+    -------
+    uv : (n, 2) float64
+        ``uv[pinned] == pinned_uv``.
+    """
+    V, F, _ = _validate.disk(V, F, "lscm")
+    b, bc = _validate.pins(pinned, pinned_uv, len(V))
+    uv, _Q = igl.lscm(V, F, b, bc)
+    uv = np.ascontiguousarray(uv)
+    if not np.isfinite(uv).all():
+        raise ValueError("lscm: the linear solve failed (non-finite uv); the mesh may be degenerate")
+    return uv
