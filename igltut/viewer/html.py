@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from . import colors as _colors
+from . import scene as _scene
 
 FORMAT = "igltut-view 1"
 STATIC = Path(__file__).parent / "static"
@@ -176,6 +177,9 @@ def _object(scene, oid, obj, blob, luts):
                  flat=bool(st["flat"]), side=st["side"], wireframe=bool(st["wireframe"]),
                  wire_color=_hex(st["wire_color"]), roughness=float(st["roughness"]),
                  metalness=float(st["metalness"]))
+        if obj.shows_checker():
+            o["checker"] = {"uv": blob.add(obj.texture_uv(), np.float32), "squares": _scene.CHECKER_SQUARES,
+                            "light": _scene.CHECKER_LIGHT, "dark": _scene.CHECKER_DARK}
     elif obj.kind == "lines":
         o.update(segments=blob.add(obj.segments, np.uint32), line_width=float(st["line_width"]))
     else:
@@ -216,6 +220,7 @@ def _view(scene, blob, luts, any_title):
         "background": _hex(opt["background"]),
         "camera": {"position": [float(x) for x in cam.position], "target": [float(x) for x in cam.target],
                    "up": [float(x) for x in cam.up], "fov": float(cam.fov), "near": float(cam.near),
+                   "projection": cam.projection, "height": float(cam.height),
                    "far": float(cam.far)},
         "colorbar": cb,
         "objects": [_object(scene, oid, obj, blob, luts) for oid, obj in scene.objects.items()],

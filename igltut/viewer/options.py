@@ -28,6 +28,9 @@ OPTIONS = {
     "colorbar": Option(True, (VIEW,), "show a colorbar beside scalar-coloured views"),
     "title": Option(None, (VIEW,), "text shown above the view"),
     "fov": Option(30.0, (VIEW,), "camera's vertical field of view in degrees"),
+    "camera": Option("perspective", (VIEW,),
+                     "'perspective' or 'orthographic' (parallel projection: a flat uv domain "
+                     "seen from +z keeps its proportions and fills the view)"),
     # meshes
     "color": Option("#f2c84b", (MESH,), "colour of a mesh drawn without c="),
     "flat": Option(True, (MESH,), "flat shading (one normal per face) instead of smooth"),
@@ -36,6 +39,10 @@ OPTIONS = {
     "side": Option("double", (MESH,), "faces drawn: 'front', 'back' or 'double'"),
     "roughness": Option(0.8, (MESH,), "material roughness, 0..1 (high: no glare over pseudocolour)"),
     "metalness": Option(0.0, (MESH,), "material metalness, 0..1"),
+    "checker_size": Option(
+        None, (MESH,),
+        "side of one square of the uv checkerboard (uv=, no c=), in uv units; "
+        "None: 1/16 of the uv coordinates' larger extent"),
     "color_location": Option(
         "auto", (MESH,),
         "'vertex' or 'face' for scalar/RGB colours; 'auto' decides by length, "
@@ -56,6 +63,7 @@ OPTIONS = {
 }
 
 SIDES = ("front", "back", "double")
+CAMERAS = ("perspective", "orthographic")
 COLOR_LOCATIONS = ("auto", "vertex", "face")
 
 
@@ -114,6 +122,13 @@ def _check_values(o):
         v = o["point_size"]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
             raise ValueError(f"option 'point_size' must be a positive number or None, got {v!r}")
+    if "checker_size" in o and o["checker_size"] is not None:
+        v = o["checker_size"]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (v > 0 and v < float("inf")):
+            raise ValueError(f"option 'checker_size' must be a positive number or None, got {v!r}")
+        o["checker_size"] = float(v)
+    if "camera" in o and o["camera"] not in CAMERAS:
+        raise ValueError(f"option 'camera' must be one of {CAMERAS}, got {o['camera']!r}")
     if "side" in o and o["side"] not in SIDES:
         raise ValueError(f"option 'side' must be one of {SIDES}, got {o['side']!r}")
     if "color_location" in o and o["color_location"] not in COLOR_LOCATIONS:

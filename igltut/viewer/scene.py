@@ -19,6 +19,12 @@ from .. import _validate
 from . import colors, options as opts
 
 
+#: squares along each side of the checkerboard texture (one repeat of it), and the grey
+#: levels (0..255) of its light and dark squares: both backends draw this texture
+CHECKER_SQUARES = 8
+CHECKER_LIGHT, CHECKER_DARK = 230, 90
+
+
 @dataclass
 class MeshObject:
     """A triangle mesh. vertices (n, 3) float32; faces (m, 3) uint32; normals (n, 3) float32 or None."""
@@ -35,8 +41,26 @@ class MeshObject:
         return {"vertex": len(self.vertices), "face": len(self.faces)}
 
     def summary(self):
-        return (f"{len(self.vertices)} vertices, {len(self.faces)} faces; "
-                f"{self.color.summary()}")
+        text = f"{len(self.vertices)} vertices, {len(self.faces)} faces; "
+        if self.shows_checker():
+            return text + f"uv checkerboard, squares of {self.checker_size():.4g}"
+        return text + self.color.summary()
+
+    def shows_checker(self):
+        """True when the mesh is drawn with the uv checkerboard (uv given, no colours)."""
+        return self.uv is not None and self.color.kind == "uniform"
+
+    def checker_size(self):
+        """Side of one checkerboard square in uv units (the option, or 1/16 of the uv extent)."""
+        if self.style["checker_size"] is not None:
+            return float(self.style["checker_size"])
+        extent = float(np.ptp(self.uv, axis=0).max()) if len(self.uv) else 0.0
+        return extent / 16 if extent > 0 else 1.0
+
+    def texture_uv(self):
+        """(n, 2) float32 texture coordinates: the checker texture (8 x 8 squares) repeats
+        every ``8 * checker_size()`` uv units."""
+        return (self.uv / np.float32(CHECKER_SQUARES * self.checker_size())).astype(np.float32)
 
 
 @dataclass
@@ -91,7 +115,12 @@ class Animation:
 
 @dataclass
 class Camera:
-    """A perspective camera: position, target and up (3,) float; fov in degrees; near, far."""
+    """A camera: position, target and up (3,) float; fov in degrees; near, far.
+
+    ``projection`` is ``"perspective"`` or ``"orthographic"``; an orthographic
+    camera shows ``height`` scene units from bottom to top at zoom 1 (its
+    width follows from the view's aspect ratio), whatever its distance.
+    """
 
     position: tuple
     target: tuple
@@ -99,20 +128,43 @@ class Camera:
     fov: float = 30.0
     near: float = 0.01
     far: float = 100.0
+    projection: str = "perspective"
+    height: float = 1.0
 
 
-def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0)):
-    """A camera that frames the box [lo, hi] from ``direction``, near/far set from its size."""
+#: an orthographic view leaves this fraction of its size free around the framed box
+ORTHO_MARGIN = 0.04
+
+
+def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0),
+          projection="perspective", aspect=1.0):
+    """A camera that frames the box [lo, hi] from ``direction``, near/far set from its size.
+
+    A perspective camera fits the box's bounding sphere; an orthographic one
+    fits the box's outline seen along ``direction`` (a flat box seen from
+    its normal fills the view, up to :data:`ORTHO_MARGIN`), with ``aspect``
+    the view's width over its height.
+    """
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     center = (lo + hi) / 2
     radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-12)
     distance = radius / np.sin(np.radians(fov) / 2) * 1.05
     d = np.asarray(direction, float)
     d = d / np.linalg.norm(d)
+    height = 2 * distance * np.tan(np.radians(fov) / 2)
+    if projection == "orthographic":
+        right = np.cross(np.asarray(up, float), d)
+        right /= np.linalg.norm(right)
+        true_up = np.cross(d, right)
+        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                            for z in (lo[2], hi[2])]) - center
+        half_w = np.abs(corners @ right).max()
+        half_h = np.abs(corners @ true_up).max()
+        height = max(2 * max(half_h, half_w / aspect), 1e-12) * (1 + 2 * ORTHO_MARGIN)
     return Camera(position=tuple(map(float, center + distance * d)), target=tuple(map(float, center)),
                   up=tuple(map(float, up)), fov=float(fov),
                   near=float(max(distance - 4 * radius, distance / 1000)),
-                  far=float(distance + 4 * radius))
+                  far=float(distance + 4 * radius), projection=projection, height=float(height))
 
 
 def _positions(V, name):
@@ -398,8 +450,13 @@ class Scene:
 
     def frame_camera(self):
         """Set (and return) the camera that frames every object, near/far from the scene's size."""
-        self.camera = frame(*self.bounds(), fov=self.options["fov"])
+        self.camera = self.framing(*self.bounds())
         return self.camera
+
+    def framing(self, lo, hi):
+        """The camera of this view's options (fov, projection, aspect) framing the box [lo, hi]."""
+        o = self.options
+        return frame(lo, hi, fov=o["fov"], projection=o["camera"], aspect=o["width"] / o["height"])
 
     def set_camera(self, position=None, target=None, up=None):
         """Set the view from code; return the Camera.
@@ -427,7 +484,8 @@ class Scene:
         far = d + 4 * radius
         self.camera = Camera(position=tuple(map(float, pos)), target=tuple(map(float, tgt)),
                              up=tuple(map(float, upv / np.linalg.norm(upv))), fov=cur.fov,
-                             near=float(near), far=float(far))
+                             near=float(near), far=float(far), projection=cur.projection,
+                             height=cur.height)
         return self.camera
 
     def point_size(self, obj):
@@ -448,6 +506,8 @@ class Scene:
         """One deterministic line per view, e.g.
         'Viewer 600x600: mesh 0 (1250 vertices, 2496 faces; per-vertex scalar -0.191..0.209, viridis)'."""
         head = f"Viewer {self.options['width']}x{self.options['height']}"
+        if self.options["camera"] != "perspective":
+            head += f" {self.options['camera']}"
         if self.options["title"]:
             head += f" {self.options['title']!r}"
         parts = []

@@ -179,10 +179,9 @@ class Subplot(_Displayed):
             return
         lo = np.min([c.scene.bounds()[0] for c in full], axis=0)
         hi = np.max([c.scene.bounds()[1] for c in full], axis=0)
-        from .scene import frame
         for c in full:
             if not c._camera_fixed:
-                c.scene.camera = frame(lo, hi, fov=c.scene.options["fov"])
+                c.scene.camera = c.scene.framing(lo, hi)
                 if c._built is not None:
                     c._built.set_camera(c.scene.camera)
 

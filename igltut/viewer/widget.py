@@ -31,6 +31,7 @@ import pythreejs as three
 from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
 from . import colors as _colors
+from . import scene as _scene
 
 #: Light set-up: ambient light plus a head light that travels with the camera, as
 #: irradiance AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis).
@@ -173,8 +174,8 @@ class _Namespace:
 
 
 #: the widget classes SceneView builds, with :class:`_FastState`
-_3 = _Namespace(three, ("PerspectiveCamera", "OrbitControls", "HemisphereLight", "Object3D", "Scene",
-                        "Renderer", "Mesh", "LineSegments", "Points", "BufferGeometry", "DataTexture",
+_3 = _Namespace(three, ("PerspectiveCamera", "OrthographicCamera", "OrbitControls", "HemisphereLight",
+                        "Object3D", "Scene", "Renderer", "Mesh", "LineSegments", "Points", "BufferGeometry", "DataTexture",
                         "MeshStandardMaterial", "MeshBasicMaterial", "LineBasicMaterial",
                         "PointsMaterial"))
 _w = _Namespace(widgets, ("HTML", "HBox", "VBox", "Layout"))
@@ -217,8 +218,10 @@ def lut_texture(spec):
 
 
 def _checker_texture():
-    c = (np.indices((8, 8)).sum(axis=0) % 2).astype(np.uint8)
-    data = np.where(c[..., None], np.uint8(230), np.uint8(90)).repeat(4, axis=2)
+    n = _scene.CHECKER_SQUARES
+    c = (np.indices((n, n)).sum(axis=0) % 2).astype(np.uint8)
+    data = np.where(c[..., None], np.uint8(_scene.CHECKER_LIGHT),
+                    np.uint8(_scene.CHECKER_DARK)).repeat(4, axis=2)
     data[..., 3] = 255
     return _3.DataTexture(data=np.ascontiguousarray(data), format="RGBAFormat",
                              type="UnsignedByteType", magFilter="NearestFilter",
@@ -281,7 +284,7 @@ def _mesh_arrays(obj):
         elif spec.kind == "rgb":
             out["color"] = spec.rgb
         elif obj.uv is not None:
-            out["uv"] = obj.uv
+            out["uv"] = obj.texture_uv()
         if obj.normals is not None:
             out["normal"] = obj.normals
     return out
@@ -432,6 +435,22 @@ def colorbar_ticks_html(spec, height):
             f'style=width:{COLORBAR_WIDTH - BAR_WIDTH - 4}px>{ticks}</div>')
 
 
+def ortho_frustum(cam, aspect):
+    """(left, right, top, bottom) of an orthographic camera showing ``cam.height`` units high."""
+    h = cam.height / 2
+    return -h * aspect, h * aspect, h, -h
+
+
+def make_camera(cam, aspect, children=()):
+    """The pythreejs camera of a scene Camera: perspective, or orthographic (``cam.projection``)."""
+    common = dict(position=cam.position, up=cam.up, near=cam.near, far=cam.far,
+                  quaternion=look_at_quaternion(cam.position, cam.target, cam.up), children=children)
+    if cam.projection == "orthographic":
+        left, right, top, bottom = ortho_frustum(cam, aspect)
+        return _3.OrthographicCamera(left=left, right=right, top=top, bottom=bottom, **common)
+    return _3.PerspectiveCamera(fov=cam.fov, aspect=aspect, **common)
+
+
 class SharedCamera:
     """One camera and one set of orbit controls for every cell of a linked grid.
 
@@ -447,9 +466,7 @@ class SharedCamera:
 
     def __init__(self, cam, width, height):
         self.size = (int(width), int(height))
-        self.camera = _3.PerspectiveCamera(
-            position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
-            aspect=width / height, quaternion=look_at_quaternion(cam.position, cam.target, cam.up))
+        self.camera = make_camera(cam, width / height)
         self.controls = _3.OrbitControls(controlling=self.camera, target=cam.target)
         self.lights = []  # the cells' head-light rigs (Object3D following the camera)
         # re-aim once the target has arrived (see SceneView)
@@ -497,11 +514,7 @@ class SceneView:
         # is one more state serialisation and message
         self.light = head_light()
         if shared is None:
-            self.camera = _3.PerspectiveCamera(
-                position=cam.position, up=cam.up, fov=cam.fov, near=cam.near, far=cam.far,
-                aspect=o["width"] / o["height"],
-                quaternion=look_at_quaternion(cam.position, cam.target, cam.up),
-                children=(self.light,))
+            self.camera = make_camera(cam, o["width"] / o["height"], children=(self.light,))
             self.controls = _3.OrbitControls(controlling=self.camera, target=cam.target)
             self._fixed = (self.camera,)
         else:
@@ -609,7 +622,13 @@ class SceneView:
         with self.camera.hold_sync():
             self.camera.position = cam.position
             self.camera.up = cam.up
-            self.camera.near, self.camera.far, self.camera.fov = cam.near, cam.far, cam.fov
+            self.camera.near, self.camera.far = cam.near, cam.far
+            if isinstance(self.camera, three.OrthographicCamera):
+                o = self.scene.options
+                (self.camera.left, self.camera.right, self.camera.top,
+                 self.camera.bottom) = ortho_frustum(cam, o["width"] / o["height"])
+            else:
+                self.camera.fov = cam.fov
             self.camera.quaternion = look_at_quaternion(cam.position, cam.target, cam.up)
         self.controls.target = cam.target
         if self.shared is not None:  # the front end's links do it too; keep the kernel's copy equal

@@ -76,6 +76,22 @@
     return tex;
   }
 
+  // the uv checkerboard (igltut/viewer/scene.py CHECKER_*): squares x squares, repeating
+  function checkerTexture(ch) {
+    var n = ch.squares, data = new Uint8Array(4 * n * n);
+    for (var i = 0; i < n; i++) for (var j = 0; j < n; j++) {
+      var g = (i + j) % 2 ? ch.light : ch.dark, k = 4 * (i * n + j);
+      data[k] = data[k + 1] = data[k + 2] = g; data[k + 3] = 255;
+    }
+    var tex = new THREE.DataTexture(data, n, n, THREE.RGBAFormat);
+    tex.magFilter = THREE.NearestFilter;
+    tex.minFilter = THREE.NearestFilter;
+    tex.wrapS = tex.wrapT = THREE.RepeatWrapping;
+    tex.generateMipmaps = false;
+    tex.needsUpdate = true;
+    return tex;
+  }
+
   function computeNormals(P, F, out) {
     var n = P.length / 3, N = out || new Float32Array(P.length);
     N.fill(0);
@@ -165,12 +181,17 @@
     var col = o.color, perFace = col.kind !== "uniform" && col.location === "face";
     var smooth = !o.flat;
     var geom = new THREE.BufferGeometry();
+    var checker = o.checker || null;
     var mat = new THREE.MeshStandardMaterial({
-      color: col.kind === "uniform" ? hexColor(col.rgb) : 0xffffff,
+      color: col.kind === "uniform" && !checker ? hexColor(col.rgb) : 0xffffff,
       roughness: o.roughness, metalness: o.metalness, side: sideOf(o.side),
       flatShading: !smooth, polygonOffset: !!o.wireframe, polygonOffsetFactor: 1, polygonOffsetUnits: 1
     });
     setOpacity(mat, o);
+    if (checker) {
+      geom.addAttribute("uv", new THREE.BufferAttribute(new Float32Array(arr(blob, checker.uv)), 2));
+      mat.map = checkerTexture(checker);
+    }
     var positions, normals = null, normalsGiven = !!N0;
 
     function setPositions(Pn) {
@@ -203,7 +224,10 @@
     var uvAttr = null, colAttr = null;
     var setMaterials = function (f) { f(mat); };
     function setColors(c) {
-      if (c.kind === "uniform") { setMaterials(function (m) { m.color = hexColor(c.rgb); m.needsUpdate = true; }); return; }
+      if (c.kind === "uniform") {
+        if (!checker) setMaterials(function (m) { m.color = hexColor(c.rgb); m.needsUpdate = true; });
+        return;
+      }
       if (c.kind === "scalar") {
         var uv = codesToUV(c.codes);
         if (perFace) uv = repeat(uv, 2, 3);
@@ -318,11 +342,20 @@
     this.target = new THREE.Vector3().fromArray(c.target);
     this.up = new THREE.Vector3().fromArray(c.up).normalize();
     this.fov = c.fov; this.near = c.near; this.far = c.far;
+    this.ortho = c.projection === "orthographic"; this.height = c.height;
     this.d0 = this.position.distanceTo(this.target) || 1;
+  };
+  // the height of the view through the target, in scene units
+  CameraState.prototype.viewHeight = function () {
+    var d = this.position.distanceTo(this.target);
+    return this.ortho ? this.height * d / this.d0 : 2 * d * Math.tan(this.fov * Math.PI / 360);
   };
   CameraState.prototype.apply = function (cam, aspect) {
     var d = this.position.distanceTo(this.target), k = d / this.d0;
-    cam.fov = this.fov; cam.aspect = aspect;
+    if (this.ortho) { // zooming moves the camera: scale the parallel view with its distance
+      var hh = this.viewHeight() / 2;
+      cam.left = -hh * aspect; cam.right = hh * aspect; cam.top = hh; cam.bottom = -hh;
+    } else { cam.fov = this.fov; cam.aspect = aspect; }
     cam.near = this.near * k;
     cam.far = Math.max(this.far + (d - this.d0), cam.near * 10);
     cam.position.copy(this.position); cam.up.copy(this.up); cam.lookAt(this.target);
@@ -341,7 +374,7 @@
   };
   CameraState.prototype.pan = function (dx, dy, height) {
     var off = this.position.clone().sub(this.target);
-    var scale = 2 * off.length() * Math.tan(this.fov * Math.PI / 360) / height;
+    var scale = this.viewHeight() / height;
     var back = off.clone().normalize();
     var right = new THREE.Vector3().crossVectors(this.up, back).normalize();
     var up = new THREE.Vector3().crossVectors(back, right);
@@ -419,7 +452,9 @@
     this.camState = camState;
     this.scene = new THREE.Scene();
     this.background = hexColor(view.background);
-    this.camera = new THREE.PerspectiveCamera(view.camera.fov, w / h, view.camera.near, view.camera.far);
+    this.camera = view.camera.projection === "orthographic"
+      ? new THREE.OrthographicCamera(-w / h, w / h, 1, -1, view.camera.near, view.camera.far)
+      : new THREE.PerspectiveCamera(view.camera.fov, w / h, view.camera.near, view.camera.far);
     this.scene.add(this.camera);
     // the widget's light (igltut/viewer/widget.py HEMI_*): ambient plus a head light in one
     // HemisphereLight, which takes its direction from its world position: on the camera's axis
