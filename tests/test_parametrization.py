@@ -1,7 +1,5 @@
 """Chapter 4: harmonic, LSCM and ARAP parametrizations, their distortion, quad planarity."""
 
-from pathlib import Path
-
 import igl
 import numpy as np
 import pytest
@@ -15,21 +13,6 @@ from igltut.operators.uv_distortion import face_jacobians, local_frames
 from _meshes import grid, icosphere, perturbed_grid
 
 
-def read_off_quads(path):
-    """(V, Q) of an OFF file of quads, read as a stream of tokens (faces may span lines).
-
-    A test helper until ``read_mesh`` reads polygons; comments (#) are skipped.
-    """
-    text = "\n".join(line.split("#")[0] for line in Path(path).read_text().splitlines())
-    tokens = text.split()
-    assert tokens[0] == "OFF"
-    n, m = int(tokens[1]), int(tokens[2])
-    V = np.array(tokens[4:4 + 3 * n], dtype=float).reshape(n, 3)
-    rows = np.array(tokens[4 + 3 * n:4 + 3 * n + 5 * m], dtype=np.int64).reshape(m, 5)
-    assert (rows[:, 0] == 4).all()
-    return V, rows[:, 1:]
-
-
 @pytest.fixture(scope="module")
 def camel():
     V, F = igltut.read_mesh(igltut.data_path("camelhead.off"))
@@ -38,7 +21,7 @@ def camel():
 
 @pytest.fixture(scope="module")
 def quads():
-    return read_off_quads(igltut.data_path("inspired_mesh_quads_Conjugate.off"))
+    return igltut.read_mesh(igltut.data_path("inspired_mesh_quads_Conjugate.off"), polygons=True)
 
 
 def boundary(F):
