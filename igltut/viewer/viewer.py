@@ -137,7 +137,7 @@ class Viewer(_Displayed):
     ----------
     settings : dict, optional
         View options (``width``, ``height``, ``background``, ``colorbar``,
-        ``title``, ``fov``); see :func:`igltut.viewer.options.describe`.
+        ``title``, ``fov``, ``camera``); see :func:`igltut.viewer.options.describe`.
     **options
         The same, as keywords.
 
