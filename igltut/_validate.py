@@ -308,3 +308,167 @@ def polygon_faces(F, n_vertices, name="F"):
     if a.ndim != 2 or a.shape[1] < 3:
         raise ValueError(f"{name} must have shape (m, k) with k >= 3 corners per face, got {a.shape}")
     return faces(a, n_vertices, name, columns=a.shape[1])
+
+
+def triangles(F, name="F"):
+    """Check triangles given without vertices: (m, 3) integer indices >= 0, three distinct per face.
+
+    Returns ``(F, n)``: int64 (m, 3) C-contiguous and the vertex count implied
+    by the largest index. (The boundary operators need only ``F``.)
+    """
+    a = _as_array(F, name)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise ValueError(f"{name} must have shape (m, 3), got {a.shape}")
+    if a.shape[0] == 0:
+        raise ValueError(f"{name} is empty: a mesh needs at least one face")
+    numeric = a.dtype.kind in "iuf" and bool(np.isfinite(a).all())
+    if numeric and a.min() < 0:
+        raise ValueError(f"{name} has index {a.min():g}: vertex indices start at 0")
+    n = int(a.max()) + 1 if numeric else 1  # non-numbers fail in indices() with its message
+    a = indices(a, n, name)
+    repeated = (a[:, 0] == a[:, 1]) | (a[:, 1] == a[:, 2]) | (a[:, 2] == a[:, 0])
+    if repeated.any():
+        i = int(np.flatnonzero(repeated)[0])
+        raise ValueError(f"{name}[{i}] = {a[i].tolist()} repeats a vertex: each triangle needs three different vertices")
+    return a, n
+
+
+def manifold_boundary(F, name="F"):
+    """Check that the boundary of the (m, 3) int64 faces ``F`` is a set of simple loops.
+
+    Every edge is in at most two faces (:func:`manifold_edges`), and every
+    vertex on the boundary has exactly two boundary edges (two boundary loops
+    touching at a vertex, a "bowtie", make the loops ambiguous).
+    """
+    manifold_edges(F, name)
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    E, counts = np.unique(E, axis=0, return_counts=True)
+    vertices_on_boundary, degree = np.unique(E[counts == 1], return_counts=True)
+    if (degree != 2).any():
+        v = int(vertices_on_boundary[np.flatnonzero(degree != 2)[0]])
+        raise ValueError(
+            f"{name} is not manifold at vertex {v}: it has {int(degree[degree != 2][0])} boundary edges "
+            f"(a vertex on a boundary loop has 2; several loops or fans meet there)"
+        )
+
+
+def quadratic_matrix(Q, name="Q"):
+    """Check a square, symmetric, finite matrix (scipy.sparse or dense); return (n, n) float64 CSC."""
+    import scipy.sparse as sp
+
+    if Q is None:
+        raise TypeError(f"{name} is required, got None")
+    if sp.issparse(Q):
+        if Q.dtype == np.bool_ or not (np.issubdtype(Q.dtype, np.floating) or np.issubdtype(Q.dtype, np.integer)):
+            raise TypeError(f"{name} must be real numbers, got dtype {Q.dtype}")
+        A = sp.csc_matrix(Q, dtype=np.float64)
+    else:
+        A = sp.csc_matrix(matrix(Q, name))
+    if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
+        raise ValueError(f"{name} must be a non-empty square (n, n) matrix, got shape {A.shape}")
+    if not np.isfinite(A.data).all():
+        raise ValueError(f"{name} has non-finite entries (NaN or inf)")
+    asym = abs(A - A.T)
+    scale = abs(A).max()
+    if asym.nnz and asym.max() > 1e-12 * scale:
+        raise ValueError(
+            f"{name} must be symmetric (the energy 1/2 z'Qz only sees (Q + Q')/2); "
+            f"max |{name} - {name}'| = {asym.max():.3g}, max |{name}| = {scale:.3g}"
+        )
+    A.sum_duplicates()
+    return A
+
+
+def _real_finite(x, name):
+    a = matrix(x, name)
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} has non-finite values (NaN or inf)")
+    return np.ascontiguousarray(a)
+
+
+def quadratic_problem(Q, B, known, known_values, Aeq, Beq):
+    """Check the arguments of ``min_quad_with_fixed`` and ``quadratic_program``.
+
+    Returns ``(Q, B, known, Y, Aeq, Beq, columns)``: Q (n, n) CSC, B (n, d),
+    known (k,) int64 unique, Y (k, d), Aeq (m, n) CSC, Beq (m, d) (m may be
+    0), and ``columns`` = d when the answer is 2-D, None when it is 1-D. The
+    answer is 2-D when ``known_values``, ``B`` or ``Beq`` is 2-D; then every
+    2-D one has the same number of columns (1-D ones are one column, allowed
+    only when d == 1). ``B=None`` is zero.
+    """
+    import scipy.sparse as sp
+
+    Q = quadratic_matrix(Q, "Q")
+    n = Q.shape[0]
+    arrays = {}
+    if B is not None:
+        arrays["B"] = _real_finite(B, "B")
+    known = indices(_as_array(known, "known").reshape(-1) if np.ndim(known) <= 1 else known, n, "known",
+                    allow_empty=True)
+    if known.ndim != 1:
+        raise ValueError(f"known must be a 1-D list of indices, got shape {known.shape}")
+    if len(np.unique(known)) != len(known):
+        raise ValueError("known lists an index more than once")
+    arrays["known_values"] = _real_finite(known_values, "known_values")
+    if (Aeq is None) != (Beq is None):
+        raise ValueError("Aeq and Beq go together: give both or neither")
+    if Beq is not None:
+        arrays["Beq"] = _real_finite(Beq, "Beq")
+    two_d = {k: a.shape[1] for k, a in arrays.items() if a.ndim == 2}
+    if len(set(two_d.values())) > 1:
+        raise ValueError(f"the 2-D arguments have different numbers of columns: {two_d}")
+    columns = next(iter(two_d.values()), None)
+    d = columns or 1
+    for k, a in arrays.items():
+        if a.ndim == 1 and d != 1:
+            raise ValueError(f"{k} is 1-D but the other arguments have {d} columns; give it shape (., {d})")
+        arrays[k] = a.reshape(len(a), d)
+    Y = arrays["known_values"]
+    if len(Y) != len(known):
+        raise ValueError(f"known_values must have one row per known index ({len(known)}), got {len(Y)}")
+    Bm = arrays.get("B", np.zeros((n, d)))
+    if len(Bm) != n:
+        raise ValueError(f"B must have one row per variable ({n}, the size of Q), got {len(Bm)}")
+    if Aeq is None:
+        A, Bq = sp.csc_matrix((0, n)), np.zeros((0, d))
+    else:
+        A = sp.csc_matrix(Aeq if sp.issparse(Aeq) else matrix(Aeq, "Aeq"), dtype=np.float64)
+        if A.ndim != 2 or A.shape[1] != n:
+            raise ValueError(f"Aeq must have shape (m, {n}) (one column per variable), got {A.shape}")
+        if not np.isfinite(A.data).all():
+            raise ValueError("Aeq has non-finite entries (NaN or inf)")
+        Bq = arrays["Beq"]
+        if len(Bq) != A.shape[0]:
+            raise ValueError(f"Beq must have one row per row of Aeq ({A.shape[0]}), got {len(Bq)}")
+    return Q, Bm, known, Y, A, Bq, columns
+
+
+def bounds(lower, upper, n):
+    """Check bounds for ``n`` variables: scalars or (n,) arrays, no NaN, ``lower <= upper``; -inf/inf allowed.
+
+    Returns two (n,) float64 arrays.
+    """
+    out = []
+    for x, name in ((lower, "lower"), (upper, "upper")):
+        a = matrix(np.broadcast_to(_as_array(x, name), (n,)) if np.ndim(x) == 0 else x, name)
+        if a.shape != (n,):
+            raise ValueError(f"{name} must be a number or have shape ({n},), got {a.shape}")
+        if np.isnan(a).any():
+            raise ValueError(f"{name} has NaN values")
+        out.append(np.array(a, dtype=np.float64))
+    bad = out[0] > out[1]
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"lower > upper at index {i}: {out[0][i]} > {out[1][i]}")
+    return out[0], out[1]
+
+
+def every_vertex_has_area(area, name="V"):
+    """Check that every vertex of a validated mesh has a positive (mass-matrix) area."""
+    empty = area <= 0
+    if empty.any():
+        i = int(np.flatnonzero(empty)[0])
+        raise ValueError(
+            f"{name} has {int(empty.sum())} vertex(es) in no face (or only in faces of zero area), "
+            f"first vertex {i}: remove unreferenced vertices first"
+        )

@@ -138,3 +138,31 @@ ALL = {
     "obtuse_fan": obtuse_fan,
     "obtuse_strip": obtuse_strip,
 }
+
+
+def disk(rings=8, radius=1.0):
+    """A flat disk in the z=0 plane: a centre and ``rings`` concentric rings of 6 r points, Delaunay triangles."""
+    from scipy.spatial import Delaunay
+
+    points = [np.zeros(2)]
+    for r in range(1, rings + 1):
+        t = 2 * np.pi * np.arange(6 * r) / (6 * r)
+        points.append(np.column_stack([np.cos(t), np.sin(t)]) * radius * r / rings)
+    P = np.vstack(points)
+    F = Delaunay(P).simplices.astype(np.int64)
+    a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
+    clockwise = (b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0] < 0
+    F[clockwise] = F[clockwise][:, ::-1]
+    return np.column_stack([P, np.zeros(len(P))]), F
+
+
+def annulus(n=24, rings=4, inner=0.5, outer=1.0):
+    """A flat ring between two circles (two boundary loops): ``rings`` + 1 circles of ``n`` points."""
+    t = 2 * np.pi * np.arange(n) / n
+    r = np.linspace(inner, outer, rings + 1)
+    V = np.column_stack([(r[:, None] * np.cos(t)).ravel(), (r[:, None] * np.sin(t)).ravel(), np.zeros(n * (rings + 1))])
+    idx = np.arange(n * (rings + 1)).reshape(rings + 1, n)
+    a, b = idx[:-1], np.roll(idx[:-1], -1, axis=1)
+    c, d = np.roll(idx[1:], -1, axis=1), idx[1:]
+    F = np.concatenate([np.stack([a.ravel(), b.ravel(), c.ravel()], 1), np.stack([a.ravel(), c.ravel(), d.ravel()], 1)])
+    return V, F.astype(np.int64)

@@ -1,4 +1,4 @@
-"""Discrete differential geometry operators on triangle meshes (chapter 1 of the tutorial).
+"""Discrete differential geometry operators on triangle meshes (chapters 1 and 2 of the tutorial).
 
 Every function takes ``V`` ((n, 3) vertex positions; lists, float32 and ints
 are fine) and ``F`` ((m, 3) triangle indices; int32, int64 or integer-valued
@@ -8,7 +8,10 @@ after it.
 """
 
 from .average_edge_length import average_edge_length
+from .boundary_facets import boundary_facets
+from .boundary_loop import boundary_loop
 from .cotangent_laplacian import cotangent_laplacian
+from .eigen_decomposition import eigen_decomposition
 from .exact_geodesic import exact_geodesic
 from .face_areas import face_areas
 from .face_barycenters import face_barycenters
@@ -20,13 +23,18 @@ from .mass_matrix import mass_matrix
 from .mean_curvature import mean_curvature
 from .mean_curvature_flow import mean_curvature_flow
 from .mean_curvature_normal import mean_curvature_normal
+from .min_quad_with_fixed import min_quad_with_fixed
 from .principal_curvature import PrincipalCurvature, principal_curvature
+from .quadratic_program import quadratic_program
 from .vertex_normals import vertex_normals
 
 __all__ = [
     "PrincipalCurvature",
     "average_edge_length",
+    "boundary_facets",
+    "boundary_loop",
     "cotangent_laplacian",
+    "eigen_decomposition",
     "exact_geodesic",
     "face_areas",
     "face_barycenters",
@@ -39,6 +47,8 @@ __all__ = [
     "mean_curvature",
     "mean_curvature_flow",
     "mean_curvature_normal",
+    "min_quad_with_fixed",
     "principal_curvature",
+    "quadratic_program",
     "vertex_normals",
 ]

@@ -1,0 +1,74 @@
+import igl
+import numpy as np
+import scipy.sparse as sp
+from scipy.linalg import eigh
+from scipy.sparse.linalg import LinearOperator, eigsh, splu
+
+from .. import _validate
+from .mass_matrix import vertex_areas
+
+
+def eigen_decomposition(V, F, k):
+    r"""The ``k`` lowest-frequency eigenpairs of the Laplace-Beltrami operator.
+
+    Solves the generalised eigenproblem
+
+    .. math:: L u = -\lambda M u,
+
+    with ``L`` the cotangent Laplacian (:func:`cotangent_laplacian`, negative
+    semi-definite) and ``M`` the Voronoi mass matrix (:func:`mass_matrix`),
+    the discrete form of :math:`\Delta u = -\lambda u` (Vallet & Lévy,
+    "Spectral geometry processing with manifold harmonics", 2008). The
+    eigenvalues are :math:`\ge 0`; on a closed or free-boundary (Neumann)
+    surface the first is 0 with a constant eigenvector. On a sphere of
+    radius *r* the next three are :math:`2/r^2`.
+
+    libigl 2.6.3's Python bindings have no ``eigs``; this uses SciPy's
+    ``eigsh`` (ARPACK) in shift-invert mode (one sparse LU factorisation) around a small negative shift
+    :math:`\sigma` (``-L - \sigma M`` is then positive definite), followed by a
+    Rayleigh-Ritz step in the span of the vectors found, which makes them
+    M-orthonormal to rounding error.
+
+    Sign rule: an eigenvector is only defined up to sign; each column is
+    flipped so that its entry of largest magnitude is positive (the first such
+    entry if several are equal), so that the result is the same on every
+    machine. For a repeated eigenvalue (the sphere's 2/r², three times) only
+    the eigenspace is defined, not the basis within it.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+        Every vertex must be in a face (an isolated vertex has no area).
+    k : int
+        Number of eigenpairs, ``1 <= k < n``.
+
+    Returns
+    -------
+    lam : (k,) float64
+        Eigenvalues in ascending order.
+    U : (n, k) float64
+        Eigenvectors as columns, M-orthonormal: ``U.T @ M @ U = I``.
+    """
+    V, F = _validate.surface(V, F)
+    n = len(V)
+    k = _validate.integer(k, "k", 1)
+    if k >= n:
+        raise ValueError(f"k must be smaller than the number of vertices ({n}), got {k}")
+    area = vertex_areas(V, F, "voronoi")
+    _validate.every_vertex_has_area(area)
+    K = (-igl.cotmatrix(V, F)).tocsc()  # stiffness, positive semi-definite
+    M = sp.diags(area, format="csc")
+    sigma = -1e-8 * K.diagonal().sum() / area.sum()  # small against the first nonzero eigenvalue
+    # shift-invert: factor K - sigma M once (a symmetric fill-reducing order; eigsh's own default,
+    # COLAMD, makes 1.6 times the fill on beetle.off)
+    factor = splu(K - sigma * M, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                  options={"SymmetricMode": True})
+    OPinv = LinearOperator((n, n), matvec=factor.solve, dtype=np.float64)
+    rng = np.random.default_rng(0)  # a fixed start vector: the same iterations on every run
+    lam, U = eigsh(K, k=k, M=M, sigma=sigma, which="LM", OPinv=OPinv, v0=rng.standard_normal(n))
+    lam, R = eigh(U.T @ (K @ U), U.T @ (M @ U))  # Rayleigh-Ritz: ascending, M-orthonormal
+    U = U @ R
+    biggest = np.argmax(np.abs(U), axis=0)
+    U *= np.sign(U[biggest, np.arange(k)])
+    return lam, U

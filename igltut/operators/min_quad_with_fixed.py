@@ -1,0 +1,133 @@
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import splu
+
+from .. import _validate
+
+_PIVOT_RATIO = 1e-12  # a pivot below this fraction of the largest counts as zero (singular)
+
+
+def min_quad_with_fixed(Q, B, known, known_values, Aeq=None, Beq=None):
+    r"""Minimise a quadratic energy with some values fixed and linear equality constraints.
+
+    .. math::
+
+        \min_z \; \tfrac12 z^\top Q z + z^\top B
+        \quad\text{subject to}\quad z_{\text{known}} = y, \qquad A_{eq} z = B_{eq}.
+
+    The known values are substituted, which leaves the free variables *u*
+    with :math:`Q_{uu} z_u = -(B_u + Q_{uk} y)`; the equality constraints add
+    Lagrange multipliers :math:`\mu`, giving the KKT system
+
+    .. math::
+
+        \begin{pmatrix} Q_{uu} & A_u^\top \\ A_u & 0 \end{pmatrix}
+        \begin{pmatrix} z_u \\ \mu \end{pmatrix} =
+        \begin{pmatrix} -B_u - Q_{uk} y \\ B_{eq} - A_k y \end{pmatrix},
+
+    solved here by the Schur complement :math:`S = A_u Q_{uu}^{-1} A_u^\top`
+    with one sparse factorisation of :math:`Q_{uu}` (SuperLU, symmetric mode
+    with diagonal pivots, so its pivots show whether :math:`Q_{uu}` is
+    positive definite). See Nocedal & Wright, *Numerical Optimization*
+    (2006), section 16.1; libigl's ``min_quad_with_fixed`` solves the same
+    problem. Each column of ``B`` / ``known_values`` / ``Beq`` is an
+    independent problem sharing the factorisation.
+
+    Parameters
+    ----------
+    Q : (n, n) scipy.sparse matrix or array_like of float
+        Symmetric. ``Q`` restricted to the free variables must be positive
+        definite (a cotangent Laplacian ``-L`` with at least one known value
+        per connected piece; the bi-Laplacian with enough known values).
+    B : (n,) or (n, d) array_like of float, or None
+        Linear term; None is zero.
+    known : (k,) array_like of int
+        Indices of the fixed variables (may be empty), each at most once.
+    known_values : (k,) or (k, d) array_like of float
+        Their values.
+    Aeq : (m, n) scipy.sparse matrix or array_like of float, optional
+    Beq : (m,) or (m, d) array_like of float, optional
+        Linear equality constraints ``Aeq @ z = Beq`` (give both or neither).
+        Redundant consistent rows are allowed.
+
+    Returns
+    -------
+    z : (n,) or (n, d) float64
+        2-D when ``known_values``, ``B`` or ``Beq`` is 2-D, else 1-D.
+
+    Raises
+    ------
+    ValueError
+        Bad shapes, non-finite values, a non-symmetric ``Q``; ``Q`` not
+        positive definite on the free variables (the minimum does not exist
+        or is not unique); constraints that contradict each other or the
+        known values.
+    """
+    Q, B, known, Y, Aeq, Beq, columns = _validate.quadratic_problem(Q, B, known, known_values, Aeq, Beq)
+    Z, _ = solve(Q, B, known, Y, Aeq, Beq)
+    return Z if columns is not None else Z[:, 0]
+
+
+def solve(Q, B, known, Y, Aeq, Beq):
+    """Solve validated input (shapes as returned by ``_validate.quadratic_problem``); return ``(Z, mu)``.
+
+    ``Z`` is (n, d); ``mu`` (m, d) are the multipliers of ``Aeq`` in
+    ``Q Z + B + Aeq' mu = 0`` on the free rows.
+    """
+    n, d = B.shape
+    free = np.ones(n, dtype=bool)
+    free[known] = False
+    Z = np.empty((n, d))
+    Z[known] = Y
+    Au, Ak = Aeq[:, free], Aeq[:, known]
+    c = Beq - Ak @ Y
+    if not free.any():
+        mu = np.zeros((Aeq.shape[0], d))
+        _check_consistent(Aeq @ Z - Beq, Aeq, Z, Beq)
+        return Z, mu
+    Qf = Q[free]
+    rhs = -(B[free] + Qf[:, known] @ Y)
+    factor = positive_definite_factor(Qf[:, free])
+    X = factor.solve(rhs)
+    if Aeq.shape[0] == 0:
+        Z[free] = X
+        return Z, np.zeros((0, d))
+    W = factor.solve(Au.T.toarray())  # Q_uu^-1 A_u', (n_free, m)
+    S = np.atleast_2d(Au @ W)
+    mu = np.linalg.lstsq(S, Au @ X - c, rcond=None)[0]  # lstsq: redundant rows are fine
+    Z[free] = X - W @ mu
+    _check_consistent(Au @ Z[free] - c, Aeq, Z, Beq)
+    return Z, mu
+
+
+def positive_definite_factor(A):
+    """Factor a symmetric sparse matrix, raising ValueError unless it is positive definite.
+
+    SuperLU in symmetric mode with a zero pivot threshold keeps the diagonal
+    pivots (the same permutation of rows and columns), so ``U``'s diagonal
+    holds the pivots of an LDL' factorisation: by Sylvester's law of inertia
+    they are all positive exactly when ``A`` is positive definite.
+    """
+    error = ValueError(
+        "Q is not positive definite on the free variables (the minimum does not exist or is not "
+        "unique): fix more values (a Laplacian needs a known value in every connected piece) or "
+        "check the sign of Q (libigl's cotangent Laplacian L is negative semi-definite: use -L)"
+    )
+    try:
+        factor = splu(sp.csc_matrix(A), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                      options={"SymmetricMode": True})
+    except RuntimeError:  # "Factor is exactly singular"
+        raise error from None
+    pivots = factor.U.diagonal()
+    if not np.array_equal(factor.perm_r, factor.perm_c) or pivots.min() <= _PIVOT_RATIO * np.abs(pivots).max():
+        raise error
+    return factor
+
+
+def _check_consistent(residual, Aeq, Z, Beq):
+    scale = abs(Aeq).max() * np.abs(Z).max() + np.abs(Beq).max() if Aeq.nnz else 1.0
+    if residual.size and np.abs(residual).max() > 1e-9 * max(scale, 1e-300):
+        raise ValueError(
+            f"the constraints contradict each other or the known values: Aeq z = Beq cannot hold "
+            f"(max residual {np.abs(residual).max():.3g} after the best fit)"
+        )

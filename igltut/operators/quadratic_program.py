@@ -1,0 +1,100 @@
+import numpy as np
+
+from .. import _validate
+from .min_quad_with_fixed import solve
+
+
+def quadratic_program(Q, B, known, known_values, lower, upper, Aeq=None, Beq=None, max_iterations=200):
+    r"""Minimise a quadratic energy with fixed values, linear equalities and bounds.
+
+    .. math::
+
+        \min_z \; \tfrac12 z^\top Q z + z^\top B
+        \quad\text{subject to}\quad z_{\text{known}} = y,\quad A_{eq} z = B_{eq},\quad
+        \ell \le z \le h.
+
+    Solved by a primal-dual active-set method (Hintermüller, Ito & Kunisch,
+    *SIAM J. Optim.* 13(3), 2002): guess which variables sit on a bound, fix
+    them there and solve the equality-constrained problem with
+    :func:`min_quad_with_fixed`; then compute each fixed variable's bound
+    multiplier from the gradient of the Lagrangian,
+    :math:`g = Q z + B + A_{eq}^\top \mu` (a variable held at its lower bound
+    has multiplier :math:`g_i`, at its upper bound :math:`-g_i`), release the
+    ones whose multiplier is negative and fix the free ones that left their
+    bounds. When the guess no longer changes, the KKT conditions hold:
+    stationarity on the free variables, :math:`\ell \le z \le h` (exactly:
+    fixed variables equal their bound, free ones were checked), multipliers
+    :math:`\ge 0`, complementarity.
+
+    Why not ``igl.active_set``: in libigl 2.6.3 it returns the solution of
+    the equality-constrained problem with no bound enforced (on the
+    tutorial's ``cheburashka.off`` problem, -1.08 .. 1.41 for bounds 0 .. 1,
+    for any ``max_iter``). Its loop tests convergence by comparing the new
+    solution with the previous one, but the previous one is only recorded
+    once a solution exists, so at the second iteration it compares with an
+    empty vector; the size-0 difference has norm 0 and the loop stops after
+    a single solve. With that test disabled (``solution_diff_threshold=-1``)
+    it does iterate, but its multiplier estimate :math:`-(Qz + B)_i/2` leaves
+    out :math:`A_{eq}^\top \mu`, so with an equality constraint it drops and
+    re-adds bounds and is still outside them after 100 iterations (minimum
+    -0.065). This method uses the full multiplier.
+
+    Parameters
+    ----------
+    Q, B, known, known_values, Aeq, Beq
+        As for :func:`min_quad_with_fixed`, with one right-hand side: ``B``,
+        ``known_values`` and ``Beq`` are 1-D (or one column). ``Q`` must be
+        positive definite on every set of free variables the method visits
+        (a positive definite ``Q``, or one such as the bi-Laplacian that is
+        positive definite once the known values are fixed).
+    lower, upper : float or (n,) array_like of float
+        Bounds; ``-inf`` / ``inf`` for none. ``lower <= upper``.
+    max_iterations : int, default 200
+        Each iteration is one sparse factorisation.
+
+    Returns
+    -------
+    z : (n,) float64
+        The minimiser; ``lower <= z <= upper`` holds exactly.
+
+    Raises
+    ------
+    ValueError
+        Bad arguments (as for :func:`min_quad_with_fixed`), a known value
+        outside its bounds, or constraints that cannot hold together.
+    RuntimeError
+        No convergence within ``max_iterations`` (the active-set guess kept
+        changing); the message says how many bounds were still changing.
+    """
+    Q, B, known, Y, Aeq, Beq, columns = _validate.quadratic_problem(Q, B, known, known_values, Aeq, Beq)
+    if columns not in (None, 1):
+        raise ValueError(f"quadratic_program solves one problem at a time: B, known_values and Beq "
+                         f"must be 1-D, got {columns} columns")
+    n = Q.shape[0]
+    lower, upper = _validate.bounds(lower, upper, n)
+    max_iterations = _validate.integer(max_iterations, "max_iterations", 1)
+    outside = (Y[:, 0] < lower[known]) | (Y[:, 0] > upper[known])
+    if outside.any():
+        i = int(np.flatnonzero(outside)[0])
+        raise ValueError(f"known_values[{i}] = {Y[i, 0]} is outside its bounds "
+                         f"[{lower[known[i]]}, {upper[known[i]]}] (variable {known[i]})")
+    is_known = np.zeros(n, dtype=bool)
+    is_known[known] = True
+    at_lower = np.zeros(n, dtype=bool)
+    at_upper = np.zeros(n, dtype=bool)
+    for _ in range(max_iterations):
+        held = np.flatnonzero(at_lower | at_upper)
+        fixed = np.concatenate([known, held])
+        values = np.concatenate([Y[:, 0], np.where(at_lower[held], lower[held], upper[held])])
+        Z, mu = solve(Q, B, fixed, values[:, None], Aeq, Beq)
+        z = Z[:, 0]
+        g = Q @ z + B[:, 0] + Aeq.T @ mu[:, 0]
+        free = ~(is_known | at_lower | at_upper)
+        new_lower = (at_lower & (g > 0)) | (free & (z < lower))
+        new_upper = (at_upper & (g < 0)) | (free & (z > upper))
+        if np.array_equal(new_lower, at_lower) and np.array_equal(new_upper, at_upper):
+            return z
+        changing = int((new_lower != at_lower).sum() + (new_upper != at_upper).sum())
+        at_lower, at_upper = new_lower, new_upper
+    raise RuntimeError(f"quadratic_program did not converge in {max_iterations} iterations "
+                       f"({changing} bounds were still changing); raise max_iterations")
