@@ -169,7 +169,7 @@ def _colorbar(spec, luts, height):
 
 def _object(scene, oid, obj, blob, luts):
     st = obj.style
-    o = {"id": int(oid), "kind": obj.kind, "opacity": float(st["opacity"]),
+    o = {"id": int(oid), "kind": obj.kind, "opacity": float(st.get("opacity", 1.0)),
          "positions": blob.positions(obj.vertices), "color": _color(obj.color, blob, luts)}
     if obj.kind == "mesh":
         o.update(faces=blob.add(obj.faces, np.uint32), normals=blob.add(obj.normals, np.float32),
@@ -178,6 +178,8 @@ def _object(scene, oid, obj, blob, luts):
                  metalness=float(st["metalness"]))
     elif obj.kind == "lines":
         o.update(segments=blob.add(obj.segments, np.uint32), line_width=float(st["line_width"]))
+    elif obj.kind == "text":
+        o.update(labels=list(obj.labels), css=obj.css())
     else:
         o.update(size=scene.point_size(obj))
     return o

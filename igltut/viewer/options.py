@@ -10,7 +10,7 @@ import difflib
 from dataclasses import dataclass
 from typing import Any
 
-VIEW, MESH, LINES, POINTS = "view", "mesh", "lines", "points"
+VIEW, MESH, LINES, POINTS, TEXT = "view", "mesh", "lines", "points", "text"
 
 
 @dataclass(frozen=True)
@@ -46,6 +46,9 @@ OPTIONS = {
     # points
     "point_color": Option("red", (POINTS,), "colour of points without c="),
     "point_size": Option(None, (POINTS,), "point size in scene units; None: 1% of the scene's size"),
+    # text labels (add_text)
+    "text_color": Option("black", (TEXT,), "colour of text labels"),
+    "text_size": Option(14, (TEXT,), "font size of text labels in CSS pixels, 4..200"),
     # colours, for every kind of object
     "colormap": Option("viridis", (MESH, LINES, POINTS), "matplotlib colormap name for scalar colours"),
     "normalize": Option((None, None), (MESH, LINES, POINTS),
@@ -114,6 +117,17 @@ def _check_values(o):
         v = o["point_size"]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
             raise ValueError(f"option 'point_size' must be a positive number or None, got {v!r}")
+    if "text_size" in o:
+        v = o["text_size"]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 4 <= v <= 200:
+            raise ValueError(f"option 'text_size' must be a number of pixels in 4..200, got {v!r}")
+        o["text_size"] = float(v)
+    if "text_color" in o:
+        from .colors import hex_color
+        try:
+            hex_color(o["text_color"])
+        except ValueError:
+            raise ValueError(f"option 'text_color' must be a colour, got {o['text_color']!r}") from None
     if "side" in o and o["side"] not in SIDES:
         raise ValueError(f"option 'side' must be one of {SIDES}, got {o['side']!r}")
     if "color_location" in o and o["color_location"] not in COLOR_LOCATIONS:

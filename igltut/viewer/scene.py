@@ -1,6 +1,6 @@
 """The scene model: what a view shows, in plain numpy, knowing nothing of widgets.
 
-A :class:`Scene` holds numbered objects (meshes, line sets, point sets), the
+A :class:`Scene` holds numbered objects (meshes, line sets, point sets, text labels), the
 view's options and its camera. Every argument is validated and every colour
 resolved here (see :mod:`igltut.viewer.colors`), so the two backends (the
 pythreejs widget and the self-contained HTML page) only draw what the scene
@@ -70,6 +70,40 @@ class PointsObject:
 
     def summary(self):
         return f"{len(self.vertices)} points, {self.color.summary()}"
+
+
+@dataclass
+class TextObject:
+    """Text labels: vertices (k, 3) float32 anchor points, labels k strings, drawn as page text.
+
+    Both backends draw each label as a DOM element holding the string as text
+    (never as HTML, so markup in a label is shown, not run), centred on the
+    projection of its point, on top of the 3-D view (labels are not hidden by
+    surfaces in front of them), with :meth:`css` as its style.
+    """
+
+    vertices: np.ndarray
+    labels: list
+    color: colors.ColorSpec
+    style: dict
+    kind = "text"
+
+    def counts(self):
+        return {"label": len(self.labels)}
+
+    def summary(self):
+        return f"{len(self.labels)} labels, {self.color.summary()} {self.style['text_size']:g}px"
+
+    def css(self):
+        """The inline CSS of every label of this object, the same in the widget and the saved page."""
+        return text_css(colors.hex_color(self.color.color), self.style["text_size"])
+
+
+def text_css(color, size):
+    """A label's inline style: colour, size, a white halo that keeps it legible on any surface."""
+    return (f"position:absolute;left:0;top:0;color:{color};font:{size:g}px/1 sans-serif;"
+            "white-space:pre;pointer-events:none;"
+            "text-shadow:0 0 2px #fff,0 0 2px #fff,0 0 3px #fff")
 
 
 @dataclass
@@ -195,7 +229,24 @@ def _check_same_count(new, old, name):
 
 
 #: the option holding each kind of object's colour when no ``c=`` is given
-DEFAULT_COLOR_OPTION = {"mesh": "color", "lines": "line_color", "points": "point_color"}
+DEFAULT_COLOR_OPTION = {"mesh": "color", "lines": "line_color", "points": "point_color", "text": "text_color"}
+
+
+def _labels(labels, count):
+    """``count`` label strings: str kept, numbers (int, float, numpy) written with str(); a list or 1-D array."""
+    if isinstance(labels, str) or not hasattr(labels, "__len__"):
+        raise TypeError(f"labels must be a list of strings (one per position), got {type(labels).__name__}")
+    out = []
+    for i, t in enumerate(labels):
+        if isinstance(t, (str, np.str_)):
+            out.append(str(t))
+        elif isinstance(t, (int, float, np.integer, np.floating)) and not isinstance(t, (bool, np.bool_)):
+            out.append(str(t.item() if isinstance(t, np.generic) else t))
+        else:
+            raise TypeError(f"labels[{i}] must be a string or a number, got {type(t).__name__}")
+    if len(out) != count:
+        raise ValueError(f"labels has {len(out)} entries but positions has {count} rows")
+    return out
 
 
 class Scene:
@@ -253,6 +304,15 @@ class Scene:
         color = self._color(c, {"point": len(V)}, style, style["point_color"])
         return self._add(PointsObject(V, color, style))
 
+    def add_text(self, positions, labels, shading=None, **options):
+        """Add text labels: ``labels[i]`` at ``positions[i]`` ((k, 3) or (k, 2)); return the id."""
+        style = opts.resolve(opts.TEXT, shading, options)
+        V = _positions(positions, "positions")
+        texts = _labels(labels, len(V))
+        color = self._color(None, {"label": len(V)}, {"colormap": "viridis", "normalize": (None, None),
+                                                        "nan_color": "#ff00ff"}, style["text_color"])
+        return self._add(TextObject(V, texts, color, style))
+
     def _color(self, c, counts, style, default):
         return colors.resolve(c, counts, default=default, colormap_name=style["colormap"],
                               normalize=style["normalize"], nan_color=style["nan_color"],
@@ -282,6 +342,9 @@ class Scene:
         (meshes) and, when colours were per vertex, ``colors=``.
         """
         obj = self.get(oid)
+        if obj.kind == "text" and (colors is not None or faces is not None):
+            raise ValueError("text labels take only vertices= (new positions); "
+                             "their colour is the option text_color")
         changed = set()
         V = obj.vertices
         if vertices is not None:
@@ -327,6 +390,8 @@ class Scene:
             return {"vertex": len(V), "face": len(F)}
         if kind == "lines":
             return {"segment": len(F)}
+        if kind == "text":
+            return {"label": len(V)}
         return {"point": len(V)}
 
     def remove_object(self, oid):
@@ -349,6 +414,8 @@ class Scene:
         every frame. Frame 0 is shown first; the object itself is set to it.
         """
         obj = self.get(oid)
+        if obj.kind == "text":
+            raise ValueError(f"object {oid} is text: only meshes, lines and points can be animated")
         if vertices is None and colors is None:
             raise ValueError("add_animation needs vertices=[...] and/or colors=[...]")
         frames_v = frames_c = None

@@ -240,6 +240,23 @@ class Viewer(_Displayed):
         """
         return self._added(self.scene.add_points(points, c=c, shading=_merge(shading, options)))
 
+    def add_text(self, positions, labels, shading=None, **options):
+        """Add text labels, ``labels[i]`` at the 3-D point ``positions[i]``; return the id.
+
+        positions : (k, 3) float ((k, 2) gets z = 0)
+        labels : k strings (numbers are written with ``str``)
+        Options ``text_color`` (a colour) and ``text_size`` (CSS pixels).
+
+        Each label is page text (a DOM element, selectable and readable by a
+        screen reader or a test), centred on its point and drawn over the 3-D
+        view, so a surface in front does not hide it; it follows the camera in
+        the browser, without the kernel, in the live view and in the saved
+        page. Labels are shown as text, never as HTML: ``"<b>"`` is shown as
+        those three characters. Meant for tens to a few thousand labels.
+        ``update_object(oid, vertices=...)`` moves them.
+        """
+        return self._added(self.scene.add_text(positions, labels, shading=_merge(shading, options)))
+
     # -- changing ----------------------------------------------------------------
     def update_object(self, oid=0, vertices=None, colors=None, faces=None):
         """Replace an object's vertices, colours and/or faces; the camera stays where it is.

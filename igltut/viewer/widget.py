@@ -254,6 +254,8 @@ class _Drawn:
 
 def _layout(obj):
     """The buffer layout of an object: an update that keeps it only patches arrays."""
+    if obj.kind == "text":
+        return ("text",)
     c = obj.color
     return (obj.kind, c.kind, c.location, c.colormap if c.kind == "scalar" else None,
             obj.uv is not None if obj.kind == "mesh" else None,
@@ -531,6 +533,8 @@ class SceneView:
         self.colorbar = _Colorbar(bar_layout, (self.colorbar_bar, self.colorbar_ticks))
         self.body = _w.HBox([self.renderer, self.colorbar_bar, self.colorbar_ticks],
                                  layout=box_layout)
+        self.labels = None  # the LabelOverlay, made when the scene has text (igltut.viewer.labels)
+        self._sync_labels()
         if o["title"]:
             title = _w.HTML(f"<b>{_html.escape(o['title'])}</b>", style=style)
             self.widget = _w.VBox([title, self.body])
@@ -544,7 +548,9 @@ class SceneView:
     # -- objects
     def _draw(self, oid):
         obj = self.scene.objects[oid]
-        if obj.kind == "mesh":
+        if obj.kind == "text":  # page text in the label overlay, no three.js node
+            self.drawn[oid] = _Drawn([], None, _layout(obj), {})
+        elif obj.kind == "mesh":
             self.drawn[oid] = _mesh(obj)
         elif obj.kind == "lines":
             self.drawn[oid] = _lines(obj)
@@ -556,6 +562,22 @@ class SceneView:
 
     def _sync_children(self):
         self.three_scene.children = self._fixed + self._nodes()
+        self._sync_labels()
+
+    def _sync_labels(self):
+        """Create, update or empty the label overlay to match the scene's text objects."""
+        from .labels import LabelOverlay, overlay_items
+
+        items = overlay_items(self.scene.objects)
+        if self.labels is None:
+            if not items:
+                return
+            o = self.scene.options
+            self.labels = LabelOverlay(camera=self.camera, width=o["width"], height=o["height"],
+                                       items=items)
+            self.body.children = (self.labels,) + tuple(self.body.children)
+        elif self.labels.items != items:
+            self.labels.items = items
 
     def add(self, oid):
         self._draw(oid)
@@ -576,6 +598,9 @@ class SceneView:
         """Patch the buffers of object ``oid`` after Scene.update_object changed ``changed``."""
         obj = self.scene.objects[oid]
         d = self.drawn[oid]
+        if obj.kind == "text":
+            self._sync_labels()
+            return
         if "faces" in changed or _layout(obj) != d.layout:
             # a new buffer layout (or a new index, whose wireframe three.js caches): redraw
             self._draw(oid)

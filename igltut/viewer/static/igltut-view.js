@@ -301,6 +301,27 @@
              pointsMaterial: o.kind === "points" ? mat : null };
   }
 
+  // text labels: page text (textContent, never HTML) over the canvas, placed by render()
+  function buildLabels(o, blob, layer) {
+    var P = arr(blob, o.positions), spans = [];
+    o.labels.forEach(function (text) {
+      var span = el("span", "igltut-label", layer);
+      span.style.cssText = o.css;
+      span.textContent = text;
+      spans.push(span);
+    });
+    var v = new THREE.Vector3();
+    function place(camera, w, h) {
+      for (var i = 0; i < spans.length; i++) {
+        v.set(P[3 * i], P[3 * i + 1], P[3 * i + 2]).project(camera);
+        spans[i].style.display = v.z > -1 && v.z < 1 ? "" : "none";
+        spans[i].style.transform = "translate(" + ((v.x + 1) / 2 * w).toFixed(1) + "px, " +
+          ((1 - v.y) / 2 * h).toFixed(1) + "px) translate(-50%, -50%)";
+      }
+    }
+    return { object3d: null, place: place, setPositions: function (Pn) { P = Pn; }, setColors: function () {} };
+  }
+
   // a colour description with its arrays resolved
   function colorFrame(c, blob) {
     return { kind: c.kind, location: c.location, rgb: c.kind === "rgb" ? arr(blob, c.rgb) : c.rgb,
@@ -428,7 +449,19 @@
     head.position.set(0, 0, meta.lights.distance);
     this.camera.add(head);
     this.objects = {};
+    this.labels = [];
+    var layer = null;
     view.objects.forEach(function (o) {
+      if (o.kind === "text") {
+        if (!layer) {
+          layer = el("div", "igltut-label-layer", body);
+          layer.style.width = w + "px"; layer.style.height = h + "px";
+        }
+        var labels = buildLabels(o, blob, layer);
+        self.objects[o.id] = labels;
+        self.labels.push(labels);
+        return;
+      }
       var built = o.kind === "mesh" ? buildMesh(o, blob, luts)
         : buildPrimitive(o, blob, luts, view.camera.fov);
       self.objects[o.id] = built;
@@ -531,6 +564,7 @@
     var cw = this.canvas.width, ch = this.canvas.height;
     this.ctx2d.clearRect(0, 0, cw, ch);
     this.ctx2d.drawImage(r.domElement, 0, 0, cw, ch, 0, 0, cw, ch);
+    for (var k = 0; k < this.labels.length; k++) this.labels[k].place(this.camera, w, h);
   };
 
   // ------------------------------------------------------------------ mount
