@@ -87,3 +87,16 @@ def test_nbval_fails_on_an_altered_value_and_an_altered_view(tmp_path):
     code_cells = [i for i, c in enumerate(nb["cells"]) if c["cell_type"] == "code"]
     assert sorted(int(n) for n in failed) == sorted([code_cells.index(geodesic), code_cells.index(view)])
     assert "0.1597" in result.stdout and "0.1596" in result.stdout
+
+
+@pytest.mark.parametrize("name, views, needles", [
+    ("chapter0.ipynb", 3, ["text 1 (4 labels, black 20px); text 2 (2 labels, blue 18px)"]),
+    ("chapter2.ipynb", 5, ["animated over 9 frames", "Subplot 1x2", "per-vertex scalar 0..1, viridis"]),
+])
+def test_chapters_0_and_2_have_stored_outputs_for_every_view(name, views, needles):
+    nb = json.loads((ROOT / "notebooks" / name).read_text())
+    summaries = [t for c in nb["cells"] if c["cell_type"] == "code" for t in _outputs_text(c)
+                 if t.startswith(("Viewer ", "Subplot "))]
+    assert len(summaries) == views
+    for needle in needles:
+        assert any(needle in s for s in summaries)
