@@ -30,6 +30,9 @@ def test_boundary_of_a_grid():
     loop = op.boundary_loop(F)
     assert loop.shape == (14,) and loop.dtype == np.int64 and set(loop) == set(on_edge)
     assert edge_set(np.column_stack([loop, np.roll(loop, -1)])) == edge_set(E)  # consecutive = edges
+    directed = {tuple(e) for e in E.tolist()}
+    assert {tuple(e) for e in np.column_stack([loop, np.roll(loop, -1)]).tolist()} == directed  # face orientation
+    assert loop[0] == 0
 
 
 def test_boundary_facets_keep_the_face_orientation():
@@ -59,9 +62,14 @@ def test_annulus_has_two_loops_longest_first():
 
 
 def test_camelhead_boundary_regression():
+    import igl
+
     V, F = shipped("camelhead.off")
     loop = op.boundary_loop(F)
     assert loop.shape == (56,)
+    assert sorted(loop.tolist()) == sorted(igl.boundary_loop(F).tolist())
+    E = op.boundary_facets(F)
+    assert {tuple(e) for e in E.tolist()} == {tuple(e) for e in igl.boundary_facets(F)[0].tolist()}
     assert edge_set(op.boundary_facets(F)) == edge_set(np.column_stack([loop, np.roll(loop, -1)]))
 
 

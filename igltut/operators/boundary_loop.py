@@ -1,4 +1,3 @@
-import igl
 import numpy as np
 
 from .. import _validate
@@ -19,19 +18,45 @@ def boundary_loop(F):
         One boundary loop (a disk such as ``camelhead.off``): its vertices in
         order, each consecutive pair (and the last with the first) a boundary
         edge. Several loops (an annulus, a mesh with holes): a list of such
-        arrays, longest first. A closed mesh: an empty (0,) array.
+        arrays, longest first (ties: by smallest vertex). A closed mesh: an
+        empty (0,) array. Each loop starts at its smallest vertex index and
+        follows the boundary edge leaving it in its face's orientation, so on
+        a consistently oriented mesh the surface lies to the left of the loop.
 
     Notes
     -----
-    ``igl.boundary_loop`` returns only the longest loop; this function
-    returns all of them (``igl.boundary_loop_all``) and checks manifoldness
-    first, because on a "bowtie" vertex, where two loops touch, libigl
-    returns wrong loops without a warning.
+    ``igl.boundary_loop`` returns only the longest loop (``igl.boundary_loop_all``
+    returns all of them, without checking that the boundary is made of simple
+    loops: on a "bowtie" vertex, where two loops touch, it returns wrong loops
+    without a warning). Here the mesh is checked first, then each loop is
+    traced along the boundary edges.
     """
     F, _ = _validate.triangles(F, "F")
-    _validate.manifold_boundary(F, "F")
-    loops = sorted((np.array(loop, dtype=np.int64) for loop in igl.boundary_loop_all(F)),
-                   key=len, reverse=True)
-    if not loops:
+    E = _validate.boundary_edges(F, "F", simple_loops=True)
+    if len(E) == 0:
         return np.zeros(0, dtype=np.int64)
+    n = int(F.max()) + 1
+    # each boundary vertex has exactly two boundary neighbours: nb[v] holds them
+    nb = np.full((n, 2), -1, dtype=np.int64)
+    outgoing = np.full(n, -1, dtype=np.int64)
+    outgoing[E[:, 0]] = E[:, 1]
+    for a, b in ((E[:, 0], E[:, 1]), (E[:, 1], E[:, 0])):
+        first = nb[a, 0] == -1
+        nb[a[first], 0] = b[first]
+        nb[a[~first], 1] = b[~first]
+    seen = np.zeros(n, dtype=bool)
+    loops = []
+    for start in np.unique(E):
+        if seen[start]:
+            continue
+        loop = [int(start)]
+        seen[start] = True
+        prev, v = int(start), int(outgoing[start]) if outgoing[start] >= 0 else int(nb[start].min())
+        while v != start:
+            loop.append(v)
+            seen[v] = True
+            a, b = nb[v]
+            prev, v = v, int(b if a == prev else a)
+        loops.append(np.array(loop, dtype=np.int64))
+    loops.sort(key=len, reverse=True)  # stable: equal lengths stay by smallest vertex
     return loops[0] if len(loops) == 1 else loops

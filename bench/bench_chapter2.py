@@ -1,0 +1,125 @@
+"""Chapter 2's operators beside the direct libigl / SciPy call, and beside an independent solver (not a test).
+
+Run: python bench/bench_chapter2.py [repeats]
+
+Each line: igltut's time, the direct call's time and their ratio (igltut's
+checks and conversions; the goal is <= 1.10). The direct calls get arrays
+that are already in the dtypes libigl wants. Times are the best of
+``repeats`` runs. Set OPENBLAS_NUM_THREADS=1 on a busy machine: ARPACK's small
+dense operations slow down many times when OpenBLAS threads compete for cores.
+"""
+
+import sys
+import time
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import LinearOperator, eigsh, splu
+
+import igl
+import igltut
+from igltut import operators as op
+
+
+def best_of(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t)
+    return min(times), out
+
+
+def line(name, ours, theirs, other_name):
+    print(f"{name:44s} {ours * 1e3:10.2f} {theirs * 1e3:10.2f}   {ours / theirs:6.2f}   ({other_name})")
+
+
+def direct_mqwf(Q, known, values):
+    """The scipy solve min_quad_with_fixed wraps, without the checks: reduce, factor, solve."""
+    n = Q.shape[0]
+    free = np.ones(n, dtype=bool)
+    free[known] = False
+    Qf = Q[free]
+    lu = splu(Qf[:, free].tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+              options={"SymmetricMode": True})
+    z = np.empty(n)
+    z[known] = values
+    z[free] = lu.solve(-(Qf[:, known] @ values))
+    return z
+
+
+def main(repeats=3):
+    print(f"{'case':44s} {'igltut ms':>10s} {'direct ms':>10s}   {'ratio':>6s}")
+    V, F = igltut.read_mesh(igltut.data_path("camelhead.off"))
+    t1, loop = best_of(lambda: op.boundary_loop(F), repeats)
+    t2, loops = best_of(lambda: igl.boundary_loop_all(F), repeats)
+    assert sorted(loops[0]) == sorted(loop.tolist())
+    line("boundary_loop camelhead", t1, t2, "igl.boundary_loop_all; ours: numpy, no libigl call")
+    t1, E = best_of(lambda: op.boundary_facets(F), repeats)
+    t2, E2 = best_of(lambda: igl.boundary_facets(F), repeats)
+    assert {tuple(e) for e in E.tolist()} == {tuple(e) for e in E2[0].tolist()}
+    line("boundary_facets camelhead", t1, t2, "igl.boundary_facets; ours: numpy, no libigl call")
+
+    L = igl.cotmatrix(V, F)
+    Q = (-L).tocsc()
+    g = V[loop, 2]
+    t1, z = best_of(lambda: op.min_quad_with_fixed(Q, None, loop, g), repeats)
+    t2, z2 = best_of(lambda: direct_mqwf(Q, loop, g), repeats)
+    assert np.allclose(z, z2, atol=1e-12)
+    line("min_quad_with_fixed Laplace camelhead", t1, t2, "scipy splu, same steps")
+    t3, z3 = best_of(lambda: igl.min_quad_with_fixed(Q, np.zeros((len(V), 1)), loop, g[:, None]), repeats)
+    print(f"{'  igl.min_quad_with_fixed (same problem)':44s} {'':10s} {t3 * 1e3:10.2f}   "
+          f"{t1 / t3:6.2f}   (max |difference| {np.abs(z3[:, 0] - z).max():.1e})")
+
+    V, F = igltut.read_mesh(igltut.data_path("cheburashka.off"))
+    L = igl.cotmatrix(V, F)
+    m = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
+    Q = (L.T @ sp.diags(1 / m) @ L).tocsc()
+    n = len(V)
+    Aeq = sp.csc_matrix(m[None, :])
+    t1, zq = best_of(lambda: op.quadratic_program(Q, None, [2556], [1.0], 0.0, 1.0, Aeq, [0.08]), 1)
+    print(f"quadratic_program cheburashka (tutorial QP)  {t1 * 1e3:10.2f} ms; z in "
+          f"[{zq.min():.3g}, {zq.max():.3g}], integral {m @ zq:.6f}")
+    t2, za = best_of(lambda: igl.active_set(Q, np.zeros(n), np.array([2556]), np.array([1.0]), Aeq,
+                                            np.array([0.08]), sp.csc_matrix((0, n)), np.zeros(0),
+                                            np.zeros(n), np.ones(n), max_iter=8), 1)
+    print(f"  igl.active_set (max_iter=8)                {t2 * 1e3:10.2f} ms; z in "
+          f"[{za.min():.3g}, {za.max():.3g}]  (bounds broken)")
+    try:
+        import clarabel
+    except ImportError:
+        print("  clarabel not installed: no independent solver to compare with (pip install clarabel)")
+    else:
+        free = np.arange(n) != 2556
+        Qf = Q[free][:, free].tocsc()
+        q = Q[free][:, [2556]].toarray()[:, 0]
+        A = sp.vstack([Aeq[:, free], sp.eye(n - 1), -sp.eye(n - 1)]).tocsc()
+        rhs = np.concatenate([[0.08 - m[2556]], np.ones(n - 1), np.zeros(n - 1)])
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        cones = [clarabel.ZeroConeT(1), clarabel.NonnegativeConeT(2 * (n - 1))]
+        t3, sol = best_of(lambda: clarabel.DefaultSolver(sp.triu(Qf).tocsc(), q, A, rhs, cones,
+                                                         settings).solve(), 1)
+        x = np.array(sol.x)
+        print(f"  clarabel {clarabel.__version__} (interior point)          {t3 * 1e3:10.2f} ms; "
+              f"{sol.status}, max |difference| {np.abs(x - zq[free]).max():.1e}, "
+              f"bounds violated by {max(0, -x.min(), x.max() - 1):.1e}")
+
+    V, F = igltut.read_mesh(igltut.data_path("beetle.off"))
+    t1, (lam, U) = best_of(lambda: op.eigen_decomposition(V, F, 10), repeats)
+
+    def plain():
+        K = (-igl.cotmatrix(V, F)).tocsc()
+        M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).tocsc()
+        sigma = -1e-8 * K.diagonal().sum() / M.diagonal().sum()
+        return eigsh(K, k=10, M=M, sigma=sigma, which="LM")
+
+    t2, (lam2, _) = best_of(plain, repeats)
+    line("eigen_decomposition beetle k=10", t1, t2, "scipy eigsh shift-invert, default LU")
+    print(f"  eigenvalues agree to {np.abs(np.sort(lam2) - lam).max():.1e}; "
+          f"|U'MU - I| = {np.abs(U.T @ (op.mass_matrix(V, F) @ U) - np.eye(10)).max():.1e}")
+    print("  gpytoolbox: not compared (its wheel requires scikit-image and scs)")
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 3)
