@@ -1,0 +1,244 @@
+"""Chapters 0 and 2 (notebooks/chapter0.ipynb, chapter2.ipynb) in JupyterLab and Notebook 7.
+
+Each notebook runs ONCE per front end (module-scoped fixtures, a copy without
+stored outputs, as in test_browser_chapter1.py); cells are found by their
+source text. Checked:
+
+* every run is clean: no cell error, no console error from igltut;
+* chapter 0: the two-triangle view's vertex and face labels are page text
+  (``.igltut-label`` spans reading v0..v3, f0, f1), inside the canvas, and they
+  follow the camera when the view is dragged; the view and its colorbar
+  (with numeric ticks) are drawn;
+* chapter 2: every scalar view is pseudocoloured with a colorbar and numeric
+  ticks; the eigenmode slider changes the picture, in the browser;
+* the saved page (``Viewer.save``) shows the same labels as text, escaped (a
+  ``<script>`` label is shown, not run), following its own mouse controls.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+import browser_pixels as px
+from browser_harness import REPO_ROOT, drag
+
+NOTEBOOKS = REPO_ROOT / "notebooks"
+TIMEOUT, FRAME_TIMEOUT = 300, 60
+
+# name -> (regular expressions the cell's source must all match, number of views)
+CELLS = {
+    "chapter0": {
+        "labels": ((r"add_text\(", r"2triangles|\bp\b"), 1),
+        "bunny": ((r"bunny_small",), 1),
+        "quads": ((r"polygons=True",), 1),
+    },
+    "chapter2": {
+        "laplace": ((r"camelhead",), 1),
+        "biharmonic": ((r"z_free = op\.min_quad_with_fixed",), 1),
+        "equality": ((r"\bsubplot\(",), 2),
+        "qp": ((r"plot\(V, F, z_qp",), 1),
+        "eigen": ((r"add_animation\(",), 1),
+    },
+}
+LABELS = ["v0", "v1", "v2", "v3", "f0", "f1"]
+
+
+def _without_outputs(chapter, tmp_dir):
+    import nbformat
+    nb = nbformat.read(NOTEBOOKS / f"{chapter}.ipynb", as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nb.metadata.pop("widgets", None)
+    path = tmp_dir / f"{chapter}.ipynb"
+    nbformat.write(nb, path)
+    return path
+
+
+def find_cells(run, chapter) -> dict:
+    found, problems = {}, []
+    for name, (patterns, _) in CELLS[chapter].items():
+        hits = [c["index"] for c in run.cells if c["type"] == "code"
+                and all(re.search(p, c["source"]) for p in patterns)]
+        if len(hits) != 1:
+            problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
+        else:
+            found[name] = hits[0]
+    assert not problems, f"{chapter} cells not found by their source:\n  " + "\n  ".join(problems)
+    return found
+
+
+def _run(notebook_runner, chapter, frontend, tmp_dir):
+    run = notebook_runner.run(_without_outputs(chapter, tmp_dir), frontend=frontend, subdir="notebooks",
+                              label=f"{chapter}-{frontend}", timeout=TIMEOUT, frame_timeout=FRAME_TIMEOUT)
+    run.chapter = chapter
+    run.cell_of = find_cells(run, chapter)
+    return run
+
+
+def _fixture(chapter, frontend):
+    @pytest.fixture(scope="module")
+    def fixture(notebook_runner, tmp_path_factory):
+        run = _run(notebook_runner, chapter, frontend, tmp_path_factory.mktemp(f"{chapter}-{frontend}"))
+        yield run
+        notebook_runner.close(run)
+    return fixture
+
+
+lab0 = _fixture("chapter0", "lab")
+lab2 = _fixture("chapter2", "lab")
+nb7_0 = _fixture("chapter0", "notebook")
+nb7_2 = _fixture("chapter2", "notebook")
+
+
+def views(run, name):
+    vs = run.views_in_cell(run.cell_of[name])
+    want = CELLS[run.chapter][name][1]
+    assert len(vs) == want, f"{name} (cell {run.cell_of[name]}) shows {len(vs)} views, expected {want}"
+    return vs
+
+
+def colorbar_ticks(run, name) -> list:
+    """The numbers of the colorbar's tick labels in the cell of ``name`` (first view)."""
+    out = run.cell(run.cell_of[name])
+    bar, ticks = out.locator(".igltut-colorbar"), out.locator(".igltut-cbt")
+    assert bar.count() >= 1 and ticks.count() >= 1, f"{name}: no colorbar"
+    assert bar.first.is_visible() and ticks.first.is_visible(), f"{name}: colorbar hidden"
+    labels = [t.strip() for t in ticks.first.locator("i").all_text_contents()]
+    numbers = [float(t) for t in labels]
+    assert len(numbers) >= 2 and numbers == sorted(numbers) and numbers[0] < numbers[-1], \
+        f"{name}: tick labels {labels}"
+    return numbers
+
+
+def label_boxes(scope) -> dict:
+    """{text: centre (x, y)} of every visible .igltut-label under ``scope``."""
+    out = {}
+    for span in scope.locator(".igltut-label").all():
+        box = span.bounding_box()
+        if box and span.is_visible():
+            out[span.text_content()] = (box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    return out
+
+
+def check_labels(run):
+    """The chapter-0 labels: readable page text, inside the canvas, following a drag."""
+    (v,) = views(run, "labels")
+    out = run.cell(run.cell_of["labels"])
+    v.locator.evaluate("el => el.scrollIntoView({block: 'center'})")
+    run.page.wait_for_function(
+        "el => el.querySelectorAll('.igltut-label').length === 6 && "
+        "el.querySelector('.igltut-labels') && el.querySelector('.igltut-labels').dataset.placed",
+        arg=out.element_handle(), timeout=20_000)
+    texts = [t.strip() for t in out.locator(".igltut-label").all_text_contents()]
+    assert texts == LABELS, f"labels in the page: {texts}"
+    canvas = v.surface.bounding_box()
+    before = label_boxes(out)
+    assert sorted(before) == sorted(LABELS), f"visible labels: {sorted(before)}"
+    for text, (x, y) in before.items():
+        assert canvas["x"] <= x <= canvas["x"] + canvas["width"] and \
+            canvas["y"] <= y <= canvas["y"] + canvas["height"], f"label {text} at {(x, y)} outside {canvas}"
+    # a face label lies between its triangle's vertex labels (f0: v0 v1 v2)
+    xs = [before[k][0] for k in ("v0", "v1", "v2")]
+    assert min(xs) < before["f0"][0] < max(xs)
+    img = v.screenshot("chapter0-labels")
+    px.assert_coloured_view(img, min_hues=2, what="two triangles")
+    colorbar_ticks(run, "labels")
+    drag(run.page, v.surface, dx=90, dy=30)
+    run.page.wait_for_timeout(500)
+    after = label_boxes(out)
+    moved = [k for k in LABELS if k in after and np.hypot(after[k][0] - before[k][0], after[k][1] - before[k][1]) > 3]
+    assert len(moved) >= 4, f"labels did not follow the camera: before {before}, after {after}"
+    return texts
+
+
+def check_scalar_views(run, names):
+    for name in names:
+        for i, v in enumerate(views(run, name)):
+            px.assert_coloured_view(v.screenshot(f"{run.label}-{name}{i}"), min_hues=3, what=f"{name} view {i}")
+        colorbar_ticks(run, name)
+
+
+def check_eigen_slider(run):
+    (v,) = views(run, "eigen")
+    c = run.cell_of["eigen"]
+    out = run.cell(c)
+    assert out.locator(".widget-play").count() == 1, "no Play widget under the eigenmode view"
+    before = v.screenshot(f"{run.label}-eigen-mode1")
+    px.assert_coloured_view(before, min_hues=3, what="eigenmode view")
+    readout = run.move_slider(c, presses=3)
+    assert readout == "3", f"eigenmode slider readout {readout!r} after 3 presses"
+    after = v.wait_changed(before, name=f"{run.label}-eigen-mode4")
+    px.assert_changed(before, after, min_fraction=0.02, what="eigenmode view after the slider")
+    assert colorbar_ticks(run, "eigen") == sorted(colorbar_ticks(run, "eigen"))
+
+
+# ------------------------------------------------------------------------- JupyterLab
+
+def test_lab_chapter0_runs_clean_with_readable_labels(lab0):
+    lab0.assert_clean()
+    print(f"[browser] chapter 0 in JupyterLab: labels {check_labels(lab0)}")
+    check_scalar_views(lab0, ["bunny", "quads"])
+
+
+def test_lab_chapter2_runs_clean_and_draws(lab2):
+    lab2.assert_clean()
+    check_scalar_views(lab2, ["laplace", "biharmonic", "equality", "qp", "eigen"])
+
+
+def test_lab_chapter2_eigenmode_slider_changes_the_picture(lab2):
+    check_eigen_slider(lab2)
+    lab2.refresh()
+    assert not lab2.errors and not lab2.other_console_errors, (lab2.errors, lab2.other_console_errors)
+
+
+# ------------------------------------------------------------------------- Notebook 7
+
+def test_notebook7_chapter0_labels(nb7_0):
+    nb7_0.assert_clean()
+    check_labels(nb7_0)
+
+
+def test_notebook7_chapter2_draws_and_slides(nb7_2):
+    nb7_2.assert_clean()
+    check_scalar_views(nb7_2, ["laplace", "qp", "eigen"])
+    check_eigen_slider(nb7_2)
+
+
+# ------------------------------------------------------------------------- saved page
+
+def test_saved_page_labels_are_escaped_text(browser, tmp_path):
+    import igltut
+    V, F = igltut.read_mesh(igltut.data_path("2triangles.off"))
+    p = igltut.plot(V, F, c=np.arange(2.0))
+    p.add_text(V, ["v0", "v1", "v2", "<script>window.PWNED = 1</script>"])
+    p.add_text(V[F].mean(axis=1), ["<img src=x onerror='window.PWNED=2'>", "f1"], text_color="blue")
+    path = p.save(tmp_path / "labels.html")
+    context = browser.new_context(device_scale_factor=1, viewport={"width": 1000, "height": 800})
+    try:
+        page = context.new_page()
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("console", lambda m: m.type == "error" and errors.append(m.text))
+        page.goto(path.as_uri())
+        page.wait_for_function("document.body && document.body.dataset.ready === '1'", timeout=20_000)
+        texts = page.locator(".igltut-label").all_text_contents()
+        assert texts == ["v0", "v1", "v2", "<script>window.PWNED = 1</script>",
+                         "<img src=x onerror='window.PWNED=2'>", "f1"]
+        assert page.evaluate("window.PWNED === undefined") and page.locator("img").count() == 0
+        canvas = page.locator("canvas.igltut-canvas").first
+        box = canvas.bounding_box()
+        before = label_boxes(page)
+        assert len(before) == 6
+        for x, y in before.values():
+            assert box["x"] <= x <= box["x"] + box["width"] and box["y"] <= y <= box["y"] + box["height"]
+        drag(page, canvas, dx=80, dy=20)
+        page.wait_for_timeout(300)
+        after = label_boxes(page)
+        assert sum(np.hypot(after[k][0] - before[k][0], after[k][1] - before[k][1]) > 3 for k in before) >= 4
+        assert errors == []
+    finally:
+        context.close()
