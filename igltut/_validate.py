@@ -423,10 +423,10 @@ def quadratic_problem(Q, B, known, known_values, Aeq, Beq):
     arrays = {}
     if B is not None:
         arrays["B"] = _real_finite(B, "B")
-    known = indices(_as_array(known, "known").reshape(-1) if np.ndim(known) <= 1 else known, n, "known",
-                    allow_empty=True)
-    if known.ndim != 1:
+    known = _as_array(known, "known")
+    if known.ndim > 1:
         raise ValueError(f"known must be a 1-D list of indices, got shape {known.shape}")
+    known = indices(known.reshape(-1), n, "known", allow_empty=True)
     if len(np.unique(known)) != len(known):
         raise ValueError("known lists an index more than once")
     arrays["known_values"] = _real_finite(known_values, "known_values")

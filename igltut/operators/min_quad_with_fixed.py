@@ -65,6 +65,7 @@ def min_quad_with_fixed(Q, B, known, known_values, Aeq=None, Beq=None):
     """
     Q, B, known, Y, Aeq, Beq, columns = _validate.quadratic_problem(Q, B, known, known_values, Aeq, Beq)
     Z, _ = solve(Q, B, known, Y, Aeq, Beq)
+    Z += 0.0  # -0.0 (from negating a zero right-hand side) prints as 0.0
     return Z if columns is not None else Z[:, 0]
 
 
