@@ -1,4 +1,4 @@
-"""Discrete differential geometry operators on triangle meshes (chapters 1 and 4 of the tutorial).
+"""Discrete differential geometry operators on triangle meshes (the tutorial's chapters).
 
 Every function takes ``V`` ((n, 3) vertex positions; lists, float32 and ints
 are fine) and ``F`` ((m, 3) triangle indices; int32, int64 or integer-valued
@@ -15,7 +15,10 @@ or inf where it should not, raises ``ValueError`` instead.
 
 from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
+from .boundary_facets import boundary_facets
+from .boundary_loop import boundary_loop
 from .cotangent_laplacian import cotangent_laplacian
+from .eigen_decomposition import eigen_decomposition
 from .exact_geodesic import exact_geodesic
 from .face_areas import face_areas
 from .face_barycenters import face_barycenters
@@ -29,9 +32,11 @@ from .mass_matrix import mass_matrix
 from .mean_curvature import mean_curvature
 from .mean_curvature_flow import mean_curvature_flow
 from .mean_curvature_normal import mean_curvature_normal
+from .min_quad_with_fixed import min_quad_with_fixed
 from .planarize_quad_mesh import planarize_quad_mesh
 from .principal_curvature import PrincipalCurvature, principal_curvature
 from .quad_planarity import quad_planarity
+from .quadratic_program import quadratic_program
 from .uv_distortion import uv_distortion
 from .vertex_normals import vertex_normals
 
@@ -39,7 +44,10 @@ __all__ = [
     "PrincipalCurvature",
     "arap_parametrization",
     "average_edge_length",
+    "boundary_facets",
+    "boundary_loop",
     "cotangent_laplacian",
+    "eigen_decomposition",
     "exact_geodesic",
     "face_areas",
     "face_barycenters",
@@ -54,9 +62,11 @@ __all__ = [
     "mean_curvature",
     "mean_curvature_flow",
     "mean_curvature_normal",
+    "min_quad_with_fixed",
     "planarize_quad_mesh",
     "principal_curvature",
     "quad_planarity",
+    "quadratic_program",
     "uv_distortion",
     "vertex_normals",
 ]

@@ -170,7 +170,7 @@ def _colorbar(spec, luts, height):
 
 def _object(scene, oid, obj, blob, luts):
     st = obj.style
-    o = {"id": int(oid), "kind": obj.kind, "opacity": float(st["opacity"]),
+    o = {"id": int(oid), "kind": obj.kind, "opacity": float(st.get("opacity", 1.0)),
          "positions": blob.positions(obj.vertices), "color": _color(obj.color, blob, luts)}
     if obj.kind == "mesh":
         o.update(faces=blob.add(obj.faces, np.uint32), normals=blob.add(obj.normals, np.float32),
@@ -182,6 +182,8 @@ def _object(scene, oid, obj, blob, luts):
                             "light": _scene.CHECKER_LIGHT, "dark": _scene.CHECKER_DARK}
     elif obj.kind == "lines":
         o.update(segments=blob.add(obj.segments, np.uint32), line_width=float(st["line_width"]))
+    elif obj.kind == "text":
+        o.update(labels=list(obj.labels), css=obj.css())
     else:
         o.update(size=scene.point_size(obj))
     return o
