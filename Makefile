@@ -15,8 +15,15 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e ".[test]"
 	touch $(STAMP)
 
+# JupyterLab on localhost with token authentication (Jupyter's default). Jupyter
+# refuses to start as root without --allow-root; containers and CI runners often
+# are root, so it is passed then. LAB_PORT / LAB_ARGS override the port and add
+# options (tests/test_make_lab.py runs this very recipe, read with make -n).
+LAB_PORT ?= 8888
+LAB_ARGS ?=
+ALLOW_ROOT = $(if $(filter 0,$(shell id -u)),--allow-root)
 lab: $(STAMP)
-	$(VENV)/bin/jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks
+	$(VENV)/bin/jupyter lab --ip=127.0.0.1 --port=$(LAB_PORT) --notebook-dir=notebooks $(ALLOW_ROOT) $(LAB_ARGS)
 
 # The whole suite: unit tests, chapter notebooks under strict nbval, browser
 # tests (they run whenever /usr/bin/chromium exists, and must under CI=true),
