@@ -4,8 +4,29 @@ Usage: python tools/execute_notebooks.py notebooks/chapter1.ipynb [...]
 
 Each notebook runs top to bottom on a fresh kernel of this environment, with
 the notebook's folder as working directory, exactly as nbval will run it.
+
+The file written depends only on the notebook's code and on what it computes,
+so running this twice on an unchanged tree leaves ``git status`` clean
+(``tests/test_execute_deterministic.py`` proves it):
+
+- Widget model ids. ipywidgets takes each model id from its comm id, which
+  ``comm`` and ``ipykernel`` draw from ``uuid.uuid4()``. Before the first cell
+  the tool runs :data:`SEED_CODE` silently in the kernel (nothing is printed
+  and the execution count is not advanced): it gives those two modules a
+  ``uuid4`` that draws from a ``random.Random`` seeded with the notebook's file
+  name, so the n-th widget of a run always gets the same id. This covers
+  every widget, igltut's and ipywidgets' own (``interact`` sliders, layouts),
+  without igltut knowing how it is run. The ids stay 128-bit random-looking
+  version-4 UUIDs, distinct between chapters; in a user's own kernel nothing
+  changes. (Deriving ids inside igltut instead would miss ipywidgets' widgets.)
+- No timing: ``record_timing=False``, and stale ``metadata.execution``
+  timestamps are removed.
+- Key order: nbformat writes JSON with sorted keys, the widget state
+  included. The HTML fallbacks (``igltut.viewer.html``) hold no ids or dates
+  and are deflated with a fixed zlib level, so equal scenes give equal bytes.
 """
 
+import hashlib
 import sys
 import time
 from pathlib import Path
@@ -13,21 +34,57 @@ from pathlib import Path
 import nbformat
 from nbclient import NotebookClient
 
+#: Run in the kernel before the first cell; ``{seed}`` is an integer.
+SEED_CODE = """
+def _igltut_seed_comm_ids(seed):
+    import random, types, uuid
+    import comm.base_comm
+    rng = random.Random(seed)
+    ids = types.SimpleNamespace(uuid4=lambda: uuid.UUID(int=rng.getrandbits(128), version=4))
+    comm.base_comm.uuid = ids
+    try:
+        import ipykernel.comm.comm
+        ipykernel.comm.comm.uuid = ids
+    except ImportError:
+        pass
+_igltut_seed_comm_ids({seed})
+del _igltut_seed_comm_ids
+"""
 
-def execute(path):
+
+def seed_for(path):
+    """The id seed of a notebook: from its file name, so a copy elsewhere gets the same ids."""
+    return int.from_bytes(hashlib.sha256(Path(path).name.encode()).digest()[:8], "big")
+
+
+def execute(path, timeout=600):
+    """Execute the notebook at ``path`` in place; return the seconds it took."""
     path = Path(path)
     nb = nbformat.read(path, as_version=4)
-    client = NotebookClient(nb, timeout=600, kernel_name="python3",
+    for cell in nb.cells:
+        cell.metadata.pop("execution", None)
+    client = NotebookClient(nb, timeout=timeout, kernel_name="python3", record_timing=False,
+                            store_widget_state=True,
                             resources={"metadata": {"path": str(path.parent)}})
+
+    async def seed(notebook):
+        reply = await client.kc.execute_interactive(SEED_CODE.format(seed=seed_for(path)),
+                                                    silent=True, store_history=False,
+                                                    timeout=60, output_hook=lambda msg: None)
+        if reply["content"]["status"] != "ok":
+            raise RuntimeError(f"seeding widget ids failed: {reply['content']}")
+
+    client.on_notebook_start = seed
     start = time.perf_counter()
     client.execute()
     seconds = time.perf_counter() - start
     nbformat.write(nb, path)
-    print(f"{path}: executed in {seconds:.1f} s, {path.stat().st_size / 1e6:.2f} MB")
+    return seconds
 
 
 if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     for name in sys.argv[1:]:
-        execute(name)
+        s = execute(name)
+        print(f"{name}: executed in {s:.1f} s, {Path(name).stat().st_size / 1e6:.2f} MB")
