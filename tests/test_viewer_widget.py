@@ -51,7 +51,8 @@ def test_scalar_mesh_ships_positions_index_and_one_byte_codes_no_normals():
     attrs = d.geometry.attributes
     assert set(attrs) == {"position", "uv"}  # no normals, no colours
     assert attrs["position"].array.dtype == np.float32 and attrs["position"].array.shape == (162, 3)
-    assert d.geometry.index.array.dtype == np.uint32 and d.geometry.index.array.shape == (960,)
+    assert d.geometry.index.array.dtype == np.uint16 and d.geometry.index.array.shape == (960,)
+    assert d.geometry.index.array.tolist() == F.reshape(-1).tolist()
     uv = attrs["uv"]
     assert uv.array.dtype == np.uint8 and uv.array.shape == (162,) and uv.normalized is True
     assert uv.array.tolist() == p.scene.get(0).color.codes.tolist()
@@ -175,8 +176,9 @@ def test_first_display_bytes_within_five_percent_of_the_floor():
     n, m = len(V7), len(F7)
     p = plot(V7, F7, V7[:, 1])
     total, js, buf, count = bench.shipped_bytes(p.widget)
-    assert buf == 12 * n + 12 * m + n + 1024  # positions, index, codes, the LUT texture
-    assert total <= 1.05 * (12 * n + 12 * m + n)
+    # positions, index (uint16: n < 65536), codes, the LUT texture
+    assert buf == 12 * n + 6 * m + n + 1024
+    assert total <= 1.05 * (12 * n + 6 * m + n)
 
 
 def test_smooth_vertex_update_recomputes_normals_in_the_browser():
@@ -446,3 +448,25 @@ def test_one_hemisphere_light_is_ambient_plus_head_light():
     assert light.intensity * (1 + g) / 2 == pytest.approx(W.AMBIENT, abs=2e-3)
     assert light.intensity * (1 - g) / 2 == pytest.approx(W.HEADLIGHT, abs=2e-3)
     assert len(bench.reachable_states(p.widget)) == 19
+
+
+def _grid(rows, cols):
+    y, x = np.mgrid[0:rows, 0:cols]
+    verts = np.column_stack([x.ravel(), y.ravel(), np.zeros(x.size)]).astype(float)
+    k = (np.arange(rows - 1)[:, None] * cols + np.arange(cols - 1)[None, :]).ravel()
+    faces = np.concatenate([np.column_stack([k, k + 1, k + cols]),
+                            np.column_stack([k + 1, k + cols + 1, k + cols])])
+    return verts, faces
+
+
+@pytest.mark.parametrize("rows, dtype", [(256, np.uint16), (257, np.uint32)])
+def test_index_is_uint16_up_to_65536_vertices_then_uint32(rows, dtype):
+    verts, faces = _grid(rows, 256)  # 65536 vertices (largest index 65535), then 65792
+    d = drawn(plot(verts, faces))
+    index = d.geometry.index.array
+    assert index.dtype == dtype
+    assert np.array_equal(index.astype(np.int64), faces.reshape(-1))
+    p = plot(verts, faces)
+    oid = p.add_edges(verts, faces[:, :2])
+    seg = drawn(p, oid).geometry.index.array
+    assert seg.dtype == dtype and np.array_equal(seg.astype(np.int64), faces[:, :2].reshape(-1))

@@ -21,12 +21,17 @@ so running this twice on an unchanged tree leaves ``git status`` clean
   changes. (Deriving ids inside igltut instead would miss ipywidgets' widgets.)
 - No timing: ``record_timing=False``, and stale ``metadata.execution``
   timestamps are removed.
+- No HTML fallbacks: the kernel runs with ``IGLTUT_FALLBACK=none``, the
+  choice igltut makes by itself in JupyterLab and Notebook 7 (see
+  ``igltut/viewer/config.py``), so a run from VS Code's terminal stores the
+  same file. The views show from the saved widget state.
 - Key order: nbformat writes JSON with sorted keys, the widget state
   included. The HTML fallbacks (``igltut.viewer.html``) hold no ids or dates
   and are deflated with a fixed zlib level, so equal scenes give equal bytes.
 """
 
 import hashlib
+import os
 import sys
 import time
 from pathlib import Path
@@ -76,7 +81,15 @@ def execute(path, timeout=600):
 
     client.on_notebook_start = seed
     start = time.perf_counter()
-    client.execute()
+    saved = os.environ.get("IGLTUT_FALLBACK")
+    os.environ["IGLTUT_FALLBACK"] = "none"  # inherited by the kernel
+    try:
+        client.execute()
+    finally:
+        if saved is None:
+            os.environ.pop("IGLTUT_FALLBACK", None)
+        else:
+            os.environ["IGLTUT_FALLBACK"] = saved
     seconds = time.perf_counter() - start
     nbformat.write(nb, path)
     return seconds

@@ -463,20 +463,23 @@ def _omitted(summary, size, limit, what):
 def mimebundle(scenes, grid=None, link_cameras=False):
     """The extra representations a viewer output carries, per ``igltut.viewer.config.fallback``.
 
+    ``"auto"`` is resolved by :func:`igltut.viewer.config.effective_fallback`
+    (``"none"`` in JupyterLab and Notebook 7, ``"html"`` in VS Code and Colab).
     ``"html"``: ``{"text/html": fallback_html(...)}``; ``"none"``: ``{}``;
     ``"inline"``: ``{"text/html": snippet(...)}`` for pages that load
     :func:`runtime` once (the static site). Merge it into ``_repr_mimebundle_``
     beside the widget view and the text summary.
     """
     from . import config
-    mode = config.fallback
+    if config.fallback not in config.FALLBACKS:
+        raise ValueError(f"igltut.viewer.config.fallback must be one of {config.FALLBACKS}, "
+                         f"got {config.fallback!r}")
+    mode = config.effective_fallback()
     if mode == "none":
         return {}
     if mode == "inline":
         return {"text/html": snippet(scenes, grid, link_cameras, compress=True)}
-    if mode == "html":
-        return {"text/html": fallback_html(scenes, grid, link_cameras)}
-    raise ValueError(f"igltut.viewer.config.fallback must be one of {config.FALLBACKS}, got {mode!r}")
+    return {"text/html": fallback_html(scenes, grid, link_cameras)}
 
 
 # ------------------------------------------------------------------------ screenshot

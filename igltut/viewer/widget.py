@@ -3,7 +3,9 @@
 What goes over the wire (JSON state plus binary buffers) is kept to what
 the scene already decided, in the smallest form WebGL reads directly:
 
-- positions: float32 (k, 3); triangle and segment indices: uint32, flat.
+- positions: float32 (k, 3); triangle and segment indices flat, uint16 when
+  every index fits (at most 65536 vertices: half the bytes, in the kernel's
+  messages and in the widget state a notebook stores), else uint32.
 - normals: none. Flat shading (the default) takes face normals from screen
   space derivatives in the shader; smooth shading asks three.js to run
   ``BufferGeometry.computeVertexNormals`` in the browser (normals the caller
@@ -208,6 +210,11 @@ def _attr(array, normalized=False):
     return BufferAttribute(array=array, normalized=normalized)
 
 
+def _index(flat, n_vertices):
+    """A flat index buffer: uint16 when ``n_vertices`` <= 65536, else uint32 (WebGL reads both)."""
+    return flat.astype(np.uint16) if n_vertices <= 65536 else flat
+
+
 def lut_texture(spec):
     """The 256 x 1 RGBA colormap texture of a scalar ColorSpec (1 KiB)."""
     return _3.DataTexture(
@@ -275,7 +282,7 @@ def _mesh_arrays(obj):
             out["color"] = np.repeat(spec.rgb, 3, axis=0)
     else:
         out["position"] = obj.vertices
-        out["index"] = obj.faces.reshape(-1)
+        out["index"] = _index(obj.faces.reshape(-1), len(obj.vertices))
         if spec.kind == "scalar":
             out["uv"] = spec.codes
         elif spec.kind == "rgb":
@@ -338,7 +345,7 @@ def _compute_normals(drawn, obj):
 def _line_arrays(obj):
     spec = obj.color
     if spec.kind == "uniform":
-        return {"position": obj.vertices, "index": obj.segments.reshape(-1)}
+        return {"position": obj.vertices, "index": _index(obj.segments.reshape(-1), len(obj.vertices))}
     return {"position": obj.vertices[obj.segments.reshape(-1)],
             "color": np.repeat(element_rgb(spec), 2, axis=0)}
 
