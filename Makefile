@@ -1,13 +1,30 @@
-# Quick start:  make lab   (open the tutorial)   |   make test   (run every check)
-# Both create .venv on first use and install igltut with its test extra.
+# Quick start:  make lab   (open the tutorial)   |   make check   (the inner loop, < 2 min)
+#               make test  (every check: also the browser, the slow tests and Binder)
+# All create .venv on first use and install igltut with its test extra.
 
 PYTHON ?= python3
 VENV   ?= .venv
 PY      = $(VENV)/bin/python
 STAMP   = $(VENV)/.igltut-installed
+CHAPTERS = $(wildcard notebooks/chapter*.ipynb)
 NBVAL   = --nbval --nbval-sanitize-with notebooks/sanitize.cfg --nbval-current-env
+# Notebooks are checked as they are stored: widget state, no HTML fallback
+# (igltut/viewer/config.py), whatever front end the terminal belongs to.
+PYTEST  = IGLTUT_FALLBACK=none $(PY) -m pytest -p no:cacheprovider
+# pytest-xdist: one worker per core; a file (a notebook's cells, a module's
+# fixtures) stays on one worker.
+JOBS   ?= auto
+XDIST   = -n $(JOBS) --dist loadfile
 
-.PHONY: lab test unit notebooks browser execute binder-check bench html clean
+.PHONY: help lab check test unit notebooks browser execute binder-check bench html clean
+
+help:
+	@echo "make lab       JupyterLab on notebooks/ (localhost, token; LAB_PORT=8888)"
+	@echo "make check     unit tests + strict nbval of every chapter, in parallel, no browser (< 2 min)"
+	@echo "make test      everything: unit (slow ones too) + nbval, then the browser suite, then Binder"
+	@echo "make unit | notebooks | browser   one part of make test"
+	@echo "make execute   re-run the chapters in place (byte for byte reproducible), then commit them"
+	@echo "make html | bench | binder-check | clean"
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -25,26 +42,34 @@ ALLOW_ROOT = $(if $(filter 0,$(shell id -u)),--allow-root)
 lab: $(STAMP)
 	$(VENV)/bin/jupyter lab --ip=127.0.0.1 --port=$(LAB_PORT) --notebook-dir=notebooks $(ALLOW_ROOT) $(LAB_ARGS)
 
-# The whole suite: unit tests, chapter notebooks under strict nbval, browser
-# tests (they run whenever /usr/bin/chromium exists, and must under CI=true),
-# then the Binder environment check.
+# The inner loop: unit tests (neither slow nor browser) and every chapter under
+# strict nbval, on all cores.
+check: $(STAMP)
+	$(PYTEST) $(XDIST) -m "not slow and not browser" tests --ignore=tests/browser $(CHAPTERS) $(NBVAL)
+
+# The whole suite: unit tests (slow ones too) and the chapters under strict
+# nbval in parallel; then the browser tests in ONE session (one Jupyter server,
+# one Chromium; they run whenever /usr/bin/chromium exists, and must under
+# CI=true); then the Binder environment check. Any non-zero pytest exit fails,
+# 5 (nothing collected) included.
 test: $(STAMP)
-	$(PY) -m pytest tests notebooks/*.ipynb $(NBVAL) -p no:cacheprovider
+	$(PYTEST) $(XDIST) tests --ignore=tests/browser $(CHAPTERS) $(NBVAL)
+	$(PYTEST) tests/browser
 	$(MAKE) binder-check
 
 unit: $(STAMP)
-	$(PY) -m pytest tests --ignore=tests/browser
+	$(PYTEST) $(XDIST) tests --ignore=tests/browser
 
 notebooks: $(STAMP)
-	$(PY) -m pytest notebooks/*.ipynb $(NBVAL)
+	$(PYTEST) $(XDIST) $(CHAPTERS) $(NBVAL)
 
 browser: $(STAMP)
-	$(PY) -m pytest tests/browser
+	$(PYTEST) tests/browser
 
 # Re-execute the chapter notebooks in place so that their stored outputs are
 # what the code prints now (run after any change to igltut, then commit).
 execute: $(STAMP)
-	$(PY) tools/execute_notebooks.py notebooks/*.ipynb
+	$(PY) tools/execute_notebooks.py $(CHAPTERS)
 
 # A fresh virtual environment from binder/ alone must run chapter 1 under nbval.
 binder-check:

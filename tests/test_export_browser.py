@@ -16,6 +16,8 @@ from igltut import _browser
 from igltut.viewer import html
 from igltut.viewer.scene import Camera, Scene
 
+pytestmark = pytest.mark.browser  # headless Chromium: `make test`, not the inner loop `make check`
+
 EVIL = "</script><script>alert(1)</script>"
 
 

@@ -13,6 +13,9 @@ import igltut
 from igltut import site
 from test_html_export import array, close_to, decode_views
 
+# Builds a site by executing notebooks, and draws it in Chromium: `make test`, not `make check`.
+pytestmark = [pytest.mark.slow, pytest.mark.browser]
+
 CELLS = [
     ("markdown", "# Curvature, offline\n\nThe angle defect $K_i = 2\\pi - \\sum_j \\theta_{ij}$.\n\n"
                  "![local picture](data:image/gif;base64,R0lGODlhAQABAIAAAP///wAAACH5BAEAAAAALAAAAAABAAEAAAICRAEAOw==)"),

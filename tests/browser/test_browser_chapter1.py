@@ -1,4 +1,4 @@
-"""Chapter 1 (notebooks/chapter1.ipynb) as a student sees it, in JupyterLab and Notebook 7.
+"""Chapter 1 (notebooks/chapter1.ipynb) as a student sees it, run live in JupyterLab.
 
 The notebook runs ONCE per front end (module-scoped fixtures); the tests share
 the run, in file order (the interaction tests come after the ones that only
@@ -21,8 +21,10 @@ JupyterLab:
 * the ``interact`` slider redraws the ``live`` view of the cell above, and a
   camera turned before stays turned.
 
-Notebook 7: the notebook runs clean, every view is drawn and coloured, the
-subplot is on one row.
+The chapter gets ONE live browser pass, in JupyterLab. Notebook 7 draws it from
+the stored outputs and widget state in test_browser_reopened.py (every view
+shows pixels); Notebook 7 running cells live is covered by
+test_browser_notebook7.py and test_animation_widget.py on small notebooks.
 """
 
 from __future__ import annotations
@@ -105,13 +107,6 @@ def _run(notebook_runner, frontend, tmp_dir):
 @pytest.fixture(scope="module")
 def lab(notebook_runner, tmp_path_factory):
     run = _run(notebook_runner, "lab", tmp_path_factory.mktemp("chapter1-lab"))
-    yield run
-    notebook_runner.close(run)
-
-
-@pytest.fixture(scope="module")
-def nb7(notebook_runner, tmp_path_factory):
-    run = _run(notebook_runner, "notebook", tmp_path_factory.mktemp("chapter1-nb7"))
     yield run
     notebook_runner.close(run)
 
@@ -321,22 +316,3 @@ def test_lab_no_new_errors_after_interaction(lab):
     assert not lab.errors, f"cell errors after the interactions: {lab.errors}"
     assert not lab.other_console_errors, f"console errors: {lab.other_console_errors}"
     report_console(lab)
-
-
-# --------------------------------------------------------------------------- Notebook 7
-
-
-def test_notebook7_runs_clean_and_draws(nb7):
-    report_console(nb7)
-    found = find_cells(nb7)
-    assert len(nb7.views) == sum(CELLS[n][1] for n in found), \
-        f"{len(nb7.views)} views in Notebook 7"
-    for v in nb7.views:
-        px.assert_coloured_view(v.screenshot(f"cell{v.cell}-view{v.index}"), min_hues=3,
-                                what=f"cell {v.cell} view {v.index} ({v.kind})")
-    px.assert_grid(nb7.boxes(views(nb7, "flow_grid")), rows=1, cols=4,
-                   what="flow subplot in Notebook 7")
-    # last, so that the pixel checks above have run: cell errors and console errors
-    # (anywidget 0.11 rejects a model whose initialize() takes over 2 s: the frame
-    # player's, which waits for pythreejs models, sometimes does under load)
-    nb7.assert_clean()
