@@ -19,7 +19,7 @@ XDIST   = -n $(JOBS) --dist loadfile
 .PHONY: help lab check test unit notebooks browser execute binder-check bench html clean
 
 help:
-	@echo "make lab       JupyterLab on notebooks/ (localhost, token; LAB_PORT=8888)"
+	@echo "make lab       JupyterLab on notebooks/ (localhost, token; LAB_PORT=... to choose the port)"
 	@echo "make check     unit tests + strict nbval of every chapter, in parallel, no browser (< 2 min)"
 	@echo "make test      everything: unit (slow ones too) + nbval, then the browser suite, then Binder"
 	@echo "make unit | notebooks | browser   one part of make test"
@@ -34,13 +34,14 @@ $(STAMP): pyproject.toml
 
 # JupyterLab on localhost with token authentication (Jupyter's default). Jupyter
 # refuses to start as root without --allow-root; containers and CI runners often
-# are root, so it is passed then. LAB_PORT / LAB_ARGS override the port and add
-# options (tests/test_make_lab.py runs this very recipe, read with make -n).
-LAB_PORT ?= 8888
+# are root, so it is passed then. LAB_PORT sets the port (default: Jupyter's,
+# 8888 or the next free one), LAB_ARGS adds options (tests/test_make_lab.py runs
+# this very recipe, read with make -n).
+LAB_PORT ?=
 LAB_ARGS ?=
 ALLOW_ROOT = $(if $(filter 0,$(shell id -u)),--allow-root)
 lab: $(STAMP)
-	$(VENV)/bin/jupyter lab --ip=127.0.0.1 --port=$(LAB_PORT) --notebook-dir=notebooks $(ALLOW_ROOT) $(LAB_ARGS)
+	$(VENV)/bin/jupyter lab --ip=127.0.0.1 $(if $(LAB_PORT),--port=$(LAB_PORT)) --notebook-dir=notebooks $(ALLOW_ROOT) $(LAB_ARGS)
 
 # The inner loop: unit tests (neither slow nor browser) and every chapter under
 # strict nbval, on all cores.

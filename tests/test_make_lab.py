@@ -54,6 +54,7 @@ def _status(port, token):
 
 def test_lab_command_is_localhost_and_root_safe():
     cmd = shlex.split(lab_command(8888))
+    assert "--port=8888" in cmd
     assert "--ip=127.0.0.1" in cmd
     assert not any("token=" in a.lower() and a.endswith("=") for a in cmd), "token disabled"
     assert ("--allow-root" in cmd) == (os.geteuid() == 0), cmd
