@@ -20,6 +20,7 @@ _LAZY = {
     "read_mesh": "igltut.io",
     "read_dmat": "igltut.io",
     "write_dmat": "igltut.io",
+    "read_tgf": "igltut.io",
     "data_path": "igltut.data",
     "plot": "igltut.viewer",
     "subplot": "igltut.viewer",

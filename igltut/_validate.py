@@ -278,3 +278,64 @@ def faces_uint32(F, n_vertices, name="F", columns=3):
         if top < n_vertices:
             return out.reshape(F.shape)
     return faces(F, n_vertices, name, columns).astype(np.uint32)
+
+
+# -- deformation and skinning (chapters 3 and 7)
+def finite_matrix(A, name, rows=None, cols=None, ndim=(2,)):
+    """Check a finite real array with ``ndim`` dimensions, ``rows`` rows and ``cols`` columns (None: any).
+
+    Return float64 C-contiguous.
+    """
+    a = _as_array(A, name)
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    want = " or ".join(["(k,)" if d == 1 else f"(k, {cols if cols is not None else 'd'})" for d in ndim])
+    if a.ndim not in ndim:
+        raise ValueError(f"{name} must have shape {want}, got {a.shape}")
+    if rows is not None and a.shape[0] != rows:
+        raise ValueError(f"{name} must have {rows} rows, got shape {a.shape}")
+    if cols is not None and a.ndim == 2 and a.shape[1] != cols:
+        raise ValueError(f"{name} must have {cols} columns, got shape {a.shape}")
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} has non-finite values (NaN or inf)")
+    return a
+
+
+def distinct_vertex_ids(I, n, name):
+    """:func:`vertex_ids`, and no index twice (a fixed vertex gets one value); return 1-D int64."""
+    a = vertex_ids(I, n, name)
+    values, counts = np.unique(a, return_counts=True)
+    if (counts > 1).any():
+        raise ValueError(f"{name} lists vertex {int(values[np.argmax(counts)])} more than once")
+    return a
+
+
+def skinning_weights(W, n_vertices, n_bones=None, name="W", tolerance=1e-6):
+    """Check skinning weights: (n_vertices, n_bones) finite, every row summing to one.
+
+    Weights that do not sum to one make even the identity pose move the mesh
+    (LBS scales each vertex by its weight sum), so they are an error here.
+    Return float64 C-contiguous.
+    """
+    W = finite_matrix(W, name, rows=n_vertices, cols=n_bones)
+    if W.shape[1] == 0:
+        raise ValueError(f"{name} has no columns: give one weight per vertex and bone")
+    error = np.abs(W.sum(axis=1) - 1)
+    if (error > tolerance).any():
+        i = int(np.argmax(error))
+        raise ValueError(
+            f"{name}: the weights of each vertex must sum to 1 (within {tolerance}); row {i} sums to "
+            f"{W[i].sum():.6g} ({int((error > tolerance).sum())} rows are off). Normalise them: "
+            f"{name} / {name}.sum(axis=1, keepdims=True)")
+    return W
+
+
+def bone_transforms(T, n_bones, name="T"):
+    """Check one pose: (n_bones, 3, 4) affine matrices [R | t] (x -> R x + t), finite; return float64."""
+    a = _as_array(T, name)
+    if a.ndim != 3 or a.shape[1:] != (3, 4):
+        raise ValueError(f"{name} must have shape (#bones, 3, 4): one affine [R | t] per bone, got {a.shape}")
+    if a.shape[0] != n_bones:
+        raise ValueError(f"{name} has {a.shape[0]} transforms but there are {n_bones} bones")
+    return finite_matrix(a, name, ndim=(3,))

@@ -193,7 +193,10 @@ def read_dmat(path):
 
     DMAT is libigl's plain text matrix format: a header line ``cols rows``,
     then the ``rows * cols`` values in column-major order (all of column 0,
-    then column 1, ...), separated by any white space.
+    then column 1, ...), separated by any white space. libigl's binary
+    variant (a first line ``0 0``, then ``cols rows``, then the values as
+    little-endian float64, column-major) is read too: the elephant's weights
+    and animation come that way.
 
     Parameters
     ----------
@@ -208,10 +211,13 @@ def read_dmat(path):
     FileNotFoundError
         The file does not exist.
     ValueError
-        A bad header, too few or too many values, a non-numeric value, or a
-        binary DMAT file; the message names the file and the line.
+        A bad header, too few or too many values, or a non-numeric value;
+        the message names the file and the line.
     """
     path = _validate.path(path, "path")
+    with open(path, "rb") as f:
+        if f.read(4) == b"0 0\n":
+            return _read_binary_dmat(path)
     lines = _text_lines(path)
     if not lines:
         raise ValueError(f"{path}: empty file, expected a 'cols rows' header")
@@ -222,8 +228,6 @@ def read_dmat(path):
         raise ValueError(f"{path}: line {number}: bad header {' '.join(head)!r}, expected two counts 'cols rows'") from None
     if cols < 0 or rows < 0:
         raise ValueError(f"{path}: line {number}: negative size in header {' '.join(head)!r}")
-    if cols == 0 and rows == 0 and len(lines) > 1:
-        raise ValueError(f"{path}: binary DMAT files are not supported; write them with ascii=True")
     values = []
     for number, tokens in lines[1:]:
         for t in tokens:
@@ -239,6 +243,29 @@ def read_dmat(path):
             f"= {want} values, the file has {len(values)}"
         )
     A = np.array(values, dtype=np.float64).reshape(cols, rows).T
+    return np.ascontiguousarray(A[:, 0] if cols == 1 else A)
+
+
+def _read_binary_dmat(path):
+    """libigl's binary DMAT: a line '0 0', a line 'cols rows', then cols*rows little-endian float64, column-major."""
+    with open(path, "rb") as f:
+        raw = f.read()
+    end = raw.find(b"\n", 4)
+    head = raw[4:end].decode("ascii", errors="replace").split() if end > 0 else []
+    try:
+        cols, rows = (int(t) for t in head)
+    except ValueError:
+        raise ValueError(f"{path}: line 2: bad binary DMAT header {' '.join(head)!r}, "
+                         "expected two counts 'cols rows'") from None
+    if cols < 0 or rows < 0:
+        raise ValueError(f"{path}: line 2: negative size in header {' '.join(head)!r}")
+    body = raw[end + 1:]
+    want = 8 * rows * cols
+    if len(body) != want:
+        problem = "too few" if len(body) < want else "too many"
+        raise ValueError(f"{path}: {problem} bytes: the binary header says {cols} column(s) x {rows} "
+                         f"row(s) = {want} bytes of float64, the file has {len(body)}")
+    A = np.frombuffer(body, dtype="<f8").reshape(cols, rows).T.astype(np.float64)
     return np.ascontiguousarray(A[:, 0] if cols == 1 else A)
 
 
@@ -272,3 +299,76 @@ def write_dmat(path, array):
     body = "".join(repr(x) + "\n" for x in A.T.ravel().tolist())
     with open(path, "w", encoding="ascii") as f:
         f.write(f"{cols} {rows}\n{body}")
+
+
+def read_tgf(path):
+    """Read a skeleton from a TGF ("trivial graph format") file, as libigl writes them.
+
+    The file lists the joints, one per line as ``id x y z`` (ids count from
+    1), then a line ``#``, then the bones, one per line as ``a b`` (the ids of
+    the two joints, parent first; further columns, libigl's bone flags, are
+    ignored). A second ``#`` line and anything after it are ignored.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    C : (#J, 3) float64, C-contiguous
+        Joint positions, in the order of the file.
+    BE : (#B, 2) int64, C-contiguous
+        Bone edges as 0-based indices into ``C``: bone ``i`` goes from joint
+        ``BE[i, 0]`` to joint ``BE[i, 1]``.
+
+    Raises
+    ------
+    FileNotFoundError
+        The file does not exist.
+    ValueError
+        A joint line without three finite coordinates, a repeated joint id, a
+        bone naming a joint that is not listed, no joints or no bones; the
+        message names the file and the line.
+    TypeError
+        ``path`` is not a str or path.
+    """
+    path = _validate.path(path, "path")
+    with open(path, "rb") as f:
+        raw = f.read()
+    if b"\0" in raw:
+        raise ValueError(f"{path}: not a text file (binary files are not supported)")
+    section, ids, C, BE = 0, {}, [], []
+    for number, line in enumerate(raw.decode("utf-8", errors="replace").splitlines(), start=1):
+        tokens = line.split()
+        if not tokens:
+            continue
+        if tokens[0] == "#":
+            section += 1
+            if section == 2:
+                break
+            continue
+        if section == 0:
+            if len(tokens) < 4:
+                raise ValueError(f"{path}: line {number}: a joint needs 'id x y z', got {line.strip()!r}")
+            joint = _numbers(path, number, tokens[:1], int, "the joint id")[0]
+            xyz = _check_vertex(path, number, _numbers(path, number, tokens[1:4], float,
+                                                       "joint coordinates"), len(C))
+            if joint in ids:
+                raise ValueError(f"{path}: line {number}: joint id {joint} is listed twice")
+            ids[joint] = len(C)
+            C.append(xyz)
+        else:
+            if len(tokens) < 2:
+                raise ValueError(f"{path}: line {number}: a bone needs two joint ids 'a b', got {line.strip()!r}")
+            pair = _numbers(path, number, tokens[:2], int, "bone joint ids")
+            for joint in pair:
+                if joint not in ids:
+                    raise ValueError(f"{path}: line {number}: bone {len(BE)} refers to joint id {joint}, "
+                                     f"but the file lists joints {min(ids, default=0)}..{max(ids, default=0)}")
+            BE.append([ids[pair[0]], ids[pair[1]]])
+    if not C:
+        raise ValueError(f"{path}: the file has no joints (expected lines 'id x y z' before '#')")
+    if not BE:
+        raise ValueError(f"{path}: the file has no bones (expected lines 'a b' after a '#' line)")
+    return (np.ascontiguousarray(np.array(C, dtype=np.float64).reshape(-1, 3)),
+            np.ascontiguousarray(np.array(BE, dtype=np.int64).reshape(-1, 2)))

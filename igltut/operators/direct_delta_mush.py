@@ -1,0 +1,162 @@
+import igl
+import numpy as np
+import scipy.sparse as sp
+
+from .. import _validate
+from ._rotations import closest_rotations
+
+
+class DirectDeltaMush:
+    r"""Direct Delta Mush skinning (Le & Lewis 2019, "Direct Delta Mush Skinning and Variants").
+
+    Delta Mush (Mancewicz et al. 2014) smooths a linear-blend-skinned mesh
+    and adds back, in a local frame, the details the smoothing removed; this
+    fixes LBS's collapsing joints but needs an iterative smoothing every
+    frame. Le & Lewis show that the whole pipeline collapses into one
+    precomputed 4 x 4 matrix per vertex and bone, after which a pose costs
+    about as much as LBS plus one 3 x 3 SVD per vertex. This is their
+    variant 1 (rotations and translations smoothed separately), written
+    with numpy and scipy (libigl 2.6.3's Python bindings no longer have it).
+
+    **Precomputation** (here). With :math:`\bar u_k = (u_k, 1)` the
+    homogeneous rest positions, :math:`\tilde L = D^{-1} L` the cotangent
+    Laplacian normalised by its diagonal (rows sum to 0, diagonal 1), and
+    the implicit smoothing operators
+
+    .. math:: B = (I + \lambda \tilde L)^{-p}, \qquad C = (I + \kappa \tilde L)^{-p},
+
+    .. math::
+        \Psi_{ij} = \sum_k B_{ik} W_{kj} \, \bar u_k \bar u_k^T, \qquad
+        p_i = \sum_k B_{ik} u_k, \qquad W'_{ij} = \sum_k C_{ik} W_{kj},
+
+    .. math::
+        \Omega_{ij} = (1 - \alpha)\, \Psi_{ij} + \alpha \, W'_{ij}
+        \begin{pmatrix} p_i p_i^T & p_i \\ p_i^T & 1 \end{pmatrix}.
+
+    ``B`` and ``C`` are never formed: each is applied as one Chebyshev
+    polynomial in :math:`\tilde L` (its eigenvalues are real, in a known
+    interval, see ``_smooth``), to the 10 distinct entries of each
+    symmetric :math:`\bar u_k \bar u_k^T` times each bone's weights: ``10 B``
+    columns at once. That is the cost of the precomputation.
+
+    **Pose** (:meth:`deform`). For bone transforms :math:`M_j` (4 x 4),
+
+    .. math::
+        \sum_j M_j \Omega_{ij} = \begin{pmatrix} Q_i & q_i \\ p_i^T & 1 \end{pmatrix},
+        \qquad Q_i - q_i p_i^T = U \Sigma V^T, \qquad R_i = U V^T,
+
+    .. math:: t_i = q_i - R_i p_i, \qquad v_i' = R_i u_i + t_i.
+
+    A rigid motion of all bones moves every vertex rigidly, and the identity
+    pose returns the rest mesh.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+        Rest positions.
+    F : (m, 3) array_like of int
+    W : (n, B) array_like of float
+        Skinning weights, each row summing to one (checked).
+    p : int, >= 1
+        Smoothing iterations (the paper's p; more: smoother, wider support).
+    lambda_ : float, > 0
+        Step of the smoothing of rotations (the paper's lambda).
+    kappa : float, > 0
+        Step of the smoothing of translations (the paper's kappa, below lambda).
+    alpha : float in [0, 1]
+        Blend between the two (0: variant 0, rotations and translations smoothed alike).
+
+    Defaults are those of libigl's C++ tutorial example (p 20, lambda 3,
+    kappa 1, alpha 0.8).
+    """
+
+    def __init__(self, V, F, W, p=20, lambda_=3.0, kappa=1.0, alpha=0.8):
+        self.V, self.F = _validate.surface(V, F)
+        self.W = _validate.skinning_weights(W, len(self.V))
+        self.p = _validate.integer(p, "p", 1)
+        self.lambda_ = _validate.positive_float(lambda_, "lambda_")
+        self.kappa = _validate.positive_float(kappa, "kappa")
+        alpha = _validate.finite_matrix([alpha], "alpha", ndim=(1,))[0]
+        if not 0 <= alpha <= 1:
+            raise ValueError(f"alpha must be between 0 and 1, got {alpha}")
+        self.alpha = float(alpha)
+        unused = np.bincount(self.F.ravel(), minlength=len(self.V)) == 0
+        if unused.any():
+            raise ValueError(f"vertex {int(np.flatnonzero(unused)[0])} is in no face of F: "
+                             "Direct Delta Mush smooths over the mesh and needs every vertex in a face")
+        n, B = self.W.shape
+        L = igl.cotmatrix(self.V, self.F)
+        D = sp.diags(L.diagonal())
+        Ubar = np.hstack([self.V, np.ones((n, 1))])
+        # the 10 distinct entries of each symmetric u u^T, times each bone's weight: (n, B * 10)
+        rows, cols = np.triu_indices(4)
+        X = (self.W[:, :, None] * (Ubar[:, rows] * Ubar[:, cols])[:, None, :]).reshape(n, -1)
+        upper = self._smooth(D, L, self.lambda_, X).reshape(n, B, 10)
+        Psi = np.empty((n, B, 4, 4))
+        Psi[:, :, rows, cols] = upper
+        Psi[:, :, cols, rows] = upper
+        Wp = self._smooth(D, L, self.kappa, self.W)
+        P = Psi[:, :, :3, 3].sum(axis=1)              # p_i, the smoothed rest positions
+        Pbar = np.hstack([P, np.ones((n, 1))])
+        Omega = (1 - self.alpha) * Psi + self.alpha * Wp[:, :, None, None] * \
+            (Pbar[:, :, None] * Pbar[:, None, :])[:, None]
+        self._P = P
+        # columns 4 i + c, rows 4 j + a: one product with the bones' [M_1 | M_2 | ...] poses all vertices
+        self._Omega_matrix = np.ascontiguousarray(Omega.transpose(1, 2, 0, 3).reshape(4 * B, 4 * n))
+
+    @property
+    def Omega(self):
+        """(n, B, 4, 4) float64: the precomputed matrices Omega_ij."""
+        n, B = self.W.shape
+        return self._Omega_matrix.reshape(B, 4, n, 4).transpose(2, 0, 1, 3)
+
+    def _smooth(self, D, L, step, X):
+        """Apply B = (I + step D^-1 L)^-p to the columns of X, as one Chebyshev polynomial in the matrix.
+
+        A = I + step D^-1 L is similar to the symmetric I + step S, S = |D|^-1/2 (-L) |D|^-1/2
+        positive semi-definite, so its eigenvalues lie in [1, 1 + step * s] with s the
+        Gershgorin bound of S. On that interval x^-p is expanded in Chebyshev polynomials
+        until the coefficients fall below 1e-14 (x^-p <= 1 there): a few dozen sparse products
+        with X (all its columns at once) instead of p sparse LU solves per column.
+        """
+        from numpy.polynomial import chebyshev
+        d = np.abs(D.diagonal())
+        scale = sp.diags(1 / np.sqrt(d))
+        bound = float(np.max(abs(scale @ L @ scale).sum(axis=1)))
+        lo, hi = 1.0, 1.0 + step * bound
+        self._bounds = getattr(self, "_bounds", []) + [bound]
+        mid, half = (hi + lo) / 2, (hi - lo) / 2
+        degree = 8
+        while True:
+            c = chebyshev.chebinterpolate(lambda t: (mid + half * t) ** -float(self.p), degree)
+            if abs(c[-3:]).max() <= 1e-14 or degree >= 1024:   # x^-p is at most 1 there; rounding ~1e-15
+                break
+            degree *= 2
+        keep = np.flatnonzero(abs(c) > 1e-15)
+        c = c[:keep[-1] + 1]
+        op = (-L).tocsr().multiply(1 / d[:, None]).tocsr() * step  # step * D^-1 L as a positive operator
+        def apply(Y):   # ((I + step D^-1 L) - mid I) / half, applied to Y
+            return ((1 - mid) * Y + op @ Y) / half
+        T_prev, T = X, apply(X)
+        out = c[0] * T_prev + (c[1] * T if len(c) > 1 else 0)
+        for k in range(2, len(c)):
+            T_prev, T = T, 2 * apply(T) - T_prev
+            out = out + c[k] * T
+        self._degrees = getattr(self, "_degrees", []) + [len(c) - 1]
+        return np.ascontiguousarray(out)
+
+    def deform(self, T):
+        """Posed positions for bone transforms ``T`` ((B, 3, 4) float, ``[R | t]`` per bone): (n, 3) float64."""
+        B = self.W.shape[1]
+        T = _validate.bone_transforms(T, B)
+        n = len(self.V)
+        blocks = (T.transpose(1, 0, 2).reshape(3, 4 * B) @ self._Omega_matrix).reshape(3, n, 4).transpose(1, 0, 2)
+        Q, q = blocks[:, :, :3], blocks[:, :, 3]
+        S = Q - q[:, :, None] * self._P[:, None, :]
+        R = closest_rotations(S.transpose(0, 2, 1))   # R_i = U V^T for S_i = U Sigma V^T
+        t = q - np.einsum("nxy,ny->nx", R, self._P)
+        return np.einsum("nxy,ny->nx", R, self.V) + t
+
+    def __repr__(self):
+        return (f"DirectDeltaMush({len(self.V)} vertices, {self.W.shape[1]} bones, p={self.p}, "
+                f"lambda_={self.lambda_}, kappa={self.kappa}, alpha={self.alpha})")

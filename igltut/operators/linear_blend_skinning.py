@@ -1,0 +1,37 @@
+import numpy as np
+
+from .. import _validate
+
+
+def linear_blend_skinning(V, W, T):
+    r"""Linear blend skinning (LBS): each vertex moves by the weighted average of its bones' transforms.
+
+    .. math:: v_i' = \Big(\sum_b W_{ib} \, [R_b \mid t_b]\Big) \begin{pmatrix} v_i \\ 1 \end{pmatrix}
+
+    (Magnenat-Thalmann et al. 1988; Lewis et al. 2000). It is linear in the
+    transforms, hence fast: the posed mesh is one product ``M T`` of an
+    (n, 4B) matrix of weights times rest coordinates (libigl's
+    ``lbs_matrix``) with the (4B, 3) stack of transposed transforms. An
+    average of rotations is not a rotation: where bones twist or bend
+    strongly, the blend shrinks the volume ("candy wrapper", collapsing
+    elbows).
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+        Rest positions.
+    W : (n, B) array_like of float
+        Skinning weights, each row summing to one (checked).
+    T : (B, 3, 4) array_like of float
+        One affine transform ``[R | t]`` per bone: a rest point x goes to R x + t.
+
+    Returns
+    -------
+    U : (n, 3) float64
+        Posed positions.
+    """
+    V = _validate.vertices(V, "V")
+    W = _validate.skinning_weights(W, len(V))
+    T = _validate.bone_transforms(T, W.shape[1])
+    blended = (W @ T.reshape(len(T), 12)).reshape(-1, 3, 4)   # each vertex's averaged transform
+    return np.einsum("nxy,ny->nx", blended[:, :, :3], V) + blended[:, :, 3]

@@ -1,0 +1,33 @@
+import numpy as np
+
+from .. import _validate
+
+
+def rigid_skinning(V, W, T):
+    r"""Rigid skinning: each vertex moves with the one bone of largest weight.
+
+    .. math:: v_i' = R_{b(i)} v_i + t_{b(i)}, \qquad b(i) = \arg\max_b W_{ib}
+
+    The simplest skinning (Magnenat-Thalmann et al. 1988 call it rigid
+    binding): every part of the mesh is rigid, and the surface tears at the
+    boundaries between bones. Ties go to the lower bone index.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+        Rest positions.
+    W : (n, B) array_like of float
+        Skinning weights, each row summing to one (checked).
+    T : (B, 3, 4) array_like of float
+        One affine transform ``[R | t]`` per bone: a rest point x goes to R x + t.
+
+    Returns
+    -------
+    U : (n, 3) float64
+        Posed positions.
+    """
+    V = _validate.vertices(V, "V")
+    W = _validate.skinning_weights(W, len(V))
+    T = _validate.bone_transforms(T, W.shape[1])
+    b = np.argmax(W, axis=1)
+    return np.einsum("nxy,ny->nx", T[b, :, :3], V) + T[b, :, 3]
