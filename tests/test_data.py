@@ -22,6 +22,17 @@ SHA256 = {
     "cheburashka-scalar.dmat": "f853fb74c66ff8a811f89b8c065347b273ed6d08061e82619cfdf5e1734be569",
     "cheburashka.off": "f9b087181fbc0c407ab1ae0df4441cc83f31717ab98a0c99e436d35cef8151b1",
     "cow.off": "8834713b505f9bf78c7f7c8b719d51d885d7d059952698da006813d292d84e95",
+    # chapter 3
+    "decimated-max.obj": "e7489f9987a384f582c632ba19d8e6185e749909ef197215eb0c768597678532",
+    "decimated-max-selection.dmat": "a3ec6fa98e1804f7d490549247975497ff2f64dd748a18055804b82a2e5adc7a",
+    "bump-domain.obj": "7d54236fbd604c758951cb8a0665f9bad7acf2c4fc0289655cd5c4a848afbfd4",
+    "decimated-knight.off": "40aa1c53a81d6ad3b0f42023b1d78144488ff0a42afe3821e034d890ad9cffe2",
+    "decimated-knight-selection.dmat": "ae6781c52719a835b51305be4f165846014934aa2bb32a7ed16f7de417970409",
+    # chapter 7
+    "elephant.obj": "f1038147fa61efd8b3213d119c682279ffea3cf06cc1713ae2a8ff81e68ba671",
+    "elephant.tgf": "3196da8be2f597e616701d069c994fffecb393a9fb123cf16d21c51c07933994",
+    "elephant-weights.dmat": "0ce708c9ccf171f25b4714caea0aff4e86254ce5c6247a74e43daeaa3b2fe4e7",
+    "elephant-anim.dmat": "687bed9d8fe8c168dc8e3517ffcf25cfbee4fd564146bd5f5e716419bc66f676",
 }
 
 
@@ -36,7 +47,7 @@ def test_shipped_file_is_unchanged(name):
     assert sha256(path) == SHA256[name]
 
 
-def test_available_lists_exactly_the_five_files():
+def test_available_lists_exactly_the_shipped_files():
     assert data.available() == sorted(SHA256)
 
 

@@ -256,3 +256,69 @@ def test_write_dmat_bad_arguments(tmp_path):
 def test_io_module_exports():
     assert igltut.read_mesh is io.read_mesh
     assert igltut.read_dmat is io.read_dmat and igltut.write_dmat is io.write_dmat
+
+
+# --- binary DMAT and TGF skeletons (chapters 3 and 7) --------------------------------
+
+def test_binary_dmat_is_read_column_major(tmp_path):
+    p = tmp_path / "b.dmat"
+    A = np.arange(6, dtype=np.float64).reshape(3, 2)        # 3 rows, 2 columns
+    p.write_bytes(b"0 0\n2 3\n" + A.T.astype("<f8").tobytes())
+    np.testing.assert_array_equal(igltut.read_dmat(p), A)
+    p.write_bytes(b"0 0\n1 3\n" + np.array([1.5, 2.5, 3.5]).astype("<f8").tobytes())
+    np.testing.assert_array_equal(igltut.read_dmat(p), [1.5, 2.5, 3.5])
+
+
+def test_shipped_binary_dmat_weights_sum_to_one():
+    W = igltut.read_dmat(igltut.data_path("elephant-weights.dmat"))
+    assert W.shape == (6034, 24)
+    np.testing.assert_allclose(W.sum(axis=1), 1, atol=1e-12)
+
+
+@pytest.mark.parametrize("data, words", [
+    (b"0 0\n2 2\n\x01", ["too few bytes", "binary", "32 bytes"]),
+    (b"0 0\nx y\n", ["line 2", "binary DMAT header"]),
+    (b"0 0\n1 1\n" + bytes(16), ["too many bytes"]),
+])
+def test_bad_binary_dmat(tmp_path, data, words):
+    p = tmp_path / "bad.dmat"
+    p.write_bytes(data)
+    with pytest.raises(ValueError) as e:
+        igltut.read_dmat(p)
+    for w in words:
+        assert w in str(e.value)
+
+
+def test_read_tgf(tmp_path):
+    p = write(tmp_path, "s.tgf", "1 0 0 0\n2 0 1 0\n3\t1 1 0\n#\n1 2 1 0 0\n2\t3\n#\nignored\n")
+    C, BE = igltut.read_tgf(p)
+    np.testing.assert_array_equal(C, [[0, 0, 0], [0, 1, 0], [1, 1, 0]])
+    np.testing.assert_array_equal(BE, [[0, 1], [1, 2]])
+    assert C.dtype == np.float64 and BE.dtype == np.int64
+    assert igltut.read_tgf is io.read_tgf
+
+
+@pytest.mark.parametrize("text, words", [
+    ("", ["no joints"]),
+    ("1 0 0 0\n#\n", ["no bones"]),
+    ("1 0 0\n#\n1 1\n", ["line 1", "id x y z"]),
+    ("1 0 0 a\n#\n", ["line 1", "joint coordinates must be numbers"]),
+    ("1 0 0 nan\n#\n", ["line 1", "non-finite"]),
+    ("1 0 0 0\n1 1 1 1\n#\n", ["line 2", "listed twice"]),
+    ("1 0 0 0\n2 1 1 1\n#\n1 3\n", ["line 4", "joint id 3"]),
+    ("1 0 0 0\n2 1 1 1\n#\n1\n", ["line 4", "two joint ids"]),
+])
+def test_bad_tgf_raises_value_error_saying_where(tmp_path, text, words):
+    p = write(tmp_path, "bad.tgf", text)
+    with pytest.raises(ValueError) as e:
+        igltut.read_tgf(p)
+    assert "bad.tgf" in str(e.value)
+    for w in words:
+        assert w in str(e.value)
+
+
+def test_read_tgf_missing_file_and_bad_path(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        igltut.read_tgf(tmp_path / "none.tgf")
+    with pytest.raises(TypeError):
+        igltut.read_tgf(None)
