@@ -105,11 +105,14 @@ async function setup(model) {
   const dtypes = model.get("dtypes");
   const data = model.get("data");
   const targets = await Promise.all(model.get("targets").map((r) => threeModel(manager, r)));
-  const gref = model.get("geometry");
-  const geometry = gref ? await threeModel(manager, gref) : null;
+  const grefs = [model.get("geometry")].concat(model.get("geometries") || []).filter((r) => r);
+  const meshes = await Promise.all(grefs.map((r) => threeModel(manager, r)));
+  const others = new Set(await Promise.all((model.get("others") || []).map((r) => threeModel(manager, r))));
+  const geometries = meshes.concat(Array.from(others));
   const frames = targets.map((t, i) => splitFrames(data[i], dtypes[i], count));
-  const positions = targets.map((t) => geometry !== null &&
-    geometry.obj.attributes && geometry.obj.attributes.position === t.obj);
+  // for each target, the geometry whose position attribute it is (normals follow it), or null
+  const owners = targets.map((t) => geometries.find((g) =>
+    g.obj.attributes && g.obj.attributes.position === t.obj) || null);
   for (let i = 0; i < targets.length; i++) {
     if (targets[i].obj.array.length !== frames[i][0].length) {
       throw new Error(`igltut frame player: attribute ${targets[i].model_id} holds ` +
@@ -122,7 +125,7 @@ async function setup(model) {
     if (!Number.isFinite(k)) return;
     k = Math.min(Math.max(k, 0), count - 1);
     if (k === shown) return;
-    let moved = false;
+    const moved = new Set();
     targets.forEach((t, i) => {
       const attr = t.obj;
       if (attr.array.length !== frames[i][k].length) {
@@ -133,18 +136,18 @@ async function setup(model) {
       }
       attr.array.set(frames[i][k]);
       attr.needsUpdate = true;
-      moved = moved || positions[i];
+      if (owners[i]) moved.add(owners[i]);
     });
-    if (moved) {
+    moved.forEach((geometry) => {
       const g = geometry.obj;
-      g.computeVertexNormals();
+      if (!others.has(geometry)) g.computeVertexNormals();  // meshes; lines and points only get a new bound
       g.computeBoundingSphere();
       g.boundingBox = null;
-    }
+    });
     shown = k;
     // pythreejs's own change propagation: geometry -> mesh -> scene -> renderer -> re-render.
     targets.forEach((t) => t.trigger("childchange", t));
-    if (geometry) geometry.trigger("childchange", geometry);
+    geometries.forEach((g) => g.trigger("childchange", g));
     model.set("shown", k);
   }
   return show;
@@ -177,7 +180,9 @@ class FramePlayer(_Base):
     """The browser-side frame switcher (an anywidget); see the module docstring.
 
     Traits synced to the browser: ``targets`` (the pythreejs BufferAttributes),
-    ``geometry`` (BufferGeometry or None), ``data`` (one ``bytes`` per target:
+    ``geometry`` (BufferGeometry or None) and ``geometries`` (more of them:
+    several animated meshes), ``others`` (geometries of animated lines and
+    points: only their bounds are recomputed), ``data`` (one ``bytes`` per target:
     its frames, C order, concatenated), ``dtypes`` (numpy dtype names),
     ``count`` (number of frames) and ``frame`` (the frame asked for); the
     browser sets ``shown`` to the frame it has drawn (-1 before its first).
@@ -187,6 +192,10 @@ class FramePlayer(_Base):
     targets = traitlets.List(traitlets.Instance(widgets.Widget)).tag(
         sync=True, **widgets.widget_serialization)
     geometry = traitlets.Instance(widgets.Widget, allow_none=True, default_value=None).tag(
+        sync=True, **widgets.widget_serialization)
+    geometries = traitlets.List(traitlets.Instance(widgets.Widget)).tag(
+        sync=True, **widgets.widget_serialization)
+    others = traitlets.List(traitlets.Instance(widgets.Widget)).tag(
         sync=True, **widgets.widget_serialization)
     data = traitlets.List(traitlets.Bytes()).tag(sync=True)
     dtypes = traitlets.List(traitlets.Unicode()).tag(sync=True)
@@ -270,7 +279,7 @@ def _frames_of(attr, frames, where):
     return out
 
 
-def frame_player(frames, *, geometry=None, fps=5, description="frame"):
+def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame"):
     """A play button and a slider that switch precomputed frames in the browser.
 
     Parameters
@@ -281,10 +290,14 @@ def frame_player(frames, *, geometry=None, fps=5, description="frame"):
         shape and dtype as that attribute's array, e.g. positions (n, 3)
         float32, colour codes (n,) uint8, RGB (n, 3) uint8. Every attribute
         has the same number of frames.
-    geometry : pythreejs.BufferGeometry or None
-        The geometry holding the attributes; after a change of its
-        ``position`` attribute the browser recomputes its vertex normals and
-        bounding sphere. None: nothing is recomputed.
+    geometry : pythreejs.BufferGeometry, a list of them, or None
+        The geometry (or geometries: several meshes moving together) holding
+        the attributes; after a change of a geometry's ``position``
+        attribute the browser recomputes its vertex normals and bounding
+        sphere. None: nothing is recomputed.
+    others : list of pythreejs.BufferGeometry
+        Geometries of line sets and point clouds animated as well: after a
+        position change only their bounding spheres are recomputed.
     fps : float
         Frames per second of the play button.
     description : str
@@ -317,20 +330,25 @@ def frame_player(frames, *, geometry=None, fps=5, description="frame"):
     if isinstance(fps, bool) or not isinstance(fps, (int, float, np.integer, np.floating)) \
             or not np.isfinite(fps) or fps <= 0:
         raise ValueError(f"fps must be a positive number, got {fps!r}")
-    if geometry is not None and not isinstance(geometry, three.BufferGeometry):
-        raise ValueError(f"geometry must be a pythreejs.BufferGeometry or None, "
-                         f"got {type(geometry).__name__}")
-    held = [] if geometry is None else list(geometry.attributes.values()) + \
-        ([geometry.index] if geometry.index is not None else [])
+    geoms = [] if geometry is None else list(geometry) if isinstance(geometry, (list, tuple)) else [geometry]
+    for g in geoms:
+        if not isinstance(g, three.BufferGeometry):
+            raise ValueError(f"geometry must be a pythreejs.BufferGeometry, a list of them, or None, "
+                             f"got {type(g).__name__}")
+    others = list(others)
+    for g in others:
+        if not isinstance(g, three.BufferGeometry):
+            raise ValueError(f"others must hold pythreejs.BufferGeometry widgets, got {type(g).__name__}")
+    held = [a for g in geoms + others for a in list(g.attributes.values()) + ([g.index] if g.index is not None else [])]
     targets, data, dtypes, count = [], [], [], None
     for i, (attr, fr) in enumerate(frames.items()):
         where = f"frames[{i}]"
         if not isinstance(attr, three.BufferAttribute):
             raise ValueError(f"the keys of frames must be pythreejs.BufferAttribute widgets, "
                              f"key {i} is a {type(attr).__name__}")
-        if geometry is not None and not any(attr is a for a in held):
+        if held and not any(attr is a for a in held):
             raise ValueError(f"{where}: the attribute is not one of geometry's attributes "
-                             f"({', '.join(geometry.attributes)})")
+                             f"({', '.join(n for g in geoms + others for n in g.attributes)})")
         checked = _frames_of(attr, fr, where)
         if count is not None and len(checked) != count:
             raise ValueError(f"{where} has {len(checked)} frames but frames[0] has {count}")
@@ -338,8 +356,8 @@ def frame_player(frames, *, geometry=None, fps=5, description="frame"):
         targets.append(attr)
         data.append(b"".join(f.tobytes() for f in checked))
         dtypes.append(checked[0].dtype.name)
-    player = FramePlayer(targets=targets, geometry=geometry, data=data, dtypes=dtypes,
-                         count=count, frame=0)
+    player = FramePlayer(targets=targets, geometry=geoms[0] if geoms else None, geometries=geoms[1:],
+                         others=others, data=data, dtypes=dtypes, count=count, frame=0)
     play = widgets.Play(value=0, min=0, max=count - 1, step=1,
                         interval=max(1, int(round(1000 / float(fps)))),
                         description="play", show_repeat=True)

@@ -185,7 +185,7 @@ def _object(scene, oid, obj, blob, luts):
 
 def _animation(anim, obj, blob, luts):
     a = {"oid": int(anim.oid), "frames": int(anim.frames), "vertices": None, "codes": None,
-         "rgb": None, "uniform": None, "color": None}
+         "rgb": None, "uniform": None, "color": None, "grid": bool(anim.grid)}
     if anim.vertices is not None:
         a["vertices"] = blob.positions(np.stack(anim.vertices))
     if anim.colors is not None:
@@ -210,7 +210,8 @@ def _view(scene, blob, luts, any_title):
              for oid, a in scene.animations.items() if oid in scene.objects]
     title = opt["title"] if opt["title"] is not None else ("" if any_title else None)
     box = [w + (_LAYOUT["colorbar"] if cb else 0),
-           h + (_LAYOUT["title"] if title is not None else 0) + (_LAYOUT["controls"] if anims else 0)]
+           h + (_LAYOUT["title"] if title is not None else 0) +
+           (_LAYOUT["controls"] if any(not a["grid"] for a in anims) else 0)]
     return {
         "width": w, "height": h, "box": box, "title": title,
         "background": _hex(opt["background"]),
@@ -238,7 +239,9 @@ def _lights():
 def payload(scenes, grid=None, link_cameras=False, quantize=False):
     """The page's data: ``(meta, blob)``, a JSON-able dict and the bytes its refs point into.
 
-    meta: ``format``, ``grid`` [rows, cols], ``link_cameras``, ``luts`` (refs of
+    meta: ``format``, ``grid`` [rows, cols], ``grid_frames`` (frames of the
+    one slider below the grid that drives the animations marked ``grid``;
+    0: none), ``link_cameras``, ``luts`` (refs of
     (256, 4) uint8 tables), ``columns``/``rows`` (pixel sizes of the grid
     tracks), ``size`` [width, height] of the whole view in pixels, and
     ``views``: one entry per cell (None when empty) with ``width``,
@@ -256,9 +259,12 @@ def payload(scenes, grid=None, link_cameras=False, quantize=False):
     row_h = [max([views[r * cols + c]["box"][1] for c in range(cols) if views[r * cols + c]] or [0])
              for r in range(rows)]
     gap, pad = _LAYOUT["gap"], _LAYOUT["pad"]
-    size = [sum(col_w) + gap * (cols - 1) + 2 * pad, sum(row_h) + gap * (rows - 1) + 2 * pad]
+    shared = [a["frames"] for v in views if v for a in v["animations"] if a["grid"]]
+    size = [sum(col_w) + gap * (cols - 1) + 2 * pad, sum(row_h) + gap * (rows - 1) + 2 * pad +
+            (_LAYOUT["controls"] if shared else 0)]
     meta = {"format": FORMAT, "grid": [rows, cols], "link_cameras": bool(link_cameras), "lights": _lights(),
-            "luts": luts.refs, "columns": col_w, "rows": row_h, "size": size, "views": views}
+            "luts": luts.refs, "columns": col_w, "rows": row_h, "size": size, "views": views,
+            "grid_frames": max(shared) if shared else 0}
     return meta, blob.bytes()
 
 

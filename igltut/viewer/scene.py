@@ -78,11 +78,13 @@ class Animation:
 
     vertices : list of (n, 3) float32, or None (positions stay)
     colors : list of ColorSpec sharing one range and location, or None
+    grid : True when one slider drives this and the animations of the other cells of a grid
     """
 
     oid: int
     vertices: list = None
     colors: list = None
+    grid: bool = False   # driven by the slider of the whole grid (Subplot.add_animation), not the view's
 
     @property
     def frames(self):
@@ -341,19 +343,24 @@ class Scene:
         self.animations.clear()
         self._next_id = 0
 
-    def add_animation(self, vertices=None, colors=None, oid=0):
+    def add_animation(self, vertices=None, colors=None, oid=0, grid=False):
         """Attach frames to object ``oid``: a list of vertex arrays and/or a list of colour arrays.
 
         Scalar colour frames share one range (the ``normalize`` option or the
         min and max over all frames) so that a colour means the same value in
         every frame. Frame 0 is shown first; the object itself is set to it.
+        Frames of lines made by :meth:`add_lines` may be ``(beginning,
+        ending)`` pairs, as :meth:`update_object` takes. ``grid``: the frames
+        follow the slider of the whole grid (see ``Subplot.add_animation``).
         """
         obj = self.get(oid)
         if vertices is None and colors is None:
             raise ValueError("add_animation needs vertices=[...] and/or colors=[...]")
         frames_v = frames_c = None
         if vertices is not None:
-            frames_v = [_positions(v, f"vertices[{i}]") for i, v in enumerate(_frame_list(vertices, "vertices"))]
+            frames_v = [_interleave(*v) if obj.kind == "lines" and isinstance(v, tuple) and len(v) == 2
+                        else _positions(v, f"vertices[{i}]")
+                        for i, v in enumerate(_frame_list(vertices, "vertices"))]
             for i, v in enumerate(frames_v):
                 _check_same_count(v, obj.vertices, f"vertices[{i}]")
         if colors is not None:
@@ -364,7 +371,7 @@ class Scene:
             obj.vertices = frames_v[0]
         if frames_c is not None:
             obj.color = frames_c[0]
-        self.animations[int(oid)] = Animation(int(oid), frames_v, frames_c)
+        self.animations[int(oid)] = Animation(int(oid), frames_v, frames_c, bool(grid))
         return self.animations[int(oid)]
 
     def _color_frames(self, obj, frames):

@@ -104,9 +104,80 @@ class Subplot(_Displayed):
         self._placeholders = [widgets.Box(layout=widgets.Layout(width=f"{CELL_SIZE}px",
                                                                  height=f"{CELL_SIZE}px"))
                               for _ in self.cells]
-        self.widget = widgets.GridBox(list(self._placeholders), layout=widgets.Layout(
+        self._grid = widgets.GridBox(list(self._placeholders), layout=widgets.Layout(
             grid_template_columns=f"repeat({cols}, max-content)", grid_gap="4px",
             width="max-content"))
+        self._players = []   # frame players of the whole grid, shown below it (add_animation)
+        self._box = None
+
+    @property
+    def widget(self):
+        """The ipywidgets GridBox of the cells, in a VBox with the grid's frame players if any."""
+        if not self._players:
+            return self._grid
+        if self._box is None or self._box.children[1:] != tuple(self._players):
+            self._box = widgets.VBox([self._grid, *self._players])
+        return self._box
+
+    def add_animation(self, frames, fps=5):
+        """One slider and play button that switch precomputed frames in every cell at once.
+
+        Parameters
+        ----------
+        frames : dict
+            ``{(cell, oid): {"vertices": [...], "colors": [...]}, ...}``: for
+            object ``oid`` of cell ``cell`` (row-major index), its frames as
+            :meth:`Viewer.add_animation` takes them (either key may be left
+            out). Every list has the same number of frames.
+        fps : float
+            Frames per second of the play button.
+
+        The frames travel to the browser once, as raw bytes; the slider runs
+        in the page (no kernel), also in the saved HTML, where the grid gets
+        one slider below it. Returns the player widget (``.slider``, ``.play``).
+        """
+        from .animation import frame_player
+        from .viewer import _add_animations, _frames_argument, _player_frames
+
+        if not isinstance(frames, dict) or not frames:
+            raise ValueError('frames must be a non-empty dict {(cell, oid): {"vertices": [...], "colors": [...]}}')
+        by_cell = {}
+        for key in frames:
+            if not (isinstance(key, tuple) and len(key) == 2):
+                raise ValueError(f"the keys of frames must be (cell, oid) pairs, got {key!r}")
+            self.check_index(key[0])
+            if self.cells[key[0]] is None:
+                raise ValueError(f"cell {key[0]} of the grid is empty")
+            by_cell.setdefault(key[0], {})[key[1]] = frames[key]
+        added, targets, meshes, others = [], {}, [], []
+        try:
+            for index, sub in by_cell.items():
+                cell = self.cells[index]
+                anims = _add_animations(cell.scene, _frames_argument(None, None, None, sub), grid=True)
+                added.append((cell, anims))
+        except Exception:
+            for cell, anims in added:
+                for oid, _ in anims:
+                    cell.scene.animations.pop(oid, None)
+            raise
+        counts = {a.frames for _, anims in added for _, a in anims}
+        if len(counts) != 1:
+            for cell, anims in added:
+                for oid, _ in anims:
+                    cell.scene.animations.pop(oid, None)
+            raise ValueError(f"every cell's animation needs the same number of frames, got {sorted(counts)}")
+        for cell, anims in added:
+            t, m, o = _player_frames(cell, anims)
+            targets.update(t)
+            meshes += m
+            others += o
+        player = frame_player(targets, geometry=meshes, others=others, fps=fps, description="frame")
+        if self._shown_in is not None and not self._fresh():
+            from .viewer import _show_widget
+            _show_widget(player)
+        else:
+            self._players.append(player)
+        return player
 
     def __getitem__(self, index):
         self.check_index(index)
@@ -165,7 +236,7 @@ class Subplot(_Displayed):
                 c._built = SceneView(c.scene, shared=self._shared)
 
     def _relayout(self):
-        self.widget.children = [c.widget if c is not None else p
+        self._grid.children = [c.widget if c is not None else p
                                 for c, p in zip(self.cells, self._placeholders)]
 
     def _cell_changed(self, cell):
@@ -190,6 +261,10 @@ class Subplot(_Displayed):
         """A header line with the grid's shape, then one line per cell."""
         rows, cols = self.shape
         head = f"Subplot {rows}x{cols}" + (" (linked cameras)" if self.link else "")
+        shared = {a.frames for c in self.cells if c is not None
+                  for a in c.scene.animations.values() if a.grid}
+        if shared:
+            head += f", one slider over {max(shared)} frames for the whole grid"
         lines = [head + ":"]
         for i, cell in enumerate(self.cells):
             lines.append(f"  [{i}] " + (cell.summary() if cell is not None else "empty"))

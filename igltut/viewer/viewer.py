@@ -268,8 +268,8 @@ class Viewer(_Displayed):
             self._built.clear()
         self._structure_changed()
 
-    def add_animation(self, vertices=None, colors=None, oid=0):
-        """Precomputed frames for object ``oid``, switched in the browser by a slider and a play button.
+    def add_animation(self, vertices=None, colors=None, oid=0, *, frames=None):
+        """Precomputed frames, switched in the browser by one slider and a play button.
 
         Parameters
         ----------
@@ -278,40 +278,34 @@ class Viewer(_Displayed):
             Scalar frames share one colour range (``normalize``, else the min
             and max over all frames), so the colorbar holds for every frame.
         oid : the object to animate (default 0, the first mesh)
+        frames : dict, optional (instead of the three above)
+            Several objects moving together under one slider, e.g. a mesh and
+            its skeleton: ``{oid: {"vertices": [...], "colors": [...]}, ...}``
+            (either key may be left out); every list has the same number of
+            frames. Frames of lines made by ``add_lines`` may be ``(beginning,
+            ending)`` pairs.
 
         All frames travel to the browser once, as raw bytes (float32
         positions, one byte per scalar); moving the slider then needs no
         kernel, so it also works in a notebook reopened later and in the
-        exported HTML. The object shows frame 0. Returns the player widget
+        exported HTML. The objects show frame 0. Returns the player widget
         (``.slider``, ``.play``); shown below the view, or in the current
         cell's output when the view was shown in an earlier cell.
         """
-        from dataclasses import replace
         from .animation import frame_player
-        from .widget import object_arrays
 
-        anim = self.scene.add_animation(vertices=vertices, colors=colors, oid=oid)
-        oid = int(oid)
-        obj = self.scene.objects[oid]
-        view = self._view
-        view.update(oid, {"vertices", "colors"})     # the object now shows frame 0
-        drawn = view.drawn[oid]
-        names = (["position"] if anim.vertices is not None else []) + \
-            ([n for n in ("uv", "color") if n in drawn.attrs] if anim.colors is not None else [])
-        frames = {drawn.attrs[n]: [] for n in names}
-        for k in range(anim.frames):
-            frame_obj = replace(obj, **({"vertices": anim.vertices[k]} if anim.vertices else {}),
-                                **({"color": anim.colors[k]} if anim.colors else {}))
-            arrays = object_arrays(frame_obj)
-            for n in names:
-                frames[drawn.attrs[n]].append(arrays[n])
-        geometry = drawn.geometry if anim.vertices is not None and obj.kind == "mesh" else None
-        player = frame_player(frames, geometry=geometry, description="frame")
+        frames = _frames_argument(vertices, colors, oid, frames)
+        anims = _add_animations(self.scene, frames, grid=False)
+        targets, meshes, others = _player_frames(self, anims)
+        player = frame_player(targets, geometry=meshes, others=others, description="frame")
+        self._attach_player(player)
+        return player
+
+    def _attach_player(self, player):
         if self._shown_in is not None and not self._fresh():
             _show_widget(player)   # the view is in an earlier cell's output
         else:
             self._players.append(player)
-        return player
 
     # -- camera --------------------------------------------------------------------
     def set_camera(self, position=None, target=None, up=None):
@@ -353,3 +347,72 @@ class Viewer(_Displayed):
         from . import html
         scenes, grid, link = self._export()
         return html.screenshot(path, scenes, grid=grid, link_cameras=link)
+
+
+def _frames_argument(vertices, colors, oid, frames):
+    """The {oid: {"vertices": ..., "colors": ...}} form of add_animation's arguments."""
+    if frames is None:
+        return {oid: {"vertices": vertices, "colors": colors}}
+    if vertices is not None or colors is not None:
+        raise ValueError("add_animation takes either vertices=/colors=/oid= or frames=, not both")
+    if not isinstance(frames, dict) or not frames:
+        raise ValueError('frames must be a non-empty dict {oid: {"vertices": [...], "colors": [...]}}')
+    out = {}
+    for key, spec in frames.items():
+        if not isinstance(spec, dict) or not set(spec) <= {"vertices", "colors"} or not spec:
+            raise ValueError(f'frames[{key!r}] must be a dict with "vertices" and/or "colors", got {spec!r}'
+                             if not isinstance(spec, dict) else
+                             f'frames[{key!r}] may only have the keys "vertices" and "colors", got {sorted(spec)}')
+        out[key] = {"vertices": spec.get("vertices"), "colors": spec.get("colors")}
+    return out
+
+
+def _add_animations(scene, frames, grid):
+    """Attach every object's frames to ``scene`` (checked first: all or nothing); return [(oid, Animation)]."""
+    for oid in frames:
+        scene.get(oid)   # every id exists before anything changes
+    anims = []
+    saved = {int(oid): (scene.objects[int(oid)].vertices, scene.objects[int(oid)].color,
+                        scene.animations.get(int(oid))) for oid in frames}
+    try:
+        for oid, spec in frames.items():
+            anims.append((int(oid), scene.add_animation(vertices=spec["vertices"], colors=spec["colors"],
+                                                        oid=oid, grid=grid)))
+        counts = {a.frames for _, a in anims}
+        if len(counts) != 1:
+            raise ValueError(f"every animated object needs the same number of frames, got "
+                             f"{ {oid: a.frames for oid, a in anims} }")
+    except Exception:
+        for oid, (V, color, old) in saved.items():   # leave the scene as it was
+            scene.objects[oid].vertices, scene.objects[oid].color = V, color
+            if old is None:
+                scene.animations.pop(oid, None)
+            else:
+                scene.animations[oid] = old
+        raise
+    return anims
+
+
+def _player_frames(viewer, anims):
+    """(attribute -> frames, mesh geometries, other geometries) of a Viewer's drawn objects."""
+    from dataclasses import replace
+    from .widget import object_arrays
+
+    view = viewer._view
+    targets, meshes, others = {}, [], []
+    for oid, anim in anims:
+        obj = viewer.scene.objects[oid]
+        view.update(oid, {"vertices", "colors"})     # the object now shows frame 0
+        drawn = view.drawn[oid]
+        names = (["position"] if anim.vertices is not None else []) + \
+            ([n for n in ("uv", "color") if n in drawn.attrs] if anim.colors is not None else [])
+        for n in names:
+            targets[drawn.attrs[n]] = []
+        for k in range(anim.frames):
+            frame_obj = replace(obj, **({"vertices": anim.vertices[k]} if anim.vertices else {}),
+                                **({"color": anim.colors[k]} if anim.colors else {}))
+            arrays = object_arrays(frame_obj)
+            for n in names:
+                targets[drawn.attrs[n]].append(arrays[n])
+        (meshes if obj.kind == "mesh" else others).append(drawn.geometry)
+    return targets, meshes, others

@@ -434,13 +434,16 @@
       self.objects[o.id] = built;
       self.scene.add(built.object3d);
     });
-    // animations: one slider for every animated object of the cell
+    // animations: one slider for every animated object of the cell; those marked "grid"
+    // follow the grid's one slider instead (Subplot.add_animation)
     this.frames = 0; this.frame = 0;
-    this.anims = view.animations.map(function (a) {
-      self.frames = Math.max(self.frames, a.frames);
-      return { target: self.objects[a.oid], frames: a.frames, V: arr(blob, a.vertices),
+    var all = view.animations.map(function (a) {
+      return { target: self.objects[a.oid], frames: a.frames, V: arr(blob, a.vertices), grid: !!a.grid,
                codes: arr(blob, a.codes), rgb: arr(blob, a.rgb), uniform: a.uniform, color: a.color };
     });
+    this.anims = all.filter(function (a) { return !a.grid; });
+    this.gridAnims = all.filter(function (a) { return a.grid; });
+    this.anims.forEach(function (a) { self.frames = Math.max(self.frames, a.frames); });
     if (this.frames > 0) this.buildControls(box);
     this.installControls(canvas, redrawAll);
   }
@@ -468,7 +471,21 @@
   Cell.prototype.setFrame = function (i) {
     i = Math.max(0, Math.min(this.frames - 1, i | 0));
     this.frame = i;
-    this.anims.forEach(function (a) {
+    showFrames(this.anims, i);
+    if (this.slider) { this.slider.value = String(i); this.label.textContent = (i + 1) + "/" + this.frames; }
+    this.render();
+  };
+
+  /** Frame i of the animations driven by the grid's slider (clamped to each one's length). */
+  Cell.prototype.setGridFrame = function (i) {
+    if (!this.gridAnims.length) return;
+    showFrames(this.gridAnims, Math.max(0, i | 0));
+    this.gridFrame = i;
+    this.render();
+  };
+
+  function showFrames(anims, i) {
+    anims.forEach(function (a) {
       var k = Math.min(i, a.frames - 1);
       if (a.V) { var n = a.V.length / a.frames; a.target.setPositions(a.V.subarray(k * n, (k + 1) * n)); }
       var c = a.color;
@@ -482,9 +499,7 @@
         a.target.setColors({ kind: "uniform", rgb: a.uniform[k] });
       }
     });
-    if (this.slider) { this.slider.value = String(i); this.label.textContent = (i + 1) + "/" + this.frames; }
-    this.render();
-  };
+  }
 
   Cell.prototype.installControls = function (canvas, redrawAll) {
     var self = this, drag = null;
@@ -540,6 +555,34 @@
     return T;
   }
 
+  /** One slider and play button below the grid, driving every cell's "grid" animations. */
+  function buildGridControls(root, meta, cells) {
+    var frames = meta.grid_frames, frame = 0;
+    var bar = el("div", "igltut-controls igltut-grid-controls", root);
+    bar.style.paddingLeft = "4px";
+    var play = el("button", "igltut-play", bar);
+    play.type = "button"; play.textContent = "\u25B6"; play.title = "play / pause";
+    var slider = el("input", "igltut-slider", bar);
+    slider.type = "range"; slider.min = "0"; slider.max = String(frames - 1); slider.step = "1"; slider.value = "0";
+    slider.style.width = Math.max(60, meta.size[0] - 120) + "px";
+    var label = el("span", "igltut-frame", bar);
+    function set(i) {
+      frame = Math.max(0, Math.min(frames - 1, i | 0));
+      cells.forEach(function (c) { if (c) c.setGridFrame(frame); });
+      slider.value = String(frame); label.textContent = (frame + 1) + "/" + frames;
+      root.dataset.gridFrame = String(frame);
+    }
+    slider.addEventListener("input", function () { set(parseInt(slider.value, 10)); });
+    var timer = null;
+    play.addEventListener("click", function () {
+      if (timer) { global.clearInterval(timer); timer = null; play.textContent = "\u25B6"; return; }
+      play.textContent = "\u275A\u275A";
+      timer = global.setInterval(function () { set((frame + 1) % frames); }, 1000 / 10);
+    });
+    set(0);
+    return { set: set, slider: slider, frames: frames };
+  }
+
   /** Mount one view: `root` is the element to fill, `meta` the parsed JSON, `blob` its bytes. */
   function mount(root, meta, blob) {
     THREE = three();
@@ -560,10 +603,12 @@
       else cam = new CameraState(view.camera);
       cells.push(new Cell(view, meta, blob, luts, grid, cam, redrawAll));
     });
+    var gridPlayer = meta.grid_frames > 0 ? buildGridControls(root, meta, cells) : null;
     cells.forEach(function (c) { if (c) c.render(); });
     root.dataset.ready = "1";
-    var handle = { cells: cells, root: root,
+    var handle = { cells: cells, root: root, gridPlayer: gridPlayer,
       setFrame: function (cell, i) { cells[cell].setFrame(i); },
+      setGridFrame: function (i) { if (gridPlayer) gridPlayer.set(i); },
       render: function () { cells.forEach(function (c) { if (c) c.render(); }); } };
     (NS.views = NS.views || []).push(handle);
     return handle;
