@@ -1,0 +1,230 @@
+"""Chapters 3 and 7 (deformation and skinning) as a student sees them, in JupyterLab and Notebook 7.
+
+Each notebook runs ONCE per front end (module-scoped fixtures); cells are
+found by their source text, never by index. In file order:
+
+* chapter 3 in JupyterLab runs clean; the polyharmonic slider over k, the
+  ARAP animation slider and the live ARAP ``interact`` slider change the picture;
+* chapter 7 in JupyterLab runs clean; in the skinning grid ONE slider moves
+  all three cells, and the red skeleton stays on the (transparent) mesh;
+* the same notebooks in Notebook 7 run clean and their sliders work;
+* with every kernel shut down, the kernel-free sliders of both chapters still
+  change the pictures (JupyterLab);
+* a saved page of the skinning grid (file://, no network, no kernel): its one
+  grid slider changes all three canvases.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+import browser_pixels as px
+from browser_harness import REPO_ROOT
+
+NOTEBOOKS = {"chapter3": REPO_ROOT / "notebooks" / "chapter3.ipynb",
+             "chapter7": REPO_ROOT / "notebooks" / "chapter7.ipynb"}
+# name -> (chapter, regular expressions the cell's source must all match, number of views)
+CELLS = {
+    "poly": ("chapter3", (r"add_animation\(vertices=bumps",), 1),
+    "knight": ("chapter3", (r"knight_frames", r"add_animation\("), 1),
+    "live": ("chapter3", (r"\blive\s*=\s*plot\(",), 1),
+    "interact": ("chapter3", (r"@interact\b", r"arap\.solve"), 0),
+    "grid": ("chapter7", (r"grid\.add_animation\(",), 3),
+}
+TIMEOUT, FRAME_TIMEOUT = 400, 90
+
+
+def _without_outputs(path, tmp_dir):
+    import nbformat
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nb.metadata.pop("widgets", None)
+    out = tmp_dir / path.name
+    nbformat.write(nb, out)
+    return out
+
+
+def _run(notebook_runner, chapter, frontend, tmp_dir):
+    path = NOTEBOOKS[chapter]
+    if not path.exists():
+        pytest.skip(f"{path} does not exist")
+    run = notebook_runner.run(_without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
+                              label=f"{chapter}-{frontend}", timeout=TIMEOUT, frame_timeout=FRAME_TIMEOUT)
+    run.chapter = chapter
+    return run
+
+
+def cell(run, name):
+    chapter, patterns, n_views = CELLS[name]
+    hits = [c["index"] for c in run.cells if c["type"] == "code"
+            and all(re.search(p, c["source"]) for p in patterns)]
+    assert len(hits) == 1, f"{name}: {len(hits)} cells of {chapter} match {patterns}"
+    return hits[0]
+
+
+def views(run, name):
+    vs = run.views_in_cell(cell(run, name))
+    assert len(vs) == CELLS[name][2], f"{name} shows {len(vs)} views, expected {CELLS[name][2]}"
+    return vs
+
+
+def _fixture(chapter, frontend):
+    @pytest.fixture(scope="module")
+    def fixture(notebook_runner, tmp_path_factory):
+        run = _run(notebook_runner, chapter, frontend, tmp_path_factory.mktemp(f"{chapter}-{frontend}"))
+        yield run
+        notebook_runner.close(run)
+    return fixture
+
+
+ch3_lab = _fixture("chapter3", "lab")
+ch7_lab = _fixture("chapter7", "lab")
+ch3_nb7 = _fixture("chapter3", "notebook")
+ch7_nb7 = _fixture("chapter7", "notebook")
+
+
+def red_mask(img):
+    a = px.to_array(img).astype(int)
+    return (a[..., 0] > 150) & (a[..., 0] - a[..., 1] > 70) & (a[..., 0] - a[..., 2] > 70)
+
+
+def assert_skeleton_on_mesh(img, what):
+    """Red skeleton pixels exist and lie inside the box of the mesh's (non-background) pixels."""
+    red = red_mask(img)
+    assert red.sum() >= 30, f"{what}: {int(red.sum())} red skeleton pixels (need 30)"
+    mesh = px.foreground_mask(img) & ~red
+    ys, xs = np.nonzero(mesh)
+    ry, rx = np.nonzero(red)
+    inside = ((rx >= xs.min()) & (rx <= xs.max()) & (ry >= ys.min()) & (ry <= ys.max())).mean()
+    assert inside >= 0.95, f"{what}: only {inside:.0%} of the skeleton's pixels are over the mesh"
+    return int(red.sum()), float(inside)
+
+
+def slider_changes(run, name, presses, key="ArrowRight", tag=""):
+    vs = views(run, name if name != "interact" else "live")
+    before = [v.screenshot(f"{name}{tag}-before-{i}") for i, v in enumerate(vs)]
+    readout = run.move_slider(cell(run, name), presses=presses, key=key)
+    after = [v.wait_changed(b, name=f"{name}{tag}-after-{i}") for i, (v, b) in enumerate(zip(vs, before))]
+    for i, (b, a) in enumerate(zip(before, after)):
+        px.assert_changed(b, a, min_fraction=0.01, what=f"{name} view {i} after its slider{tag}")
+    return readout, after
+
+
+# ----------------------------------------------------------------------- JupyterLab
+
+
+def test_lab_chapter3_runs_clean(ch3_lab):
+    ch3_lab.assert_clean()
+    for name in ("poly", "knight", "live"):
+        for v in views(ch3_lab, name):
+            px.assert_not_blank(v.screenshot(f"ch3-{name}"), what=f"chapter 3 {name} view")
+    px.assert_coloured_view(views(ch3_lab, "poly")[0].screenshot("ch3-poly-colour"), what="polyharmonic view")
+
+
+@pytest.mark.parametrize("name, presses", [("poly", 3), ("knight", 15), ("interact", 10)])
+def test_lab_chapter3_sliders_change_the_picture(ch3_lab, name, presses):
+    readout, _ = slider_changes(ch3_lab, name, presses)
+    print(f"[browser] chapter 3 {name}: slider readout {readout}")
+
+
+def test_lab_chapter7_grid_one_slider_moves_all_cells_with_the_skeleton(ch7_lab):
+    ch7_lab.assert_clean()
+    vs = views(ch7_lab, "grid")
+    px.assert_grid(ch7_lab.boxes(vs), rows=1, cols=3, what="skinning grid")
+    out = ch7_lab.cell(cell(ch7_lab, "grid"))
+    assert out.locator(".widget-play").count() == 1, "the grid needs exactly one play button"
+    assert out.locator(".widget-slider").count() == 1, "the grid needs exactly one slider"
+    for i, v in enumerate(vs):
+        assert_skeleton_on_mesh(v.screenshot(f"ch7-grid-{i}"), f"cell {i} at frame 0")
+    readout, after = slider_changes(ch7_lab, "grid", 8)
+    assert readout == "8"
+    for i, img in enumerate(after):
+        n, inside = assert_skeleton_on_mesh(img, f"cell {i} at frame 8")
+        print(f"[browser] skinning cell {i} at frame 8: {n} skeleton pixels, {inside:.0%} over the mesh")
+
+
+# ----------------------------------------------------------------------- Notebook 7
+
+
+def test_notebook7_chapter3_runs_clean_and_slides(ch3_nb7):
+    ch3_nb7.assert_clean()
+    slider_changes(ch3_nb7, "poly", 3, tag="-nb7")
+
+
+def test_notebook7_chapter7_grid_slider(ch7_nb7):
+    ch7_nb7.assert_clean()
+    slider_changes(ch7_nb7, "grid", 8, tag="-nb7")
+
+
+# ------------------------------------------------------------ no kernel, saved page
+
+
+def test_lab_sliders_work_after_the_kernels_stopped(ch3_lab, ch7_lab, jupyter_server):
+    jupyter_server.shutdown_kernels()
+    ch3_lab.page.wait_for_timeout(1000)
+    slider_changes(ch3_lab, "knight", 10, key="ArrowLeft", tag="-nokernel")
+    slider_changes(ch3_lab, "poly", 2, key="ArrowLeft", tag="-nokernel")
+    _, after = slider_changes(ch7_lab, "grid", 6, tag="-nokernel")
+    for i, img in enumerate(after):
+        assert_skeleton_on_mesh(img, f"cell {i}, kernel stopped")
+
+
+def test_saved_skinning_grid_page_one_slider_moves_all(browser, tmp_path):
+    import igltut
+    from igltut import operators as op
+    from PIL import Image
+    from io import BytesIO
+
+    V, F = igltut.read_mesh(igltut.data_path("elephant.obj"))
+    C, BE = igltut.read_tgf(igltut.data_path("elephant.tgf"))
+    W = igltut.read_dmat(igltut.data_path("elephant-weights.dmat"))
+    A = igltut.read_dmat(igltut.data_path("elephant-anim.dmat"))
+    B = len(BE)
+    poses = [A[:, k].reshape(3, 4 * B).T.reshape(B, 4, 3).transpose(0, 2, 1) for k in (0, 150, 300)]
+    bones = [tuple(np.einsum("bxy,by->bx", T[:, :, :3], C[BE[:, j]]) + T[:, :, 3] for j in (0, 1))
+             for T in poses]
+    ddm = op.DirectDeltaMush(V, F, W)
+    skins = (lambda T: op.rigid_skinning(V, W, T), lambda T: op.linear_blend_skinning(V, W, T), ddm.deform)
+    grid, frames = None, {}
+    for i, skin in enumerate(skins):
+        grid = igltut.subplot(skin(poses[0]), F, s=[1, 3, i], data=grid, link=True,
+                              shading={"color": "#c8c8c8", "opacity": 0.45})
+        oid = grid[i].add_lines(*bones[0], shading={"line_color": "red", "line_width": 2})
+        frames[(i, 0)] = {"vertices": [skin(T) for T in poses]}
+        frames[(i, oid)] = {"vertices": bones}
+    grid.add_animation(frames)
+    path = tmp_path / "skinning.html"
+    grid.save(path)
+
+    context = browser.new_context(device_scale_factor=1, viewport={"width": 1200, "height": 700})
+    page = context.new_page()
+    errors, refused = [], []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("console", lambda m: m.type == "error" and errors.append(m.text))
+    page.route("**/*", lambda r: r.continue_() if r.request.url.startswith(("file:", "data:"))
+               else (refused.append(r.request.url), r.abort()))
+    page.goto(path.as_uri())
+    page.wait_for_function("document.body && document.body.dataset.ready === '1'", timeout=30_000)
+
+    def canvases():
+        out = []
+        for c in page.locator("canvas.igltut-canvas").all():
+            out.append(Image.open(BytesIO(c.screenshot())).convert("RGB"))
+        return out
+
+    assert page.locator("input.igltut-slider").count() == 1, "the saved grid needs exactly one slider"
+    first = canvases()
+    assert len(first) == 3
+    page.locator("input.igltut-slider").fill("2")
+    assert page.locator(".igltut-frame").text_content() == "3/3"
+    last = canvases()
+    for i, (a, b) in enumerate(zip(first, last)):
+        px.assert_changed(a, b, min_fraction=0.01, what=f"saved page cell {i}")
+        assert_skeleton_on_mesh(b, f"saved page cell {i} at frame 2")
+    assert errors == [] and refused == [], (errors, refused)
+    context.close()
