@@ -339,3 +339,24 @@ def bone_transforms(T, n_bones, name="T"):
     if a.shape[0] != n_bones:
         raise ValueError(f"{name} has {a.shape[0]} transforms but there are {n_bones} bones")
     return finite_matrix(a, name, ndim=(3,))
+
+
+def anchored_components(F, n_vertices, fixed, purpose):
+    """Check that every connected piece of the mesh (and every vertex in no face) has a vertex in ``fixed``.
+
+    Without one, the linear systems of harmonic interpolation and ARAP are
+    singular on that piece: its values (or its position) are not determined.
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    A = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n_vertices, n_vertices))
+    count, label = connected_components(A, directed=False)
+    anchored = np.zeros(count, dtype=bool)
+    anchored[label[fixed]] = True
+    if not anchored.all():
+        loose = np.flatnonzero(~anchored[label])
+        raise ValueError(
+            f"{purpose}: vertex {int(loose[0])} is in a piece of the mesh with no fixed vertex "
+            f"({len(loose)} such vertices; a vertex in no face counts as its own piece): "
+            "give every connected piece at least one fixed vertex")

@@ -113,6 +113,18 @@ CASES = {
     "read_mesh obj index 0": ("open('z.obj', 'w').write('v 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 0 1 2\\n'); igltut.read_mesh('z.obj')", ValueError, ["z.obj", "start at 1"]),
     "read_mesh ply": ("open('a.ply', 'w').write('ply\\n'); igltut.read_mesh('a.ply')", ValueError, ["a.ply", ".off"]),
     "data_path unknown": ("igltut.data_path('bunny.off')", LookupError, ["bunny.off", "bunny_small.off"]),
+    # --- chapters 3 and 7: deformation and skinning
+    "harmonic vertex in no face": ("op.harmonic(np.vstack([V, [[5, 5, 5]]]), F, [0, 1], [0.0, 1.0])", ValueError, ["harmonic", "vertex 42", "fixed"]),
+    "harmonic piece without a fixed vertex": ("op.harmonic(np.vstack([V, V + 5]), np.vstack([F, F + n]), [0, 1], [0.0, 1.0], k=2)", ValueError, ["harmonic", "piece"]),
+    "harmonic bc of the wrong length": ("op.harmonic(V, F, [0, 1, 2], [0.0, 1.0])", ValueError, ["bc", "3 rows"]),
+    "harmonic b out of range": ("op.harmonic(V, F, [0, n], [0.0, 1.0])", ValueError, ["b", "42"]),
+    "harmonic k not an integer": ("op.harmonic(V, F, [0, 1], [0.0, 1.0], k=1.5)", TypeError, ["k"]),
+    "ARAP piece without a handle": ("op.ARAP(np.vstack([V, V + 5]), np.vstack([F, F + n]), [0, 1])", ValueError, ["ARAP", "piece"]),
+    "ARAP handles out of range": ("op.ARAP(V, F, [0, -1])", ValueError, ["handles", "-1"]),
+    "ARAP NaN handle positions": ("op.ARAP(V, F, [0, 1]).solve([[0, 0, np.nan], [1, 1, 1]])", ValueError, ["handle_positions", "non-finite"]),
+    "skinning weights not summing to one": ("op.linear_blend_skinning(V, np.full((n, 2), 0.4), np.zeros((2, 3, 4)))", ValueError, ["W", "sum to 1", "row 0"]),
+    "skinning transforms of the wrong shape": ("op.rigid_skinning(V, np.full((n, 2), 0.5), np.zeros((2, 4, 4)))", ValueError, ["T", "(#bones, 3, 4)"]),
+    "DDM vertex in no face": ("op.DirectDeltaMush(np.vstack([V, [[5, 5, 5]]]), F, np.ones((n + 1, 1)))", ValueError, ["vertex 42", "no face"]),
 }
 
 # Valid but unusual input: must work and give the stated result (printed by the child).

@@ -53,7 +53,8 @@ class ARAP:
         Rest positions.
     F : (m, 3) array_like of int
     handles : (p,) array_like of int
-        Vertices whose positions :meth:`solve` prescribes; each once, at least one.
+        Vertices whose positions :meth:`solve` prescribes; each once, at least
+        one in every connected piece of the mesh.
     energy : {"spokes_and_rims", "spokes", "elements"}
 
     Attributes
@@ -70,10 +71,7 @@ class ARAP:
         self.handles = _validate.distinct_vertex_ids(handles, n, "handles")
         self.energy_type = _validate.choice(energy, "energy", tuple(ENERGIES))
         _validate.positive_areas(self.V, self.F, "ARAP")
-        unused = np.setdiff1d(np.flatnonzero(np.bincount(self.F.ravel(), minlength=n) == 0), self.handles)
-        if len(unused):
-            raise ValueError(f"vertex {int(unused[0])} is in no face of F and not a handle: "
-                             "ARAP cannot place it")
+        _validate.anchored_components(self.F, n, self.handles, "ARAP")
         V, F = self.V, self.F
         # term k of a face: the edge from corner a to corner b, opposite corner k
         self._ends = [((k + 1) % 3, (k + 2) % 3) for k in range(3)]

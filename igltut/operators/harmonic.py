@@ -28,7 +28,8 @@ def harmonic(V, F, b, bc, k=1):
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
     b : (p,) array_like of int
-        Indices of the fixed vertices, each once, at least one.
+        Indices of the fixed vertices, each once, at least one in every
+        connected piece of the mesh (else the values there are not determined).
     bc : (p,) or (p, d) array_like of float
         Their values (d functions at once for a 2-D ``bc``).
     k : int, >= 1
@@ -45,6 +46,7 @@ def harmonic(V, F, b, bc, k=1):
     bc = _validate.finite_matrix(bc, "bc", rows=len(b), ndim=(1, 2))
     k = _validate.integer(k, "k", 1)
     _validate.positive_areas(V, F, "harmonic")  # the mass matrix is inverted
+    _validate.anchored_components(F, len(V), b, "harmonic")
     one = bc.ndim == 1
     u = igl.harmonic(V, F, b, bc[:, None] if one else bc, k)
     u = np.ascontiguousarray(u)
