@@ -28,6 +28,17 @@ SHA256 = {
     "beetle.off": "aaddee826c2ebec84ab5da51e3fbec47def4909db18cdfd7000d7b5d9c635cf1",
     "inspired_mesh_quads_Conjugate.off": "1ef89805916a18b27d6e2df17fa5dded82927c74821071863cd118442b41b285",
     "horse_quad.obj": "f266409b006dd339125dab91c3ca6aefe7289a03c7cf5848b985fcb19ae3de93",
+    # chapter 3
+    "decimated-max.obj": "e7489f9987a384f582c632ba19d8e6185e749909ef197215eb0c768597678532",
+    "decimated-max-selection.dmat": "a3ec6fa98e1804f7d490549247975497ff2f64dd748a18055804b82a2e5adc7a",
+    "bump-domain.obj": "7d54236fbd604c758951cb8a0665f9bad7acf2c4fc0289655cd5c4a848afbfd4",
+    "decimated-knight.off": "40aa1c53a81d6ad3b0f42023b1d78144488ff0a42afe3821e034d890ad9cffe2",
+    "decimated-knight-selection.dmat": "ae6781c52719a835b51305be4f165846014934aa2bb32a7ed16f7de417970409",
+    # chapter 7
+    "elephant.obj": "f1038147fa61efd8b3213d119c682279ffea3cf06cc1713ae2a8ff81e68ba671",
+    "elephant.tgf": "3196da8be2f597e616701d069c994fffecb393a9fb123cf16d21c51c07933994",
+    "elephant-weights.dmat": "0ce708c9ccf171f25b4714caea0aff4e86254ce5c6247a74e43daeaa3b2fe4e7",
+    "elephant-anim.dmat": "687bed9d8fe8c168dc8e3517ffcf25cfbee4fd564146bd5f5e716419bc66f676",
 }
 
 

@@ -13,11 +13,13 @@ Any size of mesh gives the same answers, scaled: each operator runs libigl on
 or inf where it should not, raises ``ValueError`` instead.
 """
 
+from .arap import ARAP
 from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
 from .boundary_facets import boundary_facets
 from .boundary_loop import boundary_loop
 from .cotangent_laplacian import cotangent_laplacian
+from .direct_delta_mush import DirectDeltaMush
 from .eigen_decomposition import eigen_decomposition
 from .exact_geodesic import exact_geodesic
 from .face_areas import face_areas
@@ -25,8 +27,10 @@ from .face_barycenters import face_barycenters
 from .face_normals import face_normals
 from .gaussian_curvature import gaussian_curvature
 from .gradient import face_vectors, gradient
+from .harmonic import harmonic
 from .harmonic_parametrization import harmonic_parametrization
 from .laplacian_from_gradient import laplacian_from_gradient
+from .linear_blend_skinning import linear_blend_skinning
 from .lscm import lscm
 from .mass_matrix import mass_matrix
 from .mean_curvature import mean_curvature
@@ -37,10 +41,13 @@ from .planarize_quad_mesh import planarize_quad_mesh
 from .principal_curvature import PrincipalCurvature, principal_curvature
 from .quad_planarity import quad_planarity
 from .quadratic_program import quadratic_program
+from .rigid_skinning import rigid_skinning
 from .uv_distortion import uv_distortion
 from .vertex_normals import vertex_normals
 
 __all__ = [
+    "ARAP",
+    "DirectDeltaMush",
     "PrincipalCurvature",
     "arap_parametrization",
     "average_edge_length",
@@ -55,8 +62,10 @@ __all__ = [
     "face_vectors",
     "gaussian_curvature",
     "gradient",
+    "harmonic",
     "harmonic_parametrization",
     "laplacian_from_gradient",
+    "linear_blend_skinning",
     "lscm",
     "mass_matrix",
     "mean_curvature",
@@ -67,6 +76,7 @@ __all__ = [
     "principal_curvature",
     "quad_planarity",
     "quadratic_program",
+    "rigid_skinning",
     "uv_distortion",
     "vertex_normals",
 ]
