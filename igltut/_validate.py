@@ -278,3 +278,92 @@ def faces_uint32(F, n_vertices, name="F", columns=3):
         if top < n_vertices:
             return out.reshape(F.shape)
     return faces(F, n_vertices, name, columns).astype(np.uint32)
+
+
+# -- chapters 5 and 6: per-vertex data, tetrahedral meshes, parameters in an interval
+
+
+def vertex_field(S, n, name):
+    """Check one finite real value per vertex: (n,) (or (n, 1)); return 1-D float64."""
+    a = _as_array(S, name)
+    if a.ndim == 2 and a.shape[1] == 1:
+        a = a[:, 0]
+    if a.ndim != 1 or a.shape[0] != n:
+        raise ValueError(f"{name} must hold one value per vertex, shape ({n},), got {a.shape}")
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} has non-finite values (NaN or inf), first at index "
+                         f"{int(np.flatnonzero(~np.isfinite(a))[0])}")
+    return a
+
+
+def finite_values(x, name):
+    """Check a non-empty scalar or 1-D list of finite real numbers; return 1-D float64."""
+    a = _as_array(x, name)
+    if a.ndim > 1:
+        raise ValueError(f"{name} must be a number or a 1-D list of numbers, got shape {a.shape}")
+    if a.size == 0:
+        raise ValueError(f"{name} is empty: give at least one value")
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    a = np.asarray(a, dtype=np.float64).reshape(-1)
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} must be finite numbers, got {a.tolist()}")
+    return a
+
+
+def point_normals(P, N, name_points="points", name_normals="normals"):
+    """Check sample points (k, 3) and their normals (k, 3), each normal of non-zero length.
+
+    Returns ``(P, N)`` as float64 with ``N`` normalised to unit length.
+    """
+    P = vertices(P, name_points)
+    N = vertices(N, name_normals)
+    if N.shape != P.shape:
+        raise ValueError(f"{name_normals} must have the shape of {name_points}, {P.shape}, got {N.shape}")
+    length = np.linalg.norm(N, axis=1)
+    if (length <= 1e-300).any():
+        i = int(np.flatnonzero(length <= 1e-300)[0])
+        raise ValueError(f"{name_normals}[{i}] is zero: every sample needs a direction")
+    return P, N / length[:, None]
+
+
+def tet_mesh(TV, TT):
+    """Check a tetrahedral mesh: (n, 3) vertices and (m, 4) int indices with four distinct corners.
+
+    Returns ``(TV, TT)`` as float64 (n, 3) and int64 (m, 4).
+    """
+    TV = vertices(TV, "TV")
+    TT = faces(TT, TV.shape[0], "TT", columns=4)
+    S = np.sort(TT, axis=1)
+    repeated = (S[:, 1:] == S[:, :-1]).any(axis=1)
+    if repeated.any():
+        i = int(np.flatnonzero(repeated)[0])
+        raise ValueError(f"TT has {int(repeated.sum())} tetrahedra that repeat a vertex, first "
+                         f"TT[{i}] = {TT[i].tolist()}: each tetrahedron needs four different vertices")
+    return TV, TT
+
+
+def open_unit_interval(x, name):
+    """Check a real number strictly between 0 and 1; return float."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+        raise TypeError(f"{name} must be a number between 0 and 1, got {x!r}")
+    x = float(x)
+    if not (0.0 < x < 1.0):
+        raise ValueError(f"{name} must be strictly between 0 and 1, got {x}")
+    return x
+
+
+def triangles_or_quads(F, name="F"):
+    """Check faces alone (no vertices given): (m, 3) triangles or (m, 4) quads, indices >= 0.
+
+    Returns int64 C-contiguous; the number of vertices is taken as ``F.max() + 1``.
+    """
+    a = _as_array(F, name)
+    if a.ndim != 2 or a.shape[1] not in (3, 4):
+        raise ValueError(f"{name} must have shape (m, 3) or (m, 4), got {a.shape}")
+    if a.shape[0] == 0:
+        raise ValueError(f"{name} is empty: a mesh needs at least one face")
+    return indices(a, np.iinfo(np.int64).max, name)

@@ -17,11 +17,15 @@ ROOT = Path(__file__).resolve().parent.parent
 
 # from ../shared/data/SOURCES.md
 SHA256 = {
+    "beetle.off": "aaddee826c2ebec84ab5da51e3fbec47def4909db18cdfd7000d7b5d9c635cf1",
     "bumpy.off": "03d8c8ab6f80616b3615d7432f6d390c4ade3e9aacc4cc65d5cb2594b3809101",
     "bunny_small.off": "dda85ca6dc03ed83a0b754611d5c0b1a3c8ba5234e690479ac4a04063e6a7d4d",
     "cheburashka-scalar.dmat": "f853fb74c66ff8a811f89b8c065347b273ed6d08061e82619cfdf5e1734be569",
     "cheburashka.off": "f9b087181fbc0c407ab1ae0df4441cc83f31717ab98a0c99e436d35cef8151b1",
     "cow.off": "8834713b505f9bf78c7f7c8b719d51d885d7d059952698da006813d292d84e95",
+    "decimated-knight.off": "40aa1c53a81d6ad3b0f42023b1d78144488ff0a42afe3821e034d890ad9cffe2",
+    "fertility.off": "145fdfb007c8d5d09ba60943f14f4ddc9edd4327c7956fe379c624adeb59dc5b",
+    "horse_quad.obj": "f266409b006dd339125dab91c3ca6aefe7289a03c7cf5848b985fcb19ae3de93",
 }
 
 
@@ -36,7 +40,7 @@ def test_shipped_file_is_unchanged(name):
     assert sha256(path) == SHA256[name]
 
 
-def test_available_lists_exactly_the_five_files():
+def test_available_lists_exactly_the_shipped_files():
     assert data.available() == sorted(SHA256)
 
 

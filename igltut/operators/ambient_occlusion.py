@@ -1,0 +1,70 @@
+import igl
+import igl.embree
+import numpy as np
+
+from .. import _validate
+from .vertex_normals import vertex_normals
+
+#: how far above the surface (along the normal, in bounding-box diagonals) rays start
+OFFSET = 1e-5
+
+
+def ambient_occlusion(V, F, samples=500, points=None, normals=None):
+    r"""Fraction of the hemisphere above each sample point that the mesh hides (ray casting).
+
+    From every sample point ``p`` with normal ``n``, ``samples`` rays leave in
+    random directions ``d`` of the hemisphere ``d . n > 0``; the occlusion is
+    the fraction of them that hit the mesh:
+
+    .. math:: A(p) \approx \frac{1}{K}\sum_{k=1}^{K} [\text{ray } p + t\,d_k \text{ hits the mesh}],
+
+    a Monte Carlo estimate of the visibility integral of Zhukov, Iones and
+    Kronin (1998), "An ambient light illumination model". Rays are cast with
+    libigl's Embree binding (``igl.embree.ambient_occlusion``). 0 means
+    fully open to the sky, 1 fully hidden; multiply a colour by ``1 - A`` to
+    darken creases.
+
+    The directions are random (libigl seeds its own generator), so two calls
+    differ: the error of one value is at most ``0.5 / sqrt(samples)`` (one
+    standard deviation). Embree skips hits closer than a fixed distance, so
+    the mesh is moved and scaled to a unit bounding-box diagonal before the
+    rays are cast (occlusion does not depend on the scale); without that a
+    mesh measured in thousands of units occludes itself. The rays also
+    start a little (``OFFSET`` = 1e-5 of the diagonal) above each point along
+    its normal: from a point exactly on the surface, Embree's single-precision
+    arithmetic lets a few grazing rays hit the faces around it.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+    samples : int, >= 1
+        Rays per sample point.
+    points : (k, 3) array_like of float, optional
+        Where to measure; default: the vertices ``V``.
+    normals : (k, 3) array_like of float, optional
+        The side to look at from each point (need not be unit length);
+        default: the angle-weighted vertex normals (only with ``points=None``).
+
+    Returns
+    -------
+    A : (k,) float64
+        Occlusion in [0, 1], a multiple of ``1 / samples``.
+    """
+    V, F = _validate.surface(V, F)
+    samples = _validate.integer(samples, "samples", 1)
+    if points is None:
+        points = V
+        if normals is None:
+            _validate.vertex_normals_defined(V, F, "ambient_occlusion with default normals")
+            normals = vertex_normals(V, F)
+    elif normals is None:
+        raise ValueError("normals is required when points is given (one normal per point)")
+    P, N = _validate.point_normals(points, normals)
+    center = 0.5 * (V.min(axis=0) + V.max(axis=0))
+    scale = np.linalg.norm(V.max(axis=0) - V.min(axis=0))
+    if scale == 0:
+        raise ValueError("V: all vertices coincide; there is nothing to occlude")
+    origins = (P - center) / scale + OFFSET * N
+    A = igl.embree.ambient_occlusion((V - center) / scale, F, origins, N, samples)
+    return np.asarray(A, dtype=np.float64)

@@ -1,0 +1,30 @@
+import igl
+import numpy as np
+
+from .. import _validate
+
+
+def irregular_vertices(F):
+    """Which vertices have an irregular valence: not 6 (triangles) or not 4 (quads).
+
+    The valence of a vertex is the number of edges that meet there. A
+    regular triangle mesh (the triangular lattice) has valence 6 everywhere,
+    a regular quad mesh (the square lattice) valence 4; by Euler's formula a
+    closed mesh of genus ``g`` cannot be regular everywhere unless ``g = 1``,
+    so irregular vertices measure how far a remesher had to deviate.
+    Boundary vertices are never counted as irregular. Calls libigl's
+    ``is_irregular_vertex``, which takes only ``F`` (its docstring says
+    "valence > 6"; it flags every valence other than 6, or 4 for quads).
+
+    Parameters
+    ----------
+    F : (m, 3) or (m, 4) array_like of int
+        Triangles or quads (indices from 0).
+
+    Returns
+    -------
+    (n,) bool
+        ``n = F.max() + 1``; True at irregular interior vertices.
+    """
+    F = _validate.triangles_or_quads(F)
+    return np.asarray(igl.is_irregular_vertex(F), dtype=bool)

@@ -1,0 +1,119 @@
+import numpy as np
+
+from .. import _validate
+
+# the six edges of a tetrahedron (corner pairs)
+_EDGES = np.array([[0, 1], [0, 2], [0, 3], [1, 2], [1, 3], [2, 3]])
+
+
+def _edge_of(a, b):
+    return int(np.flatnonzero(((_EDGES[:, 0] == min(a, b)) & (_EDGES[:, 1] == max(a, b))))[0])
+
+
+def _case_table():
+    """For each of the 16 inside/outside patterns, the triangles as triples of tet-edge numbers."""
+    table = {}
+    for code in range(1, 15):
+        inside = [c for c in range(4) if code >> c & 1]
+        outside = [c for c in range(4) if not code >> c & 1]
+        if len(inside) in (1, 3):  # one corner cut off: one triangle
+            lone, others = (inside[0], outside) if len(inside) == 1 else (outside[0], inside)
+            table[code] = [[_edge_of(lone, o) for o in others]]
+        else:  # two and two: a quadrilateral a-c, a-d, b-d, b-c split into two triangles
+            (a, b), (c, d) = inside, outside
+            q = [_edge_of(a, c), _edge_of(a, d), _edge_of(b, d), _edge_of(b, c)]
+            table[code] = [[q[0], q[1], q[2]], [q[0], q[2], q[3]]]
+    return table
+
+
+_TABLE = _case_table()
+
+
+def marching_tets(TV, TT, S, isovalue=0.0):
+    r"""Extract the surface ``S = isovalue`` from a function on a tetrahedral mesh.
+
+    ``S`` is interpolated linearly in each tetrahedron, so there the level
+    set is a plane piece: a triangle when one corner is on the other side
+    from the three others, a quadrilateral (cut into two triangles) when two
+    are on each side (Doi and Koide 1991, "An efficient method of
+    triangulating equi-valued surfaces by using tetrahedral cells"). Its
+    corners are where the level crosses the tetrahedron's edges,
+
+    .. math:: p = a + t\,(b - a), \qquad t = \frac{c - S_a}{S_b - S_a} ,
+
+    computed once per mesh edge and shared by the tetrahedra around it, so
+    the output is one connected (welded) mesh: closed wherever the level set
+    does not reach the mesh's boundary. A corner with ``S >= isovalue`` counts
+    as outside; where ``S`` equals the isovalue exactly at a vertex, points
+    coincide without being merged (shift the isovalue slightly). Every
+    triangle is oriented so that its normal points towards increasing ``S`` (along the gradient of the linear interpolant in its
+    tetrahedron); for ``S`` negative inside a closed level set, normals point
+    out and the enclosed volume is positive.
+
+    Written in numpy: libigl 2.6's Python bindings have no ``marching_tets``.
+
+    Parameters
+    ----------
+    TV : (n, 3) array_like of float
+        Tetrahedral mesh vertices.
+    TT : (t, 4) array_like of int
+        Tetrahedra (any orientation).
+    S : (n,) array_like of float
+        The function at the vertices.
+    isovalue : float
+
+    Returns
+    -------
+    V : (k, 3) float64
+        Surface vertices, on edges of the tet mesh.
+    F : (m, 3) int64
+        Triangles; empty (0, 3) if the level is not crossed.
+    """
+    TV, TT = _validate.tet_mesh(TV, TT)
+    S = _validate.vertex_field(S, TV.shape[0], "S")
+    if np.ndim(isovalue) != 0:
+        raise ValueError(f"isovalue must be one number, got {np.asarray(isovalue).tolist()}")
+    isovalue = float(_validate.finite_values(isovalue, "isovalue")[0])
+
+    inside = S[TT] < isovalue  # (t, 4)
+    code = inside @ (1 << np.arange(4))
+    cut = (code != 0) & (code != 15)
+    tets, code = TT[cut], code[cut]
+    empty = (np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64))
+    if len(tets) == 0:
+        return empty
+
+    # the crossed edges of the cut tets, numbered once per mesh edge
+    ends = tets[:, _EDGES]  # (t, 6, 2)
+    key = np.sort(ends, axis=2).reshape(-1, 2)
+    unique, local = np.unique(key, axis=0, return_inverse=True)
+    local = local.reshape(-1, 6)
+    a, b = unique[:, 0], unique[:, 1]
+    crossed = (S[a] < isovalue) != (S[b] < isovalue)
+    number = np.full(len(unique), -1)
+    number[crossed] = np.arange(crossed.sum())
+    a, b = a[crossed], b[crossed]
+    t = (isovalue - S[a]) / (S[b] - S[a])
+    V = TV[a] + t[:, None] * (TV[b] - TV[a])
+
+    faces, owner = [], []
+    for c, triangles in _TABLE.items():
+        rows = np.flatnonzero(code == c)
+        for tri in triangles:
+            faces.append(number[local[rows][:, tri]])
+            owner.append(rows)
+    F = np.concatenate(faces)
+    owner = np.concatenate(owner)
+
+    # the gradient g of the linear interpolant in each owning tet solves D g = dS
+    # (rows of D: edges from corner 0); det(D) g = adjugate(D) dS needs no inverse
+    T = tets[owner]
+    d1, d2, d3 = (TV[T[:, k]] - TV[T[:, 0]] for k in (1, 2, 3))
+    dS = S[T[:, 1:]] - S[T[:, [0]]]
+    det = np.einsum("ij,ij->i", d1, np.cross(d2, d3))
+    g = (dS[:, [0]] * np.cross(d2, d3) + dS[:, [1]] * np.cross(d3, d1) + dS[:, [2]] * np.cross(d1, d2)) \
+        * np.sign(det)[:, None]
+    normal = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    flip = np.einsum("ij,ij->i", normal, g) < 0
+    F[flip] = F[flip][:, ::-1]
+    return V, np.ascontiguousarray(F, dtype=np.int64)

@@ -1,0 +1,74 @@
+import igl
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from .. import _validate
+
+ENERGIES = ("laplacian", "hessian", "curved_hessian")
+
+
+def _energy_matrix(V, F, energy, M):
+    if energy == "laplacian":
+        L = igl.cotmatrix(V, F)
+        return (L.T @ sp.diags(1.0 / M.diagonal()) @ L).tocsc()
+    if energy == "hessian":
+        return igl.hessian_energy(V, F)
+    return igl.curved_hessian_energy(V, F)
+
+
+def smooth_function(V, F, f, alpha, energy="laplacian"):
+    r"""Denoise a function on a mesh: the minimiser of a smoothness energy plus a data term.
+
+    .. math::
+
+        u = \arg\min_u\; \alpha\, E(u) + (1 - \alpha) \int_S (u - f)^2\, dA
+        \quad\Longleftrightarrow\quad
+        \big(\alpha Q + (1 - \alpha) M\big)\, u = (1 - \alpha)\, M f
+
+    with ``M`` the barycentric mass matrix and ``E(u) = u^T Q u``:
+
+    - ``"laplacian"``: the squared Laplacian energy ``Q = L^T M^{-1} L``
+      (``L`` the cotangent Laplacian). Its natural boundary conditions force
+      the result to be flat at the boundary, so isolines meet it at right
+      angles.
+    - ``"hessian"``: the squared Hessian energy of Stein, Grinspun, Wardetzky
+      and Jacobson (2018), "Natural boundary conditions for smoothing in
+      geometry processing" (libigl's ``hessian_energy``, mixed finite
+      elements). Its kernel holds every linear function, so the boundary does
+      not bias the result; on a flat mesh a linear ``f`` is returned unchanged.
+    - ``"curved_hessian"``: its version for curved surfaces (Stein, Jacobson,
+      Wardetzky and Grinspun 2020, libigl's ``curved_hessian_energy``).
+
+    The right-hand side carries the factor ``(1 - alpha)`` of the data term.
+    (libigl's tutorial multiplies it by ``alpha`` instead, which shrinks the
+    result by ``alpha / (1 - alpha)``, about 1000 times for its values.)
+    So ``u`` stays on the scale of ``f``: a constant ``f`` comes back
+    unchanged, and ``u`` and ``f`` have the same integral for the Laplacian
+    and Hessian energies (constants are in their kernels).
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+    f : (n,) array_like of float
+        The noisy function, one value per vertex.
+    alpha : float in (0, 1)
+        Weight of the smoothness energy: larger is smoother.
+    energy : {"laplacian", "hessian", "curved_hessian"}
+
+    Returns
+    -------
+    u : (n,) float64
+    """
+    V, F = _validate.surface(V, F)
+    _validate.positive_areas(V, F, "smooth_function")
+    f = _validate.vertex_field(f, V.shape[0], "f")
+    alpha = _validate.open_unit_interval(alpha, "alpha")
+    energy = _validate.choice(energy, "energy", ENERGIES)
+    M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_BARYCENTRIC)
+    if (M.diagonal() <= 0).any():
+        raise ValueError("V, F: some vertex is in no triangle; smooth_function needs every vertex in a face")
+    Q = _energy_matrix(V, F, energy, M)
+    A = (alpha * Q + (1.0 - alpha) * M).tocsc()
+    return spla.spsolve(A, (1.0 - alpha) * (M @ f))

@@ -1,0 +1,55 @@
+import itertools
+
+import numpy as np
+
+from .. import _validate
+
+
+def tet_grid(n, lower=(-1.0, -1.0, -1.0), upper=(1.0, 1.0, 1.0)):
+    r"""A tetrahedral mesh of a box: ``n`` cubes per side, each split into six tetrahedra.
+
+    The box ``[lower, upper]`` is divided into ``n^3`` equal cells (boxes) and
+    every cell into the six tetrahedra around its main diagonal (Kuhn's, or
+    Freudenthal's, triangulation): for each order ``(i, j, k)`` of the three
+    axes, the tetrahedron walks from the cell's lowest corner one step along
+    axis ``i``, then ``j``, then ``k``, ending at the highest corner. All
+    cells are split the same way, so neighbouring cells agree on their
+    shared square's diagonal and the mesh is conforming. Every tetrahedron
+    is ordered to have positive volume, ``det[v1 - v0, v2 - v0, v3 - v0] > 0``.
+
+    Parameters
+    ----------
+    n : int, >= 1
+        Cells per side.
+    lower, upper : (3,) array_like of float
+        Opposite corners of the box, ``lower < upper`` on every axis.
+
+    Returns
+    -------
+    TV : ((n + 1)**3, 3) float64
+        Grid points, ``x`` varying fastest.
+    TT : (6 n**3, 4) int64
+        Tetrahedra, positively oriented.
+    """
+    n = _validate.integer(n, "n", 1)
+    lo = _validate.vertices(np.reshape(np.asarray(lower, dtype=float), (1, 3)), "lower")[0]
+    hi = _validate.vertices(np.reshape(np.asarray(upper, dtype=float), (1, 3)), "upper")[0]
+    if not (lo < hi).all():
+        raise ValueError(f"lower must be below upper on every axis, got lower={lo.tolist()}, upper={hi.tolist()}")
+    t = np.linspace(0.0, 1.0, n + 1)
+    z, y, x = np.meshgrid(t, t, t, indexing="ij")
+    TV = lo + (hi - lo) * np.column_stack([x.ravel(), y.ravel(), z.ravel()])
+
+    stride = np.array([1, n + 1, (n + 1) ** 2])  # index step along x, y, z
+    c = np.arange(n)
+    cz, cy, cx = np.meshgrid(c, c, c, indexing="ij")
+    base = (np.column_stack([cx.ravel(), cy.ravel(), cz.ravel()]) @ stride)  # lowest corner of each cell
+    tets = []
+    for order in itertools.permutations(range(3)):
+        steps = np.cumsum([0] + [stride[a] for a in order])  # offsets of the four corners
+        tet = base[:, None] + steps[None, :]
+        if np.linalg.det(np.eye(3)[list(order)]) < 0:  # odd permutation: negative volume
+            tet = tet[:, [0, 2, 1, 3]]
+        tets.append(tet)
+    TT = np.stack(tets, axis=1).reshape(-1, 4).astype(np.int64)
+    return TV, TT
