@@ -384,3 +384,18 @@ def test_marching_tets_and_tet_grid_validate():
         op.tet_grid(0)
     with pytest.raises(ValueError, match="lower"):
         op.tet_grid(2, lower=(0, 0, 0), upper=(1, 0, 1))
+
+
+def test_marching_tets_stays_closed_when_the_level_passes_through_grid_vertices():
+    """On a 40-grid of [-1, 1]^3, the torus R = 0.6, r = 0.25 passes exactly through (0.85, 0, 0) etc."""
+    TV, TT = op.tet_grid(40)
+    x, y, z = TV.T
+    S = (np.sqrt(x * x + y * y) - 0.6) ** 2 + z * z - 0.25 ** 2
+    assert (S == 0).sum() > 0
+    V, F = op.marching_tets(TV, TT, S, 0.0)
+    assert_closed_and_oriented(F)
+    # each grid vertex on the level set is one surface vertex (not one per edge reaching it)
+    for p in TV[S == 0]:
+        assert (V == p).all(axis=1).sum() == 1
+    chi = len(V) - len(np.unique(np.sort(edges_of(F), axis=1), axis=0)) + len(F)
+    assert chi == 0

@@ -44,10 +44,12 @@ def marching_tets(TV, TT, S, isovalue=0.0):
     computed once per mesh edge and shared by the tetrahedra around it, so
     the output is one connected (welded) mesh: closed wherever the level set
     does not reach the mesh's boundary. A corner with ``S >= isovalue`` counts
-    as outside; where ``S`` equals the isovalue exactly at a vertex, points
-    coincide without being merged (shift the isovalue slightly). Every
-    triangle is oriented so that its normal points towards increasing ``S`` (along the gradient of the linear interpolant in its
-    tetrahedron); for ``S`` negative inside a closed level set, normals point
+    as outside; where ``S`` equals the isovalue exactly at a vertex, the
+    crossings of all edges reaching it are that one vertex, and the triangles
+    that collapse there are dropped, so the surface stays closed (a crossing
+    that only rounds onto a corner stays a point of its own). Every
+    triangle is oriented so that its normal points from the corners with
+    ``S < isovalue`` to the others (towards increasing ``S``); for ``S`` negative inside a closed level set, normals point
     out and the enclosed volume is positive.
 
     Written in numpy: libigl 2.6's Python bindings have no ``marching_tets``.
@@ -90,30 +92,42 @@ def marching_tets(TV, TT, S, isovalue=0.0):
     local = local.reshape(-1, 6)
     a, b = unique[:, 0], unique[:, 1]
     crossed = (S[a] < isovalue) != (S[b] < isovalue)
-    number = np.full(len(unique), -1)
-    number[crossed] = np.arange(crossed.sum())
     a, b = a[crossed], b[crossed]
     t = (isovalue - S[a]) / (S[b] - S[a])
-    V = TV[a] + t[:, None] * (TV[b] - TV[a])
+    # where the outside corner has S == isovalue exactly, the crossing is that corner itself
+    # (t = 0 or 1): all the edges that reach it share one point, numbered by the vertex
+    point = np.where(S[a] == isovalue, a, np.where(S[b] == isovalue, b, len(TV) + np.arange(len(a))))
+    point_of_edge = np.unique(point, return_inverse=True)[1].reshape(-1)
+    first = np.unique(point_of_edge, return_index=True)[1]
+    V = TV[a[first]] + t[first, None] * (TV[b[first]] - TV[a[first]])
+    at_vertex = point[first] < len(TV)
+    V[at_vertex] = TV[point[first][at_vertex]]  # exactly the corner, not a + 1 * (b - a)
+    number = np.full(len(unique), -1)
+    number[crossed] = point_of_edge
 
-    faces, owner = [], []
+    faces, corner_edges, owner = [], [], []
     for c, triangles in _TABLE.items():
         rows = np.flatnonzero(code == c)
         for tri in triangles:
             faces.append(number[local[rows][:, tri]])
+            corner_edges.append(np.broadcast_to(tri, (len(rows), 3)))
             owner.append(rows)
     F = np.concatenate(faces)
+    corner_edges = np.concatenate(corner_edges)
     owner = np.concatenate(owner)
 
-    # the gradient g of the linear interpolant in each owning tet solves D g = dS
-    # (rows of D: edges from corner 0); det(D) g = adjugate(D) dS needs no inverse
+    # orientation from the triangle through the midpoints of the same tet edges: it has the
+    # same sense as the real one (both separate the inside corners from the outside ones) and
+    # never degenerates, even where crossings coincide at a corner with S == isovalue
     T = tets[owner]
-    d1, d2, d3 = (TV[T[:, k]] - TV[T[:, 0]] for k in (1, 2, 3))
-    dS = S[T[:, 1:]] - S[T[:, [0]]]
-    det = np.einsum("ij,ij->i", d1, np.cross(d2, d3))
-    g = (dS[:, [0]] * np.cross(d2, d3) + dS[:, [1]] * np.cross(d3, d1) + dS[:, [2]] * np.cross(d1, d2)) \
-        * np.sign(det)[:, None]
-    normal = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    flip = np.einsum("ij,ij->i", normal, g) < 0
+    ends = TV[T[np.arange(len(T))[:, None, None], _EDGES[corner_edges]]]  # (f, 3, 2, 3)
+    mid = ends.mean(axis=2)
+    normal = np.cross(mid[:, 1] - mid[:, 0], mid[:, 2] - mid[:, 0])
+    side = inside[cut][owner]  # from the inside corners' centroid to the outside ones'
+    w = np.where(side, -1.0 / side.sum(axis=1, keepdims=True), 1.0 / (~side).sum(axis=1, keepdims=True))
+    towards_outside = np.einsum("ij,ijk->ik", w, TV[T])
+    flip = np.einsum("ij,ij->i", normal, towards_outside) < 0
     F[flip] = F[flip][:, ::-1]
+    keep = (F[:, 0] != F[:, 1]) & (F[:, 1] != F[:, 2]) & (F[:, 2] != F[:, 0])  # collapsed at a corner
+    F = F[keep]
     return V, np.ascontiguousarray(F, dtype=np.int64)
