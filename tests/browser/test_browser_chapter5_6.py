@@ -1,0 +1,196 @@
+"""Chapters 5 and 6 (notebooks/chapter5.ipynb, chapter6.ipynb) in JupyterLab and Notebook 7.
+
+Each notebook runs ONCE per front end (module-scoped fixtures), from a copy
+without stored outputs, as in test_browser_chapter1.py; cells are found by
+their source text. Checked on pixels:
+
+* chapter 5: the ambient-occlusion pair shows the same statue twice, and the
+  occluded copy is darker (its mean brightness is lower, and more of its
+  pixels are dark) than the base-colour copy; the grey occlusion view is drawn;
+* chapter 6: the statistics' histograms are images in the output; the
+  subdivision grid is 2 x 3 with the levels drawn differently (more faces,
+  more wireframe: level 2 differs from level 0 in both rows); the smoothing
+  grid draws black isolines over the pseudocolour in its two smoothed cells
+  (not in the noisy one, which has none); the marching-tets torus is drawn.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+import browser_pixels as px
+from browser_harness import REPO_ROOT
+
+NOTEBOOKS = {5: REPO_ROOT / "notebooks" / "chapter5.ipynb", 6: REPO_ROOT / "notebooks" / "chapter6.ipynb"}
+CELLS = {
+    5: {"occlusion": ((r"ambient_occlusion\(", r"\bsubplot\("), 2),
+        "grey": ((r"colormap.*gray",), 1)},
+    6: {"histograms": ((r"\.hist\(",), 0),
+        "subdivision": ((r"loop_subdivision\(", r"\bsubplot\("), 6),
+        "isolines": ((r"\bisolines\(", r"add_edges\("), 3),
+        "torus": ((r"marching_tets\(", r"\bplot\("), 1)},
+}
+TIMEOUT, FRAME_TIMEOUT = 300, 60
+
+
+def _without_outputs(path, tmp_dir):
+    import nbformat
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nb.metadata.pop("widgets", None)
+    out = tmp_dir / path.name
+    nbformat.write(nb, out)
+    return out
+
+
+def _find(run, chapter):
+    found, problems = {}, []
+    for name, (patterns, n_views) in CELLS[chapter].items():
+        hits = [c["index"] for c in run.cells if c["type"] == "code"
+                and all(re.search(p, c["source"]) for p in patterns)]
+        if len(hits) != 1:
+            problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
+        else:
+            found[name] = hits[0]
+    assert not problems, f"chapter {chapter} cells not found:\n  " + "\n  ".join(problems)
+    return found
+
+
+def _run(notebook_runner, chapter, frontend, tmp_dir):
+    path = NOTEBOOKS[chapter]
+    if not path.exists():
+        pytest.skip(f"{path.name} does not exist")
+    run = notebook_runner.run(_without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
+                              label=f"chapter{chapter}-{frontend}", timeout=TIMEOUT,
+                              frame_timeout=FRAME_TIMEOUT)
+    run.cell_of = _find(run, chapter)
+    return run
+
+
+def _fixture(chapter, frontend):
+    @pytest.fixture(scope="module")
+    def fixture(notebook_runner, tmp_path_factory):
+        run = _run(notebook_runner, chapter, frontend, tmp_path_factory.mktemp(f"ch{chapter}-{frontend}"))
+        yield run
+        notebook_runner.close(run)
+    return fixture
+
+
+lab5, lab6 = _fixture(5, "lab"), _fixture(6, "lab")
+nb7_5, nb7_6 = _fixture(5, "notebook"), _fixture(6, "notebook")
+
+
+def views(run, chapter, name):
+    vs = run.views_in_cell(run.cell_of[name])
+    want = CELLS[chapter][name][1]
+    assert len(vs) == want, f"{name} (cell {run.cell_of[name]}) shows {len(vs)} views, expected {want}"
+    return vs
+
+
+def foreground_brightness(img):
+    a = px.to_array(img).astype(float)
+    mask = px.foreground_mask(img)
+    lum = a[..., :3].mean(axis=2)
+    return float(lum[mask].mean()), float((lum[mask] < 80).mean()), int(mask.sum())
+
+
+def black_line_pixels(img) -> int:
+    """Near-black, unsaturated pixels (black lines; shaded viridis stays purple)."""
+    a = px.to_array(img).astype(int)
+    return int(((a.max(axis=2) < 60) & (a.max(axis=2) - a.min(axis=2) < 25)).sum())
+
+
+def check_occlusion(run, tag):
+    base, dark = views(run, 5, "occlusion")
+    b_img, d_img = base.screenshot(f"{tag}-ao-base"), dark.screenshot(f"{tag}-ao-darkened")
+    b_lum, b_dark, b_n = foreground_brightness(b_img)
+    d_lum, d_dark, d_n = foreground_brightness(d_img)
+    print(f"[browser] {tag} occlusion: base mean brightness {b_lum:.1f} ({b_dark:.1%} dark, {b_n} px), "
+          f"darkened {d_lum:.1f} ({d_dark:.1%} dark, {d_n} px)")
+    assert 0.8 < d_n / b_n < 1.25, "the two views should show the same statue (linked cameras)"
+    assert d_lum < 0.9 * b_lum, f"ambient occlusion darkening not visible: {d_lum:.1f} vs {b_lum:.1f}"
+    assert d_dark > b_dark + 0.05, f"too few dark pixels in the occluded view: {d_dark:.1%} vs {b_dark:.1%}"
+    (grey,) = views(run, 5, "grey")
+    px.assert_not_blank(grey.screenshot(f"{tag}-ao-grey"), what="grey occlusion view")
+
+
+def check_histograms(run, tag):
+    out = run.cell(run.cell_of["histograms"])
+    imgs = out.locator(".jp-OutputArea img, .jp-RenderedImage img")
+    assert imgs.count() >= 1, "the histogram figure is not an image in the output"
+    size = imgs.first.evaluate("el => [el.naturalWidth, el.naturalHeight]")
+    print(f"[browser] {tag} histogram image {size}")
+    assert size[0] > 300 and size[1] > 100, f"histogram image too small: {size}"
+
+
+def check_subdivision(run, tag):
+    cells = views(run, 6, "subdivision")
+    px.assert_grid(run.boxes(cells), rows=2, cols=3, what="subdivision grid")
+    shots = [v.screenshot(f"{tag}-subdiv{i}") for i, v in enumerate(cells)]
+    for i, img in enumerate(shots):
+        px.assert_not_blank(img, what=f"subdivision cell {i}")
+    for row in (0, 1):
+        first, last = shots[3 * row], shots[3 * row + 2]
+        frac = px.changed_fraction(first, last)
+        print(f"[browser] {tag} subdivision row {row}: level 0 vs 2 differ on {frac:.1%} of pixels")
+        assert frac > 0.01, f"subdivision row {row}: levels 0 and 2 look the same"
+
+
+def check_isolines(run, tag):
+    noisy, lap, hess = views(run, 6, "isolines")
+    counts = [black_line_pixels(v.screenshot(f"{tag}-iso{i}")) for i, v in enumerate((noisy, lap, hess))]
+    print(f"[browser] {tag} isolines: black pixels noisy {counts[0]}, laplacian {counts[1]}, hessian {counts[2]}")
+    for name, n in zip(("laplacian", "hessian"), counts[1:]):
+        assert n >= 100 and n > 3 * max(counts[0], 10), f"{name}: isolines not visible ({n} vs {counts[0]})"
+    px.assert_coloured_view(lap.screenshot(f"{tag}-iso-lap"), min_hues=3, what="isolines over pseudocolour")
+
+
+# --------------------------------------------------------------------------- JupyterLab
+
+
+def test_lab_chapter5_runs_clean_and_occlusion_darkens(lab5):
+    lab5.assert_clean()
+    check_occlusion(lab5, "lab")
+
+
+def test_lab_chapter6_runs_clean(lab6):
+    lab6.assert_clean()
+    for name in CELLS[6]:
+        views(lab6, 6, name)
+
+
+def test_lab_chapter6_histograms_are_images(lab6):
+    check_histograms(lab6, "lab")
+
+
+def test_lab_chapter6_subdivision_grid_shows_the_levels(lab6):
+    check_subdivision(lab6, "lab")
+
+
+def test_lab_chapter6_isolines_over_the_colours(lab6):
+    check_isolines(lab6, "lab")
+
+
+def test_lab_chapter6_torus_drawn(lab6):
+    (v,) = views(lab6, 6, "torus")
+    px.assert_coloured_view(v.screenshot("lab-torus"), min_hues=3, what="marching-tets torus")
+
+
+# --------------------------------------------------------------------------- Notebook 7
+
+
+def test_notebook7_chapter5(nb7_5):
+    check_occlusion(nb7_5, "nb7")
+    nb7_5.assert_clean()
+
+
+def test_notebook7_chapter6(nb7_6):
+    check_histograms(nb7_6, "nb7")
+    check_subdivision(nb7_6, "nb7")
+    check_isolines(nb7_6, "nb7")
+    nb7_6.assert_clean()
