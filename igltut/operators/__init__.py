@@ -13,6 +13,7 @@ Any size of mesh gives the same answers, scaled: each operator runs libigl on
 or inf where it should not, raises ``ValueError`` instead.
 """
 
+from .ambient_occlusion import ambient_occlusion
 from .arap import ARAP
 from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
@@ -29,9 +30,14 @@ from .gaussian_curvature import gaussian_curvature
 from .gradient import face_vectors, gradient
 from .harmonic import harmonic
 from .harmonic_parametrization import harmonic_parametrization
+from .internal_angles import internal_angles
+from .irregular_vertices import irregular_vertices
+from .isolines import Isolines, isolines
 from .laplacian_from_gradient import laplacian_from_gradient
 from .linear_blend_skinning import linear_blend_skinning
+from .loop_subdivision import loop_subdivision
 from .lscm import lscm
+from .marching_tets import marching_tets
 from .mass_matrix import mass_matrix
 from .mean_curvature import mean_curvature
 from .mean_curvature_flow import mean_curvature_flow
@@ -42,13 +48,18 @@ from .principal_curvature import PrincipalCurvature, principal_curvature
 from .quad_planarity import quad_planarity
 from .quadratic_program import quadratic_program
 from .rigid_skinning import rigid_skinning
+from .smooth_function import smooth_function
+from .tet_grid import tet_grid
+from .upsample import upsample
 from .uv_distortion import uv_distortion
 from .vertex_normals import vertex_normals
 
 __all__ = [
     "ARAP",
     "DirectDeltaMush",
+    "Isolines",
     "PrincipalCurvature",
+    "ambient_occlusion",
     "arap_parametrization",
     "average_edge_length",
     "boundary_facets",
@@ -64,9 +75,14 @@ __all__ = [
     "gradient",
     "harmonic",
     "harmonic_parametrization",
+    "internal_angles",
+    "irregular_vertices",
+    "isolines",
     "laplacian_from_gradient",
     "linear_blend_skinning",
+    "loop_subdivision",
     "lscm",
+    "marching_tets",
     "mass_matrix",
     "mean_curvature",
     "mean_curvature_flow",
@@ -77,6 +93,9 @@ __all__ = [
     "quad_planarity",
     "quadratic_program",
     "rigid_skinning",
+    "smooth_function",
+    "tet_grid",
+    "upsample",
     "uv_distortion",
     "vertex_normals",
 ]
