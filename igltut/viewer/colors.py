@@ -30,6 +30,8 @@ NAN_CODE = 255   # the byte that marks NaN / inf
 
 def rgb(color, name="color"):
     """A matplotlib colour spec (name, hex, RGB triple) as a float (3,) array in [0, 1]."""
+    if not isinstance(color, str) and np.iscomplexobj(color):
+        raise ValueError(f"{name} is not a colour: {color!r} (complex numbers; an RGB triple is real)")
     try:
         return np.array(mcolors.to_rgb(color), dtype=np.float64)
     except (ValueError, TypeError):
@@ -227,6 +229,8 @@ def resolve(c, counts, *, default, colormap_name="viridis", normalize=(None, Non
                               and _looks_like_one_color(c, counts)):
         return ColorSpec("uniform", color=rgb(c, name), colormap=colormap_name, nan_color=nan_rgb)
     a = np.asarray(c)
+    if np.iscomplexobj(a):
+        raise ValueError(f"{name} holds complex numbers; colours are real: pass c.real, c.imag or abs(c)")
     if a.dtype == object or not (np.issubdtype(a.dtype, np.number) or a.dtype == np.bool_):
         raise ValueError(f"{name} must be a colour, scalars or RGB rows, got dtype {a.dtype}")
     if a.ndim == 2 and a.shape[1] == 1:

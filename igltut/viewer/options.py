@@ -1,152 +1,310 @@
-"""The declared set of style options, their defaults and their checks.
+"""The declared set of style options: one entry per option, everything else derived.
 
-Every option the viewer understands is listed here once, with its default,
-the objects it applies to and a one-line meaning. An unknown option raises a
-``ValueError`` naming the closest known ones (meshplot silently drops them),
-and defaults are copied per call, so nothing leaks from one call to the next.
+Every option is ONE line of the :class:`Options` ``TypedDict`` below::
+
+    wireframe: Annotated[bool, Option("bool", False, MESH, "draw the mesh edges on top")]
+
+The annotation gives the Python type (editors complete ``shading={...}`` and
+``**options`` keys through it), and the :class:`Option` gives the kind of
+check, the default, the scopes (the objects it applies to) and a one-line
+meaning. :data:`OPTIONS` (name -> Option), the checks at call time,
+:func:`describe` and the defaults all come from that table, so adding an
+option is one line here plus the drawing code of each backend
+(``igltut/viewer/widget.py`` and ``igltut/viewer/html.py`` +
+``static/igltut-view.js``), which read ``obj.style[name]`` or
+``scene.options[name]``.
+
+Checks (run when the option is passed, not when the view is drawn; every
+error is an :class:`OptionError`, a ``ValueError`` and a ``TypeError``,
+naming the option and the bad value):
+
+- ``bool``: ``True`` or ``False`` only (``"no"`` and ``0`` are errors).
+- ``pixels``: a whole number of pixels in ``low..high``.
+- ``number``: a finite real number in ``low..high``.
+- ``size``: a finite real number > 0 (``None`` too where ``none_ok``).
+- ``color``: anything matplotlib reads as a colour (name, ``'#rrggbb'``,
+  RGB triple), parsed at once.
+- ``choice``: one of ``choices``; ``aliases`` maps other spellings (such as
+  meshplot's three.js names ``"DoubleSide"``) to them.
+- ``colormap``: a matplotlib colormap name. ``text``: a string or ``None``.
+  ``range``: ``[vmin, vmax]``, either end ``None``.
+
+An unknown option raises naming the closest known ones (meshplot silently
+drops them). An option whose value the browser cannot honour (``drawn_max``:
+WebGL draws lines 1 pixel wide on most systems) or that has no effect
+(``no_effect``) is accepted with a ``UserWarning`` that says what to use
+instead.
 """
 
 import difflib
-from dataclasses import dataclass
-from typing import Any
+import math
+import numbers
+import warnings
+from dataclasses import dataclass, field
+from typing import Annotated, Any, Optional, Sequence, Tuple, TypedDict, Union
 
 VIEW, MESH, LINES, POINTS = "view", "mesh", "lines", "points"
+ALL = (MESH, LINES, POINTS)
+
+#: a colour: a name ('red'), '#rrggbb', or an RGB triple of floats in 0..1
+Color = Union[str, Tuple[float, float, float]]
+
+
+class OptionError(ValueError, TypeError):
+    """A bad option name or value (both a ValueError and a TypeError)."""
 
 
 @dataclass(frozen=True)
 class Option:
+    """One option: its kind of check, default, scopes and meaning (see the module docstring)."""
+
+    kind: str
     default: Any
-    scopes: tuple
+    scopes: Union[str, tuple]
     doc: str
+    low: float = None
+    high: float = None
+    unit: str = ""
+    choices: tuple = ()
+    aliases: dict = field(default_factory=dict)
+    none_ok: bool = False
+    drawn_max: float = None   # the largest value browsers draw; above it: a warning
+    no_effect: str = None     # accepted for meshplot's code, draws nothing: this warning says why
+
+    def __post_init__(self):
+        if isinstance(self.scopes, str):
+            object.__setattr__(self, "scopes", (self.scopes,))
 
 
-OPTIONS = {
+_THIN = ("WebGL draws lines 1 pixel wide in most browsers (ANGLE on Windows, macOS and "
+         "SwiftShader ignore wider ones), so the view shows 1-pixel lines")
+
+
+class Options(TypedDict, total=False):
+    """Every style option, as ``shading={...}`` or keyword arguments (the one table)."""
+
     # the view (one renderer)
-    "width": Option(600, (VIEW,), "canvas width in pixels"),
-    "height": Option(600, (VIEW,), "canvas height in pixels"),
-    "background": Option("#ffffff", (VIEW,), "background colour"),
-    "colorbar": Option(True, (VIEW,), "show a colorbar beside scalar-coloured views"),
-    "title": Option(None, (VIEW,), "text shown above the view"),
-    "fov": Option(30.0, (VIEW,), "camera's vertical field of view in degrees"),
+    width: Annotated[int, Option("pixels", 600, VIEW, "canvas width in pixels", 16, 8192, "pixels")]
+    height: Annotated[int, Option("pixels", 600, VIEW, "canvas height in pixels", 16, 8192, "pixels")]
+    background: Annotated[Color, Option("color", "#ffffff", VIEW, "background colour")]
+    colorbar: Annotated[bool, Option("bool", True, VIEW, "show a colorbar beside scalar-coloured views")]
+    title: Annotated[Optional[str], Option("text", None, VIEW, "text shown above the view")]
+    fov: Annotated[float, Option("number", 30.0, VIEW, "camera's vertical field of view in degrees",
+                                 1, 170, "degrees")]
+    scale: Annotated[float, Option(
+        "size", 1.5, VIEW, "camera distance of the initial framing, in meshplot's unit (1.5 is the "
+        "default framing, 3 twice as far)")]
+    antialias: Annotated[bool, Option("bool", True, VIEW, "smooth edges (WebGL multisampling)")]
     # meshes
-    "color": Option("#f2c84b", (MESH,), "colour of a mesh drawn without c="),
-    "flat": Option(True, (MESH,), "flat shading (one normal per face) instead of smooth"),
-    "wireframe": Option(False, (MESH,), "draw the mesh edges on top"),
-    "wire_color": Option("black", (MESH,), "colour of the wireframe"),
-    "side": Option("double", (MESH,), "faces drawn: 'front', 'back' or 'double'"),
-    "roughness": Option(0.8, (MESH,), "material roughness, 0..1 (high: no glare over pseudocolour)"),
-    "metalness": Option(0.0, (MESH,), "material metalness, 0..1"),
-    "color_location": Option(
-        "auto", (MESH,),
-        "'vertex' or 'face' for scalar/RGB colours; 'auto' decides by length, "
-        "preferring 'vertex' when #vertices == #faces"),
+    color: Annotated[Color, Option("color", "#f2c84b", MESH, "colour of a mesh drawn without c=")]
+    flat: Annotated[bool, Option("bool", True, MESH, "flat shading (one normal per face) instead of smooth")]
+    wireframe: Annotated[bool, Option("bool", False, MESH, "draw the mesh edges on top")]
+    wire_color: Annotated[Color, Option("color", "black", MESH, "colour of the wireframe and of the bbox")]
+    wire_width: Annotated[float, Option("size", 1.0, MESH, "wireframe width in pixels (1 on most systems)",
+                                        drawn_max=1.0)]
+    bbox: Annotated[bool, Option("bool", False, MESH, "draw the mesh's bounding box (in wire_color)")]
+    side: Annotated[str, Option(
+        "choice", "double", MESH, "faces drawn: 'front', 'back' or 'double'",
+        choices=("front", "back", "double"),
+        aliases={"FrontSide": "front", "BackSide": "back", "DoubleSide": "double"})]
+    roughness: Annotated[float, Option("number", 0.8, MESH,
+                                       "material roughness, 0..1 (high: no glare over pseudocolour)", 0, 1)]
+    metalness: Annotated[float, Option("number", 0.0, MESH, "material metalness, 0..1", 0, 1)]
+    reflectivity: Annotated[float, Option(
+        "number", 1.0, MESH, "meshplot's key, no effect (use roughness and metalness)", 0, 1,
+        no_effect="three.js's standard material has no reflectivity (meshplot's had no effect either); "
+                  "use roughness and metalness")]
+    color_location: Annotated[str, Option(
+        "choice", "auto", MESH, "'vertex' or 'face' for scalar/RGB colours; 'auto' decides by length, "
+        "preferring 'vertex' when #vertices == #faces", choices=("auto", "vertex", "face"))]
     # lines and edges
-    "line_color": Option("red", (LINES,), "colour of lines without c="),
-    "line_width": Option(1.0, (LINES,), "line width in pixels (WebGL draws 1 on most systems)"),
+    line_color: Annotated[Color, Option("color", "red", LINES, "colour of lines without c=")]
+    line_width: Annotated[float, Option("size", 1.0, LINES, "line width in pixels (1 on most systems)",
+                                        drawn_max=1.0)]
     # points
-    "point_color": Option("red", (POINTS,), "colour of points without c="),
-    "point_size": Option(None, (POINTS,), "point size in scene units; None: 1% of the scene's size"),
+    point_color: Annotated[Color, Option("color", "red", POINTS, "colour of points without c=")]
+    point_size: Annotated[Optional[float], Option(
+        "size", None, POINTS, "point size in scene units; None: 1% of the scene's size", none_ok=True)]
+    point_shape: Annotated[str, Option("choice", "square", POINTS, "'square' or 'circle'",
+                                       choices=("square", "circle"))]
     # colours, for every kind of object
-    "colormap": Option("viridis", (MESH, LINES, POINTS), "matplotlib colormap name for scalar colours"),
-    "normalize": Option((None, None), (MESH, LINES, POINTS),
-                        "[vmin, vmax] of the colour range; None at either end: the data's min or max"),
-    "nan_color": Option("#ff00ff", (MESH, LINES, POINTS),
-                        "colour of NaN and inf scalars (left out of the range)"),
-    "opacity": Option(1.0, (MESH, LINES, POINTS), "opacity, 0 (invisible) .. 1 (opaque)"),
-}
+    colormap: Annotated[str, Option("colormap", "viridis", ALL, "matplotlib colormap name for scalar colours")]
+    normalize: Annotated[Optional[Sequence[Optional[float]]], Option(
+        "range", (None, None), ALL,
+        "[vmin, vmax] of the colour range; None at either end: the data's min or max")]
+    nan_color: Annotated[Color, Option("color", "#ff00ff", ALL,
+                                       "colour of NaN and inf scalars (left out of the range)")]
+    opacity: Annotated[float, Option("number", 1.0, ALL, "opacity, 0 (invisible) .. 1 (opaque)", 0, 1)]
 
-SIDES = ("front", "back", "double")
-COLOR_LOCATIONS = ("auto", "vertex", "face")
+
+def _table():
+    from typing import get_type_hints
+    hints = get_type_hints(Options, include_extras=True)
+    return {name: next(m for m in hint.__metadata__ if isinstance(m, Option)) for name, hint in hints.items()}
+
+
+#: name -> Option, in declaration order (derived from :class:`Options`)
+OPTIONS = _table()
+
+SIDES = OPTIONS["side"].choices
+COLOR_LOCATIONS = OPTIONS["color_location"].choices
+
+
+# -------------------------------------------------------------------- checks
+def _real(value):
+    return isinstance(value, numbers.Real) and not isinstance(value, bool) and type(value).__name__ != "bool_"
+
+
+def _fmt(x):
+    return f"{x:g}"
+
+
+def _check_bool(name, v, o):
+    if isinstance(v, bool) or type(v).__name__ == "bool_":
+        return bool(v)
+    raise OptionError(f"option {name!r} must be True or False, got {v!r}")
+
+
+def _check_pixels(name, v, o):
+    if not _real(v) or not math.isfinite(v) or not o.low <= v <= o.high or v != int(v):
+        raise OptionError(f"option {name!r} must be a number of pixels in {_fmt(o.low)}..{_fmt(o.high)}, "
+                          f"got {v!r}")
+    return int(v)
+
+
+def _check_number(name, v, o):
+    if not _real(v) or not math.isfinite(v) or not o.low <= v <= o.high:
+        unit = f" of {o.unit}" if o.unit else ""
+        raise OptionError(f"option {name!r} must be a number{unit} in {_fmt(o.low)}..{_fmt(o.high)}, "
+                          f"got {v!r}")
+    return float(v)
+
+
+def _check_size(name, v, o):
+    if v is None and o.none_ok:
+        return None
+    if not _real(v) or not v > 0 or not math.isfinite(v):
+        what = "a positive number or None" if o.none_ok else "a positive number"
+        why = " (sizes must be finite)" if _real(v) and v > 0 else ""
+        raise OptionError(f"option {name!r} must be {what}, got {v!r}{why}")
+    return float(v)
+
+
+def _check_color(name, v, o):
+    from . import colors
+    if isinstance(v, (tuple, list)) and not all(_real(x) for x in v):
+        raise OptionError(f"option {name!r} is not a colour: {v!r} (an RGB triple holds real numbers in 0..1)")
+    try:
+        colors.rgb(v)
+    except ValueError:
+        raise OptionError(f"option {name!r} is not a colour: {v!r} "
+                          "(use a name, '#rrggbb' or an RGB triple)") from None
+    return v
+
+
+def _check_choice(name, v, o):
+    if isinstance(v, str) and v in o.aliases:
+        return o.aliases[v]
+    if isinstance(v, str) and v in o.choices:
+        return v
+    also = f" (or {', '.join(map(repr, o.aliases))})" if o.aliases else ""
+    raise OptionError(f"option {name!r} must be one of {o.choices}, got {v!r}{also}")
+
+
+def _check_colormap(name, v, o):
+    from . import colors
+    try:
+        colors.colormap(v)
+    except ValueError as e:
+        raise OptionError(f"option {name!r}: {e}") from None
+    return v
+
+
+def _check_text(name, v, o):
+    if v is not None and not isinstance(v, str):
+        raise OptionError(f"option {name!r} must be a string or None, got {type(v).__name__}")
+    return v
+
+
+def _check_range(name, value, o):
+    if value is None:
+        return (None, None)
+    try:
+        lo, hi = value
+    except (TypeError, ValueError):
+        raise OptionError(f"option {name!r} must be [vmin, vmax], got {value!r}") from None
+    ends = []
+    for end in (lo, hi):
+        if end is None:
+            ends.append(None)
+            continue
+        if not _real(end):
+            raise OptionError(f"option {name!r} ends must be numbers or None, got {end!r}")
+        if not math.isfinite(end):
+            raise OptionError(f"option {name!r} ends must be finite, got {end!r}")
+        ends.append(float(end))
+    if ends[0] is not None and ends[1] is not None and ends[0] > ends[1]:
+        raise OptionError(f"option {name!r} needs vmin <= vmax, got {value!r}")
+    return tuple(ends)
+
+
+CHECKS = {"bool": _check_bool, "pixels": _check_pixels, "number": _check_number, "size": _check_size,
+          "color": _check_color, "choice": _check_choice, "colormap": _check_colormap,
+          "text": _check_text, "range": _check_range}
+
+
+def check_value(name, value):
+    """The checked (canonical) value of option ``name``; OptionError naming both if bad."""
+    o = OPTIONS[name]
+    out = CHECKS[o.kind](name, value, o)
+    if o.drawn_max is not None and out is not None and out > o.drawn_max:
+        # one location and one text per value: Python's default filter shows it once
+        warnings.warn(f"option {name!r} = {_fmt(out)}: {_THIN}; use a darker or contrasting colour "
+                      "to make lines stand out", UserWarning, stacklevel=2)
+    if o.no_effect and out != o.default:
+        warnings.warn(f"option {name!r} has no effect: {o.no_effect}", UserWarning, stacklevel=2)
+    return out
 
 
 def _unknown(name, known):
-    close = difflib.get_close_matches(name, known, n=3, cutoff=0.5)
+    close = difflib.get_close_matches(str(name), known, n=3, cutoff=0.5)
     hint = f"; did you mean {', '.join(map(repr, close))}?" if close else ""
-    return ValueError(f"unknown option {name!r}{hint} Known options: {', '.join(sorted(known))}")
+    return OptionError(f"unknown option {name!r}{hint} Known options: {', '.join(sorted(known))}")
 
 
 def check_names(options, scopes=None):
-    """Raise ValueError for any key of ``options`` not declared (for ``scopes``, if given)."""
+    """Raise OptionError for any key of ``options`` not declared (for ``scopes``, if given)."""
     known = [k for k, o in OPTIONS.items() if scopes is None or set(o.scopes) & set(scopes)]
     for name in options:
         if name not in known:
             raise _unknown(name, known)
 
 
+def check(options, name="shading"):
+    """Check a dict of options (names and values, whatever their scope); return the canonical dict.
+
+    ``name`` is the argument the dict came in (named when it is not a dict).
+    """
+    if options is None:
+        return {}
+    if not isinstance(options, dict):
+        raise OptionError(f"{name} must be a dict of options, got {type(options).__name__}")
+    check_names(options)
+    return {k: check_value(k, v) for k, v in options.items()}
+
+
 def resolve(scope, *layers):
     """Defaults of ``scope`` updated by each dict in ``layers`` (later wins); returns a new dict.
 
-    Keys declared for another scope are accepted and ignored (a ``shading``
-    dict may carry mesh and line options at once, as in meshplot), unknown
-    keys raise ``ValueError``; values are checked.
+    Keys declared for another scope are checked and ignored (a ``shading``
+    dict may carry mesh and line options at once, as in meshplot); unknown
+    keys and bad values raise :class:`OptionError`.
     """
     out = {k: o.default for k, o in OPTIONS.items() if scope in o.scopes}
     for layer in layers:
-        if not layer:
-            continue
-        check_names(layer)
-        out.update({k: v for k, v in layer.items() if k in out})
-    _check_values(out)
+        if layer:
+            out.update({k: v for k, v in check(layer).items() if k in out})
     return out
-
-
-def _check_values(o):
-    for key in ("width", "height"):
-        if key in o:
-            v = o[key]
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 16 <= v <= 8192:
-                raise ValueError(f"option {key!r} must be a number of pixels in 16..8192, got {v!r}")
-            o[key] = int(v)
-    for key in ("opacity", "roughness", "metalness"):
-        if key in o:
-            v = o[key]
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= 1:
-                raise ValueError(f"option {key!r} must be a number in 0..1, got {v!r}")
-    if "fov" in o:
-        v = o["fov"]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 1 <= v <= 170:
-            raise ValueError(f"option 'fov' must be a number of degrees in 1..170, got {v!r}")
-        o["fov"] = float(v)
-    for key in ("line_width",):
-        if key in o and not (isinstance(o[key], (int, float)) and o[key] > 0):
-            raise ValueError(f"option {key!r} must be a positive number, got {o[key]!r}")
-    if "point_size" in o and o["point_size"] is not None:
-        v = o["point_size"]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
-            raise ValueError(f"option 'point_size' must be a positive number or None, got {v!r}")
-    if "side" in o and o["side"] not in SIDES:
-        raise ValueError(f"option 'side' must be one of {SIDES}, got {o['side']!r}")
-    if "color_location" in o and o["color_location"] not in COLOR_LOCATIONS:
-        raise ValueError(
-            f"option 'color_location' must be one of {COLOR_LOCATIONS}, got {o['color_location']!r}")
-    if "normalize" in o:
-        o["normalize"] = _check_normalize(o["normalize"])
-    if "title" in o and o["title"] is not None and not isinstance(o["title"], str):
-        raise TypeError(f"option 'title' must be a string or None, got {type(o['title']).__name__}")
-
-
-def _check_normalize(value):
-    if value is None:
-        return (None, None)
-    try:
-        lo, hi = value
-    except (TypeError, ValueError):
-        raise ValueError(f"option 'normalize' must be [vmin, vmax], got {value!r}") from None
-    ends = []
-    for end in (lo, hi):
-        if end is None:
-            ends.append(None)
-            continue
-        try:
-            f = float(end)
-        except (TypeError, ValueError):
-            raise ValueError(f"option 'normalize' ends must be numbers or None, got {end!r}") from None
-        if f != f or f in (float("inf"), float("-inf")):
-            raise ValueError(f"option 'normalize' ends must be finite, got {end!r}")
-        ends.append(f)
-    if ends[0] is not None and ends[1] is not None and ends[0] > ends[1]:
-        raise ValueError(f"option 'normalize' needs vmin <= vmax, got {value!r}")
-    return tuple(ends)
 
 
 def describe():

@@ -101,12 +101,20 @@ class Camera:
     far: float = 100.0
 
 
-def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0)):
-    """A camera that frames the box [lo, hi] from ``direction``, near/far set from its size."""
+#: meshplot's ``scale`` (camera distance / diagonal) of its default view; igltut's default
+#: framing (the box's sphere fits the field of view) stands for this value
+DEFAULT_SCALE = 1.5
+
+
+def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0), scale=DEFAULT_SCALE):
+    """A camera that frames the box [lo, hi] from ``direction``, near/far set from its size.
+
+    ``scale`` (the view option) multiplies the distance by ``scale / DEFAULT_SCALE``.
+    """
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     center = (lo + hi) / 2
     radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-12)
-    distance = radius / np.sin(np.radians(fov) / 2) * 1.05
+    distance = radius / np.sin(np.radians(fov) / 2) * 1.05 * (scale / DEFAULT_SCALE)
     d = np.asarray(direction, float)
     d = d / np.linalg.norm(d)
     return Camera(position=tuple(map(float, center + distance * d)), target=tuple(map(float, center)),
@@ -398,7 +406,7 @@ class Scene:
 
     def frame_camera(self):
         """Set (and return) the camera that frames every object, near/far from the scene's size."""
-        self.camera = frame(*self.bounds(), fov=self.options["fov"])
+        self.camera = frame(*self.bounds(), fov=self.options["fov"], scale=self.options["scale"])
         return self.camera
 
     def set_camera(self, position=None, target=None, up=None):

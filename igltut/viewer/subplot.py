@@ -12,10 +12,13 @@ from ipywidgets import interact  # noqa: F401  (re-exported, as meshplot does)
 
 from . import options as opts
 from .viewer import Viewer, _Displayed, _merge
-from .widget import COLORBAR_WIDTH, SceneView, SharedCamera
+from .widget import COLORBAR_WIDTH, Owned, SceneView, SharedCamera
 
 #: default cell size of a subplot grid (a 1 x 4 strip fits a notebook's width)
 CELL_SIZE = 300
+#: the largest grid: rows * cols cells at most (each cell is a WebGL view; browsers keep
+#: about 16 WebGL contexts alive, and 64 views of 300 px already make a 2400 px square)
+MAX_CELLS = 64
 
 
 def plot(v, f=None, c=None, uv=None, n=None, shading=None, plot=None, return_plot=True, **options):
@@ -53,9 +56,17 @@ def _grid_shape(s):
         rows, cols, index = (int(x) for x in s)
     except (TypeError, ValueError):
         raise ValueError(f"s must be [rows, cols, index], got {s!r}") from None
-    if rows < 1 or cols < 1:
-        raise ValueError(f"s = {list(s)!r}: the grid needs at least 1 row and 1 column")
+    _check_grid(rows, cols, f"s = {list(s)!r}")
     return rows, cols, index
+
+
+def _check_grid(rows, cols, what):
+    if rows < 1 or cols < 1:
+        raise ValueError(f"{what}: the grid needs at least 1 row and 1 column")
+    if rows * cols > MAX_CELLS:
+        raise ValueError(f"{what}: a {rows}x{cols} grid has {rows * cols} cells; at most "
+                         f"{MAX_CELLS} are allowed (igltut.viewer.subplot.MAX_CELLS): split it "
+                         "into several grids")
 
 
 def subplot(v, f=None, c=None, uv=None, n=None, shading=None, s=(1, 1, 0), data=None,
@@ -97,16 +108,39 @@ class Subplot(_Displayed):
     """
 
     def __init__(self, rows, cols, link=False):
+        _check_grid(int(rows), int(cols), "Subplot(rows, cols)")
         self.shape = (int(rows), int(cols))
         self.link = bool(link)
-        self.cells = [None] * (rows * cols)
+        self.cells = [None] * (self.shape[0] * self.shape[1])
         self._shared = None  # the SharedCamera of a linked grid, made with its first view
-        self._placeholders = [widgets.Box(layout=widgets.Layout(width=f"{CELL_SIZE}px",
-                                                                 height=f"{CELL_SIZE}px"))
-                              for _ in self.cells]
-        self.widget = widgets.GridBox(list(self._placeholders), layout=widgets.Layout(
-            grid_template_columns=f"repeat({cols}, max-content)", grid_gap="4px",
-            width="max-content"))
+        self._grid = None    # the GridBox, built on first use
+        self._owned = Owned()
+
+    @property
+    def widget(self):
+        """The ``ipywidgets.GridBox`` of the cells (empty cells hold a placeholder box)."""
+        if self._grid is None:
+            with self._owned.collect():
+                self._placeholders = [widgets.Box(layout=widgets.Layout(
+                    width=f"{CELL_SIZE}px", height=f"{CELL_SIZE}px")) for _ in self.cells]
+                self._grid = widgets.GridBox(list(self._placeholders), layout=widgets.Layout(
+                    grid_template_columns=f"repeat({self.shape[1]}, max-content)", grid_gap="4px",
+                    width="max-content"))
+            self._relayout()
+        return self._grid
+
+    def close(self):
+        """Release every widget of the grid: each cell's (see :meth:`Viewer.close`), the shared
+        camera of a linked grid, the placeholders and the grid box."""
+        from .viewer import _pending
+        if self in _pending:
+            _pending.remove(self)
+        for c in self.cells:
+            if c is not None:
+                c.close()
+        self._shared = None
+        self._grid = None
+        self._owned.close()
 
     def __getitem__(self, index):
         self.check_index(index)
@@ -161,11 +195,14 @@ class Subplot(_Displayed):
             if c is not None and c._built is None:
                 if self._shared is None:
                     o = c.scene.options
-                    self._shared = SharedCamera(c.scene.view_camera(), o["width"], o["height"])
+                    with self._owned.collect():
+                        self._shared = SharedCamera(c.scene.view_camera(), o["width"], o["height"])
                 c._built = SceneView(c.scene, shared=self._shared)
 
     def _relayout(self):
-        self.widget.children = [c.widget if c is not None else p
+        if self._grid is None:
+            return  # built on first use of .widget
+        self._grid.children = [c.widget if c is not None else p
                                 for c, p in zip(self.cells, self._placeholders)]
 
     def _cell_changed(self, cell):
@@ -182,7 +219,7 @@ class Subplot(_Displayed):
         from .scene import frame
         for c in full:
             if not c._camera_fixed:
-                c.scene.camera = frame(lo, hi, fov=c.scene.options["fov"])
+                c.scene.camera = frame(lo, hi, fov=c.scene.options["fov"], scale=c.scene.options["scale"])
                 if c._built is not None:
                     c._built.set_camera(c.scene.camera)
 

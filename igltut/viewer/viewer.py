@@ -23,7 +23,7 @@ Display convention (like matplotlib's inline figures)
 
 from . import options as opts
 from .scene import Scene
-from .widget import SceneView
+from .widget import Owned, SceneView
 
 
 def _shell():
@@ -35,12 +35,10 @@ def _shell():
     return get_ipython()
 
 
-def _merge(shading, options):
-    if shading is not None and not isinstance(shading, dict):
-        raise TypeError(f"shading must be a dict of options, got {type(shading).__name__}")
-    merged = dict(shading or {})
-    merged.update(options)
-    opts.check_names(merged)
+def _merge(shading, options, name="shading"):
+    """``shading`` (the dict argument called ``name``) updated by the keyword ``options``, checked."""
+    merged = opts.check(shading, name)
+    merged.update(opts.check(options, "options"))
     return merged
 
 
@@ -149,13 +147,14 @@ class Viewer(_Displayed):
     """
 
     def __init__(self, settings=None, **options):
-        merged = _merge(settings, options)
+        merged = _merge(settings, options, "settings")
         self.scene = Scene(**{k: v for k, v in merged.items() if opts.VIEW in opts.OPTIONS[k].scopes})
         self._built = None          # the SceneView, built on first use of .widget
         self._camera_fixed = False  # set_camera() called: adding objects keeps the camera
         self._on_structure = []     # callbacks after add/remove/reset (the subplot grid listens)
         self._players = []          # frame players shown below the view (add_animation)
         self._box = None
+        self._owned = Owned()       # widgets made here (players, the box): closed by close()
 
     @property
     def _view(self):
@@ -171,7 +170,9 @@ class Viewer(_Displayed):
             return self._view.widget
         if self._box is None or self._box.children[1:] != tuple(self._players):
             import ipywidgets
-            self._box = ipywidgets.VBox([self._view.widget, *self._players])
+            view = self._view.widget
+            with self._owned.collect():
+                self._box = ipywidgets.VBox([view, *self._players])
         return self._box
 
     @property
@@ -306,12 +307,30 @@ class Viewer(_Displayed):
             for n in names:
                 frames[drawn.attrs[n]].append(arrays[n])
         geometry = drawn.geometry if anim.vertices is not None and obj.kind == "mesh" else None
-        player = frame_player(frames, geometry=geometry, description="frame")
+        with self._owned.collect():
+            player = frame_player(frames, geometry=geometry, description="frame")
         if self._shown_in is not None and not self._fresh():
             _show_widget(player)   # the view is in an earlier cell's output
         else:
             self._players.append(player)
         return player
+
+    def close(self):
+        """Release every widget of the view: renderer, buffers, textures, colorbar, frame players.
+
+        Each is closed with ``ipywidgets.Widget.close()`` (its comm closes and
+        it leaves ipywidgets' registry), so a loop that plots and closes keeps
+        the number of live widgets and the memory flat. The scene stays:
+        ``save``, ``to_html`` and ``summary`` still work, and showing the view
+        again builds new widgets. Outputs that showed it go blank.
+        """
+        if self in _pending:
+            _pending.remove(self)
+        self._owned.close()
+        self._players, self._box = [], None
+        if self._built is not None:
+            self._built.close()
+            self._built = None
 
     # -- camera --------------------------------------------------------------------
     def set_camera(self, position=None, target=None, up=None):

@@ -24,6 +24,8 @@ buffer travels) and never touch the camera or its controls.
 """
 
 import html as _html
+import warnings
+from contextlib import contextmanager
 
 import numpy as np
 import ipywidgets as widgets
@@ -242,6 +244,50 @@ def element_rgb(spec):
     return spec.lut()[spec.codes, :3]
 
 
+# -- lifecycle ----------------------------------------------------------------------
+def live_widgets():
+    """ipywidgets' registry of open widgets (model id -> widget): ``Widget.widgets``.
+
+    ipywidgets 8 deprecates that name (its warning walks the stack on every
+    read) for the module dict ``ipywidgets.widgets.widget._instances``, the same
+    object; that is read when present.
+    """
+    from ipywidgets.widgets import widget as _module
+    registry = getattr(_module, "_instances", None)
+    if registry is not None:
+        return registry
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        return widgets.Widget.widgets
+
+
+class Owned:
+    """The widgets created inside :meth:`collect` blocks, closed together by :meth:`close`.
+
+    Every widget a view builds (pythreejs nodes, buffers, textures, layouts,
+    links, frame players) opens a comm and sits in ipywidgets' registry until
+    ``Widget.close()``; a view that only drops its references keeps them all
+    alive. The set is taken as the registry's new entries, so nothing needs
+    to know which widgets a builder made.
+    """
+
+    def __init__(self):
+        self.widgets = []
+
+    @contextmanager
+    def collect(self):
+        before = set(live_widgets())
+        try:
+            yield self
+        finally:
+            self.widgets.extend(w for k, w in list(live_widgets().items()) if k not in before)
+
+    def close(self):
+        for w in self.widgets:
+            w.close()
+        self.widgets.clear()
+
+
 class _Drawn:
     """The pythreejs nodes of one scene object and the buffers that updates patch."""
 
@@ -250,6 +296,7 @@ class _Drawn:
         self.geometry = geometry
         self.layout = layout        # what decides the buffers' shapes (see _layout)
         self.attrs = attrs          # name -> BufferAttribute
+        self.owned = Owned()        # every widget made for it (closed when it is removed)
 
 
 def _layout(obj):
@@ -491,10 +538,16 @@ class SceneView:
         cam = scene.view_camera()
         self.links = []
         self.drawn = {}
+        self._pending_close = []    # _Drawn replaced or removed, closed once out of the scene
         for oid in scene.objects:
             self._draw(oid)
         # every widget gets its final state in its constructor: a trait set afterwards
         # is one more state serialisation and message
+        self.owned = Owned()
+        with self.owned.collect():
+            self._build_view(scene, shared, o, cam)
+
+    def _build_view(self, scene, shared, o, cam):
         self.light = head_light()
         if shared is None:
             self.camera = _3.PerspectiveCamera(
@@ -544,18 +597,40 @@ class SceneView:
     # -- objects
     def _draw(self, oid):
         obj = self.scene.objects[oid]
-        if obj.kind == "mesh":
-            self.drawn[oid] = _mesh(obj)
-        elif obj.kind == "lines":
-            self.drawn[oid] = _lines(obj)
-        else:
-            self.drawn[oid] = _points(obj, self.scene.point_size(obj))
+        old = self.drawn.get(oid)
+        owned = Owned()
+        with owned.collect():
+            if obj.kind == "mesh":
+                drawn = _mesh(obj)
+            elif obj.kind == "lines":
+                drawn = _lines(obj)
+            else:
+                drawn = _points(obj, self.scene.point_size(obj))
+        drawn.owned = owned
+        self.drawn[oid] = drawn
+        if old is not None:
+            self._pending_close.append(old)
+
+    def _close_dropped(self):
+        """Close the widgets of objects no longer drawn (after the scene stopped showing them)."""
+        while self._pending_close:
+            self._pending_close.pop().owned.close()
+
+    def close(self):
+        """Close every widget this view made (its objects', its renderer's, its colorbar's)."""
+        self._pending_close.extend(self.drawn.values())
+        self.drawn.clear()
+        self._close_dropped()
+        if self.shared is not None and getattr(self, "rig", None) in self.shared.lights:
+            self.shared.lights.remove(self.rig)
+        self.owned.close()
 
     def _nodes(self):
         return tuple(n for d in self.drawn.values() for n in d.nodes)
 
     def _sync_children(self):
         self.three_scene.children = self._fixed + self._nodes()
+        self._close_dropped()
 
     def add(self, oid):
         self._draw(oid)
@@ -563,11 +638,13 @@ class SceneView:
         self.refresh_colorbar()
 
     def remove(self, oid):
-        self.drawn.pop(oid, None)
+        if oid in self.drawn:
+            self._pending_close.append(self.drawn.pop(oid))
         self._sync_children()
         self.refresh_colorbar()
 
     def clear(self):
+        self._pending_close.extend(self.drawn.values())
         self.drawn.clear()
         self._sync_children()
         self.refresh_colorbar()
