@@ -25,6 +25,9 @@ _LAZY = {
     "subplot": "igltut.viewer",
     "interact": "igltut.viewer",
     "Viewer": "igltut.viewer",
+    "jupyter": "igltut.viewer",
+    "offline": "igltut.viewer",
+    "website": "igltut.viewer",
 }
 
 __all__ = sorted(_LAZY) + ["operators", "viewer"]

@@ -231,6 +231,40 @@ def matrix(A, name):
     return np.asarray(a, dtype=np.float64)
 
 
+def image(img, name="texture_data", max_side=4096):
+    """Check an image: (h, w), (h, w, 3) or (h, w, 4), floats in [0, 1] or integers in 0..255.
+
+    Returns (h, w, 4) uint8 RGBA (grey images repeated, alpha 255 when absent),
+    row 0 first as given. Floats are clipped to [0, 1]; NaN, inf, complex
+    numbers and sides beyond ``max_side`` pixels are errors.
+    """
+    a = _as_array(img, name)
+    if np.iscomplexobj(a):
+        raise TypeError(f"{name} holds complex numbers; an image is real")
+    if a.ndim == 2:
+        a = a[:, :, None]
+    if a.ndim != 3 or a.shape[2] not in (1, 3, 4):
+        raise ValueError(f"{name} must have shape (h, w), (h, w, 3) or (h, w, 4), got {np.shape(img)}")
+    h, w = a.shape[:2]
+    if h == 0 or w == 0 or h > max_side or w > max_side:
+        raise ValueError(f"{name} must be 1..{max_side} pixels on each side, got {h} x {w}")
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise TypeError(f"{name} must hold numbers, got dtype {a.dtype}")
+    if np.issubdtype(a.dtype, np.floating):
+        if not np.isfinite(a).all():
+            raise ValueError(f"{name} has non-finite values (NaN or inf)")
+        a = np.rint(np.clip(a, 0.0, 1.0) * 255).astype(np.uint8)
+    else:
+        if a.min() < 0 or a.max() > 255:
+            raise ValueError(f"{name}: integer images must lie in 0..255")
+        a = a.astype(np.uint8)
+    if a.shape[2] == 1:
+        a = np.repeat(a, 3, axis=2)
+    if a.shape[2] == 3:
+        a = np.concatenate([a, np.full((h, w, 1), 255, np.uint8)], axis=2)
+    return np.ascontiguousarray(a)
+
+
 # -- fast variants for the viewer: the same checks and errors, fewer passes over big arrays
 _FACE_CHUNK = 1 << 16  # elements per block: the cast and the check of a block share the cache
 

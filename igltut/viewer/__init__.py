@@ -12,7 +12,8 @@ the Viewer; the Viewer shown again in the same cell shows nothing more.
 """
 
 from .viewer import Viewer
-from .subplot import Subplot, interact, plot, subplot
-from .options import describe as describe_options
+from .subplot import Subplot, interact, jupyter, offline, plot, subplot, website
+from .options import Options, describe as describe_options
 
-__all__ = ["Viewer", "Subplot", "plot", "subplot", "interact", "describe_options"]
+__all__ = ["Viewer", "Subplot", "plot", "subplot", "interact", "jupyter", "offline", "website",
+           "Options", "describe_options"]

@@ -19,9 +19,22 @@ without its kernel):
 The environment variable ``IGLTUT_FALLBACK`` sets the initial value (the site
 builder starts its kernels with ``IGLTUT_FALLBACK=inline``), and
 ``IGLTUT_FALLBACK_MAX_BYTES`` the size limit.
+
+``mode`` is meshplot's rendering switch, set by :func:`igltut.jupyter`,
+:func:`igltut.offline` and :func:`igltut.website`:
+
+- ``"jupyter"`` (default): ``plot()`` and ``subplot()`` show their view in the
+  notebook when the cell ends.
+- ``"offline"``: nothing is shown; ``plot()`` writes its view to an HTML file
+  (``filename=``, or ``igltut-plot-N.html`` in the working directory) and says so.
+- ``"website"``: nothing is shown or written; ``plot()`` and ``subplot()``
+  return the view, for ``to_html()`` or ``save()``.
 """
 
 import os
+
+MODES = ("jupyter", "offline", "website")
+mode = "jupyter"
 
 FALLBACKS = ("html", "none", "inline")
 

@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from . import colors as _colors
+from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 FORMAT = "igltut-view 1"
 STATIC = Path(__file__).parent / "static"
@@ -174,12 +175,22 @@ def _object(scene, oid, obj, blob, luts):
     if obj.kind == "mesh":
         o.update(faces=blob.add(obj.faces, np.uint32), normals=blob.add(obj.normals, np.float32),
                  flat=bool(st["flat"]), side=st["side"], wireframe=bool(st["wireframe"]),
-                 wire_color=_hex(st["wire_color"]), roughness=float(st["roughness"]),
-                 metalness=float(st["metalness"]))
+                 wire_color=_hex(st["wire_color"]), wire_width=float(st["wire_width"]),
+                 roughness=float(st["roughness"]), metalness=float(st["metalness"]),
+                 uv=None, texture=None, bbox=None)
+        if obj.texture is not None and obj.color.kind == "uniform":
+            h, w = obj.texture.shape[:2]
+            o.update(uv=blob.add(obj.uv, np.float32),
+                     texture={"data": blob.add(obj.texture, np.uint8), "width": int(w), "height": int(h),
+                              "smooth": bool(min(h, w) > 16)})
+        if st["bbox"]:
+            o["bbox"] = {"corners": [float(x) for x in bbox_corners(obj.vertices).reshape(-1)],
+                         "edges": [int(i) for i in BBOX_EDGES.reshape(-1)]}
     elif obj.kind == "lines":
         o.update(segments=blob.add(obj.segments, np.uint32), line_width=float(st["line_width"]))
     else:
-        o.update(size=scene.point_size(obj))
+        o.update(size=scene.point_size(obj), shape=st["point_shape"],
+                 sprite=blob.add(disc_texture(), np.uint8) if st["point_shape"] == "circle" else None)
     return o
 
 
@@ -257,7 +268,9 @@ def payload(scenes, grid=None, link_cameras=False, quantize=False):
              for r in range(rows)]
     gap, pad = _LAYOUT["gap"], _LAYOUT["pad"]
     size = [sum(col_w) + gap * (cols - 1) + 2 * pad, sum(row_h) + gap * (rows - 1) + 2 * pad]
+    antialias = any(s is not None and s.options["antialias"] for s in cells)
     meta = {"format": FORMAT, "grid": [rows, cols], "link_cameras": bool(link_cameras), "lights": _lights(),
+            "antialias": antialias,
             "luts": luts.refs, "columns": col_w, "rows": row_h, "size": size, "views": views}
     return meta, blob.bytes()
 
@@ -400,6 +413,25 @@ def _page(meta, blob, compress):
     else:
         code = f'<script>\n{runtime()}\n</script>\n<script>window.igltutView.boot();</script>\n'
     return head + view + "\n" + code + "</body></html>\n"
+
+
+def fragment(scenes, grid=None, link_cameras=False, imports=True, html_frame=True):
+    """HTML text of a view, as meshplot's ``to_html(imports, html_frame)``.
+
+    ``html_frame``: a whole :func:`page`. Otherwise a :func:`snippet` followed
+    by a script that mounts it; ``imports`` puts the runtime and the CSS
+    before that script (once per page is enough: later fragments of the same
+    page may leave it out).
+    """
+    if html_frame:
+        if not imports:
+            raise ValueError("to_html(imports=False) leaves the viewer's code out, which only makes "
+                             "sense for a fragment: pass html_frame=False too")
+        return page(scenes, grid, link_cameras)
+    out = snippet(scenes, grid, link_cameras)
+    if imports:
+        out += f"\n<style>\n{css()}</style>\n<script>\n{runtime()}\n</script>"
+    return out + "\n<script>window.igltutView && window.igltutView.boot();</script>\n"
 
 
 def save(path, scenes, grid=None, link_cameras=False):

@@ -43,6 +43,11 @@ import warnings
 from dataclasses import dataclass, field
 from typing import Annotated, Any, Optional, Sequence, Tuple, TypedDict, Union
 
+try:  # keyword types: ``**options: Unpack[Options]`` (Python 3.11; typing_extensions before)
+    from typing import Unpack
+except ImportError:  # pragma: no cover - Python 3.10
+    from typing_extensions import Unpack  # noqa: F401
+
 VIEW, MESH, LINES, POINTS = "view", "mesh", "lines", "points"
 ALL = (MESH, LINES, POINTS)
 

@@ -29,6 +29,7 @@ class MeshObject:
     style: dict
     normals: np.ndarray = None
     uv: np.ndarray = None
+    texture: np.ndarray = None   # (h, w, 4) uint8, power-of-two sides, row 0 at v = 0 (with uv)
     kind = "mesh"
 
     def counts(self):
@@ -202,6 +203,50 @@ def _check_same_count(new, old, name):
                          "pass faces= too to change the vertex count")
 
 
+#: the 12 edges of a box as pairs of rows of :func:`bbox_corners`
+BBOX_EDGES = np.array([[0, 1], [1, 3], [3, 2], [2, 0], [4, 5], [5, 7], [7, 6], [6, 4],
+                       [0, 4], [1, 5], [2, 6], [3, 7]], dtype=np.uint32)
+
+
+def bbox_corners(V):
+    """(8, 3) float32 corners of the box around V (k, 3); corner i takes hi on axis a when bit a of i is set."""
+    lo, hi = box(V)
+    bits = (np.arange(8)[:, None] >> np.arange(3)) & 1
+    return np.where(bits, hi, lo).astype(np.float32)
+
+
+def checker_texture(n=8):
+    """(n, n, 4) uint8 grey checkerboard: what a mesh with uv= and no texture_data shows."""
+    c = (np.indices((n, n)).sum(axis=0) % 2).astype(bool)
+    data = np.where(c[..., None], np.uint8(230), np.uint8(90)).repeat(4, axis=2)
+    data[..., 3] = 255
+    return np.ascontiguousarray(data)
+
+
+def disc_texture(n=32):
+    """(n, n, 4) uint8 white disc on transparent: the sprite of ``point_shape='circle'``."""
+    r = (np.arange(n) + 0.5) / n * 2 - 1
+    inside = (r[:, None] ** 2 + r[None, :] ** 2) <= 1.0
+    out = np.full((n, n, 4), 255, np.uint8)
+    out[..., 3] = np.where(inside, 255, 0)
+    return out
+
+
+def texture_image(texture_data):
+    """A texture as both backends draw it: (H, W, 4) uint8 with power-of-two sides, row 0 at v = 0.
+
+    ``texture_data`` is an image as matplotlib's ``imread`` returns it, row 0
+    at the top (v = 1); it is flipped, and resampled (nearest pixel) to
+    power-of-two sides so that WebGL 1 can repeat it.
+    """
+    img = _validate.image(texture_data, "texture_data")[::-1]
+    h, w = img.shape[:2]
+    H, W = (1 << max(0, int(np.ceil(np.log2(x)))) for x in (h, w))
+    rows = (np.arange(H) + 0.5) * h // H
+    cols = (np.arange(W) + 0.5) * w // W
+    return np.ascontiguousarray(img[rows.astype(int)][:, cols.astype(int)])
+
+
 #: the option holding each kind of object's colour when no ``c=`` is given
 DEFAULT_COLOR_OPTION = {"mesh": "color", "lines": "line_color", "points": "point_color"}
 
@@ -223,8 +268,12 @@ class Scene:
         self._next_id += 1
         return oid
 
-    def add_mesh(self, v, f, c=None, uv=None, n=None, shading=None, **options):
-        """Add a triangle mesh; return its integer id. See :func:`colors.resolve` for ``c``."""
+    def add_mesh(self, v, f, c=None, uv=None, n=None, shading=None, texture_data=None, **options):
+        """Add a triangle mesh; return its integer id. See :func:`colors.resolve` for ``c``.
+
+        ``uv`` (n, 2) texture coordinates show ``texture_data`` (an image, see
+        :func:`texture_image`), or a checkerboard without it, when ``c`` is None.
+        """
         style = opts.resolve(opts.MESH, shading, options)
         V = _positions(v, "v")
         F = _validate.faces_uint32(f, len(V), "f")
@@ -234,8 +283,17 @@ class Scene:
         if uv is not None:
             uv = _validate.vertices(uv, "uv", dims=(2,)).astype(np.float32)
             _check_same_count(uv, V, "uv")
+        texture = None
+        if texture_data is not None:
+            if uv is None:
+                raise ValueError("texture_data needs uv=: the (n, 2) texture coordinates of the vertices")
+            if c is not None:
+                raise ValueError("give either c= or texture_data=, not both (the texture is the colour)")
+            texture = texture_image(texture_data)
+        elif uv is not None and c is None:
+            texture = checker_texture()
         color = self._color(c, {"vertex": len(V), "face": len(F)}, style, style["color"])
-        return self._add(MeshObject(V, F, color, style, normals, uv))
+        return self._add(MeshObject(V, F, color, style, normals, uv, texture))
 
     def add_lines(self, beginning, ending, c=None, shading=None, **options):
         """Add segments from ``beginning[i]`` to ``ending[i]``, both (k, 3); return the id."""

@@ -6,11 +6,15 @@ creates and shows the grid, later calls pass it back as ``data=``), and
 :mod:`igltut.viewer.viewer` for the display convention.
 """
 
+from pathlib import Path
+from typing import Optional
+
 import numpy as np
 import ipywidgets as widgets
 from ipywidgets import interact  # noqa: F401  (re-exported, as meshplot does)
 
-from . import options as opts
+from . import config, options as opts
+from .options import Options, Unpack
 from .viewer import Viewer, _Displayed, _merge
 from .widget import COLORBAR_WIDTH, Owned, SceneView, SharedCamera
 
@@ -21,34 +25,67 @@ CELL_SIZE = 300
 MAX_CELLS = 64
 
 
-def plot(v, f=None, c=None, uv=None, n=None, shading=None, plot=None, return_plot=True, **options):
+def jupyter():
+    """meshplot's default mode: ``plot()`` and ``subplot()`` show their view in the notebook."""
+    config.mode = "jupyter"
+
+
+def offline():
+    """meshplot's offline mode: nothing is shown; ``plot()`` writes each view to an HTML file."""
+    config.mode = "offline"
+
+
+def website():
+    """meshplot's website mode: nothing is shown; ``plot()`` and ``subplot()`` return the view."""
+    config.mode = "website"
+
+
+def _offline_name():
+    k = 1
+    while Path(f"igltut-plot-{k}.html").exists():
+        k += 1
+    return f"igltut-plot-{k}.html"
+
+
+def plot(v, f=None, c=None, uv=None, n=None, shading: Optional[Options] = None, plot=None,
+         return_plot=True, filename="", texture_data=None, **options: Unpack[Options]):
     """Draw a mesh (or points if ``f`` is None, edges if ``f`` has two columns); meshplot's call.
 
     Parameters
     ----------
-    v : (n, 3) float vertices; f : (m, 3) int faces, (k, 2) int edges or None
+    v : (n, 3) float vertices; f : (m, 3) int faces, (k, 2) int edges, (t, 4) int tetrahedra or None
     c : colour argument (see :meth:`Viewer.add_mesh`)
     uv, n : (n, 2) texture coordinates, (n, 3) normals
     shading : dict of options, merged with ``**options`` (view options such
         as ``width`` and object options such as ``wireframe`` together)
     plot : an existing :class:`Viewer` to add to (it is not shown again)
     return_plot : return the Viewer (True, default) or None
+    filename : also write the view to this HTML file (``.html`` added when it has no suffix)
+    texture_data : an image shown through ``uv`` (see :meth:`Viewer.add_mesh`)
 
     Returns
     -------
-    Viewer or None. A new view is displayed at once when running in IPython.
+    Viewer or None. A new view is shown when the cell ends (``igltut.jupyter()``
+    mode, the default); see :mod:`igltut.viewer.config` for the offline and
+    website modes.
     """
     merged = _merge(shading, options)
     if plot is None:
         viewer = Viewer(settings=merged)
-        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
-        viewer.show()
+        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged, texture_data=texture_data)
+        if config.mode == "jupyter":
+            viewer.show()
     else:
         if not isinstance(plot, Viewer):
             raise TypeError(f"plot= must be a Viewer returned by plot(), got {type(plot).__name__}")
         viewer = plot
-        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
-    return viewer if return_plot else None
+        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged, texture_data=texture_data)
+    if filename:
+        viewer.save(filename)
+    elif config.mode == "offline":
+        path = viewer.save(_offline_name())
+        print(f"igltut: the view is in {path}")
+    return viewer if return_plot or config.mode == "website" else None
 
 
 def _grid_shape(s):
@@ -69,15 +106,17 @@ def _check_grid(rows, cols, what):
                          "into several grids")
 
 
-def subplot(v, f=None, c=None, uv=None, n=None, shading=None, s=(1, 1, 0), data=None,
-            link=False, **options):
+def subplot(v, f=None, c=None, uv=None, n=None, shading: Optional[Options] = None, s=(1, 1, 0),
+            data=None, link=False, texture_data=None, **options: Unpack[Options]):
     """Draw a mesh in cell ``index`` of a ``rows x cols`` grid; meshplot's call.
 
     ``s = [rows, cols, index]``, index counted row by row from 0. The first
     call (``data=None``) creates the grid, shows it and returns it; later
     calls pass it as ``data=`` to fill more cells. ``link=True`` (first call)
     links the cameras: turning one view turns all. Cells are 300 x 300 unless
-    ``width`` / ``height`` say otherwise. Other arguments as :func:`plot`.
+    ``width`` / ``height`` say otherwise; a grid has at most :data:`MAX_CELLS`
+    cells. Other arguments as :func:`plot`. In the offline and website modes
+    (``igltut.offline()``, ``igltut.website()``) the grid is not shown.
     """
     rows, cols, index = _grid_shape(s)
     merged = _merge(shading, options)
@@ -92,9 +131,9 @@ def subplot(v, f=None, c=None, uv=None, n=None, shading=None, s=(1, 1, 0), data=
             raise ValueError(f"s = {list(s)!r} does not match the grid's shape {grid.shape}")
     grid.check_index(index)
     cell = grid.viewer(index, merged)
-    cell.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
+    cell.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged, texture_data=texture_data)
     grid._place(index)
-    if data is None:
+    if data is None and config.mode == "jupyter":
         grid.show()
     return grid
 
@@ -239,10 +278,20 @@ class Subplot(_Displayed):
     def _export(self):
         return self.scenes(), self.shape, self.link
 
-    def save(self, path):
-        """Write the grid as one self-contained offline HTML file (see igltut.viewer.html)."""
+    def save(self, filename=""):
+        """Write the grid as one self-contained offline HTML file (see igltut.viewer.html); return its path.
+
+        A name without a suffix gets ``.html`` (as meshplot's ``save``).
+        """
         from . import html
-        return html.save(path, self.scenes(), grid=self.shape, link_cameras=self.link)
+        from .viewer import _html_path
+        return html.save(_html_path(filename), self.scenes(), grid=self.shape, link_cameras=self.link)
+
+    def to_html(self, imports=True, html_frame=True):
+        """The grid as HTML text; see :meth:`Viewer.to_html`."""
+        from . import html
+        return html.fragment(self.scenes(), grid=self.shape, link_cameras=self.link, imports=imports,
+                             html_frame=html_frame)
 
     def screenshot(self, path):
         """Write a PNG of the grid (headless Chromium; see igltut.viewer.html)."""
@@ -251,4 +300,5 @@ class Subplot(_Displayed):
 
 
 # keep COLORBAR_WIDTH importable from here for layout code that sizes cells
-__all__ = ["plot", "subplot", "interact", "Subplot", "CELL_SIZE", "COLORBAR_WIDTH"]
+__all__ = ["plot", "subplot", "interact", "jupyter", "offline", "website", "Subplot", "CELL_SIZE",
+           "COLORBAR_WIDTH", "MAX_CELLS"]

@@ -21,7 +21,13 @@ Display convention (like matplotlib's inline figures)
   is built all the same, and ``repr(viewer)`` is the summary.
 """
 
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
 from . import options as opts
+from .options import Options, Unpack
 from .scene import Scene
 from .widget import Owned, SceneView
 
@@ -40,6 +46,27 @@ def _merge(shading, options, name="shading"):
     merged = opts.check(shading, name)
     merged.update(opts.check(options, "options"))
     return merged
+
+
+def _tet_faces(T):
+    """The four triangles of each tetrahedron (m, 4) -> (4m, 3), each seen from outside when
+    the tetrahedron is positively oriented."""
+    T = np.asarray(T)
+    return T[:, [[1, 0, 2], [0, 1, 3], [1, 2, 3], [2, 0, 3]]].reshape(-1, 3)
+
+
+def _no_parent(obj):
+    if obj is not None:
+        raise TypeError("obj= (meshplot's parent object, used inside meshplot for bounding boxes) "
+                        "is not supported: add the object on its own (it gets its own id), or use "
+                        "shading={'bbox': True} for a mesh's bounding box")
+
+
+def _html_path(filename):
+    if not isinstance(filename, (str, Path)) or str(filename) == "":
+        raise ValueError(f"save() needs a file name, e.g. save('view.html'); got {filename!r}")
+    path = Path(filename)
+    return filename if path.suffix else path.with_name(path.name + ".html")
 
 
 _cell = [0]          # serial number of the cell being run (IPython's pre_execute)
@@ -146,7 +173,7 @@ class Viewer(_Displayed):
     (renderer plus colorbar), ``viewer.scene`` the scene model.
     """
 
-    def __init__(self, settings=None, **options):
+    def __init__(self, settings: Optional[Options] = None, **options: Unpack[Options]):
         merged = _merge(settings, options, "settings")
         self.scene = Scene(**{k: v for k, v in merged.items() if opts.VIEW in opts.OPTIONS[k].scopes})
         self._built = None          # the SceneView, built on first use of .widget
@@ -201,7 +228,8 @@ class Viewer(_Displayed):
         for callback in self._on_structure:
             callback(self)
 
-    def add_mesh(self, v, f=None, c=None, uv=None, n=None, shading=None, **options):
+    def add_mesh(self, v, f=None, c=None, uv=None, n=None, shading: Optional[Options] = None,
+                 texture_data=None, **options: Unpack[Options]):
         """Add a triangle mesh; return its integer id.
 
         Parameters
@@ -212,33 +240,49 @@ class Viewer(_Displayed):
             (n,) or (m,) scalars (pseudocolour through ``colormap``, range
             ``normalize``, NaN/inf in ``nan_color``), or (n, 3) / (m, 3) RGB.
             When n == m, ``color_location`` says which ('auto' means per vertex).
-        uv : (n, 2) float texture coordinates, drawn with a checkerboard when c is None
+        uv : (n, 2) float texture coordinates: they show ``texture_data``, or a
+            checkerboard without it, when c is None
         n : (n, 3) float vertex normals (shipped as given; else computed in the browser)
         shading : dict of options (meshplot's name), merged with ``**options``
+        texture_data : an image for ``uv``: (h, w), (h, w, 3) or (h, w, 4), floats
+            in 0..1 or integers in 0..255, row 0 at the top (as ``imread`` gives)
+
+        ``f`` with four columns (tetrahedra) draws the four faces of each.
         """
         if f is None:
             return self.add_points(v, c=c, shading=shading, **options)
-        import numpy as np
         if np.ndim(f) == 2 and np.shape(f)[1] == 2:
             return self.add_edges(v, f, c=c, shading=shading, **options)
-        return self._added(self.scene.add_mesh(v, f, c=c, uv=uv, n=n, shading=_merge(shading, options)))
+        if np.ndim(f) == 2 and np.shape(f)[1] == 4:
+            f = _tet_faces(f)
+        return self._added(self.scene.add_mesh(v, f, c=c, uv=uv, n=n, shading=_merge(shading, options),
+                                               texture_data=texture_data))
 
-    def add_lines(self, beginning, ending, shading=None, c=None, **options):
+    def add_lines(self, beginning, ending, shading: Optional[Options] = None, c=None, obj=None,
+                  **options: Unpack[Options]):
         """Add segments from ``beginning[i]`` to ``ending[i]`` ((k, 3) each); return the id.
 
         c : one colour, (k,) scalars or (k, 3) RGB per segment; None: option ``line_color``.
         """
+        _no_parent(obj)
         return self._added(self.scene.add_lines(beginning, ending, c=c, shading=_merge(shading, options)))
 
-    def add_edges(self, vertices, edges, shading=None, c=None, **options):
+    def add_edges(self, vertices, edges, shading: Optional[Options] = None, c=None, obj=None,
+                  **options: Unpack[Options]):
         """Add edges (k, 2) int between rows of ``vertices`` (n, 3); return the id."""
+        _no_parent(obj)
         return self._added(self.scene.add_edges(vertices, edges, c=c, shading=_merge(shading, options)))
 
-    def add_points(self, points, c=None, shading=None, **options):
+    def add_points(self, points, c=None, shading: Optional[Options] = None, obj=None,
+                   **options: Unpack[Options]):
         """Add points (k, 3); ``c`` one colour, (k,) scalars or (k, 3) RGB; return the id.
 
-        Size: option ``point_size`` in scene units (None: 1% of the scene's diagonal).
+        Size: option ``point_size`` in scene units (None: 1% of the scene's diagonal);
+        shape: ``point_shape`` ('square' or 'circle'). One point may be given as (3,) or (2,).
         """
+        _no_parent(obj)
+        if np.ndim(points) == 1 and np.shape(points)[0] in (2, 3):
+            points = np.reshape(points, (1, -1))
         return self._added(self.scene.add_points(points, c=c, shading=_merge(shading, options)))
 
     # -- changing ----------------------------------------------------------------
@@ -361,11 +405,27 @@ class Viewer(_Displayed):
     def _export(self):
         return [self.scene], (1, 1), False
 
-    def save(self, path):
-        """Write the view as one self-contained offline HTML file (see igltut.viewer.html)."""
+    def save(self, filename=""):
+        """Write the view as one self-contained offline HTML file (see igltut.viewer.html); return its path.
+
+        A name without a suffix gets ``.html`` (as meshplot's ``save``).
+        """
         from . import html
         scenes, grid, link = self._export()
-        return html.save(path, scenes, grid=grid, link_cameras=link)
+        return html.save(_html_path(filename), scenes, grid=grid, link_cameras=link)
+
+    def to_html(self, imports=True, html_frame=True):
+        """The view as HTML text (meshplot's call).
+
+        ``html_frame=True``: a whole page (what :meth:`save` writes).
+        ``html_frame=False``: a ``<div>`` to put in a page of your own; with
+        ``imports=True`` it carries the viewer's code (three.js and
+        igltut-view.js, about 600 kB), with ``imports=False`` it expects an
+        earlier fragment of the same page to have carried it (as meshplot).
+        """
+        from . import html
+        scenes, grid, link = self._export()
+        return html.fragment(scenes, grid=grid, link_cameras=link, imports=imports, html_frame=html_frame)
 
     def screenshot(self, path):
         """Write a PNG of the view (headless Chromium; see igltut.viewer.html)."""

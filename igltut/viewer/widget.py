@@ -33,6 +33,7 @@ import pythreejs as three
 from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
 from . import colors as _colors
+from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 #: Light set-up: ambient light plus a head light that travels with the camera, as
 #: irradiance AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis).
@@ -218,14 +219,12 @@ def lut_texture(spec):
         wrapS="ClampToEdgeWrapping", wrapT="ClampToEdgeWrapping")
 
 
-def _checker_texture():
-    c = (np.indices((8, 8)).sum(axis=0) % 2).astype(np.uint8)
-    data = np.where(c[..., None], np.uint8(230), np.uint8(90)).repeat(4, axis=2)
-    data[..., 3] = 255
-    return _3.DataTexture(data=np.ascontiguousarray(data), format="RGBAFormat",
-                             type="UnsignedByteType", magFilter="NearestFilter",
-                             minFilter="NearestFilter", wrapS="RepeatWrapping",
-                             wrapT="RepeatWrapping")
+def image_texture(img):
+    """A DataTexture of an (h, w, 4) uint8 image with power-of-two sides (see scene.texture_image),
+    repeated; nearest-pixel sampling for small images (the 8 x 8 checkerboard), linear otherwise."""
+    filt = "LinearFilter" if min(img.shape[:2]) > 16 else "NearestFilter"
+    return _3.DataTexture(data=img, format="RGBAFormat", type="UnsignedByteType", magFilter=filt,
+                          minFilter=filt, wrapS="RepeatWrapping", wrapT="RepeatWrapping")
 
 
 def _side(side):
@@ -303,7 +302,7 @@ def _layout(obj):
     """The buffer layout of an object: an update that keeps it only patches arrays."""
     c = obj.color
     return (obj.kind, c.kind, c.location, c.colormap if c.kind == "scalar" else None,
-            obj.uv is not None if obj.kind == "mesh" else None,
+            obj.texture is not None if obj.kind == "mesh" else None,
             obj.normals is not None if obj.kind == "mesh" else None)
 
 
@@ -327,7 +326,7 @@ def _mesh_arrays(obj):
             out["uv"] = spec.codes
         elif spec.kind == "rgb":
             out["color"] = spec.rgb
-        elif obj.uv is not None:
+        elif obj.texture is not None:
             out["uv"] = obj.uv
         if obj.normals is not None:
             out["normal"] = obj.normals
@@ -359,17 +358,25 @@ def _mesh(obj):
         material.update(color="#ffffff", map=lut_texture(spec))
     elif spec.kind == "rgb":
         material.update(color="#ffffff", vertexColors="VertexColors")
-    elif obj.uv is not None:
-        material.update(color="#ffffff", map=_checker_texture())
+    elif obj.texture is not None:
+        material.update(color="#ffffff", map=image_texture(obj.texture))
     else:
         material.update(color=_colors.hex_color(spec.color))
     surface = _3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(**material),
                          frustumCulled=False)
     nodes = [surface]
     if style["wireframe"]:
-        wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]),
-                                       wireframe=True, **_opacity(style))
+        wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,
+                                    wireframeLinewidth=float(style["wire_width"]), **_opacity(style))
         nodes.append(_3.Mesh(geometry=geometry, material=wire, frustumCulled=False))
+    if style["bbox"]:
+        corners = _attr(bbox_corners(obj.vertices))
+        box_geometry = _3.BufferGeometry(attributes={"position": corners},
+                                         index=_attr(BBOX_EDGES.reshape(-1)))
+        box_material = _3.LineBasicMaterial(color=_colors.hex_color(style["wire_color"]),
+                                            linewidth=float(style["wire_width"]))
+        nodes.append(_3.LineSegments(geometry=box_geometry, material=box_material, frustumCulled=False))
+        attrs = {**attrs, "bbox": corners}
     drawn = _Drawn(nodes, geometry, _layout(obj), attrs)
     _compute_normals(drawn, obj)
     return drawn
@@ -419,6 +426,8 @@ def _points(obj, size):
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_point_arrays(obj))
     mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
+    if style["point_shape"] == "circle":  # a disc sprite; the corners are discarded
+        mat.update(map=image_texture(disc_texture()), alphaTest=0.5)
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
     else:
@@ -572,7 +581,7 @@ class SceneView:
         box_layout = _w.Layout()
         self.renderer = _3.Renderer(
             camera=self.camera, scene=self.three_scene, controls=[self.controls],
-            width=o["width"], height=o["height"], antialias=True, layout=box_layout)
+            width=o["width"], height=o["height"], antialias=o["antialias"], layout=box_layout)
         spec = scene.colorbar()
         height = o["height"]
         bar_layout = _w.Layout(margin="0", width="max-content",
@@ -666,6 +675,8 @@ class SceneView:
                         d.attrs[name].array = arrays[name]
             if "vertices" in changed:
                 _compute_normals(d, obj)
+                if "bbox" in d.attrs:
+                    d.attrs["bbox"].array = bbox_corners(obj.vertices)
         if "colors" in changed:
             self.refresh_colorbar()
 

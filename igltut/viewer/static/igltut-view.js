@@ -147,6 +147,16 @@
     return new Uint32Array(out);
   }
 
+  // an (h, w, 4) uint8 image with power-of-two sides, repeated (igltut/viewer/widget.py image_texture)
+  function imageTexture(bytes, w, h, smooth) {
+    var tex = new THREE.DataTexture(new Uint8Array(bytes), w, h, THREE.RGBAFormat);
+    tex.magFilter = tex.minFilter = smooth ? THREE.LinearFilter : THREE.NearestFilter;
+    tex.wrapS = tex.wrapT = THREE.RepeatWrapping;
+    tex.generateMipmaps = false;
+    tex.needsUpdate = true;
+    return tex;
+  }
+
   function sideOf(s) {
     return s === "front" ? THREE.FrontSide : s === "back" ? THREE.BackSide : THREE.DoubleSide;
   }
@@ -165,8 +175,9 @@
     var col = o.color, perFace = col.kind !== "uniform" && col.location === "face";
     var smooth = !o.flat;
     var geom = new THREE.BufferGeometry();
+    var textured = !!o.texture;
     var mat = new THREE.MeshStandardMaterial({
-      color: col.kind === "uniform" ? hexColor(col.rgb) : 0xffffff,
+      color: col.kind === "uniform" && !textured ? hexColor(col.rgb) : 0xffffff,
       roughness: o.roughness, metalness: o.metalness, side: sideOf(o.side),
       flatShading: !smooth, polygonOffset: !!o.wireframe, polygonOffsetFactor: 1, polygonOffsetUnits: 1
     });
@@ -202,7 +213,13 @@
 
     var uvAttr = null, colAttr = null;
     var setMaterials = function (f) { f(mat); };
+    if (textured) {
+      geom.addAttribute("uv", new THREE.BufferAttribute(new Float32Array(arr(blob, o.uv)), 2));
+      var t = o.texture;
+      mat.map = imageTexture(arr(blob, t.data), t.width, t.height, t.smooth);
+    }
     function setColors(c) {
+      if (c.kind === "uniform" && textured) return;  // the texture is the colour
       if (c.kind === "uniform") { setMaterials(function (m) { m.color = hexColor(c.rgb); m.needsUpdate = true; }); return; }
       if (c.kind === "scalar") {
         var uv = codesToUV(c.codes);
@@ -240,12 +257,21 @@
       var wpos = new THREE.BufferAttribute(new Float32Array(P), 3);
       wg.addAttribute("position", wpos);
       wg.setIndex(new THREE.BufferAttribute(uniqueEdges(F), 1));
-      var wm = new THREE.LineBasicMaterial({ color: hexColor(o.wire_color), linewidth: 1 });
+      var wm = new THREE.LineBasicMaterial({ color: hexColor(o.wire_color), linewidth: o.wire_width });
       setOpacity(wm, o);
       var ws = new THREE.LineSegments(wg, wm);
       ws.frustumCulled = false;
       group.add(ws);
       wire = { pos: wpos };
+    }
+    if (o.bbox) {
+      var bg = new THREE.BufferGeometry();
+      bg.addAttribute("position", new THREE.BufferAttribute(new Float32Array(o.bbox.corners), 3));
+      bg.setIndex(new THREE.BufferAttribute(new Uint32Array(o.bbox.edges), 1));
+      var bm = new THREE.LineBasicMaterial({ color: hexColor(o.wire_color), linewidth: o.wire_width });
+      var bl = new THREE.LineSegments(bg, bm);
+      bl.frustumCulled = false;
+      group.add(bl);
     }
     setPositions(P);
     setColors(colorFrame(col, blob));
@@ -266,6 +292,7 @@
       // s * height / (2 depth tan(fov / 2)) pixels, hence size = s / tan(fov / 2).
       // The renderer's height is that of the shared canvas: Cell.render rescales.
       mat = new THREE.PointsMaterial({ color: 0xffffff, sizeAttenuation: true });
+      if (o.sprite) { mat.map = imageTexture(arr(blob, o.sprite), o.sprite.shape[1], o.sprite.shape[0], true); mat.alphaTest = 0.5; }
       mat.userData.worldSize = o.size / Math.tan(camFov * Math.PI / 360);
     }
     setOpacity(mat, o);
@@ -354,10 +381,11 @@
   };
 
   // ------------------------------------------------------------- rendering
-  function renderer(w, h) {
+  // one WebGL context for the window; antialias fixed when it is made (the first page's choice)
+  function renderer(w, h, antialias) {
     if (!shared) {
       var canvas = global.document.createElement("canvas");
-      var r = new THREE.WebGLRenderer({ canvas: canvas, antialias: true, alpha: false, preserveDrawingBuffer: true });
+      var r = new THREE.WebGLRenderer({ canvas: canvas, antialias: antialias !== false, alpha: false, preserveDrawingBuffer: true });
       r.setPixelRatio(global.devicePixelRatio || 1);
       shared = { renderer: r, width: 0, height: 0 };
     }
@@ -417,6 +445,7 @@
       drawColorbar(cbBox, view.colorbar, luts[view.colorbar.lut], h);
     }
     this.camState = camState;
+    this.antialias = meta.antialias;
     this.scene = new THREE.Scene();
     this.background = hexColor(view.background);
     this.camera = new THREE.PerspectiveCamera(view.camera.fov, w / h, view.camera.near, view.camera.far);
@@ -516,7 +545,7 @@
 
   Cell.prototype.render = function () {
     var w = this.view.width, h = this.view.height;
-    var s = renderer(w, h), r = s.renderer;
+    var s = renderer(w, h, this.antialias), r = s.renderer;
     this.camState.apply(this.camera, w / h);
     for (var id in this.objects) {
       var pm = this.objects[id].pointsMaterial;
