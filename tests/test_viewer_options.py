@@ -75,3 +75,85 @@ def test_describe_lists_every_option():
     assert len(text.splitlines()) == len(opts.OPTIONS)
     for name in opts.OPTIONS:
         assert name in text
+
+
+# -- typed values, checked at the call, naming the option and the value -------------------
+import math
+import warnings
+
+import numpy as np
+
+from _meshes import icosphere
+from igltut.viewer import Options, Viewer, plot, subplot
+
+V, F = icosphere(1)
+
+
+def test_the_typeddict_is_the_table():
+    from typing import get_type_hints
+    assert set(get_type_hints(Options)) == set(opts.OPTIONS)
+    assert list(opts.OPTIONS)[:2] == ["width", "height"]
+    for name, o in opts.OPTIONS.items():
+        assert o.kind in opts.CHECKS, name
+        assert o.scopes and set(o.scopes) <= {opts.VIEW, opts.MESH, opts.LINES, opts.POINTS}, name
+        assert o.doc, name
+        if o.default is not None:  # every default passes its own check
+            assert opts.check_value(name, o.default) == (tuple(o.default) if o.kind == "range" else o.default)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: plot(V, F, shading={"wireframe": "no"}), r"option 'wireframe' must be True or False, got 'no'"),
+    (lambda: plot(V, F, wireframe=1), r"option 'wireframe' must be True or False, got 1"),
+    (lambda: plot(V, F, V[:, 0], colorbar="off"), r"option 'colorbar' must be True or False, got 'off'"),
+    (lambda: plot(V, F, point_size=math.inf), r"option 'point_size' must be a positive number or None, "
+                                             r"got inf \(sizes must be finite\)"),
+    (lambda: plot(V, F, point_size=float("nan")), r"option 'point_size' must be a positive number"),
+    (lambda: plot(V, F, background="notacolour"), r"option 'background' is not a colour: 'notacolour'"),
+    (lambda: plot(V, F, wire_color="notacolour"), r"option 'wire_color' is not a colour: 'notacolour'"),
+    (lambda: plot(V, F, color=(1j, 0, 0)), r"option 'color' is not a colour"),
+    (lambda: plot(V, F, colormap="virdis"), r"option 'colormap': unknown colormap 'virdis'; did you mean 'viridis'"),
+    (lambda: plot(V, F, width=300.5), r"option 'width' must be a number of pixels in 16..8192, got 300.5"),
+    (lambda: plot(V, F, opacity=np.inf), r"option 'opacity' must be a number in 0..1, got inf"),
+    (lambda: plot(V, F, side="DoubleSided"), r"option 'side' must be one of .* \(or 'FrontSide', "),
+    (lambda: Viewer(settings="x"), r"settings must be a dict of options, got str"),
+    (lambda: plot(V, F, shading=["wireframe"]), r"shading must be a dict of options, got list"),
+    (lambda: Viewer().add_points(V, point_size=-1), r"option 'point_size' must be a positive number or None, got -1"),
+    (lambda: subplot(V, F, s=[1, 2, 0], line_width=0), r"option 'line_width' must be a positive number, got 0"),
+])
+def test_bad_values_raise_at_the_call(call, message):
+    with pytest.raises(opts.OptionError, match=message):
+        call()
+
+
+def test_option_errors_are_value_and_type_errors():
+    assert issubclass(opts.OptionError, ValueError) and issubclass(opts.OptionError, TypeError)
+
+
+def test_options_of_other_scopes_are_checked_too():
+    # a mesh ignores point options, but a bad one is still an error (not silently kept)
+    with pytest.raises(opts.OptionError, match="point_color"):
+        plot(V, F, point_color="nope")
+
+
+def test_complex_colour_arrays_are_rejected_not_truncated():
+    with pytest.raises(ValueError, match="complex"):
+        plot(V, F, V[:, 0] + 1j)
+    with pytest.raises(ValueError, match="complex"):
+        plot(V, F, np.ones((len(V), 3)) * (1 + 0j))
+
+
+def test_canonical_values():
+    assert opts.check({"side": "DoubleSide", "fov": 45, "bbox": np.bool_(True)}) == \
+        {"side": "double", "fov": 45.0, "bbox": True}
+    assert opts.resolve(opts.MESH, {"side": "FrontSide"})["side"] == "front"
+    assert opts.resolve(opts.MESH, {"side": "BackSide"})["side"] == "back"
+
+
+def test_widths_above_one_pixel_and_no_effect_keys_warn_with_what_to_use():
+    with pytest.warns(UserWarning, match=r"'wire_width' = 3: WebGL draws lines 1 pixel wide"):
+        opts.check({"wire_width": 3})
+    with pytest.warns(UserWarning, match=r"'reflectivity' has no effect: .*use roughness and metalness"):
+        opts.check({"reflectivity": 0.5})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # meshplot's defaults (wire_width 0.03) say nothing
+        opts.check({"wire_width": 0.03, "reflectivity": 1.0, "line_width": 1})

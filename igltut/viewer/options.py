@@ -41,6 +41,7 @@ import math
 import numbers
 import warnings
 from dataclasses import dataclass, field
+import numpy as np
 from typing import Annotated, Any, Optional, Sequence, Tuple, TypedDict, Union
 
 try:  # keyword types: ``**options: Unpack[Options]`` (Python 3.11; typing_extensions before)
@@ -157,7 +158,7 @@ COLOR_LOCATIONS = OPTIONS["color_location"].choices
 
 # -------------------------------------------------------------------- checks
 def _real(value):
-    return isinstance(value, numbers.Real) and not isinstance(value, bool) and type(value).__name__ != "bool_"
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
 
 
 def _fmt(x):
@@ -165,7 +166,7 @@ def _fmt(x):
 
 
 def _check_bool(name, v, o):
-    if isinstance(v, bool) or type(v).__name__ == "bool_":
+    if isinstance(v, (bool, np.bool_)):
         return bool(v)
     raise OptionError(f"option {name!r} must be True or False, got {v!r}")
 

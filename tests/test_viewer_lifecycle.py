@@ -1,0 +1,112 @@
+"""Viewer.close() and Subplot.close() release every widget; grids have an upper size."""
+
+import gc
+import time
+import tracemalloc
+
+import numpy as np
+import pytest
+
+from _meshes import icosphere
+from igltut.viewer import Viewer, plot, subplot
+from igltut.viewer.subplot import MAX_CELLS, Subplot
+from igltut.viewer.widget import live_widgets
+
+V, F = icosphere(2)
+
+
+def _cycle():
+    """One plot with everything a view can own (objects, wireframe, bbox, texture, colorbar,
+    a frame player, a removed and a redrawn object), then a linked grid; both closed."""
+    p = plot(V, F, V[:, 0], wireframe=True, bbox=True, title="t")
+    p.add_points(V[:10], point_shape="circle")
+    p.add_lines(V[:5], V[5:10])
+    p.add_mesh(V, F, uv=V[:, :2], texture_data=np.random.default_rng(0).random((8, 8, 3)))
+    p.add_animation(colors=[V[:, 0], V[:, 1]])
+    p.widget  # the box with the frame player
+    p.update_object(0, colors=V[:, 2])
+    p.update_object(1, colors=V[:10, 0])  # a new buffer layout: the object is redrawn
+    p.remove_object(2)
+    p.close()
+    g = subplot(V, F, s=[1, 2, 0], link=True)
+    subplot(V, F, V[:, 1], s=[1, 2, 1], data=g)
+    g.widget
+    g.close()
+
+
+def test_a_view_left_open_keeps_its_widgets_and_close_releases_them():
+    before = len(live_widgets())
+    p = plot(V, F, V[:, 0], wireframe=True)
+    p.widget
+    made = len(live_widgets()) - before
+    assert made >= 15  # renderer, camera, controls, light, buffers, materials, colorbar, layouts
+    p.close()
+    assert len(live_widgets()) == before
+    # the scene stays: the view can still be saved, summarised and shown again (new widgets)
+    assert p.summary().startswith("Viewer 600x600: mesh 0 (162 vertices")
+    p.widget
+    assert len(live_widgets()) - before == made
+    p.close()
+    assert len(live_widgets()) == before
+
+
+def test_every_part_of_a_view_is_released():
+    for _ in range(2):
+        _cycle()
+    widgets0 = len(live_widgets())
+    for _ in range(10):
+        _cycle()
+    assert len(live_widgets()) == widgets0
+
+
+def test_200_plot_close_cycles_keep_widgets_and_memory_flat():
+    def cycle():
+        p = plot(V, F, V[:, 0], wireframe=True)
+        p.add_points(V[:10])
+        p.widget
+        p.close()
+
+    tracemalloc.start()
+    try:
+        for _ in range(30):  # warm caches (colormap tables, widget class plans, interned names)
+            cycle()
+        gc.collect()
+        widgets0, mem0 = len(live_widgets()), tracemalloc.get_traced_memory()[0]
+        for _ in range(200):
+            cycle()
+        gc.collect()
+        widgets1, mem1 = len(live_widgets()), tracemalloc.get_traced_memory()[0]
+    finally:
+        tracemalloc.stop()
+    print(f"200 cycles: live widgets {widgets0} -> {widgets1}, traced memory {(mem1 - mem0) / 1024:+.1f} KiB")
+    assert widgets1 == widgets0
+    # one view left alive per cycle would be 200 x ~25 widgets, several MB
+    assert mem1 - mem0 < 200_000
+
+
+def test_removed_and_redrawn_objects_close_their_widgets():
+    p = plot(V, F, V[:, 0])
+    p.widget
+    n = len(live_widgets())
+    oid = p.add_points(V[:10])
+    added = len(live_widgets()) - n
+    assert added >= 4  # geometry, position buffer, material, points
+    p.update_object(oid, colors=V[:10, 0])  # uniform -> scalar: a new buffer layout, redrawn
+    assert len(live_widgets()) - n == added + 1  # the colour buffer is the one more widget
+    p.remove_object(oid)
+    assert len(live_widgets()) == n
+    p.reset()
+    assert len(live_widgets()) < n
+    p.close()
+
+
+def test_grids_have_an_upper_size():
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match=r"a 3000x3000 grid has 9000000 cells; at most 64"):
+        subplot(V, F, s=[3000, 3000, 0])
+    assert time.perf_counter() - t0 < 0.5  # at once, nothing built
+    with pytest.raises(ValueError, match="at most 64"):
+        Subplot(9, 8)
+    g = subplot(V, F, s=[8, 8, 63])
+    assert len(g) == MAX_CELLS == 64
+    g.close()
