@@ -330,3 +330,40 @@ def test_cells_of_different_sizes_and_two_views_in_one_document(opener, sphere):
         assert mask.mean() > 0.1, i
         ys, xs = np.nonzero(mask)   # the sphere sits in the middle of its own cell
         assert abs(xs.mean() - w / 2) < 0.1 * w and abs(ys.mean() - h / 2) < 0.1 * h, i
+
+
+def test_meshplot_keys_texture_bbox_and_round_points(opener):
+    """texture_data (image row 0 at the top), bbox (the box's edges) and point_shape='circle'."""
+    quad = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float)
+    img = np.array([[[1, 0, 0], [1, 0, 0]], [[0, 0, 1], [0, 0, 1]]], float)  # top red, bottom blue
+    cam = Camera(position=(0, 0, 5), target=(0, 0, 0), fov=30, near=0.1, far=100)
+    t = Scene(width=200, height=200)
+    t.add_mesh(quad, [[0, 1, 2], [0, 2, 3]], uv=(quad[:, :2] + 1) / 2, texture_data=img)
+    t.camera = cam
+    b = Scene(width=200, height=200)
+    sph = icosphere(2)
+    b.add_mesh(0.5 * sph[0], sph[1], bbox=True, wire_color="blue")
+    b.camera = cam
+    p = Scene(width=200, height=200)
+    p.add_points(np.zeros((1, 3)), c="blue", point_size=0.8, point_shape="circle")
+    p.camera = cam
+    o = opener(html.page([t, b, p], grid=(1, 3)))
+    o.offline_only()
+    px = o.canvas(0)
+    top, bottom = px[60:95, 60:140], px[105:140, 60:140]
+    assert (top[..., 0] > top[..., 2] + 100).mean() > 0.95      # red above
+    assert (bottom[..., 2] > bottom[..., 0] + 100).mean() > 0.95  # blue below
+    box = o.canvas(1)
+    blue = (box[..., 2] > 150) & (box[..., 0] < 100) & (box[..., 1] < 100)
+    ys, xs = np.nonzero(blue)
+    # the box's front square spans 0.5 units at distance 4.5: 2 * 0.5 * 200 / (2 * 4.5 * tan 15) px,
+    # wider than the sphere (whose silhouette is yellow), so its corners show blue edges alone
+    assert xs.max() - xs.min() > 0.9 * 0.5 * 200 / (4.5 * np.tan(np.radians(15)))
+    assert blue[ys.min():ys.min() + 3, xs.min():xs.min() + 3].any()
+    dots = o.canvas(2)
+    mask = (dots[..., 2] > 200) & (dots[..., 0] < 80)
+    ys, xs = np.nonzero(mask)
+    side = 0.8 * 200 / (2 * 5 * np.tan(np.radians(15)))
+    assert xs.max() - xs.min() + 1 == pytest.approx(side, abs=3)
+    fill = mask.sum() / ((xs.max() - xs.min() + 1) * (ys.max() - ys.min() + 1))
+    assert fill == pytest.approx(np.pi / 4, abs=0.06)  # a disc, not a square (fill 1)
