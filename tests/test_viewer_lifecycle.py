@@ -110,3 +110,24 @@ def test_grids_have_an_upper_size():
     g = subplot(V, F, s=[8, 8, 63])
     assert len(g) == MAX_CELLS == 64
     g.close()
+
+
+def test_closing_one_view_leaves_the_others_alone():
+    a = plot(V, F, V[:, 0])
+    b = plot(V, F, V[:, 1], wireframe=True)
+    b.add_animation(colors=[V[:, 0], V[:, 2]])
+    a.widget, b.widget
+    g = subplot(V, F, s=[1, 2, 0], link=True)
+    subplot(V, F, s=[1, 2, 1], data=g)
+    g.widget
+    kept = {w.model_id for w in b._built.owned.widgets + b._owned.widgets}
+    kept |= {w.model_id for c in g.cells for w in c._built.owned.widgets}
+    kept |= {w.model_id for w in g._owned.widgets}
+    a.close()
+    g[0].close()  # one cell of a linked grid: the shared camera and the other cell stay
+    live = set(live_widgets())
+    assert {w.model_id for w in b._built.owned.widgets} <= live
+    assert g._shared.camera.model_id in live and g[1]._built.renderer.model_id in live
+    b.close()
+    g.close()
+    assert not (kept & set(live_widgets()))
