@@ -26,6 +26,7 @@ buffer travels) and never touch the camera or its controls.
 import html as _html
 import warnings
 from contextlib import contextmanager
+from itertools import islice
 
 import numpy as np
 import ipywidgets as widgets
@@ -267,7 +268,10 @@ class Owned:
     links, frame players) opens a comm and sits in ipywidgets' registry until
     ``Widget.close()``; a view that only drops its references keeps them all
     alive. The set is taken as the registry's new entries, so nothing needs
-    to know which widgets a builder made.
+    to know which widgets a builder made: the registry is a dict, in the order
+    widgets opened, so the entries past its length at the start are the new
+    ones (a widget closed meanwhile only shifts them left, so an old widget is
+    never taken for a new one).
     """
 
     def __init__(self):
@@ -275,11 +279,12 @@ class Owned:
 
     @contextmanager
     def collect(self):
-        before = set(live_widgets())
+        registry = live_widgets()
+        start = len(registry)
         try:
             yield self
         finally:
-            self.widgets.extend(w for k, w in list(live_widgets().items()) if k not in before)
+            self.widgets.extend(islice(registry.values(), start, None))
 
     def close(self):
         for w in self.widgets:
