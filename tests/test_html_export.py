@@ -88,7 +88,7 @@ def test_payload_round_trip(sphere):
         np.testing.assert_array_equal(array(blob, objs[0]["faces"]), m0.faces)
         assert array(blob, objs[0]["faces"]).dtype == np.uint32
         np.testing.assert_array_equal(array(blob, objs[0]["color"]["codes"]), m0.color.codes)
-        assert objs[0]["color"]["location"] == "vertex" and objs[0]["wireframe"] is True
+        assert objs[0]["color"]["location"] == "vertex" and objs[0]["style"]["wireframe"] is True
         lut = array(blob, meta["luts"][objs[0]["color"]["lut"]])
         assert lut.shape == (256, 4) and lut.dtype == np.uint8
         np.testing.assert_array_equal(lut, m0.color.lut())

@@ -53,7 +53,7 @@ def test_side_takes_three_js_names(spelling, side):
     assert p._view.drawn[0].nodes[0].material.side == {"double": "DoubleSide", "front": "FrontSide",
                                                       "back": "BackSide"}[side]
     meta, _ = html.payload([p.scene])
-    assert meta["views"][0]["objects"][0]["side"] == side
+    assert meta["views"][0]["objects"][0]["style"]["side"] == side
     p.close()
 
 
@@ -73,7 +73,7 @@ def test_bbox_draws_the_twelve_edges_of_the_box_in_both_backends():
     np.testing.assert_allclose(p._view.drawn[0].attrs["bbox"].array.max(axis=0), (V * 2).max(axis=0), rtol=1e-6)
     meta, _ = html.payload([p.scene])
     o = meta["views"][0]["objects"][0]
-    assert len(o["bbox"]["corners"]) == 24 and len(o["bbox"]["edges"]) == 24 and o["wire_color"] == "#0000ff"
+    assert len(o["bbox"]["corners"]) == 24 and len(o["bbox"]["edges"]) == 24 and o["style"]["wire_color"] == "#0000ff"
     p.close()
 
 
@@ -87,7 +87,7 @@ def test_point_shape_circle_uses_a_disc_sprite():
     assert disc.shape == (32, 32, 4) and disc[16, 16, 3] == 255 and disc[0, 0, 3] == 0
     assert p._view.drawn[1].nodes[0].material.map is None  # 'square' (igltut's default)
     objs = html.payload([p.scene])[0]["views"][0]["objects"]
-    assert objs[0]["shape"] == "circle" and objs[0]["sprite"]["shape"] == [32, 32, 4]
+    assert objs[0]["style"]["point_shape"] == "circle" and objs[0]["sprite"]["shape"] == [32, 32, 4]
     assert objs[1]["sprite"] is None
     with pytest.raises(ValueError, match="option 'point_shape' must be one of \\('square', 'circle'\\)"):
         p.add_points(V, point_shape="star")
@@ -99,7 +99,7 @@ def test_antialias_and_wire_width_reach_both_backends():
     assert p.renderer._antialias is False
     assert p._view.drawn[0].nodes[1].material.wireframeLinewidth == 0.5
     meta, _ = html.payload([p.scene])
-    assert meta["antialias"] is False and meta["views"][0]["objects"][0]["wire_width"] == 0.5
+    assert meta["antialias"] is False and meta["views"][0]["objects"][0]["style"]["wire_width"] == 0.5
     assert html.payload([plot(V, F).scene])[0]["antialias"] is True
     p.close()
 

@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import colors as _colors
+from . import colors as _colors, options as opts
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 FORMAT = "igltut-view 1"
@@ -169,14 +169,13 @@ def _colorbar(spec, luts, height):
 
 
 def _object(scene, oid, obj, blob, luts):
+    """One object of the page: its arrays (refs into the blob), its colour and ``style``, every
+    option of its kind (:func:`igltut.viewer.options.style_json`)."""
     st = obj.style
-    o = {"id": int(oid), "kind": obj.kind, "opacity": float(st["opacity"]),
+    o = {"id": int(oid), "kind": obj.kind, "style": opts.style_json(st),
          "positions": blob.positions(obj.vertices), "color": _color(obj.color, blob, luts)}
     if obj.kind == "mesh":
         o.update(faces=blob.add(obj.faces, np.uint32), normals=blob.add(obj.normals, np.float32),
-                 flat=bool(st["flat"]), side=st["side"], wireframe=bool(st["wireframe"]),
-                 wire_color=_hex(st["wire_color"]), wire_width=float(st["wire_width"]),
-                 roughness=float(st["roughness"]), metalness=float(st["metalness"]),
                  uv=None, texture=None, bbox=None)
         if obj.texture is not None and obj.color.kind == "uniform":
             h, w = obj.texture.shape[:2]
@@ -187,9 +186,9 @@ def _object(scene, oid, obj, blob, luts):
             o["bbox"] = {"corners": [float(x) for x in bbox_corners(obj.vertices).reshape(-1)],
                          "edges": [int(i) for i in BBOX_EDGES.reshape(-1)]}
     elif obj.kind == "lines":
-        o.update(segments=blob.add(obj.segments, np.uint32), line_width=float(st["line_width"]))
+        o.update(segments=blob.add(obj.segments, np.uint32))
     else:
-        o.update(size=scene.point_size(obj), shape=st["point_shape"],
+        o.update(size=scene.point_size(obj),
                  sprite=blob.add(disc_texture(), np.uint8) if st["point_shape"] == "circle" else None)
     return o
 

@@ -8,11 +8,21 @@ The annotation gives the Python type (editors complete ``shading={...}`` and
 ``**options`` keys through it), and the :class:`Option` gives the kind of
 check, the default, the scopes (the objects it applies to) and a one-line
 meaning. :data:`OPTIONS` (name -> Option), the checks at call time,
-:func:`describe` and the defaults all come from that table, so adding an
-option is one line here plus the drawing code of each backend
-(``igltut/viewer/widget.py`` and ``igltut/viewer/html.py`` +
-``static/igltut-view.js``), which read ``obj.style[name]`` or
-``scene.options[name]``.
+:func:`describe`, the defaults and the saved page's ``style`` dict
+(:func:`style_json`) all come from that table.
+
+Adding an option:
+
+1. one line in :class:`Options` (name, type, ``Option(kind, default, scopes, doc, ...)``);
+2. the live view draws it from ``obj.style[name]`` (object scopes) or
+   ``scene.options[name]`` (``VIEW``) in ``igltut/viewer/widget.py``;
+3. the saved page draws it from ``o.style.<name>`` (object scopes; already
+   shipped) in ``igltut/viewer/static/igltut-view.js``; a ``VIEW`` option is
+   shipped by ``_view`` in ``igltut/viewer/html.py``.
+
+Nothing else: validation, errors, defaults, the keyword types and
+``describe_options()`` follow from the line. A test in
+``tests/test_viewer_options.py`` checks every entry's default against its own check.
 
 Checks (run when the option is passed, not when the view is drawn; every
 error is an :class:`OptionError`, a ``ValueError`` and a ``TypeError``,
@@ -310,6 +320,21 @@ def resolve(scope, *layers):
     for layer in layers:
         if layer:
             out.update({k: v for k, v in check(layer).items() if k in out})
+    return out
+
+
+def style_json(style):
+    """A resolved option dict as JSON for the saved page: colours as '#rrggbb', ranges as lists.
+
+    The page's renderer (static/igltut-view.js) reads every option of an
+    object from this one dict (``o.style.<name>``), so a new option reaches it
+    without any change to igltut/viewer/html.py.
+    """
+    from . import colors
+    out = {}
+    for k, v in style.items():
+        kind = OPTIONS[k].kind
+        out[k] = colors.hex_color(v) if kind == "color" else list(v) if kind == "range" else v
     return out
 
 

@@ -162,24 +162,25 @@
   }
 
   function setOpacity(mat, o) {
-    mat.opacity = o.opacity;
-    mat.transparent = o.opacity < 1;
-    if (o.opacity < 1) mat.depthWrite = false;
+    mat.opacity = o.style.opacity;
+    mat.transparent = o.style.opacity < 1;
+    if (o.style.opacity < 1) mat.depthWrite = false;
   }
 
   // ---------------------------------------------------------------- objects
   // Each builder returns {object3d, setPositions(P), setColors(frameColor)}.
+  // o.style holds every option of the object's kind (igltut/viewer/options.py), by name.
 
   function buildMesh(o, blob, luts) {
     var P = arr(blob, o.positions), F = arr(blob, o.faces), N0 = arr(blob, o.normals);
     var col = o.color, perFace = col.kind !== "uniform" && col.location === "face";
-    var smooth = !o.flat;
+    var smooth = !o.style.flat;
     var geom = new THREE.BufferGeometry();
     var textured = !!o.texture;
     var mat = new THREE.MeshStandardMaterial({
       color: col.kind === "uniform" && !textured ? hexColor(col.rgb) : 0xffffff,
-      roughness: o.roughness, metalness: o.metalness, side: sideOf(o.side),
-      flatShading: !smooth, polygonOffset: !!o.wireframe, polygonOffsetFactor: 1, polygonOffsetUnits: 1
+      roughness: o.style.roughness, metalness: o.style.metalness, side: sideOf(o.style.side),
+      flatShading: !smooth, polygonOffset: !!o.style.wireframe, polygonOffsetFactor: 1, polygonOffsetUnits: 1
     });
     setOpacity(mat, o);
     var positions, normals = null, normalsGiven = !!N0;
@@ -237,7 +238,7 @@
     }
 
     var group = new THREE.Group();
-    if (o.opacity < 1 && o.side === "double") {
+    if (o.style.opacity < 1 && o.style.side === "double") {
       // see-through and two-sided: back faces first, then front faces over them
       var back = mat.clone();
       back.side = THREE.BackSide;
@@ -252,12 +253,12 @@
     mesh.frustumCulled = false; mesh.renderOrder = 1;
     group.add(mesh);
     var wire = null;
-    if (o.wireframe) {
+    if (o.style.wireframe) {
       var wg = new THREE.BufferGeometry();
       var wpos = new THREE.BufferAttribute(new Float32Array(P), 3);
       wg.addAttribute("position", wpos);
       wg.setIndex(new THREE.BufferAttribute(uniqueEdges(F), 1));
-      var wm = new THREE.LineBasicMaterial({ color: hexColor(o.wire_color), linewidth: o.wire_width });
+      var wm = new THREE.LineBasicMaterial({ color: hexColor(o.style.wire_color), linewidth: o.style.wire_width });
       setOpacity(wm, o);
       var ws = new THREE.LineSegments(wg, wm);
       ws.frustumCulled = false;
@@ -268,7 +269,7 @@
       var bg = new THREE.BufferGeometry();
       bg.addAttribute("position", new THREE.BufferAttribute(new Float32Array(o.bbox.corners), 3));
       bg.setIndex(new THREE.BufferAttribute(new Uint32Array(o.bbox.edges), 1));
-      var bm = new THREE.LineBasicMaterial({ color: hexColor(o.wire_color), linewidth: o.wire_width });
+      var bm = new THREE.LineBasicMaterial({ color: hexColor(o.style.wire_color), linewidth: o.style.wire_width });
       var bl = new THREE.LineSegments(bg, bm);
       bl.frustumCulled = false;
       group.add(bl);
@@ -286,7 +287,7 @@
     var geom = new THREE.BufferGeometry(), positions = null, colAttr = null;
     var mat;
     if (o.kind === "lines") {
-      mat = new THREE.LineBasicMaterial({ color: 0xffffff, linewidth: o.line_width });
+      mat = new THREE.LineBasicMaterial({ color: 0xffffff, linewidth: o.style.line_width });
     } else {
       // sizeAttenuation: pixels = size * (height / 2) / depth; a world size s spans
       // s * height / (2 depth tan(fov / 2)) pixels, hence size = s / tan(fov / 2).
