@@ -157,3 +157,16 @@ def test_widths_above_one_pixel_and_no_effect_keys_warn_with_what_to_use():
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # meshplot's defaults (wire_width 0.03) say nothing
         opts.check({"wire_width": 0.03, "reflectivity": 1.0, "line_width": 1})
+
+
+def test_the_saved_page_gets_every_option_of_an_object():
+    from igltut.viewer import html
+    p = Viewer()
+    p.add_mesh(V, F, wire_color=(0, 0, 1), normalize=[0, None])
+    p.add_lines(V[:3], V[3:6])
+    p.add_points(V)
+    objs = html.payload([p.scene])[0]["views"][0]["objects"]
+    for obj, scope in zip(objs, (opts.MESH, opts.LINES, opts.POINTS)):
+        assert set(obj["style"]) == set(opts.resolve(scope))
+    assert objs[0]["style"]["wire_color"] == "#0000ff" and objs[0]["style"]["normalize"] == [0.0, None]
+    assert objs[1]["style"]["line_color"] == "#ff0000"
