@@ -225,3 +225,25 @@ def test_one_point_as_a_vector():
     p.add_points(np.array([1.0, 2.0, 3.0]))
     p.add_points([1.0, 2.0])
     assert p.scene.objects[0].vertices.shape == (1, 3) and p.scene.objects[1].vertices[0, 2] == 0
+
+
+def test_meshplot_utils():
+    from igltut.viewer import gen_checkers, get_colors, utils
+    img = gen_checkers(4, 2, width=8, height=6)
+    assert img.shape == (8, 6, 3) and img.dtype == np.float32
+    np.testing.assert_array_equal(img[0, 0], np.float32([1, 0.874, 0]))
+    np.testing.assert_array_equal(img[2, 0], [0, 0, 0])   # next square along x
+    np.testing.assert_array_equal(img[0, 3], [0, 0, 0])   # next square along y
+    assert utils.gen_checkers is gen_checkers
+    x = np.array([0.0, 0.5, 1.0, 2.0])
+    import matplotlib
+    viridis = matplotlib.colormaps["viridis"]
+    np.testing.assert_allclose(get_colors(x), viridis(x / 2)[:, :3])
+    np.testing.assert_allclose(get_colors(x, vmin=0, vmax=1), viridis(np.clip(x, 0, 1))[:, :3])
+    np.testing.assert_allclose(get_colors(x, normalize=False, vmin=0, vmax=1), viridis(x / 2)[:, :3])
+    # the viewer draws the same colours, up to its 255 levels
+    p = plot(V, F, V[:, 0], normalize=[-0.5, 0.5])
+    spec = p.scene.objects[0].color
+    drawn = spec.lut()[spec.codes, :3] / 255
+    np.testing.assert_allclose(drawn, get_colors(V[:, 0], vmin=-0.5, vmax=0.5), atol=0.02)
+    p.close()

@@ -14,6 +14,7 @@ the Viewer; the Viewer shown again in the same cell shows nothing more.
 from .viewer import Viewer
 from .subplot import Subplot, interact, jupyter, offline, plot, subplot, website
 from .options import Options, describe as describe_options
+from .utils import gen_checkers, get_colors
 
 __all__ = ["Viewer", "Subplot", "plot", "subplot", "interact", "jupyter", "offline", "website",
-           "Options", "describe_options"]
+           "Options", "describe_options", "gen_checkers", "get_colors"]
