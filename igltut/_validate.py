@@ -210,6 +210,74 @@ def positive_float(x, name):
     return x
 
 
+def _is_real(x):
+    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
+
+
+def boolean(x, name):
+    """Check ``True`` or ``False`` (numpy's too; not 0, 1 or strings such as "no"); return bool."""
+    if isinstance(x, (bool, np.bool_)):
+        return bool(x)
+    raise TypeError(f"{name} must be True or False, got {x!r}")
+
+
+def number_in(x, name, low, high, unit=""):
+    """Check a finite real number in ``low..high`` (``unit`` names what it counts); return float."""
+    if not _is_real(x) or not math.isfinite(x) or not low <= x <= high:
+        what = f"a number of {unit}" if unit else "a number"
+        raise ValueError(f"{name} must be {what} in {low:g}..{high:g}, got {x!r}")
+    return float(x)
+
+
+def whole_number_in(x, name, low, high, unit=""):
+    """:func:`number_in` for a whole number (300.0 is fine, 300.5 is not); return int."""
+    if not _is_real(x) or not math.isfinite(x) or not low <= x <= high or x != int(x):
+        what = f"a number of {unit}" if unit else "a whole number"
+        raise ValueError(f"{name} must be {what} in {low:g}..{high:g}, got {x!r}")
+    return int(x)
+
+
+def size(x, name, none_ok=False):
+    """Check a finite real number > 0 (or None when ``none_ok``); return float or None."""
+    if x is None and none_ok:
+        return None
+    if not _is_real(x) or not x > 0 or not math.isfinite(x):
+        what = "a positive number or None" if none_ok else "a positive number"
+        why = " (sizes must be finite)" if _is_real(x) and x > 0 else ""
+        raise ValueError(f"{name} must be {what}, got {x!r}{why}")
+    return float(x)
+
+
+def value_range(value, name):
+    """Check ``[vmin, vmax]`` (either end None, ends finite, vmin <= vmax); return a tuple."""
+    if value is None:
+        return (None, None)
+    try:
+        lo, hi = value
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be [vmin, vmax], got {value!r}") from None
+    ends = []
+    for end in (lo, hi):
+        if end is None:
+            ends.append(None)
+            continue
+        if not _is_real(end):
+            raise ValueError(f"{name} ends must be numbers or None, got {end!r}")
+        if not math.isfinite(end):
+            raise ValueError(f"{name} ends must be finite, got {end!r}")
+        ends.append(float(end))
+    if ends[0] is not None and ends[1] is not None and ends[0] > ends[1]:
+        raise ValueError(f"{name} needs vmin <= vmax, got {value!r}")
+    return tuple(ends)
+
+
+def text(x, name):
+    """Check a string or None; return it."""
+    if x is not None and not isinstance(x, str):
+        raise TypeError(f"{name} must be a string or None, got {type(x).__name__}")
+    return x
+
+
 def path(p, name="path"):
     """Check a file name (str or os.PathLike); return it as ``str``."""
     if isinstance(p, bytes) or not isinstance(p, (str, os.PathLike)):

@@ -259,3 +259,29 @@ def test_random_and_damaged_meshes_never_crash(tmp_path):
               if not k.startswith("_") and "crash" not in r and r["raised"]}
     assert not crashed, f"child process died: {crashed}"
     assert not raised, f"unexpected exceptions: {raised}"
+
+
+def test_scalar_validators_for_options():
+    import math
+    import numpy as np
+    from igltut import _validate as v
+    assert v.boolean(np.bool_(True), "b") is True
+    for bad in ("no", 0, 1, None):
+        with pytest.raises(TypeError, match="b must be True or False"):
+            v.boolean(bad, "b")
+    assert v.number_in(np.float32(0.5), "x", 0, 1) == 0.5
+    with pytest.raises(ValueError, match=r"x must be a number of degrees in 1..170, got 0"):
+        v.number_in(0, "x", 1, 170, "degrees")
+    assert v.whole_number_in(300.0, "w", 16, 8192, "pixels") == 300
+    with pytest.raises(ValueError, match="w must be a number of pixels in 16..8192, got 300.5"):
+        v.whole_number_in(300.5, "w", 16, 8192, "pixels")
+    assert v.size(None, "s", none_ok=True) is None and v.size(2, "s") == 2.0
+    for bad in (0, -1, math.inf, math.nan, True, "1"):
+        with pytest.raises(ValueError, match="s must be a positive number"):
+            v.size(bad, "s")
+    assert v.value_range([None, 3], "r") == (None, 3.0) and v.value_range(None, "r") == (None, None)
+    with pytest.raises(ValueError, match="r needs vmin <= vmax"):
+        v.value_range([2, 1], "r")
+    img = v.image(np.zeros((2, 3)), "t")
+    assert img.shape == (2, 3, 4) and img.dtype == np.uint8 and (img[..., 3] == 255).all()
+    np.testing.assert_array_equal(v.image(np.full((1, 1, 3), 0.5), "t")[0, 0], [128, 128, 128, 255])

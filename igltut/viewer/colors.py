@@ -31,7 +31,7 @@ NAN_CODE = 255   # the byte that marks NaN / inf
 def rgb(color, name="color"):
     """A matplotlib colour spec (name, hex, RGB triple) as a float (3,) array in [0, 1]."""
     if not isinstance(color, str) and np.iscomplexobj(color):
-        raise ValueError(f"{name} is not a colour: {color!r} (complex numbers; an RGB triple is real)")
+        raise ValueError(f"{name} is not a colour: {color!r} (an RGB triple holds real numbers in 0..1)")
     try:
         return np.array(mcolors.to_rgb(color), dtype=np.float64)
     except (ValueError, TypeError):

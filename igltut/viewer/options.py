@@ -47,17 +47,16 @@ instead.
 """
 
 import difflib
-import math
-import numbers
 import warnings
 from dataclasses import dataclass, field
-import numpy as np
 from typing import Annotated, Any, Optional, Sequence, Tuple, TypedDict, Union
 
 try:  # keyword types: ``**options: Unpack[Options]`` (Python 3.11; typing_extensions before)
     from typing import Unpack
 except ImportError:  # pragma: no cover - Python 3.10
     from typing_extensions import Unpack  # noqa: F401
+
+from .. import _validate
 
 VIEW, MESH, LINES, POINTS = "view", "mesh", "lines", "points"
 ALL = (MESH, LINES, POINTS)
@@ -167,54 +166,27 @@ COLOR_LOCATIONS = OPTIONS["color_location"].choices
 
 
 # -------------------------------------------------------------------- checks
-def _real(value):
-    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
-
-
-def _fmt(x):
-    return f"{x:g}"
-
-
+# Each kind's check is a validator of igltut/_validate.py (colours and colormaps: of
+# igltut/viewer/colors.py), called with the option's name; its error becomes an OptionError.
 def _check_bool(name, v, o):
-    if isinstance(v, (bool, np.bool_)):
-        return bool(v)
-    raise OptionError(f"option {name!r} must be True or False, got {v!r}")
+    return _validate.boolean(v, name)
 
 
 def _check_pixels(name, v, o):
-    if not _real(v) or not math.isfinite(v) or not o.low <= v <= o.high or v != int(v):
-        raise OptionError(f"option {name!r} must be a number of pixels in {_fmt(o.low)}..{_fmt(o.high)}, "
-                          f"got {v!r}")
-    return int(v)
+    return _validate.whole_number_in(v, name, o.low, o.high, o.unit)
 
 
 def _check_number(name, v, o):
-    if not _real(v) or not math.isfinite(v) or not o.low <= v <= o.high:
-        unit = f" of {o.unit}" if o.unit else ""
-        raise OptionError(f"option {name!r} must be a number{unit} in {_fmt(o.low)}..{_fmt(o.high)}, "
-                          f"got {v!r}")
-    return float(v)
+    return _validate.number_in(v, name, o.low, o.high, o.unit)
 
 
 def _check_size(name, v, o):
-    if v is None and o.none_ok:
-        return None
-    if not _real(v) or not v > 0 or not math.isfinite(v):
-        what = "a positive number or None" if o.none_ok else "a positive number"
-        why = " (sizes must be finite)" if _real(v) and v > 0 else ""
-        raise OptionError(f"option {name!r} must be {what}, got {v!r}{why}")
-    return float(v)
+    return _validate.size(v, name, o.none_ok)
 
 
 def _check_color(name, v, o):
     from . import colors
-    if isinstance(v, (tuple, list)) and not all(_real(x) for x in v):
-        raise OptionError(f"option {name!r} is not a colour: {v!r} (an RGB triple holds real numbers in 0..1)")
-    try:
-        colors.rgb(v)
-    except ValueError:
-        raise OptionError(f"option {name!r} is not a colour: {v!r} "
-                          "(use a name, '#rrggbb' or an RGB triple)") from None
+    colors.rgb(v, name)
     return v
 
 
@@ -224,7 +196,7 @@ def _check_choice(name, v, o):
     if isinstance(v, str) and v in o.choices:
         return v
     also = f" (or {', '.join(map(repr, o.aliases))})" if o.aliases else ""
-    raise OptionError(f"option {name!r} must be one of {o.choices}, got {v!r}{also}")
+    raise ValueError(f"{name} must be one of {o.choices}, got {v!r}{also}")
 
 
 def _check_colormap(name, v, o):
@@ -232,36 +204,16 @@ def _check_colormap(name, v, o):
     try:
         colors.colormap(v)
     except ValueError as e:
-        raise OptionError(f"option {name!r}: {e}") from None
+        raise ValueError(f"{name}: {e}") from None
     return v
 
 
 def _check_text(name, v, o):
-    if v is not None and not isinstance(v, str):
-        raise OptionError(f"option {name!r} must be a string or None, got {type(v).__name__}")
-    return v
+    return _validate.text(v, name)
 
 
-def _check_range(name, value, o):
-    if value is None:
-        return (None, None)
-    try:
-        lo, hi = value
-    except (TypeError, ValueError):
-        raise OptionError(f"option {name!r} must be [vmin, vmax], got {value!r}") from None
-    ends = []
-    for end in (lo, hi):
-        if end is None:
-            ends.append(None)
-            continue
-        if not _real(end):
-            raise OptionError(f"option {name!r} ends must be numbers or None, got {end!r}")
-        if not math.isfinite(end):
-            raise OptionError(f"option {name!r} ends must be finite, got {end!r}")
-        ends.append(float(end))
-    if ends[0] is not None and ends[1] is not None and ends[0] > ends[1]:
-        raise OptionError(f"option {name!r} needs vmin <= vmax, got {value!r}")
-    return tuple(ends)
+def _check_range(name, v, o):
+    return _validate.value_range(v, name)
 
 
 CHECKS = {"bool": _check_bool, "pixels": _check_pixels, "number": _check_number, "size": _check_size,
@@ -269,10 +221,17 @@ CHECKS = {"bool": _check_bool, "pixels": _check_pixels, "number": _check_number,
           "text": _check_text, "range": _check_range}
 
 
+def _fmt(x):
+    return f"{x:g}"
+
+
 def check_value(name, value):
     """The checked (canonical) value of option ``name``; OptionError naming both if bad."""
     o = OPTIONS[name]
-    out = CHECKS[o.kind](name, value, o)
+    try:
+        out = CHECKS[o.kind](f"option {name!r}", value, o)
+    except (TypeError, ValueError) as e:
+        raise OptionError(str(e)) from None
     if o.drawn_max is not None and out is not None and out > o.drawn_max:
         # one location and one text per value: Python's default filter shows it once
         warnings.warn(f"option {name!r} = {_fmt(out)}: {_THIN}; use a darker or contrasting colour "
