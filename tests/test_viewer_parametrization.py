@@ -21,14 +21,14 @@ def test_checker_size_default_is_a_sixteenth_of_the_uv_extent():
     obj = s.get(0)
     assert obj.checker_size() == pytest.approx(2.0 / 16)
     # the 8 x 8 texture repeats every 8 squares: texture coordinate = uv / (8 * size)
-    assert np.allclose(obj.texture_uv(), UV / (8 * 2.0 / 16), atol=1e-6)
+    assert np.allclose(obj.texture_coordinates(), UV / (8 * 2.0 / 16), atol=1e-6)
     assert "uv checkerboard, squares of 0.125" in s.summary()
 
 
 def test_checker_size_option_sets_the_density_and_is_checked():
     s = Scene()
     s.add_mesh(V, F, uv=UV, shading={"checker_size": 0.5})
-    assert np.allclose(s.get(0).texture_uv(), UV / 4.0, atol=1e-6)
+    assert np.allclose(s.get(0).texture_coordinates(), UV / 4.0, atol=1e-6)
     for bad in (0, -1, "big", True, float("inf")):
         with pytest.raises(ValueError, match="checker_size"):
             Scene().add_mesh(V, F, uv=UV, shading={"checker_size": bad})
@@ -91,6 +91,7 @@ def test_side_by_side_cells_have_their_own_projection():
     sp = subplot(V, F, uv=UV, s=[1, 2, 0])
     subplot(np.column_stack([UV, np.zeros(len(UV))]), F, c=np.ones(len(F)), s=[1, 2, 1], data=sp,
             shading={"camera": "orthographic"})
+    sp.widget  # the grid builds its cells' widgets on first use
     cams = [c._built.camera for c in sp.cells]
     assert isinstance(cams[0], three.PerspectiveCamera) and isinstance(cams[1], three.OrthographicCamera)
 
@@ -102,8 +103,12 @@ def test_saved_page_carries_the_checker_and_the_projection():
     view = meta["views"][0]
     assert view["camera"]["projection"] == "orthographic"
     assert view["camera"]["height"] == pytest.approx(s.view_camera().height)
-    ch = view["objects"][0]["checker"]
-    assert (ch["squares"], ch["light"], ch["dark"]) == (8, 230, 90)
-    ref = ch["uv"]
+    obj = view["objects"][0]
+    t = obj["texture"]  # the checkerboard ships as the texture image both backends draw
+    assert (t["width"], t["height"], t["smooth"]) == (8, 8, False)
+    ref = t["data"]
+    img = np.frombuffer(blob, dtype=np.uint8, count=ref["length"], offset=ref["offset"]).reshape(8, 8, 4)
+    assert set(np.unique(img[..., :3])) == {230, 90} and img[0, 0, 0] != img[0, 1, 0]
+    ref = obj["uv"]
     uv = np.frombuffer(blob, dtype="<f4", count=ref["length"], offset=ref["offset"]).reshape(ref["shape"])
     assert np.allclose(uv, UV / 2.0, atol=1e-6)

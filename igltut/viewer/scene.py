@@ -35,6 +35,8 @@ class MeshObject:
     style: dict
     normals: np.ndarray = None
     uv: np.ndarray = None
+    texture: np.ndarray = None   # (h, w, 4) uint8, power-of-two sides, row 0 at v = 0 (with uv)
+    checker: bool = False        # the texture is the uv checkerboard (uv=, no c=, no texture_data=)
     kind = "mesh"
 
     def counts(self):
@@ -47,8 +49,8 @@ class MeshObject:
         return text + self.color.summary()
 
     def shows_checker(self):
-        """True when the mesh is drawn with the uv checkerboard (uv given, no colours)."""
-        return self.uv is not None and self.color.kind == "uniform"
+        """True when the mesh is drawn with the uv checkerboard (uv given, no colours, no texture_data)."""
+        return self.checker and self.uv is not None and self.color.kind == "uniform"
 
     def checker_size(self):
         """Side of one checkerboard square in uv units (the option, or 1/16 of the uv extent)."""
@@ -57,9 +59,13 @@ class MeshObject:
         extent = float(np.ptp(self.uv, axis=0).max()) if len(self.uv) else 0.0
         return extent / 16 if extent > 0 else 1.0
 
-    def texture_uv(self):
-        """(n, 2) float32 texture coordinates: the checker texture (8 x 8 squares) repeats
-        every ``8 * checker_size()`` uv units."""
+    def texture_coordinates(self):
+        """(n, 2) float32 texture coordinates as both backends ship them: ``uv`` for an image
+        (``texture_data``), and for the checkerboard ``uv`` scaled so that its texture
+        (CHECKER_SQUARES x CHECKER_SQUARES squares) repeats every ``CHECKER_SQUARES * checker_size()``
+        uv units."""
+        if not self.checker:
+            return self.uv
         return (self.uv / np.float32(CHECKER_SQUARES * self.checker_size())).astype(np.float32)
 
 
@@ -197,20 +203,25 @@ class Camera:
 #: an orthographic view leaves this fraction of its size free around the framed box
 ORTHO_MARGIN = 0.04
 
+#: meshplot's ``scale`` (camera distance / diagonal) of its default view; igltut's default
+#: framing (the box's sphere fits the field of view) stands for this value
+DEFAULT_SCALE = 1.5
+
 
 def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0),
-          projection="perspective", aspect=1.0):
+          projection="perspective", aspect=1.0, scale=DEFAULT_SCALE):
     """A camera that frames the box [lo, hi] from ``direction``, near/far set from its size.
 
     A perspective camera fits the box's bounding sphere; an orthographic one
     fits the box's outline seen along ``direction`` (a flat box seen from
     its normal fills the view, up to :data:`ORTHO_MARGIN`), with ``aspect``
-    the view's width over its height.
+    the view's width over its height. ``scale`` (the view option, meshplot's)
+    multiplies the distance (orthographic: the height shown) by ``scale / DEFAULT_SCALE``.
     """
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     center = (lo + hi) / 2
     radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-12)
-    distance = radius / np.sin(np.radians(fov) / 2) * 1.05
+    distance = radius / np.sin(np.radians(fov) / 2) * 1.05 * (scale / DEFAULT_SCALE)
     d = np.asarray(direction, float)
     d = d / np.linalg.norm(d)
     height = 2 * distance * np.tan(np.radians(fov) / 2)
@@ -222,7 +233,7 @@ def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0),
                             for z in (lo[2], hi[2])]) - center
         half_w = np.abs(corners @ right).max()
         half_h = np.abs(corners @ true_up).max()
-        height = max(2 * max(half_h, half_w / aspect), 1e-12) * (1 + 2 * ORTHO_MARGIN)
+        height = max(2 * max(half_h, half_w / aspect), 1e-12) * (1 + 2 * ORTHO_MARGIN) * (scale / DEFAULT_SCALE)
     return Camera(position=tuple(map(float, center + distance * d)), target=tuple(map(float, center)),
                   up=tuple(map(float, up)), fov=float(fov),
                   near=float(max(distance - 4 * radius, distance / 1000)),
@@ -308,6 +319,50 @@ def _check_same_count(new, old, name):
                          "pass faces= too to change the vertex count")
 
 
+#: the 12 edges of a box as pairs of rows of :func:`bbox_corners`
+BBOX_EDGES = np.array([[0, 1], [1, 3], [3, 2], [2, 0], [4, 5], [5, 7], [7, 6], [6, 4],
+                       [0, 4], [1, 5], [2, 6], [3, 7]], dtype=np.uint32)
+
+
+def bbox_corners(V):
+    """(8, 3) float32 corners of the box around V (k, 3); corner i takes hi on axis a when bit a of i is set."""
+    lo, hi = box(V)
+    bits = (np.arange(8)[:, None] >> np.arange(3)) & 1
+    return np.where(bits, hi, lo).astype(np.float32)
+
+
+def checker_texture(n=CHECKER_SQUARES):
+    """(n, n, 4) uint8 grey checkerboard: what a mesh with uv= and no texture_data shows."""
+    c = (np.indices((n, n)).sum(axis=0) % 2).astype(bool)
+    data = np.where(c[..., None], np.uint8(CHECKER_LIGHT), np.uint8(CHECKER_DARK)).repeat(4, axis=2)
+    data[..., 3] = 255
+    return np.ascontiguousarray(data)
+
+
+def disc_texture(n=32):
+    """(n, n, 4) uint8 white disc on transparent: the sprite of ``point_shape='circle'``."""
+    r = (np.arange(n) + 0.5) / n * 2 - 1
+    inside = (r[:, None] ** 2 + r[None, :] ** 2) <= 1.0
+    out = np.full((n, n, 4), 255, np.uint8)
+    out[..., 3] = np.where(inside, 255, 0)
+    return out
+
+
+def texture_image(texture_data):
+    """A texture as both backends draw it: (H, W, 4) uint8 with power-of-two sides, row 0 at v = 0.
+
+    ``texture_data`` is an image as matplotlib's ``imread`` returns it, row 0
+    at the top (v = 1); it is flipped, and resampled (nearest pixel) to
+    power-of-two sides so that WebGL 1 can repeat it.
+    """
+    img = _validate.image(texture_data, "texture_data")[::-1]
+    h, w = img.shape[:2]
+    H, W = (1 << max(0, int(np.ceil(np.log2(x)))) for x in (h, w))
+    rows = (np.arange(H) + 0.5) * h // H
+    cols = (np.arange(W) + 0.5) * w // W
+    return np.ascontiguousarray(img[rows.astype(int)][:, cols.astype(int)])
+
+
 #: the option holding each kind of object's colour when no ``c=`` is given
 DEFAULT_COLOR_OPTION = {"mesh": "color", "lines": "line_color", "points": "point_color", "text": "text_color"}
 
@@ -346,8 +401,12 @@ class Scene:
         self._next_id += 1
         return oid
 
-    def add_mesh(self, v, f, c=None, uv=None, n=None, shading=None, **options):
-        """Add a triangle mesh; return its integer id. See :func:`colors.resolve` for ``c``."""
+    def add_mesh(self, v, f, c=None, uv=None, n=None, shading=None, texture_data=None, **options):
+        """Add a triangle mesh; return its integer id. See :func:`colors.resolve` for ``c``.
+
+        ``uv`` (n, 2) texture coordinates show ``texture_data`` (an image, see
+        :func:`texture_image`), or a checkerboard without it, when ``c`` is None.
+        """
         style = opts.resolve(opts.MESH, shading, options)
         V = _positions(v, "v")
         F = _validate.faces_uint32(f, len(V), "f")
@@ -357,8 +416,17 @@ class Scene:
         if uv is not None:
             uv = _validate.vertices(uv, "uv", dims=(2,)).astype(np.float32)
             _check_same_count(uv, V, "uv")
+        texture, checker = None, False
+        if texture_data is not None:
+            if uv is None:
+                raise ValueError("texture_data needs uv=: the (n, 2) texture coordinates of the vertices")
+            if c is not None:
+                raise ValueError("give either c= or texture_data=, not both (the texture is the colour)")
+            texture = texture_image(texture_data)
+        elif uv is not None and c is None:
+            texture, checker = checker_texture(), True
         color = self._color(c, {"vertex": len(V), "face": len(F)}, style, style["color"])
-        return self._add(MeshObject(V, F, color, style, normals, uv))
+        return self._add(MeshObject(V, F, color, style, normals, uv, texture, checker))
 
     def add_lines(self, beginning, ending, c=None, shading=None, **options):
         """Add segments from ``beginning[i]`` to ``ending[i]``, both (k, 3); return the id."""
@@ -556,7 +624,8 @@ class Scene:
     def framing(self, lo, hi):
         """The camera of this view's options (fov, projection, aspect) framing the box [lo, hi]."""
         o = self.options
-        return frame(lo, hi, fov=o["fov"], projection=o["camera"], aspect=o["width"] / o["height"])
+        return frame(lo, hi, fov=o["fov"], projection=o["camera"], aspect=o["width"] / o["height"],
+                     scale=o["scale"])
 
     def set_camera(self, position=None, target=None, up=None):
         """Set the view from code; return the Camera.

@@ -26,6 +26,9 @@ buffer travels) and never touch the camera or its controls.
 """
 
 import html as _html
+import warnings
+from contextlib import contextmanager
+from itertools import islice
 
 import numpy as np
 import ipywidgets as widgets
@@ -33,7 +36,7 @@ import pythreejs as three
 from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
 from . import colors as _colors
-from . import scene as _scene
+from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 #: Light set-up: ambient light plus a head light that travels with the camera, as
 #: irradiance AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis).
@@ -249,16 +252,12 @@ def lut_texture(spec):
         wrapS="ClampToEdgeWrapping", wrapT="ClampToEdgeWrapping")
 
 
-def _checker_texture():
-    n = _scene.CHECKER_SQUARES
-    c = (np.indices((n, n)).sum(axis=0) % 2).astype(np.uint8)
-    data = np.where(c[..., None], np.uint8(_scene.CHECKER_LIGHT),
-                    np.uint8(_scene.CHECKER_DARK)).repeat(4, axis=2)
-    data[..., 3] = 255
-    return _3.DataTexture(data=np.ascontiguousarray(data), format="RGBAFormat",
-                             type="UnsignedByteType", magFilter="NearestFilter",
-                             minFilter="NearestFilter", wrapS="RepeatWrapping",
-                             wrapT="RepeatWrapping")
+def image_texture(img):
+    """A DataTexture of an (h, w, 4) uint8 image with power-of-two sides (see scene.texture_image),
+    repeated; nearest-pixel sampling for small images (the 8 x 8 checkerboard), linear otherwise."""
+    filt = "LinearFilter" if min(img.shape[:2]) > 16 else "NearestFilter"
+    return _3.DataTexture(data=img, format="RGBAFormat", type="UnsignedByteType", magFilter=filt,
+                          minFilter=filt, wrapS="RepeatWrapping", wrapT="RepeatWrapping")
 
 
 def _side(side):
@@ -277,6 +276,54 @@ def element_rgb(spec):
     return spec.lut()[spec.codes, :3]
 
 
+# -- lifecycle ----------------------------------------------------------------------
+def live_widgets():
+    """ipywidgets' registry of open widgets (model id -> widget): ``Widget.widgets``.
+
+    ipywidgets 8 deprecates that name (its warning walks the stack on every
+    read) for the module dict ``ipywidgets.widgets.widget._instances``, the same
+    object; that is read when present.
+    """
+    from ipywidgets.widgets import widget as _module
+    registry = getattr(_module, "_instances", None)
+    if registry is not None:
+        return registry
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        return widgets.Widget.widgets
+
+
+class Owned:
+    """The widgets created inside :meth:`collect` blocks, closed together by :meth:`close`.
+
+    Every widget a view builds (pythreejs nodes, buffers, textures, layouts,
+    links, frame players) opens a comm and sits in ipywidgets' registry until
+    ``Widget.close()``; a view that only drops its references keeps them all
+    alive. The set is taken as the registry's new entries, so nothing needs
+    to know which widgets a builder made: the registry is a dict, in the order
+    widgets opened, so the entries past its length at the start are the new
+    ones (a widget closed meanwhile only shifts them left, so an old widget is
+    never taken for a new one).
+    """
+
+    def __init__(self):
+        self.widgets = []
+
+    @contextmanager
+    def collect(self):
+        registry = live_widgets()
+        start = len(registry)
+        try:
+            yield self
+        finally:
+            self.widgets.extend(islice(registry.values(), start, None))
+
+    def close(self):
+        for w in self.widgets:
+            w.close()
+        self.widgets.clear()
+
+
 class _Drawn:
     """The pythreejs nodes of one scene object and the buffers that updates patch."""
 
@@ -285,6 +332,7 @@ class _Drawn:
         self.geometry = geometry
         self.layout = layout        # what decides the buffers' shapes (see _layout)
         self.attrs = attrs          # name -> BufferAttribute
+        self.owned = Owned()        # every widget made for it (closed when it is removed)
 
 
 def _layout(obj):
@@ -293,7 +341,7 @@ def _layout(obj):
         return ("text",)
     c = obj.color
     return (obj.kind, c.kind, c.location, c.colormap if c.kind == "scalar" else None,
-            obj.uv is not None if obj.kind == "mesh" else None,
+            obj.texture is not None if obj.kind == "mesh" else None,
             obj.normals is not None if obj.kind == "mesh" else None)
 
 
@@ -317,8 +365,8 @@ def _mesh_arrays(obj):
             out["uv"] = spec.codes
         elif spec.kind == "rgb":
             out["color"] = spec.rgb
-        elif obj.uv is not None:
-            out["uv"] = obj.texture_uv()
+        elif obj.texture is not None:
+            out["uv"] = obj.texture_coordinates()
         if obj.normals is not None:
             out["normal"] = obj.normals
     return out
@@ -349,17 +397,25 @@ def _mesh(obj):
         material.update(color="#ffffff", map=lut_texture(spec))
     elif spec.kind == "rgb":
         material.update(color="#ffffff", vertexColors="VertexColors")
-    elif obj.uv is not None:
-        material.update(color="#ffffff", map=_checker_texture())
+    elif obj.texture is not None:
+        material.update(color="#ffffff", map=image_texture(obj.texture))
     else:
         material.update(color=_colors.hex_color(spec.color))
     surface = _3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(**material),
                          frustumCulled=False)
     nodes = [surface]
     if style["wireframe"]:
-        wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]),
-                                       wireframe=True, **_opacity(style))
+        wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,
+                                    wireframeLinewidth=float(style["wire_width"]), **_opacity(style))
         nodes.append(_3.Mesh(geometry=geometry, material=wire, frustumCulled=False))
+    if style["bbox"]:
+        corners = _attr(bbox_corners(obj.vertices))
+        box_geometry = _3.BufferGeometry(attributes={"position": corners},
+                                         index=_attr(BBOX_EDGES.reshape(-1)))
+        box_material = _3.LineBasicMaterial(color=_colors.hex_color(style["wire_color"]),
+                                            linewidth=float(style["wire_width"]))
+        nodes.append(_3.LineSegments(geometry=box_geometry, material=box_material, frustumCulled=False))
+        attrs = {**attrs, "bbox": corners}
     drawn = _Drawn(nodes, geometry, _layout(obj), attrs)
     _compute_normals(drawn, obj)
     return drawn
@@ -409,6 +465,8 @@ def _points(obj, size):
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_point_arrays(obj))
     mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
+    if style["point_shape"] == "circle":  # a disc sprite; the corners are discarded
+        mat.update(map=image_texture(disc_texture()), alphaTest=0.5)
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
     else:
@@ -553,10 +611,16 @@ class SceneView:
         self.pickable = None   # the Object3D holding the mesh surfaces once picking is on
         self.pickers = {}      # DOM event -> Picker
         self.readout = None    # the HTML widget of the value under the pointer
+        self._pending_close = []    # _Drawn replaced or removed, closed once out of the scene
         for oid in scene.objects:
             self._draw(oid)
         # every widget gets its final state in its constructor: a trait set afterwards
         # is one more state serialisation and message
+        self.owned = Owned()
+        with self.owned.collect():
+            self._build_view(scene, shared, o, cam)
+
+    def _build_view(self, scene, shared, o, cam):
         self.light = head_light()
         if shared is None:
             self.camera = make_camera(cam, o["width"] / o["height"], children=(self.light,))
@@ -577,7 +641,7 @@ class SceneView:
         box_layout = _w.Layout()
         self.renderer = _3.Renderer(
             camera=self.camera, scene=self.three_scene, controls=[self.controls],
-            width=o["width"], height=o["height"], antialias=True, layout=box_layout)
+            width=o["width"], height=o["height"], antialias=o["antialias"], layout=box_layout)
         spec = scene.colorbar()
         height = o["height"]
         bar_layout = _w.Layout(margin="0", width="max-content",
@@ -604,14 +668,35 @@ class SceneView:
     # -- objects
     def _draw(self, oid):
         obj = self.scene.objects[oid]
-        if obj.kind == "text":  # page text in the label overlay, no three.js node
-            self.drawn[oid] = _Drawn([], None, _layout(obj), {})
-        elif obj.kind == "mesh":
-            self.drawn[oid] = _mesh(obj)
-        elif obj.kind == "lines":
-            self.drawn[oid] = _lines(obj)
-        else:
-            self.drawn[oid] = _points(obj, self.scene.point_size(obj))
+        old = self.drawn.get(oid)
+        owned = Owned()
+        with owned.collect():
+            if obj.kind == "text":  # page text in the label overlay, no three.js node
+                drawn = _Drawn([], None, _layout(obj), {})
+            elif obj.kind == "mesh":
+                drawn = _mesh(obj)
+            elif obj.kind == "lines":
+                drawn = _lines(obj)
+            else:
+                drawn = _points(obj, self.scene.point_size(obj))
+        drawn.owned = owned
+        self.drawn[oid] = drawn
+        if old is not None:
+            self._pending_close.append(old)
+
+    def _close_dropped(self):
+        """Close the widgets of objects no longer drawn (after the scene stopped showing them)."""
+        while self._pending_close:
+            self._pending_close.pop().owned.close()
+
+    def close(self):
+        """Close every widget this view made (its objects', its renderer's, its colorbar's)."""
+        self._pending_close.extend(self.drawn.values())
+        self.drawn.clear()
+        self._close_dropped()
+        if self.shared is not None and getattr(self, "rig", None) in self.shared.lights:
+            self.shared.lights.remove(self.rig)
+        self.owned.close()
 
     def _surfaces(self):
         """oid -> the surface node of each mesh (what a pick can hit)."""
@@ -628,6 +713,7 @@ class SceneView:
         if self.pickable is not None:
             self.pickable.children = tuple(self._surfaces().values())
         self.three_scene.children = self._fixed + self._nodes()
+        self._close_dropped()
         self._sync_labels()
 
     def _sync_labels(self):
@@ -639,8 +725,9 @@ class SceneView:
             if not items:
                 return
             o = self.scene.options
-            self.labels = LabelOverlay(camera=self.camera, width=o["width"], height=o["height"],
-                                       items=items)
+            with self.owned.collect():
+                self.labels = LabelOverlay(camera=self.camera, width=o["width"], height=o["height"],
+                                           items=items)
             self.body.children = (self.labels,) + tuple(self.body.children)
         elif self.labels.items != items:
             self.labels.items = items
@@ -655,11 +742,13 @@ class SceneView:
         Returns the Picker (one per event; calling again replaces the handler).
         """
         if self.pickable is None:
-            self.pickable = _3.Object3D()
+            with self.owned.collect():
+                self.pickable = _3.Object3D()
             self._sync_children()
         picker = self.pickers.get(event)
         if picker is None:
-            picker = self.pickers[event] = Picker(controlling=self.pickable, event=event)
+            with self.owned.collect():
+                picker = self.pickers[event] = Picker(controlling=self.pickable, event=event)
             self.renderer.controls = tuple(self.renderer.controls) + (picker,)
 
         def handle(p):
@@ -682,7 +771,8 @@ class SceneView:
         """Show the scalar value under the pointer next to the colorbar (updated on mousemove)."""
         if self.readout is not None:
             return self.readout
-        self.readout = _w.HTML("", layout=self.colorbar.layout, style=self.colorbar_bar.style)
+        with self.owned.collect():
+            self.readout = _w.HTML("", layout=self.colorbar.layout, style=self.colorbar_bar.style)
         self.body.children = tuple(self.body.children) + (self.readout,)
 
         def show(oid, face, point):
@@ -700,11 +790,13 @@ class SceneView:
         self.refresh_colorbar()
 
     def remove(self, oid):
-        self.drawn.pop(oid, None)
+        if oid in self.drawn:
+            self._pending_close.append(self.drawn.pop(oid))
         self._sync_children()
         self.refresh_colorbar()
 
     def clear(self):
+        self._pending_close.extend(self.drawn.values())
         self.drawn.clear()
         self._sync_children()
         self.refresh_colorbar()
@@ -729,6 +821,8 @@ class SceneView:
                         d.attrs[name].array = arrays[name]
             if "vertices" in changed:
                 _compute_normals(d, obj)
+                if "bbox" in d.attrs:
+                    d.attrs["bbox"].array = bbox_corners(obj.vertices)
         if "colors" in changed:
             self.refresh_colorbar()
 

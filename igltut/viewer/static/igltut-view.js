@@ -76,22 +76,6 @@
     return tex;
   }
 
-  // the uv checkerboard (igltut/viewer/scene.py CHECKER_*): squares x squares, repeating
-  function checkerTexture(ch) {
-    var n = ch.squares, data = new Uint8Array(4 * n * n);
-    for (var i = 0; i < n; i++) for (var j = 0; j < n; j++) {
-      var g = (i + j) % 2 ? ch.light : ch.dark, k = 4 * (i * n + j);
-      data[k] = data[k + 1] = data[k + 2] = g; data[k + 3] = 255;
-    }
-    var tex = new THREE.DataTexture(data, n, n, THREE.RGBAFormat);
-    tex.magFilter = THREE.NearestFilter;
-    tex.minFilter = THREE.NearestFilter;
-    tex.wrapS = tex.wrapT = THREE.RepeatWrapping;
-    tex.generateMipmaps = false;
-    tex.needsUpdate = true;
-    return tex;
-  }
-
   function computeNormals(P, F, out) {
     var n = P.length / 3, N = out || new Float32Array(P.length);
     N.fill(0);
@@ -163,35 +147,42 @@
     return new Uint32Array(out);
   }
 
+  // an (h, w, 4) uint8 image with power-of-two sides, repeated (igltut/viewer/widget.py image_texture)
+  function imageTexture(bytes, w, h, smooth) {
+    var tex = new THREE.DataTexture(new Uint8Array(bytes), w, h, THREE.RGBAFormat);
+    tex.magFilter = tex.minFilter = smooth ? THREE.LinearFilter : THREE.NearestFilter;
+    tex.wrapS = tex.wrapT = THREE.RepeatWrapping;
+    tex.generateMipmaps = false;
+    tex.needsUpdate = true;
+    return tex;
+  }
+
   function sideOf(s) {
     return s === "front" ? THREE.FrontSide : s === "back" ? THREE.BackSide : THREE.DoubleSide;
   }
 
   function setOpacity(mat, o) {
-    mat.opacity = o.opacity;
-    mat.transparent = o.opacity < 1;
-    if (o.opacity < 1) mat.depthWrite = false;
+    mat.opacity = o.style.opacity;
+    mat.transparent = o.style.opacity < 1;
+    if (o.style.opacity < 1) mat.depthWrite = false;
   }
 
   // ---------------------------------------------------------------- objects
   // Each builder returns {object3d, setPositions(P), setColors(frameColor)}.
+  // o.style holds every option of the object's kind (igltut/viewer/options.py), by name.
 
   function buildMesh(o, blob, luts) {
     var P = arr(blob, o.positions), F = arr(blob, o.faces), N0 = arr(blob, o.normals);
     var col = o.color, perFace = col.kind !== "uniform" && col.location === "face";
-    var smooth = !o.flat;
+    var smooth = !o.style.flat;
     var geom = new THREE.BufferGeometry();
-    var checker = o.checker || null;
+    var textured = !!o.texture;
     var mat = new THREE.MeshStandardMaterial({
-      color: col.kind === "uniform" && !checker ? hexColor(col.rgb) : 0xffffff,
-      roughness: o.roughness, metalness: o.metalness, side: sideOf(o.side),
-      flatShading: !smooth, polygonOffset: !!o.wireframe, polygonOffsetFactor: 1, polygonOffsetUnits: 1
+      color: col.kind === "uniform" && !textured ? hexColor(col.rgb) : 0xffffff,
+      roughness: o.style.roughness, metalness: o.style.metalness, side: sideOf(o.style.side),
+      flatShading: !smooth, polygonOffset: !!o.style.wireframe, polygonOffsetFactor: 1, polygonOffsetUnits: 1
     });
     setOpacity(mat, o);
-    if (checker) {
-      geom.addAttribute("uv", new THREE.BufferAttribute(new Float32Array(arr(blob, checker.uv)), 2));
-      mat.map = checkerTexture(checker);
-    }
     var positions, normals = null, normalsGiven = !!N0;
 
     function setPositions(Pn) {
@@ -223,11 +214,14 @@
 
     var uvAttr = null, colAttr = null;
     var setMaterials = function (f) { f(mat); };
+    if (textured) {
+      geom.addAttribute("uv", new THREE.BufferAttribute(new Float32Array(arr(blob, o.uv)), 2));
+      var t = o.texture;
+      mat.map = imageTexture(arr(blob, t.data), t.width, t.height, t.smooth);
+    }
     function setColors(c) {
-      if (c.kind === "uniform") {
-        if (!checker) setMaterials(function (m) { m.color = hexColor(c.rgb); m.needsUpdate = true; });
-        return;
-      }
+      if (c.kind === "uniform" && textured) return;  // the texture is the colour
+      if (c.kind === "uniform") { setMaterials(function (m) { m.color = hexColor(c.rgb); m.needsUpdate = true; }); return; }
       if (c.kind === "scalar") {
         var uv = codesToUV(c.codes);
         if (perFace) uv = repeat(uv, 2, 3);
@@ -244,7 +238,7 @@
     }
 
     var group = new THREE.Group();
-    if (o.opacity < 1 && o.side === "double") {
+    if (o.style.opacity < 1 && o.style.side === "double") {
       // see-through and two-sided: back faces first, then front faces over them
       var back = mat.clone();
       back.side = THREE.BackSide;
@@ -259,17 +253,26 @@
     mesh.frustumCulled = false; mesh.renderOrder = 1;
     group.add(mesh);
     var wire = null;
-    if (o.wireframe) {
+    if (o.style.wireframe) {
       var wg = new THREE.BufferGeometry();
       var wpos = new THREE.BufferAttribute(new Float32Array(P), 3);
       wg.addAttribute("position", wpos);
       wg.setIndex(new THREE.BufferAttribute(uniqueEdges(F), 1));
-      var wm = new THREE.LineBasicMaterial({ color: hexColor(o.wire_color), linewidth: 1 });
+      var wm = new THREE.LineBasicMaterial({ color: hexColor(o.style.wire_color), linewidth: o.style.wire_width });
       setOpacity(wm, o);
       var ws = new THREE.LineSegments(wg, wm);
       ws.frustumCulled = false;
       group.add(ws);
       wire = { pos: wpos };
+    }
+    if (o.bbox) {
+      var bg = new THREE.BufferGeometry();
+      bg.addAttribute("position", new THREE.BufferAttribute(new Float32Array(o.bbox.corners), 3));
+      bg.setIndex(new THREE.BufferAttribute(new Uint32Array(o.bbox.edges), 1));
+      var bm = new THREE.LineBasicMaterial({ color: hexColor(o.style.wire_color), linewidth: o.style.wire_width });
+      var bl = new THREE.LineSegments(bg, bm);
+      bl.frustumCulled = false;
+      group.add(bl);
     }
     setPositions(P);
     setColors(colorFrame(col, blob));
@@ -284,12 +287,13 @@
     var geom = new THREE.BufferGeometry(), positions = null, colAttr = null;
     var mat;
     if (o.kind === "lines") {
-      mat = new THREE.LineBasicMaterial({ color: 0xffffff, linewidth: o.line_width });
+      mat = new THREE.LineBasicMaterial({ color: 0xffffff, linewidth: o.style.line_width });
     } else {
       // sizeAttenuation: pixels = size * (height / 2) / depth; a world size s spans
       // s * height / (2 depth tan(fov / 2)) pixels, hence size = s / tan(fov / 2).
       // The renderer's height is that of the shared canvas: Cell.render rescales.
       mat = new THREE.PointsMaterial({ color: 0xffffff, sizeAttenuation: true });
+      if (o.sprite) { mat.map = imageTexture(arr(blob, o.sprite), o.sprite.shape[1], o.sprite.shape[0], true); mat.alphaTest = 0.5; }
       mat.userData.worldSize = o.size / Math.tan(camFov * Math.PI / 360);
     }
     setOpacity(mat, o);
@@ -408,10 +412,11 @@
   };
 
   // ------------------------------------------------------------- rendering
-  function renderer(w, h) {
+  // one WebGL context for the window; antialias fixed when it is made (the first page's choice)
+  function renderer(w, h, antialias) {
     if (!shared) {
       var canvas = global.document.createElement("canvas");
-      var r = new THREE.WebGLRenderer({ canvas: canvas, antialias: true, alpha: false, preserveDrawingBuffer: true });
+      var r = new THREE.WebGLRenderer({ canvas: canvas, antialias: antialias !== false, alpha: false, preserveDrawingBuffer: true });
       r.setPixelRatio(global.devicePixelRatio || 1);
       shared = { renderer: r, width: 0, height: 0 };
     }
@@ -471,6 +476,7 @@
       drawColorbar(cbBox, view.colorbar, luts[view.colorbar.lut], h);
     }
     this.camState = camState;
+    this.antialias = meta.antialias;
     this.scene = new THREE.Scene();
     this.background = hexColor(view.background);
     this.camera = view.camera.projection === "orthographic"
@@ -599,7 +605,7 @@
 
   Cell.prototype.render = function () {
     var w = this.view.width, h = this.view.height;
-    var s = renderer(w, h), r = s.renderer;
+    var s = renderer(w, h, this.antialias), r = s.renderer;
     this.camState.apply(this.camera, w / h);
     for (var id in this.objects) {
       var pm = this.objects[id].pointsMaterial;
