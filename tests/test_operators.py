@@ -444,12 +444,15 @@ def test_geodesics_that_stall_at_a_non_manifold_vertex_raise():
 
 
 def test_a_bowtie_vertex_is_not_crossed():
-    """Two triangles sharing only vertex 0: the far one is beyond reach (inf), not 0 as libigl says."""
+    """Two triangles sharing only vertex 0: the exact front does not cross it, so the far corners
+    are unreached although connected; that is an error, never inf (or 0, as libigl says)."""
     V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0.1], [0, -1, 0.2]], float)
     F = np.array([[0, 1, 2], [0, 3, 4]])
-    D = op.exact_geodesic(V, F, 1)
-    np.testing.assert_allclose(D[:3], [1, 0, np.sqrt(2)], atol=1e-12)
-    assert np.isinf(D[3:]).all()
+    for _ in range(5):  # pygeodesic reports this stall in two ways (an overflow or inf): both raise
+        with pytest.raises(ValueError, match="non-manifold vertex"):
+            op.exact_geodesic(V, F, 1)
+    D = op.exact_geodesic(V, F, 1, targets=[0, 1, 2])  # the reached side alone is fine
+    np.testing.assert_allclose(D, [1, 0, np.sqrt(2)], atol=1e-12)
 
 
 # --- Helpers --------------------------------------------------------------------

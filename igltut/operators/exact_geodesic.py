@@ -132,6 +132,11 @@ def _checked(V, F):
     return mesh
 
 
+_STALLED = ("exact_geodesic: the front from the sources did not reach every vertex connected to "
+            "them; the exact algorithm cannot cross a vertex where faces meet only at a corner "
+            "(a non-manifold vertex). libigl returns 0 there instead of a distance.")
+
+
 class _Kirsanov:
     """pygeodesic's exact solver on the vertices in ``reached`` (a union of components).
 
@@ -158,12 +163,11 @@ class _Kirsanov:
             D, _ = self.algorithm.geodesicDistances(np.unique(sources).astype(np.int32),
                                                     targets.astype(np.int32))
         except OverflowError:  # a target got no source: pygeodesic's index of it overflows
-            raise ValueError(
-                "exact_geodesic: the front from the sources did not reach every vertex connected to "
-                "them; the exact algorithm cannot cross a vertex where faces meet only at a corner "
-                "(a non-manifold vertex). libigl returns 0 there instead of a distance.") from None
+            raise ValueError(_STALLED) from None
         if D is None:  # pragma: no cover - the checks above rule out what pygeodesic rejects
             raise RuntimeError("pygeodesic rejected the mesh (see the message it printed)")
+        if not np.isfinite(D).all():  # the same stall, when the garbage source index fits an int
+            raise ValueError(_STALLED)
         return D
 
 
