@@ -105,10 +105,30 @@ def assert_skeleton_on_mesh(img, what):
     return int(red.sum()), float(inside)
 
 
-def slider_changes(run, name, presses, key="ArrowRight", tag=""):
+def press_slider(run, index, presses, key):
+    """Move the first slider of cell ``index`` with the keyboard (JupyterLab), without waiting
+    for a kernel: the harness's ``move_slider`` waits for an idle one, and there is none."""
+    slider = run.cell(index).locator(".widget-slider").first
+    handle = slider.locator(".noUi-handle").first
+    handle.scroll_into_view_if_needed()
+    if key == "auto":  # towards the far end: a slider at its end would not move
+        at = float(handle.get_attribute("aria-valuenow"))
+        lo, hi = float(handle.get_attribute("aria-valuemin")), float(handle.get_attribute("aria-valuemax"))
+        key = "ArrowLeft" if at - lo > hi - at else "ArrowRight"
+    handle.click()
+    for _ in range(presses):
+        handle.press(key)
+    run.page.wait_for_timeout(300)
+    return slider.locator(".widget-readout").first.inner_text().strip()
+
+
+def slider_changes(run, name, presses, key="ArrowRight", tag="", kernel=True):
     vs = views(run, name if name != "interact" else "live")
     before = [v.screenshot(f"{name}{tag}-before-{i}") for i, v in enumerate(vs)]
-    readout = run.move_slider(cell(run, name), presses=presses, key=key)
+    if kernel:
+        readout = run.move_slider(cell(run, name), presses=presses, key=key)
+    else:
+        readout = press_slider(run, cell(run, name), presses, key)
     after = [v.wait_changed(b, name=f"{name}{tag}-after-{i}") for i, (v, b) in enumerate(zip(vs, before))]
     for i, (b, a) in enumerate(zip(before, after)):
         px.assert_changed(b, a, min_fraction=0.01, what=f"{name} view {i} after its slider{tag}")
@@ -167,9 +187,10 @@ def test_notebook7_chapter7_grid_slider(ch7_nb7):
 def test_lab_sliders_work_after_the_kernels_stopped(ch3_lab, ch7_lab, jupyter_server):
     jupyter_server.shutdown_kernels()
     ch3_lab.page.wait_for_timeout(1000)
-    slider_changes(ch3_lab, "knight", 10, key="ArrowLeft", tag="-nokernel")
-    slider_changes(ch3_lab, "poly", 2, key="ArrowLeft", tag="-nokernel")
-    _, after = slider_changes(ch7_lab, "grid", 6, tag="-nokernel")
+    assert jupyter_server.api("GET", "/api/kernels") == [], "a kernel is still running"
+    slider_changes(ch3_lab, "knight", 10, key="auto", tag="-nokernel", kernel=False)
+    slider_changes(ch3_lab, "poly", 2, key="auto", tag="-nokernel", kernel=False)
+    _, after = slider_changes(ch7_lab, "grid", 6, key="auto", tag="-nokernel", kernel=False)
     for i, img in enumerate(after):
         assert_skeleton_on_mesh(img, f"cell {i}, kernel stopped")
 
