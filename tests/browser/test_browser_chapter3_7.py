@@ -124,6 +124,9 @@ def press_slider(run, index, presses, key):
 
 def slider_changes(run, name, presses, key="ArrowRight", tag="", kernel=True):
     vs = views(run, name if name != "interact" else "live")
+    for v in vs:  # pythreejs hands its pool of WebGL contexts to the views the mouse visits
+        v.surface.hover()
+    run.page.wait_for_timeout(300)
     before = [v.screenshot(f"{name}{tag}-before-{i}") for i, v in enumerate(vs)]
     if kernel:
         readout = run.move_slider(cell(run, name), presses=presses, key=key)
