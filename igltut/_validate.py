@@ -330,7 +330,13 @@ def finite_result(x, purpose, rows=None, why="the mesh is degenerate there"):
 # on V / 2**e with max|V / 2**e| in [0.5, 1) and scale the result back.
 
 
-def normalize(V, name="V"):
+def exponent(a):
+    """The power of two near the size of an array: ``e`` with ``0.5 <= max |a| / 2**e < 1`` (0 if ``a`` is all 0 or empty)."""
+    top = float(np.abs(a).max()) if np.size(a) else 0.0
+    return math.frexp(top)[1] if top > 0 else 0
+
+
+def normalize(V, name="V", dims=(3,)):
     """Check vertex positions with :func:`vertices` and divide them by a power of two near their size.
 
     Returns ``(U, e)``, ``U = V / 2**e`` (float64 (n, 3)) with
@@ -342,13 +348,25 @@ def normalize(V, name="V"):
     since after the scaling every coordinate and every difference of
     coordinates is at most 2.
     """
-    V = vertices(V, name)
-    top = float(np.abs(V).max())
-    e = math.frexp(top)[1] if top > 0 else 0
+    V = vertices(V, name, dims)
+    e = exponent(V)
     return (np.ldexp(V, -e) if e else V), e
 
 
-def rescale(x, e, power, what):
+def normalize_values(a, name):
+    """:func:`finite_matrix`-checked values (any shape) divided by a power of two near their size: ``(a / 2**e, e)``.
+
+    For an argument whose result is linear in it (the boundary values of
+    :func:`~igltut.operators.harmonic`, the pins of
+    :func:`~igltut.operators.lscm`): the operator runs on ``a / 2**e`` and
+    multiplies its result by ``2**e``, exactly, whatever the values' unit.
+    ``a`` must already be a float64 array (validated by the caller).
+    """
+    e = exponent(a)
+    return (np.ldexp(a, -e) if e else a), e
+
+
+def rescale(x, e, power, what, underflow=False):
     """Convert a result computed on ``V / 2**e`` back to the units of ``V``: multiply by ``2**(e * power)``.
 
     ``power`` is the result's dimension in units of length: 0 for angles,
@@ -360,27 +378,33 @@ def rescale(x, e, power, what):
     NaN and inf stay as they are. A finite, nonzero value that the scaling
     would take beyond float64's range (above 1.8e308, or below 2.2e-308
     where digits are lost) raises a ValueError that names ``what``.
+    ``underflow=True`` lets values fall below 2.2e-308 (to subnormals or 0)
+    instead: for values that are zero up to rounding, such as the energy of
+    a rest pose or the eigenvalue of a constant eigenvector, whose rounding
+    noise would otherwise raise at the smallest or largest sizes.
     """
     k = e * power
     if k == 0:
         return x
     if isinstance(x, list):
-        return [rescale(a, e, power, what) for a in x]
+        return [rescale(a, e, power, what, underflow) for a in x]
     if sp.issparse(x):
         y = x.copy()
-        y.data = _ldexp(y.data, k, what, e)
+        y.data = _ldexp(y.data, k, what, e, underflow)
         return y
     if isinstance(x, np.ndarray):
-        return _ldexp(x, k, what, e)
-    return float(_ldexp(np.float64(x), k, what, e))
+        return _ldexp(x, k, what, e, underflow)
+    return float(_ldexp(np.float64(x), k, what, e, underflow))
 
 
-def _ldexp(a, k, what, e):
+def _ldexp(a, k, what, e, underflow=False):
     a = np.asarray(a, dtype=np.float64)
     with np.errstate(over="ignore", under="ignore"):
         out = np.ldexp(a, k)
     finite = np.isfinite(a) & (a != 0)
-    lost = finite & ((np.abs(out) == np.inf) | (np.abs(out) < np.finfo(np.float64).tiny))
+    lost = finite & (np.abs(out) == np.inf)
+    if not underflow:
+        lost |= finite & (np.abs(out) < np.finfo(np.float64).tiny)
     if np.any(lost):
         worst = np.abs(a[lost]).max() if k > 0 else np.abs(a[lost]).min()
         reach = math.log10(worst) + k * math.log10(2)
@@ -436,7 +460,7 @@ def scale_normalized(power, *, finite=True):
                     for part, p in zip(parts, power):
                         if p is not None:
                             finite_result(part, name)
-                return type(out)(*parts)
+                return type(out)(*parts) if hasattr(out, "_fields") else tuple(parts)
             if finite:
                 finite_result(out, name)
             return rescale(out, e, power, name)

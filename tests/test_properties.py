@@ -8,7 +8,9 @@ The relative error is ``max |got - expected| / max |expected|``. Then: needle
 triangles and out-of-range parameters raise a ValueError naming the cause.
 """
 
+import functools
 import math
+from typing import NamedTuple
 
 import numpy as np
 import pytest
@@ -36,52 +38,239 @@ def rotation(seed):
     return q if np.linalg.det(q) > 0 else -q
 
 
-# What each operator is checked on: a function of (V, F, s) returning arrays (dt of the flow
-# is given in units of length squared, so it is scaled with the mesh), and how its result
-# transforms under V -> s (V R^T + t): "same", a power of s ("s^2", "1/s"), "rotate" (unit
-# vectors, 1/s**p optionally), "position" (points: s (p R^T + t)).
-def _principal(V, F, s):
+class Similarity(NamedTuple):
+    """The map x -> s (R x + t) applied to a copy (the identity for the references)."""
+
+    s: float
+    R: np.ndarray
+    t: np.ndarray
+    seed: int  # for the relabelling of the combinatorial operators
+
+    def point(self, X):
+        return (X @ self.R.T + self.t) * self.s
+
+    def vector(self, X):
+        """A displacement (a difference of points): rotated and scaled, not moved."""
+        return X @ self.R.T * self.s
+
+    def bones(self, T):
+        """Bone transforms [A | b] (x -> A x + b) conjugated by the similarity: S T S^-1."""
+        A = self.R @ T[:, :, :3] @ self.R.T
+        b = self.s * (T[:, :, 3] @ self.R.T + self.t - A @ self.t)
+        return np.concatenate([A, b[:, :, None]], axis=2)
+
+
+IDENTITY = Similarity(1.0, np.eye(3), np.zeros(3), 0)
+
+
+# What each operator is checked on: a function f(V, F, g) of a copy V = g(V0) of the mesh (g a
+# Similarity) returning arrays, and how its result transforms (the comparisons in COMPARE):
+# "same" times s**power, "rotate" (unit vectors, times s**power), "position" (points: g(p)),
+# "principal", "gradient", "eigen" (below), "equal" (indices: exactly equal). Arguments with a
+# unit of length (dt of the flow, handle positions, bone transforms) are transformed with g.
+class Law(NamedTuple):
+    f: object
+    power: object
+    kind: str
+    meshes: tuple = ()  # the meshes it runs on (default: all of MESHES)
+    tolerance: float = 0.0  # 0: the common TOLERANCE
+
+
+def _principal(V, F, g):
     pc = op.principal_curvature(V, F)
     return pc.k1, pc.k2, pc.d1, pc.d2, pc.bad
 
 
-def _flow(V, F, s):
-    return op.mean_curvature_flow(V, F, steps=2, dt=1e-3 * s**2)[-1]
+def _flow(V, F, g):
+    return op.mean_curvature_flow(V, F, steps=2, dt=1e-3 * g.s**2)[-1]
 
 
-def _geodesic(V, F, s):
+def _geodesic(V, F, g):
     return op.exact_geodesic(V, F, [0, 7])
 
 
-def _gradient(V, F, s):
+def _gradient(V, F, g):
     G = op.gradient(V, F)
     u = np.sin(np.arange(len(V)))  # any fixed function of the vertices
     return G, op.face_vectors(G @ u)
 
 
+# -- chapters 2, 3 and 7: handles and bones, fixed per vertex index, moved in the reference frame
+def _handles(V):
+    return np.arange(0, len(V), max(1, len(V) // 12))
+
+
+def _displacement(b):
+    """A fixed displacement of the handles, in the reference frame (a tenth of the mesh's size)."""
+    return 0.1 * np.column_stack([np.sin(b), np.cos(1.3 * b), np.sin(0.7 * b + 1)])
+
+
+def _harmonic_positions(V, F, g):
+    b = _handles(V)
+    return op.harmonic(V, F, b, V[b] + g.vector(_displacement(b)), k=2)
+
+
+def _harmonic_values(V, F, g):
+    b = _handles(V)
+    return op.harmonic(V, F, b, np.cos(b) * g.s)  # values in any unit: u scales with them
+
+
+def _arap(V, F, g):
+    b = _handles(V)
+    return op.ARAP(V, F, b).solve(V[b] + g.vector(_displacement(b)), iterations=5)
+
+
+def _weights(n):
+    """Two bones' weights, a fixed smooth-ish function of the vertex index, rows summing to 1."""
+    w = 0.5 + 0.5 * np.sin(np.arange(n) * 0.05)
+    return np.column_stack([w, 1 - w])
+
+
+def _pose():
+    """Two bone transforms in the reference frame: a rotation about a moved centre, and a shift."""
+    c, a = np.array([0.1, -0.2, 0.3]), 0.6
+    R = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+    return np.array([np.hstack([R, (c - R @ c)[:, None]]), np.hstack([np.eye(3), [[0.05], [0.0], [-0.1]]])])
+
+
+def _skin(method):
+    def f(V, F, g):
+        W, T = _weights(len(V)), g.bones(_pose())
+        if method == "ddm":
+            return op.DirectDeltaMush(V, F, W, p=5).deform(T)
+        return getattr(op, method)(V, W, T)
+    return f
+
+
+# -- chapter 4: parametrizations of the perturbed grid (a disk) and its quads
+def _grid_uv(n, ny=9, nx=12):
+    """The perturbed grid's vertices at their grid positions: a fixed uv map (any unit)."""
+    i = np.arange(n)
+    return np.column_stack([(i // (ny + 1)) / nx, (i % (ny + 1)) / ny])
+
+
+def _quads(F):
+    """The grid's quads: _meshes.grid's triangles [a, b, c] and [a, c, d] joined."""
+    h = len(F) // 2
+    return np.column_stack([F[:h], F[h:, 2]])
+
+
+def _lscm(V, F, g):
+    corners = [0, len(V) - 1]
+    return op.lscm(V, F, corners, np.array([[0.0, 0.0], [1.0, 0.5]]) * g.s)
+
+
+def _arap_parametrization(V, F, g):
+    uv = op.arap_parametrization(V, F, _grid_uv(len(V)), iterations=5)  # the start at a fixed scale
+    return uv - uv[0]  # lengths of the surface; vertex 0 stays where the start puts it
+
+
+def _distortion(kind):
+    def f(V, F, g):
+        uv = _grid_uv(len(V)) * (g.s if kind == "isometric" else 1e-7)  # isometric: uv in V's units
+        return op.uv_distortion(V, F, uv, kind)
+    return f
+
+
+# -- chapters 0 and 2: the combinatorial operators (relabelled vertices) and the solvers (no V)
+def _relabel(F, g):
+    """F with its vertices renumbered, its faces shuffled and their corners rotated; the new-to-old map."""
+    rng = np.random.default_rng(g.seed)
+    old = rng.permutation(F.max() + 1)  # new vertex i is old vertex old[i]
+    new = np.argsort(old)
+    G = new[F][rng.permutation(len(F))]
+    return np.array([np.roll(f, k) for f, k in zip(G, rng.integers(0, 3, len(G)))]), old
+
+
+def _boundary_facets(V, F, g):
+    G, old = _relabel(F, g)
+    E = old[op.boundary_facets(G)]
+    return E[np.lexsort(E.T[::-1])]  # as a set of directed edges
+
+
+def _boundary_loop(V, F, g):
+    G, old = _relabel(F, g)
+    loop = op.boundary_loop(G)
+    loops = loop if isinstance(loop, list) else [loop] if len(loop) else []  # a closed mesh: none
+    back = [np.roll(old[x], -int(np.argmin(old[x]))) for x in loops]  # each from its smallest vertex
+    return np.concatenate(sorted(back, key=lambda x: x[0])) if back else np.zeros(0, np.int64)
+
+
+@functools.lru_cache(maxsize=None)
+def _problem():
+    """A fixed quadratic problem: the Dirichlet energy of the perturbed grid, boundary fixed, a load."""
+    V, F = _meshes.perturbed_grid()
+    Q = -op.cotangent_laplacian(V, F)
+    mass = op.mass_matrix(V, F).diagonal()
+    known = op.boundary_loop(F)
+    return Q, -10 * mass, known, V[known, 2], mass[None, :]
+
+
+def _min_quad_with_fixed(V, F, g):
+    """Law: z(s Q, s**2 B, s y, Aeq, s Beq) = s z(Q, B, y, Aeq, Beq) (z in the units of y)."""
+    Q, B, known, y, A = _problem()
+    s = g.s
+    return op.min_quad_with_fixed(Q * s, B * s**2, known, y * s, A, [0.05 * s])
+
+
+def _quadratic_program(V, F, g):
+    """The same law, with the bounds in the units of y."""
+    Q, B, known, y, A = _problem()
+    s = g.s
+    return op.quadratic_program(Q * s, B * s**2, known, np.clip(y, 0, 0.15) * s, 0.0, 0.15 * s)
+
+
+QUADS = ("perturbed_grid",)
+DISK = ("perturbed_grid",)
+ONCE = ("perturbed_grid",)  # no mesh: the same problem on every mesh, so run it once
+
 OPERATORS = {
-    "gaussian_curvature": (lambda V, F, s: op.gaussian_curvature(V, F), 0, "same"),
-    "mass_matrix voronoi": (lambda V, F, s: op.mass_matrix(V, F), 2, "same"),
-    "mass_matrix barycentric": (lambda V, F, s: op.mass_matrix(V, F, "barycentric"), 2, "same"),
-    "cotangent_laplacian": (lambda V, F, s: op.cotangent_laplacian(V, F), 0, "same"),
-    "laplacian_from_gradient": (lambda V, F, s: op.laplacian_from_gradient(V, F), 0, "same"),
-    "mean_curvature": (lambda V, F, s: op.mean_curvature(V, F), -1, "same"),
-    "mean_curvature_normal": (lambda V, F, s: op.mean_curvature_normal(V, F), -1, "rotate"),
-    "principal_curvature": (_principal, -1, "principal"),
-    "gradient": (_gradient, -1, "gradient"),
-    "mean_curvature_flow": (_flow, 1, "position"),
-    "exact_geodesic": (_geodesic, 1, "same"),
-    "face_areas": (lambda V, F, s: op.face_areas(V, F), 2, "same"),
-    "face_normals": (lambda V, F, s: op.face_normals(V, F), 0, "rotate"),
-    "face_barycenters": (lambda V, F, s: op.face_barycenters(V, F), 1, "position"),
-    "vertex_normals": (lambda V, F, s: op.vertex_normals(V, F), 0, "rotate"),
-    "vertex_normals area": (lambda V, F, s: op.vertex_normals(V, F, "area"), 0, "rotate"),
-    "average_edge_length": (lambda V, F, s: op.average_edge_length(V, F), 1, "same"),
+    "gaussian_curvature": Law(lambda V, F, g: op.gaussian_curvature(V, F), 0, "same"),
+    "mass_matrix voronoi": Law(lambda V, F, g: op.mass_matrix(V, F), 2, "same"),
+    "mass_matrix barycentric": Law(lambda V, F, g: op.mass_matrix(V, F, "barycentric"), 2, "same"),
+    "cotangent_laplacian": Law(lambda V, F, g: op.cotangent_laplacian(V, F), 0, "same"),
+    "laplacian_from_gradient": Law(lambda V, F, g: op.laplacian_from_gradient(V, F), 0, "same"),
+    "mean_curvature": Law(lambda V, F, g: op.mean_curvature(V, F), -1, "same"),
+    "mean_curvature_normal": Law(lambda V, F, g: op.mean_curvature_normal(V, F), -1, "rotate"),
+    "principal_curvature": Law(_principal, -1, "principal"),
+    "gradient": Law(_gradient, -1, "gradient"),
+    "mean_curvature_flow": Law(_flow, 1, "position"),
+    "exact_geodesic": Law(_geodesic, 1, "same"),
+    "face_areas": Law(lambda V, F, g: op.face_areas(V, F), 2, "same"),
+    "face_normals": Law(lambda V, F, g: op.face_normals(V, F), 0, "rotate"),
+    "face_barycenters": Law(lambda V, F, g: op.face_barycenters(V, F), 1, "position"),
+    "vertex_normals": Law(lambda V, F, g: op.vertex_normals(V, F), 0, "rotate"),
+    "vertex_normals area": Law(lambda V, F, g: op.vertex_normals(V, F, "area"), 0, "rotate"),
+    "average_edge_length": Law(lambda V, F, g: op.average_edge_length(V, F), 1, "same"),
+    # chapters 0 and 2
+    "boundary_facets": Law(_boundary_facets, None, "equal"),
+    "boundary_loop": Law(_boundary_loop, None, "equal"),
+    "min_quad_with_fixed": Law(_min_quad_with_fixed, 1, "same", ONCE),
+    "quadratic_program": Law(_quadratic_program, 1, "same", ONCE),
+    "eigen_decomposition": Law(lambda V, F, g: op.eigen_decomposition(V, F, 4), (-2, -1), "eigen"),
+    # chapter 3
+    "harmonic positions k=2": Law(_harmonic_positions, 1, "position"),
+    "harmonic values": Law(_harmonic_values, 1, "same"),
+    "ARAP": Law(_arap, 1, "position"),
+    # chapter 4
+    "harmonic_parametrization": Law(lambda V, F, g: op.harmonic_parametrization(V, F), 0, "same", DISK),
+    "lscm": Law(_lscm, 1, "same", DISK),
+    "arap_parametrization": Law(_arap_parametrization, 1, "same", DISK),
+    "uv_distortion angle": Law(_distortion("angle"), 0, "same", DISK),
+    "uv_distortion area": Law(_distortion("area"), 0, "same", DISK),
+    "uv_distortion isometric": Law(_distortion("isometric"), 0, "same", DISK),
+    "quad_planarity": Law(lambda V, F, g: op.quad_planarity(V, _quads(F)), 0, "same", QUADS),
+    "planarize_quad_mesh": Law(lambda V, F, g: op.planarize_quad_mesh(V, _quads(F), 5, 1e-9), 1, "position", QUADS),
+    # chapter 7
+    "rigid_skinning": Law(_skin("rigid_skinning"), 1, "position"),
+    "linear_blend_skinning": Law(_skin("linear_blend_skinning"), 1, "position"),
+    "DirectDeltaMush": Law(_skin("ddm"), 1, "position"),
 }
 
 # Largest relative error allowed. Measured worst case over these meshes, scales and operators:
-# 8.1e-14 (mean_curvature_normal on bumpy.off at 1e150); before the scaling, results at 1e-80
-# and 1e80 were NaN, inf or 100 % wrong.
+# 1.2e-12 (harmonic, k = 2, on bumpy.off at 1e150; its system squares the Laplacian's condition
+# number), then 1.8e-13 (DirectDeltaMush); the chapter-1 operators 8.1e-14 (mean_curvature_normal).
+# Before the scaling, results at 1e-80 and 1e80 were NaN, inf or 100 % wrong.
 TOLERANCE = 1e-11
 
 
@@ -93,58 +282,93 @@ def relative_error(got, expected):
     return np.abs(got - expected).max() / np.abs(expected).max()
 
 
-def transformed(kind, power, ref, s, R, t):
-    """The reference result, transformed as the operator's quantity transforms."""
-    k = s ** power
-    if kind == "same":
-        return ref * k
-    if kind == "rotate":
-        return ref @ R.T * k
-    if kind == "position":
-        return (ref @ R.T + t) * s
-    raise ValueError(kind)
+def _same(got, ref, power, g):
+    assert np.all(np.isfinite(got.data if sp.issparse(got) else got))
+    return relative_error(got, ref * g.s ** power)
 
 
-@pytest.fixture(scope="module", params=sorted(MESHES))
-def case(request):
-    V, F = MESHES[request.param]()
+def _rotate(got, ref, power, g):
+    assert np.all(np.isfinite(got))
+    return relative_error(got, ref @ g.R.T * g.s ** power)
+
+
+def _position(got, ref, power, g):
+    assert np.all(np.isfinite(got))
+    return relative_error(got, g.point(ref))
+
+
+def _principal_error(got, ref, power, g):
+    k1, k2, d1, d2, bad = got
+    np.testing.assert_array_equal(bad, ref[4])
+    good = np.setdiff1d(np.arange(len(k1)), bad)
+    # directions are defined up to sign, and only where the curvatures differ
+    distinct = good[np.abs(ref[0] - ref[1])[good] > 1e-3 * np.abs(ref[0]).max()]
+    return max(relative_error(k1, ref[0] / g.s), relative_error(k2, ref[1] / g.s),
+               np.max(1 - np.abs(np.einsum("ij,ij->i", d1[distinct], ref[2][distinct] @ g.R.T))),
+               np.max(1 - np.abs(np.einsum("ij,ij->i", d2[distinct], ref[3][distinct] @ g.R.T))))
+
+
+def _gradient_error(got, ref, power, g):
+    G, grad = got
+    assert G.shape == ref[0].shape
+    return relative_error(grad, ref[1] @ g.R.T / g.s)  # the gradient of the same u, rotated, over s
+
+
+def _eigen(got, ref, power, g):
+    """Eigenvalues over s**2; M-orthonormal eigenvectors over s (M grows by s**2).
+
+    An eigenvector is defined up to sign, and for a (nearly) repeated eigenvalue only the
+    eigenspace is (bumpy.off is close to a sphere: its eigenvalues 2 to 4 agree to 1e-8). So
+    for each cluster of eigenvalues (relative gap below 1e-6) the reference vectors, over s,
+    are fitted in the span of the copy's: U0 / s = U C. The fit must be exact and C
+    orthogonal (both bases M-orthonormal), which a wrong scaling of U would break.
+    """
+    (lam, U), (lam0, U0) = got, ref
+    assert np.isfinite(U).all()
+    U0 = U0 / g.s
+    cut = np.flatnonzero(np.diff(lam0) > 1e-6 * np.abs(lam0).max()) + 1
+    errors = [relative_error(lam, lam0 / g.s**2)]
+    for c in np.split(np.arange(len(lam0)), cut):
+        C = np.linalg.lstsq(U[:, c], U0[:, c], rcond=None)[0]
+        errors.append(np.abs(U[:, c] @ C - U0[:, c]).max() / np.abs(U0[:, c]).max())
+        errors.append(np.abs(C.T @ C - np.eye(len(c))).max())
+    return max(errors)
+
+
+def _equal(got, ref, power, g):
+    return 0.0 if np.array_equal(got, ref) else np.inf
+
+
+COMPARE = {"same": _same, "rotate": _rotate, "position": _position, "principal": _principal_error,
+           "gradient": _gradient_error, "eigen": _eigen, "equal": _equal}
+
+
+@functools.lru_cache(maxsize=None)
+def _case(mesh):
+    """The mesh at unit size, the references (on it, untransformed) and the transformed copies."""
+    V, F = MESHES[mesh]()
     V = V / np.abs(V).max()
-    reference = {name: f(V, F, 1.0) for name, (f, _, _) in OPERATORS.items()}
+    reference = {name: law.f(V, F, IDENTITY) for name, law in OPERATORS.items()
+                 if mesh in (law.meshes or MESHES)}
     copies = []
     for i, s in enumerate(SCALES):
         R = rotation(i)
         t = np.array([0.3, -1.2, 2.0]) * (i + 1) / len(SCALES)  # up to twice the mesh's size
-        copies.append((s, R, t, (V @ R.T + t) * s))
-    return request.param, V, F, reference, copies
+        g = Similarity(s, R, t, i + 1)
+        copies.append((g, g.point(V)))
+    return V, F, reference, copies
 
 
-@pytest.mark.parametrize("name", list(OPERATORS))
-def test_operator_obeys_its_invariance_at_every_scale(name, case):
-    mesh, V, F, reference, copies = case
-    f, power, kind = OPERATORS[name]
-    ref = reference[name]
+@pytest.mark.parametrize("mesh, name", [(mesh, name) for mesh in sorted(MESHES) for name, law in OPERATORS.items()
+                                        if mesh in (law.meshes or MESHES)])
+def test_operator_obeys_its_invariance_at_every_scale(mesh, name):
+    V, F, reference, copies = _case(mesh)
+    law = OPERATORS[name]
     errors = {}
-    for s, R, t, W in copies:
-        got = f(W, F, s)
-        if kind == "principal":
-            k1, k2, d1, d2, bad = got
-            np.testing.assert_array_equal(bad, ref[4])
-            good = np.setdiff1d(np.arange(len(V)), bad)
-            # directions are defined up to sign, and only where the curvatures differ
-            distinct = good[np.abs(ref[0] - ref[1])[good] > 1e-3 * np.abs(ref[0]).max()]
-            err = max(relative_error(k1, ref[0] / s), relative_error(k2, ref[1] / s),
-                      np.max(1 - np.abs(np.einsum("ij,ij->i", d1[distinct], ref[2][distinct] @ R.T))),
-                      np.max(1 - np.abs(np.einsum("ij,ij->i", d2[distinct], ref[3][distinct] @ R.T))))
-        elif kind == "gradient":
-            G, g = got
-            assert G.shape == ref[0].shape
-            err = relative_error(g, ref[1] @ R.T / s)  # the gradient of the same u, rotated, over s
-        else:
-            assert np.all(np.isfinite(got.data if sp.issparse(got) else got))
-            err = relative_error(got, transformed(kind, power, ref, s, R, t))
-        errors[s] = err
+    for g, W in copies:
+        errors[g.s] = COMPARE[law.kind](law.f(W, F, g), reference[name], law.power, g)
     print(f"{mesh} {name}: " + " ".join(f"{s:.0e}:{e:.1e}" for s, e in errors.items()))
-    assert max(errors.values()) < TOLERANCE, errors
+    assert max(errors.values()) < (law.tolerance or TOLERANCE), errors
 
 
 def test_every_operator_is_in_the_property_table():
@@ -294,6 +518,31 @@ RANGES = {
     "dt overflows at the mesh's scale": (lambda: op.mean_curvature_flow(V1 * 1e-150, F1, dt=1e10), "dt", "float64"),
     "dt zero": (lambda: op.mean_curvature_flow(V1, F1, dt=0.0), "dt", "> 0"),
     "dt NaN": (lambda: op.mean_curvature_flow(V1, F1, dt=math.nan), "dt", "finite"),
+    "harmonic k beyond 5 (digits lost)": (lambda: op.harmonic(V1, F1, [0, 5], [0.0, 1.0], k=6), "k", "<= 5"),
+    "harmonic k 0": (lambda: op.harmonic(V1, F1, [0, 5], [0.0, 1.0], k=0), "k", ">= 1"),
+    "eigen_decomposition k = n": (lambda: op.eigen_decomposition(V1, F1, len(V1)), "k", "smaller than"),
+    "DirectDeltaMush p too steep": (lambda: op.DirectDeltaMush(V1, F1, np.ones((len(V1), 1)), p=10**5),
+                                    "p = 100000", "too steep"),
+    "DirectDeltaMush lambda_ too steep": (lambda: op.DirectDeltaMush(V1, F1, np.ones((len(V1), 1)), lambda_=1e8),
+                                          "lambda_", "too steep"),
+    "DirectDeltaMush alpha": (lambda: op.DirectDeltaMush(V1, F1, np.ones((len(V1), 1)), alpha=1.5), "alpha", "between"),
+    "arap_parametrization iterations 2**31": (
+        lambda: op.arap_parametrization(*_meshes.disk(2), _meshes.disk(2)[0][:, :2], iterations=2**31),
+        "iterations", "C int"),
+    "planarize_quad_mesh iterations 2**31": (
+        lambda: op.planarize_quad_mesh(_meshes.grid(2, 2)[0], _quads(_meshes.grid(2, 2)[1]), iterations=2**31),
+        "iterations", "C int"),
+    "planarize_quad_mesh tolerance 0": (
+        lambda: op.planarize_quad_mesh(_meshes.grid(2, 2)[0], _quads(_meshes.grid(2, 2)[1]), tolerance=0.0),
+        "tolerance", "> 0"),
+    "quadratic_program max_iterations 0": (
+        lambda: op.quadratic_program(np.eye(2), None, [], [], 0.0, 1.0, max_iterations=0), "max_iterations", ">= 1"),
+    "ARAP handles beyond float64 at the mesh's scale": (
+        lambda: op.ARAP(V1 * 1e-200, F1, [0]).solve([[1e200, 0.0, 0.0]]), "handle_positions", "float64"),
+    "skinning beyond float64": (
+        lambda: op.linear_blend_skinning(V1 * 1e200, np.ones((len(V1), 1)),
+                                         [np.hstack([np.eye(3) * 1e200, np.zeros((3, 1))])]),
+        "linear_blend_skinning", "NaN or inf"),
 }
 
 
@@ -310,3 +559,30 @@ def test_largest_accepted_radius_and_a_large_dt_work():
     np.testing.assert_array_equal(pc.k1, op.principal_curvature(V1, F1, radius=10).k1)
     frames = op.mean_curvature_flow(V1, F1, steps=1, dt=1e100)  # collapses to a point, finitely
     assert np.isfinite(frames[1]).all() and np.ptp(frames[1], axis=0).max() < 1e-50
+
+
+def test_a_rest_pose_at_the_smallest_scale_gives_zero_energies_instead_of_raising():
+    """Rounding noise of a zero energy (or eigenvalue) underflows below 1e-308 there: allowed, not an error."""
+    for s in (1e-150, 1e150):
+        V, F = V1 * s, F1
+        b = np.arange(0, len(V), 7)
+        arap = op.ARAP(V, F, b)
+        np.testing.assert_allclose(arap.solve(V[b], iterations=2), V, rtol=0, atol=1e-12 * s)
+        assert np.abs(arap.energies).max() <= 1e-12 * s**2
+        lam, U = op.eigen_decomposition(V, F, 4)
+        assert abs(lam[0]) <= 1e-12 * lam[1] and lam[1] == pytest.approx(2 / s**2, rel=0.02)  # sphere: 2/r^2
+
+
+def test_direct_delta_mush_keeps_its_results_where_the_old_expansion_converged():
+    """The fit check only refuses expansions that miss; p = 100 still works (at degree 1024) and matches LU."""
+    V, F = _meshes.icosphere(1)
+    W = _weights(len(V))
+    ddm = op.DirectDeltaMush(V, F, W, p=100)
+    import igl
+    L = igl.cotmatrix(V, F)
+    A = (sp.identity(len(V)) + 3.0 * sp.diags(1 / L.diagonal()) @ L).tocsc()
+    P = V.copy()
+    for _ in range(100):
+        P = sp.linalg.spsolve(A, P)
+    np.testing.assert_allclose(ddm._P, P / 2.0**_validate.exponent(V), atol=1e-9)
+

@@ -63,16 +63,29 @@ class ARAP:
     handles : (p,) int64
     energies : list of float
         After :meth:`solve`: the energy of the starting guess, then after each iteration.
+
+    Notes
+    -----
+    A similarity ``x -> s R x + t`` applied to the rest mesh and to the
+    handle positions moves the solution by the same similarity (and scales
+    the energies by ``s**2``). Internally the solver works on positions
+    divided by a power of two near the rest mesh's size
+    (:func:`igltut._validate.normalize`), so any size from 1e-150 to 1e150
+    works; an energy that is zero up to rounding may come back as a
+    subnormal number or 0.
     """
 
     def __init__(self, V, F, handles, energy="spokes_and_rims"):
         self.V, self.F = _validate.surface(V, F)
+        # the solver works in units of 2**e near the mesh's size (squared edge lengths fit float64)
+        V, self._exponent = _validate.normalize(self.V)
+        self._V = V
         n, m = len(self.V), len(self.F)
         self.handles = _validate.distinct_vertex_ids(handles, n, "handles")
         self.energy_type = _validate.choice(energy, "energy", tuple(ENERGIES))
-        _validate.positive_areas(self.V, self.F, "ARAP")
+        _validate.positive_areas(V, self.F, "ARAP")
         _validate.anchored_components(self.F, n, self.handles, "ARAP")
-        V, F = self.V, self.F
+        F = self.F
         # term k of a face: the edge from corner a to corner b, opposite corner k
         self._ends = [((k + 1) % 3, (k + 2) % 3) for k in range(3)]
         cot = np.empty((m, 3))
@@ -123,9 +136,17 @@ class ARAP:
         U = _validate.vertices(U, "U")
         if U.shape != self.V.shape:
             raise ValueError(f"U must have shape {self.V.shape}, got {U.shape}")
+        return self._energy_in_units(self._to_units(U, "U"))
+
+    def _to_units(self, X, what):
+        return _validate.rescale(X, self._exponent, -1, f"{what} / size")
+
+    def _energy_in_units(self, U):
         A, S = self._local(U)
         R = closest_rotations(S)
-        return float(A.sum() - 2 * np.einsum("rxy,ryx->", R, S))
+        E = float(A.sum() - 2 * np.einsum("rxy,ryx->", R, S))
+        # the energy at a minimum is 0 up to rounding, which may underflow at the smallest sizes
+        return _validate.rescale(E, self._exponent, 2, "ARAP energy", underflow=True)
 
     def solve(self, handle_positions, initial=None, iterations=10):
         """Deformed positions for the handles at ``handle_positions``.
@@ -148,9 +169,12 @@ class ARAP:
             ``self.energies`` holds the energy before and after each iteration.
         """
         bc = _validate.finite_matrix(handle_positions, "handle_positions", rows=len(self.handles), cols=3)
-        U = self.V.copy() if initial is None else _validate.vertices(initial, "initial").copy()
+        bc = self._to_units(bc, "handle_positions")
+        U = self._V.copy() if initial is None else _validate.vertices(initial, "initial")
         if U.shape != self.V.shape:
             raise ValueError(f"initial must have shape {self.V.shape}, got {U.shape}")
+        if initial is not None:
+            U = self._to_units(U, "initial").copy()
         iterations = _validate.integer(iterations, "iterations", 1)
         U[self.handles] = bc
         fixed = self._K_fb @ bc
@@ -159,14 +183,16 @@ class ARAP:
         for _ in range(iterations):
             A, S = self._local(U)
             R = closest_rotations(S)
-            self.energies.append(float(A.sum() - 2 * np.einsum("rxy,ryx->", R, S)))
+            E = float(A.sum() - 2 * np.einsum("rxy,ryx->", R, S))
+            self.energies.append(_validate.rescale(E, self._exponent, 2, "ARAP energy", underflow=True))
             if self._solve is None:
                 break
             Rsum = (self._groups_t @ R.reshape(-1, 9)).reshape(-1, 3, 3)   # per term: sum of its groups' rotations
             rhs = self._signed @ (c[:, None] * np.einsum("txy,ty->tx", Rsum, self._e))
             U[self._free] = self._solve(rhs[self._free] - fixed)
-        self.energies.append(self.energy(U))
-        return U
+        self.energies.append(self._energy_in_units(U))
+        _validate.finite_result(U, "ARAP.solve")
+        return _validate.rescale(U, self._exponent, 1, "ARAP.solve")
 
     def __repr__(self):
         return (f"ARAP({len(self.V)} vertices, {len(self.F)} faces, {len(self.handles)} handles, "

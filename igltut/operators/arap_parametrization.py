@@ -47,17 +47,29 @@ def arap_parametrization(V, F, initial_uv, iterations=20):
         A topological disk, triangles of positive area.
     initial_uv : (n, 2) array_like of float
         The starting map; its triangles should not be flipped.
-    iterations : int, >= 1
+    iterations : int, 1 <= iterations < 2**31
         Local/global rounds (no early stop).
 
     Returns
     -------
     uv : (n, 2) float64
+
+    Notes
+    -----
+    The map has the surface's lengths: scaling ``V`` by ``s`` scales
+    ``uv - uv[0]`` by ``s`` (``uv[0]`` stays at ``initial_uv[0]``), and
+    rotating or moving ``V`` changes nothing. Only the directions of the
+    starting map matter (its rotations start the first local step), so
+    ``initial_uv`` may be at any scale. The solve runs on ``V`` and
+    ``initial_uv`` divided by the same power of two near the mesh's size,
+    so any size from 1e-150 to 1e150 works.
     """
+    V, e = _validate.normalize(V)  # lengths in units of 2**e, uv too (the map keeps lengths)
     V, F, _ = _validate.disk(V, F, "arap_parametrization")
     _validate.positive_areas(V, F, "arap_parametrization")
     start = _validate.uv_coordinates(initial_uv, len(V), "initial_uv")
-    iterations = _validate.integer(iterations, "iterations", 1)
+    start = _validate.rescale(start, e, -1, "initial_uv / size")
+    iterations = _validate.integer(iterations, "iterations", 1, 2**31 - 1, " (libigl keeps it in a C int)")
     data = igl.ARAPData()
     data.with_dynamics = False
     data.max_iter = iterations
@@ -65,4 +77,4 @@ def arap_parametrization(V, F, initial_uv, iterations=20):
     uv = np.ascontiguousarray(igl.arap_solve(start[:1], data, start))
     if not np.isfinite(uv).all():
         raise ValueError("arap_parametrization: the solve produced non-finite uv (degenerate mesh?)")
-    return uv
+    return _validate.rescale(uv, e, 1, "arap_parametrization")

@@ -68,10 +68,18 @@ class DirectDeltaMush:
 
     Defaults are those of libigl's C++ tutorial example (p 20, lambda 3,
     kappa 1, alpha 0.8).
+
+    A similarity ``S: x -> s R x + t`` applied to the rest mesh, with each
+    bone transform conjugated (``S T_j S^-1``), moves the posed mesh by
+    ``S``. The precomputation and the pose run on coordinates divided by a
+    power of two near the rest mesh's size, so any size from 1e-150 to 1e150
+    works.
     """
 
     def __init__(self, V, F, W, p=20, lambda_=3.0, kappa=1.0, alpha=0.8):
         self.V, self.F = _validate.surface(V, F)
+        # precomputed in units of 2**e near the mesh's size (Psi holds squared coordinates)
+        V, self._exponent = _validate.normalize(self.V)
         self.W = _validate.skinning_weights(W, len(self.V))
         self.p = _validate.integer(p, "p", 1)
         self.lambda_ = _validate.positive_float(lambda_, "lambda_")
@@ -85,32 +93,41 @@ class DirectDeltaMush:
             raise ValueError(f"vertex {int(np.flatnonzero(unused)[0])} is in no face of F: "
                              "Direct Delta Mush smooths over the mesh and needs every vertex in a face")
         n, B = self.W.shape
-        L = igl.cotmatrix(self.V, self.F)
+        _validate.cotangents_defined(V, self.F, "DirectDeltaMush")
+        L = igl.cotmatrix(V, self.F)
         D = sp.diags(L.diagonal())
-        Ubar = np.hstack([self.V, np.ones((n, 1))])
+        Ubar = np.hstack([V, np.ones((n, 1))])
         # the 10 distinct entries of each symmetric u u^T, times each bone's weight: (n, B * 10)
         rows, cols = np.triu_indices(4)
         X = (self.W[:, :, None] * (Ubar[:, rows] * Ubar[:, cols])[:, None, :]).reshape(n, -1)
-        upper = self._smooth(D, L, self.lambda_, X).reshape(n, B, 10)
+        upper = self._smooth(D, L, self.lambda_, X, "lambda_").reshape(n, B, 10)
         Psi = np.empty((n, B, 4, 4))
         Psi[:, :, rows, cols] = upper
         Psi[:, :, cols, rows] = upper
-        Wp = self._smooth(D, L, self.kappa, self.W)
+        Wp = self._smooth(D, L, self.kappa, self.W, "kappa")
         P = Psi[:, :, :3, 3].sum(axis=1)              # p_i, the smoothed rest positions
         Pbar = np.hstack([P, np.ones((n, 1))])
         Omega = (1 - self.alpha) * Psi + self.alpha * Wp[:, :, None, None] * \
             (Pbar[:, :, None] * Pbar[:, None, :])[:, None]
         self._P = P
+        self._V = V
+        _validate.finite_result(Omega.reshape(n, -1), "DirectDeltaMush",
+                                why="the smoothing diverged (a zero cotangent diagonal: an isolated or flat vertex?)")
         # columns 4 i + c, rows 4 j + a: one product with the bones' [M_1 | M_2 | ...] poses all vertices
         self._Omega_matrix = np.ascontiguousarray(Omega.transpose(1, 2, 0, 3).reshape(4 * B, 4 * n))
 
     @property
     def Omega(self):
-        """(n, B, 4, 4) float64: the precomputed matrices Omega_ij."""
+        """(n, B, 4, 4) float64: the precomputed matrices Omega_ij, in the units of ``V``."""
         n, B = self.W.shape
-        return self._Omega_matrix.reshape(B, 4, n, 4).transpose(2, 0, 1, 3)
+        Omega = self._Omega_matrix.reshape(B, 4, n, 4).transpose(2, 0, 1, 3).copy()
+        e = self._exponent  # rows and columns 0..2 carry a length each, row and column 3 none
+        Omega[:, :, :3, :3] = _validate.rescale(Omega[:, :, :3, :3], e, 2, "DirectDeltaMush.Omega")
+        Omega[:, :, :3, 3] = _validate.rescale(Omega[:, :, :3, 3], e, 1, "DirectDeltaMush.Omega")
+        Omega[:, :, 3, :3] = _validate.rescale(Omega[:, :, 3, :3], e, 1, "DirectDeltaMush.Omega")
+        return Omega
 
-    def _smooth(self, D, L, step, X):
+    def _smooth(self, D, L, step, X, name):
         """Apply B = (I + step D^-1 L)^-p to the columns of X, as one Chebyshev polynomial in the matrix.
 
         A = I + step D^-1 L is similar to the symmetric I + step S, S = |D|^-1/2 (-L) |D|^-1/2
@@ -127,10 +144,21 @@ class DirectDeltaMush:
         self._bounds = getattr(self, "_bounds", []) + [bound]
         mid, half = (hi + lo) / 2, (hi - lo) / 2
         degree = 8
+        f = lambda t: (mid + half * t) ** -float(self.p)   # noqa: E731
+        t = np.linspace(-1, 1, 4097)
         while True:
-            c = chebyshev.chebinterpolate(lambda t: (mid + half * t) ** -float(self.p), degree)
-            if abs(c[-3:]).max() <= 1e-14 or degree >= 1024:   # x^-p is at most 1 there; rounding ~1e-15
+            c = chebyshev.chebinterpolate(f, degree)
+            # x^-p is at most 1 there; rounding ~1e-15 (1e-14 in the coefficients from degree 256 on,
+            # 1e-11 in the fit at 1024). Small last coefficients alone are not enough: for a steep
+            # x^-p (p = 1000) the few nodes all miss the peak at x = 1, so the fit is checked too
+            fits = np.abs(chebyshev.chebval(t, c) - f(t)).max() <= 1e-10
+            if fits and (abs(c[-3:]).max() <= 1e-14 or degree >= 1024):
                 break
+            if degree >= 1024:
+                raise ValueError(
+                    f"DirectDeltaMush: p = {self.p} with {name} = {step:g} makes the smoothing "
+                    f"(I + {name} L)^-p too steep for this mesh (a Chebyshev expansion of more than 1024 "
+                    f"terms would be needed); use a smaller p or {name}")
             degree *= 2
         keep = np.flatnonzero(abs(c) > 1e-15)
         c = c[:keep[-1] + 1]
@@ -148,14 +176,17 @@ class DirectDeltaMush:
     def deform(self, T):
         """Posed positions for bone transforms ``T`` ((B, 3, 4) float, ``[R | t]`` per bone): (n, 3) float64."""
         B = self.W.shape[1]
-        T = _validate.bone_transforms(T, B)
+        T = _validate.bone_transforms(T, B).copy()
+        T[:, :, 3] = _validate.rescale(T[:, :, 3], self._exponent, -1, "T's translations / size")
         n = len(self.V)
         blocks = (T.transpose(1, 0, 2).reshape(3, 4 * B) @ self._Omega_matrix).reshape(3, n, 4).transpose(1, 0, 2)
         Q, q = blocks[:, :, :3], blocks[:, :, 3]
         S = Q - q[:, :, None] * self._P[:, None, :]
         R = closest_rotations(S.transpose(0, 2, 1))   # R_i = U V^T for S_i = U Sigma V^T
         t = q - np.einsum("nxy,ny->nx", R, self._P)
-        return np.einsum("nxy,ny->nx", R, self.V) + t
+        U = np.einsum("nxy,ny->nx", R, self._V) + t
+        _validate.finite_result(U, "DirectDeltaMush.deform", why="the transforms are too large for float64")
+        return _validate.rescale(U, self._exponent, 1, "DirectDeltaMush.deform")
 
     def __repr__(self):
         return (f"DirectDeltaMush({len(self.V)} vertices, {self.W.shape[1]} bones, p={self.p}, "

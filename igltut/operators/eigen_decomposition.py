@@ -49,7 +49,17 @@ def eigen_decomposition(V, F, k):
         Eigenvalues in ascending order.
     U : (n, k) float64
         Eigenvectors as columns, M-orthonormal: ``U.T @ M @ U = I``.
+
+    Notes
+    -----
+    Scaling ``V`` by ``s`` divides the eigenvalues by ``s**2`` and, since
+    ``M`` grows by ``s**2``, the M-orthonormal eigenvectors by ``s``; the
+    computation runs on ``V`` divided by a power of two near its size
+    (:func:`igltut._validate.normalize`), so that any size from 1e-150 to
+    1e150 gives these scaled answers. An eigenvalue that is zero up to
+    rounding may then come back as a subnormal number or 0.
     """
+    V, e = _validate.normalize(V)  # eigenvalues in units of 1 / 2**(2e), eigenvectors of 1 / 2**e
     V, F = _validate.surface(V, F)
     n = len(V)
     k = _validate.integer(k, "k", 1)
@@ -71,4 +81,8 @@ def eigen_decomposition(V, F, k):
     U = U @ R
     biggest = np.argmax(np.abs(U), axis=0)
     U *= np.sign(U[biggest, np.arange(k)])
-    return lam, U
+    _validate.finite_result(lam, "eigen_decomposition")
+    _validate.finite_result(U, "eigen_decomposition")
+    # the first eigenvalue of a closed or free-boundary mesh is 0 up to rounding: let it underflow
+    lam = _validate.rescale(lam, e, -2, "eigen_decomposition's eigenvalues", underflow=True)
+    return lam, _validate.rescale(U, e, -1, "eigen_decomposition's eigenvectors")

@@ -4,6 +4,13 @@ import numpy as np
 from .. import _validate
 
 
+# Largest power of the Laplacian: the system's condition number grows like cond(L)**k. Measured on
+# flat grids of 17**2 to 81**2 vertices, where a linear function is k-harmonic, libigl reproduces it to
+# 3e-6 (relative) at k = 5, to 2e-4 at k = 6 and is 35 to 67 % off at k = 8.
+MAX_K = 5
+
+
+@_validate.scale_normalized(0)  # u does not depend on the mesh's size (it is in the units of bc)
 def harmonic(V, F, b, bc, k=1):
     r"""k-harmonic interpolation: smooth values on a mesh that take given values at some vertices.
 
@@ -32,7 +39,7 @@ def harmonic(V, F, b, bc, k=1):
         connected piece of the mesh (else the values there are not determined).
     bc : (p,) or (p, d) array_like of float
         Their values (d functions at once for a 2-D ``bc``).
-    k : int, >= 1
+    k : int, 1 <= k <= 5
         Power of the Laplacian (1 harmonic, 2 biharmonic, 3 triharmonic, ...).
 
     Returns
@@ -40,14 +47,27 @@ def harmonic(V, F, b, bc, k=1):
     u : (n,) or (n, d) float64
         The interpolating function, of the same number of columns as ``bc``;
         ``u[b] == bc``.
+
+    Notes
+    -----
+    ``u`` does not change when the mesh is scaled, rotated or moved (the
+    cotangent weights and the mass matrix's ratios only see its shape), and
+    it is linear in ``bc`` and reproduces constants: for ``bc`` the handles'
+    positions, a similarity of the mesh and the handles moves ``u`` by the
+    same similarity. The solve runs on ``V`` and ``bc`` each divided by a
+    power of two near its size, so any size from 1e-150 to 1e150 works.
     """
     V, F = _validate.surface(V, F)
     b = _validate.distinct_vertex_ids(b, len(V), "b")
     bc = _validate.finite_matrix(bc, "bc", rows=len(b), ndim=(1, 2))
-    k = _validate.integer(k, "k", 1)
+    bc, e = _validate.normalize_values(bc, "bc")  # u is linear in bc: solve for bc / 2**e, multiply back
+    k = _validate.integer(k, "k", 1, MAX_K, " (each power of the Laplacian multiplies the condition "
+                          "number of the system by that of L: beyond k = 5 the solve loses its digits)")
     _validate.positive_areas(V, F, "harmonic")  # the mass matrix is inverted
     _validate.anchored_components(F, len(V), b, "harmonic")
     one = bc.ndim == 1
     u = igl.harmonic(V, F, b, bc[:, None] if one else bc, k)
     u = np.ascontiguousarray(u)
+    _validate.finite_result(u, "harmonic")
+    u = _validate.rescale(u, e, 1, "harmonic")
     return u[:, 0] if one else u

@@ -4,6 +4,7 @@ import numpy as np
 from .. import _validate
 
 
+@_validate.scale_normalized(0)  # the unit disk, whatever the mesh's size
 def harmonic_parametrization(V, F):
     r"""Harmonic (Tutte-Floater style) parametrization of a disk onto the unit disk.
 

@@ -29,9 +29,19 @@ def linear_blend_skinning(V, W, T):
     -------
     U : (n, 3) float64
         Posed positions.
+
+    Notes
+    -----
+    A similarity ``S: x -> s R x + t`` applied to ``V``, with every bone
+    transform conjugated (``S T_b S^-1``), moves ``U`` by ``S``. Only
+    products and sums of the inputs are formed (no squared lengths), so any
+    size from 1e-150 to 1e150 works without rescaling; a result beyond
+    float64's range raises instead of returning inf.
     """
     V = _validate.vertices(V, "V")
     W = _validate.skinning_weights(W, len(V))
     T = _validate.bone_transforms(T, W.shape[1])
     blended = (W @ T.reshape(len(T), 12)).reshape(-1, 3, 4)   # each vertex's averaged transform
-    return np.einsum("nxy,ny->nx", blended[:, :, :3], V) + blended[:, :, 3]
+    U = np.einsum("nxy,ny->nx", blended[:, :, :3], V) + blended[:, :, 3]
+    _validate.finite_result(U, "linear_blend_skinning", why="the transforms times the positions exceed float64")
+    return U

@@ -4,6 +4,7 @@ import numpy as np
 from .. import _validate
 
 
+@_validate.scale_normalized(0)  # uv is in the units of pinned_uv, whatever the mesh's size
 def lscm(V, F, pinned, pinned_uv):
     r"""Least squares conformal map of a disk, with a free boundary and a few pinned vertices.
 
@@ -39,11 +40,20 @@ def lscm(V, F, pinned, pinned_uv):
     -------
     uv : (n, 2) float64
         ``uv[pinned] == pinned_uv``.
+
+    Notes
+    -----
+    The energy only sees the mesh's shape: scaling, rotating or moving ``V``
+    leaves ``uv`` unchanged, and ``uv`` is linear in ``pinned_uv`` (a
+    similarity of the pins moves the whole map by it). ``V`` and the pins
+    are each divided by a power of two near their size before libigl sees
+    them, so any size from 1e-150 to 1e150 works.
     """
     V, F, _ = _validate.disk(V, F, "lscm")
     b, bc = _validate.pins(pinned, pinned_uv, len(V))
+    bc, e = _validate.normalize_values(bc, "pinned_uv")  # uv is linear in the pins: solve for bc / 2**e
     uv, _Q = igl.lscm(V, F, b, bc)
     uv = np.ascontiguousarray(uv)
     if not np.isfinite(uv).all():
         raise ValueError("lscm: the linear solve failed (non-finite uv); the mesh may be degenerate")
-    return uv
+    return _validate.rescale(uv, e, 1, "lscm")

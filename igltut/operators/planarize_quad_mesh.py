@@ -4,6 +4,7 @@ import numpy as np
 from .. import _validate
 
 
+@_validate.scale_normalized(1)  # positions (the tolerance is a ratio of lengths: no unit)
 def planarize_quad_mesh(V, Q, iterations=100, tolerance=0.005):
     r"""Move the vertices of a quad mesh so that every quad becomes (nearly) planar.
 
@@ -21,7 +22,7 @@ def planarize_quad_mesh(V, Q, iterations=100, tolerance=0.005):
     ----------
     V : (n, 3) array_like of float
     Q : (m, 4) array_like of int
-    iterations : int, >= 1
+    iterations : int, 1 <= iterations < 2**31
     tolerance : float, > 0
         Target for the largest planarity (distance between diagonals over
         their mean length).
@@ -33,6 +34,6 @@ def planarize_quad_mesh(V, Q, iterations=100, tolerance=0.005):
         ``iterations`` run out first, it may stay above ``tolerance``.
     """
     V, Q = _validate.quads(V, Q)
-    iterations = _validate.integer(iterations, "iterations", 1)
+    iterations = _validate.integer(iterations, "iterations", 1, 2**31 - 1, " (libigl keeps it in a C int)")
     tolerance = _validate.positive_float(tolerance, "tolerance")
     return np.ascontiguousarray(igl.planarize_quad_mesh(V, Q, iterations, tolerance))

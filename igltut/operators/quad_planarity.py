@@ -4,6 +4,7 @@ import numpy as np
 from .. import _validate
 
 
+@_validate.scale_normalized(0)  # a ratio of lengths
 def quad_planarity(V, Q):
     r"""Non-planarity of each quad: the distance between its diagonals over their mean length.
 

@@ -25,9 +25,19 @@ def rigid_skinning(V, W, T):
     -------
     U : (n, 3) float64
         Posed positions.
+
+    Notes
+    -----
+    A similarity ``S: x -> s R x + t`` applied to ``V``, with every bone
+    transform conjugated (``S T_b S^-1``), moves ``U`` by ``S``. Only
+    products and sums of the inputs are formed (no squared lengths), so any
+    size from 1e-150 to 1e150 works without rescaling; a result beyond
+    float64's range raises instead of returning inf.
     """
     V = _validate.vertices(V, "V")
     W = _validate.skinning_weights(W, len(V))
     T = _validate.bone_transforms(T, W.shape[1])
     b = np.argmax(W, axis=1)
-    return np.einsum("nxy,ny->nx", T[b, :, :3], V) + T[b, :, 3]
+    U = np.einsum("nxy,ny->nx", T[b, :, :3], V) + T[b, :, 3]
+    _validate.finite_result(U, "rigid_skinning", why="the transforms times the positions exceed float64")
+    return U

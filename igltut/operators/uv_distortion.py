@@ -68,11 +68,24 @@ def uv_distortion(V, F, uv, kind="angle"):
     -------
     d : (m,) float64
         ``inf`` (angle) or ``-inf`` (area) on faces mapped to a segment or a point.
+
+    Notes
+    -----
+    Every kind is unchanged by rotating or moving ``V``. ``"angle"`` and
+    ``"area"`` are also unchanged by scaling ``V`` or ``uv`` (ratios);
+    ``"isometric"`` is unchanged when both are scaled alike (uv in the
+    surface's units of length, as :func:`arap_parametrization` gives it).
+    ``V`` is divided by a power of two near its size first, so any size from
+    1e-150 to 1e150 works.
     """
+    V, e = _validate.normalize(V)
     V, F = _validate.surface(V, F)
     _validate.positive_areas(V, F, "uv_distortion")
     uv = _validate.uv_coordinates(uv, len(V))
     _validate.choice(kind, "kind", _KINDS)
+    # "isometric" compares uv lengths with surface lengths: uv in V's unit, divided by the same power
+    # of two; "angle" and "area" are ratios, which do not depend on uv's unit: uv by its own
+    uv = _validate.rescale(uv, e, -1, "uv / size") if kind == "isometric" else _validate.normalize_values(uv, "uv")[0]
     s = np.linalg.svd(face_jacobians(V, F, uv), compute_uv=False)  # (m, 2), descending
     with np.errstate(divide="ignore", invalid="ignore"):
         if kind == "angle":
