@@ -371,6 +371,26 @@ def test_operator_obeys_its_invariance_at_every_scale(mesh, name):
     assert max(errors.values()) < (law.tolerance or TOLERANCE), errors
 
 
+WRONG = {"same": lambda law: ("same", law.power + 1), "rotate": lambda law: ("same", law.power),
+         "position": lambda law: ("same", 1), "eigen": lambda law: ("eigen", (0, 0))}
+
+
+@pytest.mark.parametrize("mesh, name", [(mesh, name) for mesh, name in
+                                        [("perturbed_grid", n) for n in OPERATORS] + [("bumpy.off", "ARAP")]
+                                        if OPERATORS[name].kind in WRONG and mesh in (OPERATORS[name].meshes or MESHES)])
+def test_a_wrong_law_would_fail(mesh, name):
+    """The checks are not vacuous: at s = 1e3 the law with the next power of s (or no rotation, or no move) fails."""
+    V, F, reference, copies = _case(mesh)
+    law = OPERATORS[name]
+    g, W = copies[SCALES.index(1e3)]
+    kind, power = WRONG[law.kind](law)
+    if kind == "eigen":  # eigenvectors not divided by s: the fitted C is then s times orthogonal
+        err = _eigen(law.f(W, F, g), (reference[name][0], reference[name][1] * g.s), None, g)
+    else:
+        err = COMPARE[kind](law.f(W, F, g), reference[name], power, g)
+    assert err > 1e-3, err
+
+
 def test_every_operator_is_in_the_property_table():
     """A new operator must say how it transforms (add it to OPERATORS above)."""
     covered = {name.split()[0] for name in OPERATORS}
@@ -468,6 +488,31 @@ def test_cotangent_operators_refuse_a_needle(operator, height):
     with pytest.raises(ValueError, match=r"F\[0\] = \[0, 1, 4\].*too thin|too thin.*F\[0\]") as e:
         getattr(op, operator)(V, F)
     assert operator in str(e.value) and "1e-06" in str(e.value)
+
+
+def _needle_disk(height):
+    V, F = needle_fan(height)
+    return V[:5], F[:4]  # the fan around the apex only: a disk, the needle F[0] = [0, 1, 4] inside it
+
+
+NEEDLE_OPERATORS = {
+    "harmonic": lambda V, F: op.harmonic(V, F, [0, 1, 2, 3], [0.0, 1.0, 0.0, 1.0]),
+    "eigen_decomposition": lambda V, F: op.eigen_decomposition(V, F, 2),
+    "ARAP": lambda V, F: op.ARAP(V, F, [0, 1, 2]),
+    "DirectDeltaMush": lambda V, F: op.DirectDeltaMush(V, F, np.ones((len(V), 1))),
+    "harmonic_parametrization": lambda V, F: op.harmonic_parametrization(*_needle_disk(V[4, 1])),
+    "lscm": lambda V, F: op.lscm(*_needle_disk(V[4, 1]), [0, 2], [[0.0, 0.0], [1.0, 1.0]]),
+    "arap_parametrization": lambda V, F: op.arap_parametrization(*_needle_disk(V[4, 1]), V[:5, :2]),
+}
+
+
+@pytest.mark.parametrize("operator", list(NEEDLE_OPERATORS))
+def test_the_other_cotangent_operators_refuse_a_needle_too(operator):
+    V, F = needle_fan(5e-7)
+    with pytest.raises(ValueError, match=r"too thin.*F\[0\] = \[0, 1, 4\]") as e:
+        NEEDLE_OPERATORS[operator](V, F)
+    assert operator in str(e.value)
+    NEEDLE_OPERATORS[operator](*needle_fan(2e-6))  # just above the threshold: no error
 
 
 def test_cotangent_operators_accept_a_triangle_just_above_the_threshold():

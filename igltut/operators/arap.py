@@ -83,7 +83,7 @@ class ARAP:
         n, m = len(self.V), len(self.F)
         self.handles = _validate.distinct_vertex_ids(handles, n, "handles")
         self.energy_type = _validate.choice(energy, "energy", tuple(ENERGIES))
-        _validate.positive_areas(V, self.F, "ARAP")
+        _validate.cotangents_defined(V, self.F, "ARAP")  # libigl's cotangent Laplacian
         _validate.anchored_components(self.F, n, self.handles, "ARAP")
         F = self.F
         # term k of a face: the edge from corner a to corner b, opposite corner k

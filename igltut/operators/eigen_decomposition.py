@@ -61,6 +61,7 @@ def eigen_decomposition(V, F, k):
     """
     V, e = _validate.normalize(V)  # eigenvalues in units of 1 / 2**(2e), eigenvectors of 1 / 2**e
     V, F = _validate.surface(V, F)
+    _validate.cotangents_defined(V, F, "eigen_decomposition")
     n = len(V)
     k = _validate.integer(k, "k", 1)
     if k >= n:

@@ -63,7 +63,7 @@ def harmonic(V, F, b, bc, k=1):
     bc, e = _validate.normalize_values(bc, "bc")  # u is linear in bc: solve for bc / 2**e, multiply back
     k = _validate.integer(k, "k", 1, MAX_K, " (each power of the Laplacian multiplies the condition "
                           "number of the system by that of L: beyond k = 5 the solve loses its digits)")
-    _validate.positive_areas(V, F, "harmonic")  # the mass matrix is inverted
+    _validate.cotangents_defined(V, F, "harmonic")  # cotangent Laplacian; the mass matrix is inverted
     _validate.anchored_components(F, len(V), b, "harmonic")
     one = bc.ndim == 1
     u = igl.harmonic(V, F, b, bc[:, None] if one else bc, k)
