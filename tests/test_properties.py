@@ -4,8 +4,12 @@ Each operator runs on copies ``s * (V R^T + t)`` of small meshes, for s from
 1e-150 to 1e150, and its result is compared with the result on ``V``
 transformed the way the quantity transforms (Gaussian curvature unchanged,
 areas times s**2, curvatures over s, normals rotated, positions moved, ...).
-The relative error is ``max |got - expected| / max |expected|``. Then: needle
-triangles and out-of-range parameters raise a ValueError naming the cause.
+The relative error is ``max |got - expected| / max |expected|``. Operators
+without vertex positions have laws of their own: the boundary operators
+commute with a renumbering of the vertices, the quadratic solvers' answer
+scales with the known values when the energy is rescaled to match. Adding an
+operator is one entry in OPERATORS. Then: needle triangles and out-of-range
+parameters raise a ValueError naming the cause.
 """
 
 import functools

@@ -10,7 +10,12 @@ Any size of mesh gives the same answers, scaled: each operator runs libigl on
 ``V`` divided by a power of two near its size and multiplies the result back
 (:func:`igltut._validate.scale_normalized`), so coordinates from 1e-150 to
 1e150 work; a result that would leave float64's range, or come back as NaN
-or inf where it should not, raises ``ValueError`` instead.
+or inf where it should not, raises ``ValueError`` instead. Arguments with a
+unit of length (a time step, handle positions, bone translations, a
+starting uv map that keeps lengths) are divided by the same power of two;
+values a result is linear in (harmonic's boundary values, LSCM's pins) by
+their own. The classes (:class:`ARAP`, :class:`DirectDeltaMush`) do the
+same in their precomputation and in each solve.
 """
 
 from .arap import ARAP
