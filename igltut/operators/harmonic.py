@@ -68,6 +68,5 @@ def harmonic(V, F, b, bc, k=1):
     one = bc.ndim == 1
     u = igl.harmonic(V, F, b, bc[:, None] if one else bc, k)
     u = np.ascontiguousarray(u)
-    _validate.finite_result(u, "harmonic")
     u = _validate.rescale(u, e, 1, "harmonic")
     return u[:, 0] if one else u
