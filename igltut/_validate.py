@@ -381,7 +381,7 @@ def finite_result(x, purpose, rows=None, why="the mesh is degenerate there"):
         bad_rows = a.row[~np.isfinite(a.data)]
     else:
         bad = ~np.isfinite(a)
-        bad_rows = np.flatnonzero(bad.reshape(len(a), -1).any(axis=1)) if a.ndim else np.flatnonzero(bad.reshape(1))
+        bad_rows = np.flatnonzero(bad.any(axis=tuple(range(1, a.ndim)))) if a.ndim else np.flatnonzero(bad.reshape(1))
     if rows is not None:
         bad_rows = bad_rows[rows[bad_rows]]
     if len(bad_rows):
@@ -1115,3 +1115,16 @@ def triangles_or_quads(F, name="F"):
     if a.shape[0] == 0:
         raise ValueError(f"{name} is empty: a mesh needs at least one face")
     return indices(a, np.iinfo(np.int64).max, name)
+
+
+def subdivision_levels(levels, faces, name="levels"):
+    """Check a number of subdivision levels (int >= 0) whose ``faces * 4**levels`` triangles fit in 4 GiB.
+
+    Each level splits every triangle into four; the result (int64 faces and
+    about half as many float64 vertices, 36 bytes per face) must fit in
+    4 GiB. Returns int.
+    """
+    most = 0
+    while faces * 4 ** (most + 1) * 36 <= 2**32:
+        most += 1
+    return integer(levels, name, 0, most, f" (the {faces} faces times 4**{name} would not fit in 4 GiB)")

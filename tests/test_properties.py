@@ -27,6 +27,7 @@ from igltut import operators as op
 import _meshes
 
 SCALES = [1e-150, 1e-80, 1e-3, 1e3, 1e80, 1e150]
+NEAR = (0.1, 10.0)  # for the laws whose parameters cannot follow s**4 further (smooth_function's alpha)
 
 
 def bumpy():
@@ -78,6 +79,7 @@ class Law(NamedTuple):
     kind: str
     meshes: tuple = ()  # the meshes it runs on (default: all of MESHES)
     tolerance: float = 0.0  # 0: the common TOLERANCE
+    scales: tuple = ()  # the scales it runs at (default: SCALES)
 
 
 def _principal(V, F, g):
@@ -224,6 +226,60 @@ def _quadratic_program(V, F, g):
     return op.quadratic_program(Q * s, B * s**2, known, np.clip(y, 0, 0.15) * s, 0.0, 0.15 * s)
 
 
+# -- chapters 5 and 6
+AO_SAMPLES = 1000
+# ambient_occlusion casts random rays (libigl seeds its own generator), so it is compared in the mean
+# over the vertices (see _statistic): on bumpy.off (mean occlusion 0.081) the relative difference of two
+# estimates' means has a standard deviation of 0.006 (measured, 8 runs), so the tolerance is 5 of them.
+AO_TOLERANCE = 0.03
+
+
+def _ambient_occlusion(V, F, g):
+    return op.ambient_occlusion(V, F, samples=AO_SAMPLES)
+
+
+def _irregular_vertices(quads):
+    def f(V, F, g):
+        G, old = _relabel(_quads(F) if quads else F, g)
+        return op.irregular_vertices(G)[np.argsort(old)]  # back in the old numbering
+    return f
+
+
+def _smooth(energy):
+    """Law: u(s V, s f, alpha_s) = s u(V, f, alpha) with alpha_s / (1 - alpha_s) = s**4 alpha / (1 - alpha)."""
+    def f(V, F, g):
+        values = np.cos(np.arange(len(V)) * 0.37) * g.s  # a rough function of the vertex, in any unit
+        ratio = 1e-3 * g.s**4  # the energy's weight at unit size, converted to the copy's size
+        return op.smooth_function(V, F, values, ratio / (1 + ratio), energy=energy)
+    return f
+
+
+def _isolines(V, F, g):
+    S = np.sin(np.arange(len(V)) * 0.7)  # fixed per vertex: the same crossings on every copy
+    return tuple(op.isolines(V, F, S, [-0.5, 0.0, 0.5]))
+
+
+_BOX = np.array([-1.0, -0.5, 0.0]), np.array([1.0, 2.0, 0.5])
+
+
+def _tet_grid(V, F, g):
+    """Law: the grid of the box moved by t and scaled by s is the grid moved and scaled (no rotation)."""
+    lo, hi = _BOX
+    return op.tet_grid(3, (lo + g.t) * g.s, (hi + g.t) * g.s)
+
+
+@functools.lru_cache(maxsize=None)
+def _tets():
+    TV, TT = op.tet_grid(6)
+    return TV, TT, np.einsum("ij,ij->i", TV, TV * [1.0, 1.5, 2.0]) - 0.6  # an ellipsoid's function
+
+
+def _marching_tets(V, F, g):
+    """Law: a similarity of TV moves the surface; S and the isovalue in any unit (times s) change nothing."""
+    TV, TT, S = _tets()
+    return op.marching_tets(g.point(TV), TT, S * g.s, 0.1 * g.s)
+
+
 QUADS = ("perturbed_grid",)
 DISK = ("perturbed_grid",)
 ONCE = ("perturbed_grid",)  # no mesh: the same problem on every mesh, so run it once
@@ -265,6 +321,19 @@ OPERATORS = {
     "uv_distortion isometric": Law(_distortion("isometric"), 0, "same", DISK),
     "quad_planarity": Law(lambda V, F, g: op.quad_planarity(V, _quads(F)), 0, "same", QUADS),
     "planarize_quad_mesh": Law(lambda V, F, g: op.planarize_quad_mesh(V, _quads(F), 5, 1e-9), 1, "position", QUADS),
+    # chapters 5 and 6
+    "ambient_occlusion": Law(_ambient_occlusion, 0, "statistic", ("bumpy.off",), AO_TOLERANCE),
+    "irregular_vertices": Law(_irregular_vertices(False), None, "equal"),
+    "irregular_vertices quads": Law(_irregular_vertices(True), None, "equal", QUADS),
+    "internal_angles": Law(lambda V, F, g: op.internal_angles(V, F), 0, "same"),
+    "upsample": Law(lambda V, F, g: op.upsample(V, F, 2), 1, "mesh"),
+    "loop_subdivision": Law(lambda V, F, g: op.loop_subdivision(V, F, 2), 1, "mesh"),
+    "smooth_function laplacian": Law(_smooth("laplacian"), 1, "same", scales=NEAR),
+    "smooth_function hessian": Law(_smooth("hessian"), 1, "same", scales=NEAR),
+    "smooth_function curved_hessian": Law(_smooth("curved_hessian"), 1, "same", scales=NEAR),
+    "isolines": Law(_isolines, 1, "mesh"),
+    "tet_grid": Law(_tet_grid, 1, "box", ONCE),
+    "marching_tets": Law(_marching_tets, 1, "mesh", ONCE),
     # chapter 7
     "rigid_skinning": Law(_skin("rigid_skinning"), 1, "position"),
     "linear_blend_skinning": Law(_skin("linear_blend_skinning"), 1, "position"),
@@ -343,8 +412,34 @@ def _equal(got, ref, power, g):
     return 0.0 if np.array_equal(got, ref) else np.inf
 
 
+def _statistic(got, ref, power, g):
+    """Monte Carlo estimates: the relative difference of the means; and the per-vertex differences' root mean
+    square at most twice that of two independent binomial estimates with AO_SAMPLES rays each (measured: 0.4
+    times it; libigl's rays vary less), else the error is the tolerance (fails)."""
+    expected = ref * g.s**power
+    assert np.all(np.isfinite(got))
+    spread = np.sqrt(2 * np.mean(ref * (1 - ref)) / AO_SAMPLES)
+    rms = np.sqrt(np.mean((got - expected) ** 2))
+    return max(abs(got.mean() - expected.mean()) / abs(expected).mean(), AO_TOLERANCE * (rms > 2 * spread))
+
+
+def _mesh(got, ref, power, g, move=True):
+    """(points, index arrays...): the index arrays exactly equal, the points moved (or only scaled)."""
+    if len(got) != len(ref) or not all(np.array_equal(a, b) for a, b in zip(got[1:], ref[1:])):
+        return np.inf
+    return _position(got[0], ref[0], power, g) if move else _same(got[0], ref[0], power, g)
+
+
+def _box(got, ref, power, g):
+    """tet_grid: the same tetrahedra, the points translated by t and scaled by s (no rotation)."""
+    if not np.array_equal(got[1], ref[1]):
+        return np.inf
+    return relative_error(got[0], (ref[0] + g.t) * g.s)
+
+
 COMPARE = {"same": _same, "rotate": _rotate, "position": _position, "principal": _principal_error,
-           "gradient": _gradient_error, "eigen": _eigen, "equal": _equal}
+           "gradient": _gradient_error, "eigen": _eigen, "equal": _equal, "statistic": _statistic,
+           "mesh": _mesh, "mesh unmoved": functools.partial(_mesh, move=False), "box": _box}
 
 
 @functools.lru_cache(maxsize=None)
@@ -355,7 +450,7 @@ def _case(mesh):
     reference = {name: law.f(V, F, IDENTITY) for name, law in OPERATORS.items()
                  if mesh in (law.meshes or MESHES)}
     copies = []
-    for i, s in enumerate(SCALES):
+    for i, s in enumerate(SCALES + list(NEAR)):
         R = rotation(i)
         t = np.array([0.3, -1.2, 2.0]) * (i + 1) / len(SCALES)  # up to twice the mesh's size
         g = Similarity(s, R, t, i + 1)
@@ -370,17 +465,21 @@ def test_operator_obeys_its_invariance_at_every_scale(mesh, name):
     law = OPERATORS[name]
     errors = {}
     for g, W in copies:
+        if g.s not in (law.scales or SCALES):
+            continue
         errors[g.s] = COMPARE[law.kind](law.f(W, F, g), reference[name], law.power, g)
     print(f"{mesh} {name}: " + " ".join(f"{s:.0e}:{e:.1e}" for s, e in errors.items()))
     assert max(errors.values()) < (law.tolerance or TOLERANCE), errors
 
 
 WRONG = {"same": lambda law: ("same", law.power + 1), "rotate": lambda law: ("same", law.power),
-         "position": lambda law: ("same", 1), "eigen": lambda law: ("eigen", (0, 0))}
+         "position": lambda law: ("same", 1), "eigen": lambda law: ("eigen", (0, 0)),
+         "statistic": lambda law: ("statistic", law.power + 1), "mesh": lambda law: ("mesh unmoved", 1),
+         "box": lambda law: ("mesh unmoved", 1)}
 
 
 @pytest.mark.parametrize("mesh, name", [(mesh, name) for mesh, name in
-                                        [("perturbed_grid", n) for n in OPERATORS] + [("bumpy.off", "ARAP")]
+                                        [("perturbed_grid", n) for n in OPERATORS] + [("bumpy.off", "ARAP"), ("bumpy.off", "ambient_occlusion")]
                                         if OPERATORS[name].kind in WRONG and mesh in (OPERATORS[name].meshes or MESHES)])
 def test_a_wrong_law_would_fail(mesh, name):
     """The checks are not vacuous: at s = 1e3 the law with the next power of s (or no rotation, or no move) fails."""
@@ -398,7 +497,7 @@ def test_a_wrong_law_would_fail(mesh, name):
 def test_every_operator_is_in_the_property_table():
     """A new operator must say how it transforms (add it to OPERATORS above)."""
     covered = {name.split()[0] for name in OPERATORS}
-    exported = set(op.__all__) - {"PrincipalCurvature", "face_vectors"}
+    exported = set(op.__all__) - {"PrincipalCurvature", "Isolines", "face_vectors"}
     assert exported - covered == set()
 
 
@@ -537,6 +636,9 @@ def test_operators_without_cotangents_stay_finite_on_a_needle(height):
     assert np.isfinite(op.principal_curvature(V, F).k1).all()
     assert np.isfinite(op.exact_geodesic(V, F, 0)).all()
     assert op.face_areas(V, F)[0] == pytest.approx(height / 2, rel=1e-6)
+    angles = op.internal_angles(V, F)
+    np.testing.assert_allclose(angles.sum(axis=1), np.pi, rtol=1e-12)
+    assert angles[0, :2] == pytest.approx([2 * height, 2 * height], rel=1e-6)  # apex at x = 0.5: tan = 2 h
 
 
 def test_zero_area_faces_raise_in_the_gradient_instead_of_giving_nan():
@@ -588,6 +690,16 @@ RANGES = {
         lambda: op.quadratic_program(np.eye(2), None, [], [], 0.0, 1.0, max_iterations=0), "max_iterations", ">= 1"),
     "ARAP handles beyond float64 at the mesh's scale": (
         lambda: op.ARAP(V1 * 1e-200, F1, [0]).solve([[1e200, 0.0, 0.0]]), "handle_positions", "float64"),
+    "ambient_occlusion samples 2**31": (lambda: op.ambient_occlusion(V1, F1, samples=2**31), "samples", "C int"),
+    "upsample levels beyond memory": (lambda: op.upsample(V1, F1, levels=12), "levels", "4 GiB"),
+    "loop_subdivision levels beyond memory": (lambda: op.loop_subdivision(V1, F1, levels=12), "levels", "4 GiB"),
+    "loop_subdivision levels negative": (lambda: op.loop_subdivision(V1, F1, levels=-1), "levels", ">= 0"),
+    "smooth_function alpha's weight at 1e150": (lambda: op.smooth_function(V1 * 1e150, F1, V1[:, 0], 0.5),
+                                                "alpha", "float64"),
+    "smooth_function alpha's weight at 1e-150": (lambda: op.smooth_function(V1 * 1e-150, F1, V1[:, 0], 0.5),
+                                                 "alpha", "float64"),
+    "tet_grid n beyond memory": (lambda: op.tet_grid(251), "n", "4 GiB"),
+    "tet_grid box beyond float64": (lambda: op.tet_grid(2, [-1e308] * 3, [1e308] * 3), "upper - lower", "finite"),
     "skinning beyond float64": (
         lambda: op.linear_blend_skinning(V1 * 1e200, np.ones((len(V1), 1)),
                                          [np.hstack([np.eye(3) * 1e200, np.zeros((3, 1))])]),

@@ -29,7 +29,9 @@ def ambient_occlusion(V, F, samples=500, points=None, normals=None):
     standard deviation). Embree skips hits closer than a fixed distance, so
     the mesh is moved and scaled to a unit bounding-box diagonal before the
     rays are cast (occlusion does not depend on the scale); without that a
-    mesh measured in thousands of units occludes itself. The rays also
+    mesh measured in thousands of units occludes itself (and before that
+    ``V`` is divided by a power of two near its size, so that coordinates
+    from 1e-150 to 1e150 give the same occlusion). The rays also
     start a little (``OFFSET`` = 1e-5 of the diagonal) above each point along
     its normal: from a point exactly on the surface, Embree's single-precision
     arithmetic lets a few grazing rays hit the faces around it.
@@ -38,7 +40,7 @@ def ambient_occlusion(V, F, samples=500, points=None, normals=None):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
-    samples : int, >= 1
+    samples : int, 1 <= samples < 2**31
         Rays per sample point.
     points : (k, 3) array_like of float, optional
         Where to measure; default: the vertices ``V``.
@@ -51,15 +53,18 @@ def ambient_occlusion(V, F, samples=500, points=None, normals=None):
     A : (k,) float64
         Occlusion in [0, 1], a multiple of ``1 / samples``.
     """
+    V, e = _validate.normalize(V)  # divided by a power of two first, so the normals and the diagonal fit
     V, F = _validate.surface(V, F)
-    samples = _validate.integer(samples, "samples", 1)
+    samples = _validate.integer(samples, "samples", 1, 2**31 - 1, " (libigl keeps it in a C int)")
     if points is None:
-        points = V
+        points = V  # already in V's new unit
         if normals is None:
             _validate.vertex_normals_defined(V, F, "ambient_occlusion with default normals")
             normals = vertex_normals(V, F)
     elif normals is None:
         raise ValueError("normals is required when points is given (one normal per point)")
+    else:
+        points = np.ldexp(_validate.vertices(points, "points"), -e)  # in V's new unit
     P, N = _validate.point_normals(points, normals)
     center = 0.5 * (V.min(axis=0) + V.max(axis=0))
     scale = np.linalg.norm(V.max(axis=0) - V.min(axis=0))

@@ -4,6 +4,7 @@ import numpy as np
 from .. import _validate
 
 
+@_validate.scale_normalized(0)  # angles: the same at every scale
 def internal_angles(V, F):
     r"""The three corner angles of every triangle, in radians.
 

@@ -20,6 +20,7 @@ class Isolines(NamedTuple):
     value_index: np.ndarray
 
 
+@_validate.scale_normalized((1, None, None))  # points on the edges; indices
 def isolines(V, F, S, values):
     r"""Curves where a piecewise-linear function takes given values (a line overlay).
 

@@ -3,6 +3,7 @@ import igl
 from .. import _validate
 
 
+@_validate.scale_normalized((1, None))  # positions (averages of vertices); faces
 def loop_subdivision(V, F, levels=1):
     r"""Loop subdivision: split every triangle into four and smooth the vertices.
 
@@ -21,6 +22,7 @@ def loop_subdivision(V, F, levels=1):
     F : (m, 3) array_like of int
         An edge-manifold triangle mesh.
     levels : int, >= 0
+        At most as many as keep the ``m * 4**levels`` faces within 4 GiB.
 
     Returns
     -------
@@ -29,7 +31,7 @@ def loop_subdivision(V, F, levels=1):
     """
     V, F = _validate.surface(V, F)
     _validate.manifold_edges(F)
-    levels = _validate.integer(levels, "levels", 0)
+    levels = _validate.subdivision_levels(levels, len(F))
     if levels == 0:
         return V.copy(), F.copy()
     return igl.loop(V, F, levels)

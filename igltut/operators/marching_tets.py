@@ -53,6 +53,10 @@ def marching_tets(TV, TT, S, isovalue=0.0):
     out and the enclosed volume is positive.
 
     Written in numpy: libigl 2.6's Python bindings have no ``marching_tets``.
+    The crossings are computed on ``TV`` divided by a power of two near its
+    size (exactly) and scaled back, so any size from 1e-150 to 1e150 works;
+    the surface moves with a similarity of ``TV`` and does not change when
+    ``S`` and ``isovalue`` are multiplied by the same positive number.
 
     Parameters
     ----------
@@ -71,6 +75,7 @@ def marching_tets(TV, TT, S, isovalue=0.0):
     F : (m, 3) int64
         Triangles; empty (0, 3) if the level is not crossed.
     """
+    TV, e = _validate.normalize(TV, "TV")  # positions in units of 2**e (exact), scaled back at the end
     TV, TT = _validate.tet_mesh(TV, TT)
     S = _validate.vertex_field(S, TV.shape[0], "S")
     if np.ndim(isovalue) != 0:
@@ -81,7 +86,7 @@ def marching_tets(TV, TT, S, isovalue=0.0):
     code = inside @ (1 << np.arange(4))
     cut = (code != 0) & (code != 15)
     tets, code = TT[cut], code[cut]
-    empty = (np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64))
+    empty = (np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64))  # (no unit to restore)
     if len(tets) == 0:
         return empty
 
@@ -130,4 +135,4 @@ def marching_tets(TV, TT, S, isovalue=0.0):
     F[flip] = F[flip][:, ::-1]
     keep = (F[:, 0] != F[:, 1]) & (F[:, 1] != F[:, 2]) & (F[:, 2] != F[:, 0])  # collapsed at a corner
     F = F[keep]
-    return V, np.ascontiguousarray(F, dtype=np.int64)
+    return _validate.rescale(V, e, 1, "marching_tets"), np.ascontiguousarray(F, dtype=np.int64)

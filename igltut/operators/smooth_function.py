@@ -60,15 +60,32 @@ def smooth_function(V, F, f, alpha, energy="laplacian"):
     Returns
     -------
     u : (n,) float64
+
+    Notes
+    -----
+    ``u`` is linear in ``f`` and does not change when the mesh is rotated
+    or moved. ``alpha`` has a unit: the energy is measured in 1 / length**2
+    and the data term in length**2, so scaling the mesh by ``s`` gives the
+    same ``u`` only if ``alpha / (1 - alpha)`` is multiplied by ``s**4``
+    too. The solve runs on ``V`` divided by a power of two near its size
+    (exactly) with the weight converted to match; a ValueError says so when
+    that weight leaves float64's range (``alpha`` cannot express a useful
+    balance at a mesh's size beyond about 1e+-75: scale the mesh nearer 1).
     """
+    V, e = _validate.normalize(V)  # lengths in units of s = 2**e (exact)
     V, F = _validate.surface(V, F)
     _validate.positive_areas(V, F, "smooth_function")
     f = _validate.vertex_field(f, V.shape[0], "f")
+    f, ef = _validate.normalize_values(f, "f")  # u is linear in f: solve for f / 2**ef, multiply back
     alpha = _validate.open_unit_interval(alpha, "alpha")
     energy = _validate.choice(energy, "energy", ENERGIES)
+    # In the unit s, Q is s**2 and M s**-2 times their values in V's unit: the system divided by
+    # (1 - alpha) s**2 is (w Q + M) u = M f with w = alpha / (1 - alpha) / s**4.
+    w = _validate.rescale(alpha / (1.0 - alpha), e, -4, "alpha / (1 - alpha) / size**4 (the energy's weight)")
     M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_BARYCENTRIC)
     if (M.diagonal() <= 0).any():
         raise ValueError("V, F: some vertex is in no triangle; smooth_function needs every vertex in a face")
     Q = _energy_matrix(V, F, energy, M)
-    A = (alpha * Q + (1.0 - alpha) * M).tocsc()
-    return spla.spsolve(A, (1.0 - alpha) * (M @ f))
+    u = spla.spsolve((w * Q + M).tocsc(), M @ f)
+    _validate.finite_result(u, "smooth_function", why="the system is singular (a degenerate mesh?)")
+    return _validate.rescale(np.asarray(u, dtype=np.float64), ef, 1, "smooth_function")

@@ -19,8 +19,8 @@ def tet_grid(n, lower=(-1.0, -1.0, -1.0), upper=(1.0, 1.0, 1.0)):
 
     Parameters
     ----------
-    n : int, >= 1
-        Cells per side.
+    n : int, 1 <= n <= 250
+        Cells per side (250: 94 million tetrahedra, 3.4 GB with their points).
     lower, upper : (3,) array_like of float
         Opposite corners of the box, ``lower < upper`` on every axis.
 
@@ -31,11 +31,13 @@ def tet_grid(n, lower=(-1.0, -1.0, -1.0), upper=(1.0, 1.0, 1.0)):
     TT : (6 n**3, 4) int64
         Tetrahedra, positively oriented.
     """
-    n = _validate.integer(n, "n", 1)
+    n = _validate.integer(n, "n", 1, 250, " (the 6 n**3 tetrahedra would not fit in 4 GiB)")
     lo = _validate.vertices(np.reshape(np.asarray(lower, dtype=float), (1, 3)), "lower")[0]
     hi = _validate.vertices(np.reshape(np.asarray(upper, dtype=float), (1, 3)), "upper")[0]
     if not (lo < hi).all():
         raise ValueError(f"lower must be below upper on every axis, got lower={lo.tolist()}, upper={hi.tolist()}")
+    with np.errstate(over="ignore"):
+        _validate.finite_values(hi - lo, "upper - lower")  # beyond 1.8e308 the grid points would be inf
     t = np.linspace(0.0, 1.0, n + 1)
     z, y, x = np.meshgrid(t, t, t, indexing="ij")
     TV = lo + (hi - lo) * np.column_stack([x.ravel(), y.ravel(), z.ravel()])

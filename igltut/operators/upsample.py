@@ -3,6 +3,7 @@ import igl
 from .. import _validate
 
 
+@_validate.scale_normalized((1, None))  # positions (averages of vertices); faces
 def upsample(V, F, levels=1):
     """Midpoint subdivision: split every triangle into four, without moving any vertex.
 
@@ -16,6 +17,7 @@ def upsample(V, F, levels=1):
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
     levels : int, >= 0
+        At most as many as keep the ``m * 4**levels`` faces within 4 GiB.
         Number of times to subdivide.
 
     Returns
@@ -26,7 +28,7 @@ def upsample(V, F, levels=1):
     """
     V, F = _validate.surface(V, F)
     _validate.manifold_edges(F)
-    levels = _validate.integer(levels, "levels", 0)
+    levels = _validate.subdivision_levels(levels, len(F))
     if levels == 0:
         return V.copy(), F.copy()
     return igl.upsample(V, F, levels)
