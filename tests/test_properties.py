@@ -7,7 +7,10 @@ areas times s**2, curvatures over s, normals rotated, positions moved, ...).
 The relative error is ``max |got - expected| / max |expected|``. Operators
 without vertex positions have laws of their own: the boundary operators
 commute with a renumbering of the vertices, the quadratic solvers' answer
-scales with the known values when the energy is rescaled to match. Adding an
+scales with the known values when the energy is rescaled to match, a box's
+tetrahedral grid scales with the box, smooth_function's weight alpha follows
+s**4 (so it runs at s = 0.1 and 10 only; beyond about 1e+-75 it raises), and
+ambient occlusion (random rays) is compared in the mean. Adding an
 operator is one entry in OPERATORS. Then: needle triangles and out-of-range
 parameters raise a ValueError naming the cause.
 """
@@ -71,7 +74,8 @@ IDENTITY = Similarity(1.0, np.eye(3), np.zeros(3), 0)
 # What each operator is checked on: a function f(V, F, g) of a copy V = g(V0) of the mesh (g a
 # Similarity) returning arrays, and how its result transforms (the comparisons in COMPARE):
 # "same" times s**power, "rotate" (unit vectors, times s**power), "position" (points: g(p)),
-# "principal", "gradient", "eigen" (below), "equal" (indices: exactly equal). Arguments with a
+# "principal", "gradient", "eigen" (below), "equal" (indices: exactly equal), "mesh" (points moved,
+# index arrays exactly equal), "box" (tet_grid), "statistic" (Monte Carlo: compared in the mean). Arguments with a
 # unit of length (dt of the flow, handle positions, bone transforms) are transformed with g.
 class Law(NamedTuple):
     f: object
@@ -238,9 +242,23 @@ def _ambient_occlusion(V, F, g):
     return op.ambient_occlusion(V, F, samples=AO_SAMPLES)
 
 
+def _quadrangulate(F):
+    """Each triangle cut into three quads (corner, edge midpoint, centre, edge midpoint): only F is needed.
+
+    The corners keep their valence, the midpoints of interior edges have 4 and the centres 3, so
+    the quad mesh has irregular vertices of both kinds (the grid's own quads have none).
+    """
+    n, m = F.max() + 1, len(F)
+    E = np.sort(np.stack([F[:, [1, 2]], F[:, [2, 0]], F[:, [0, 1]]], axis=1), axis=2)  # edge k opposite corner k
+    mid = n + np.unique(E.reshape(-1, 2), axis=0, return_inverse=True)[1].reshape(m, 3)
+    centre = mid.max() + 1 + np.arange(m)
+    return np.concatenate([np.column_stack([F[:, k], mid[:, (k + 2) % 3], centre, mid[:, (k + 1) % 3]])
+                           for k in range(3)])
+
+
 def _irregular_vertices(quads):
     def f(V, F, g):
-        G, old = _relabel(_quads(F) if quads else F, g)
+        G, old = _relabel(_quadrangulate(F) if quads else F, g)
         return op.irregular_vertices(G)[np.argsort(old)]  # back in the old numbering
     return f
 
@@ -324,7 +342,7 @@ OPERATORS = {
     # chapters 5 and 6
     "ambient_occlusion": Law(_ambient_occlusion, 0, "statistic", ("bumpy.off",), AO_TOLERANCE),
     "irregular_vertices": Law(_irregular_vertices(False), None, "equal"),
-    "irregular_vertices quads": Law(_irregular_vertices(True), None, "equal", QUADS),
+    "irregular_vertices quads": Law(_irregular_vertices(True), None, "equal"),
     "internal_angles": Law(lambda V, F, g: op.internal_angles(V, F), 0, "same"),
     "upsample": Law(lambda V, F, g: op.upsample(V, F, 2), 1, "mesh"),
     "loop_subdivision": Law(lambda V, F, g: op.loop_subdivision(V, F, 2), 1, "mesh"),

@@ -13,9 +13,13 @@ Any size of mesh gives the same answers, scaled: each operator runs libigl on
 or inf where it should not, raises ``ValueError`` instead. Arguments with a
 unit of length (a time step, handle positions, bone translations, a
 starting uv map that keeps lengths) are divided by the same power of two;
-values a result is linear in (harmonic's boundary values, LSCM's pins) by
-their own. The classes (:class:`ARAP`, :class:`DirectDeltaMush`) do the
-same in their precomputation and in each solve.
+values a result is linear in (harmonic's boundary values, LSCM's pins,
+smooth_function's data) by their own. A weight with a unit of length**4
+(smooth_function's ``alpha``, which balances an energy in 1 / length**2
+against a data term in length**2) is converted to match, and raises when
+the conversion leaves float64's range. The classes (:class:`ARAP`,
+:class:`DirectDeltaMush`) do the same in their precomputation and in each
+solve; :func:`tet_grid` takes no mesh (a box: its grid scales with it).
 """
 
 from .ambient_occlusion import ambient_occlusion

@@ -17,8 +17,8 @@ def upsample(V, F, levels=1):
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
     levels : int, >= 0
-        At most as many as keep the ``m * 4**levels`` faces within 4 GiB.
-        Number of times to subdivide.
+        Number of times to subdivide; at most as many as keep the
+        ``m * 4**levels`` faces within 4 GiB.
 
     Returns
     -------
