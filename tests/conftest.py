@@ -17,3 +17,14 @@ def playwright_instance():
     pw = sync_api.sync_playwright().start()
     yield pw
     pw.stop()
+
+
+@pytest.fixture(autouse=True)
+def fresh_buffer_store(monkeypatch):
+    """Each test starts with an empty store of shared buffers (igltut.viewer.widget.buffers):
+    a view left by an earlier test must not share, and so copy on write, a test's buffers."""
+    try:
+        from igltut.viewer import widget
+    except ImportError:  # pragma: no cover - the viewer's dependencies are missing
+        return
+    monkeypatch.setattr(widget, "buffers", widget.BufferStore())

@@ -492,6 +492,7 @@ def _player_frames(viewer, anims):
         drawn = view.drawn[oid]
         names = (["position"] if anim.vertices is not None else []) + \
             ([n for n in ("uv", "color") if n in drawn.attrs] if anim.colors is not None else [])
+        drawn = view.own(oid, names)   # the player rewrites them: buffers no other view shares
         for n in names:
             targets[drawn.attrs[n]] = []
         for k in range(anim.frames):

@@ -25,6 +25,7 @@ Updates assign a new array to the existing ``BufferAttribute`` (only that
 buffer travels) and never touch the camera or its controls.
 """
 
+import hashlib
 import html as _html
 
 import numpy as np
@@ -236,6 +237,90 @@ def _attr(array, normalized=False):
     return BufferAttribute(array=array, normalized=normalized)
 
 
+class BufferStore:
+    """Byte-identical buffers stored once: one BufferAttribute widget per content, shared.
+
+    Two views (or two objects, or a mesh and its points) of one kernel that
+    ship the same array (same dtype, shape, ``normalized`` flag and bytes:
+    the same positions, the same faces) get the SAME ``BufferAttribute``
+    model; pythreejs geometries may share attribute models, and three.js
+    r97 draws one ``THREE.BufferAttribute`` from several geometries (each
+    renderer uploads it once). Its bytes then travel, and are saved in a
+    notebook's widget state, once. The content is addressed by its BLAKE2b
+    digest (16 bytes), computed when a view is drawn, never on updates.
+
+    Each view holds a reference per use (:meth:`get`), given back by
+    :meth:`release` when the object is redrawn or removed; a buffer whose
+    content is about to change in place (an update of an unshared buffer,
+    a frame player's target) is first taken out of the store (:meth:`detach`),
+    so that no later view is handed bytes that are no longer there. A shared
+    buffer is never changed in place: the view that updates it draws its
+    object again with a buffer of its own (copy on write, ``SceneView.update``).
+    """
+
+    def __init__(self):
+        self._by_key = {}    # content key -> BufferAttribute
+        self._uses = {}      # id(attr) -> [attr, number of uses, content key or None]
+
+    @staticmethod
+    def key(array, normalized):
+        a = np.ascontiguousarray(array)
+        digest = hashlib.blake2b(memoryview(a).cast("B"), digest_size=16).digest()
+        return (a.dtype.str, a.shape, bool(normalized), digest)
+
+    def get(self, array, normalized=False):
+        """The BufferAttribute holding ``array`` (one use more), made when new."""
+        key = self.key(array, normalized)
+        attr = self._by_key.get(key)
+        if attr is not None and getattr(attr, "comm", None) is None:  # closed by someone else
+            self._forget(attr)
+            attr = None
+        if attr is None:
+            attr = _attr(np.ascontiguousarray(array), normalized=normalized)
+            self._by_key[key] = attr
+            self._uses[id(attr)] = [attr, 0, key]
+        self._uses[id(attr)][1] += 1
+        return attr
+
+    def uses(self, attr):
+        """How many uses hold ``attr`` (0: not from this store, or given back)."""
+        entry = self._uses.get(id(attr))
+        return entry[1] if entry is not None and entry[0] is attr else 0
+
+    def shared(self, attr):
+        return self.uses(attr) > 1
+
+    def detach(self, attr):
+        """Take ``attr`` out of the content index (its bytes will change); uses stay counted."""
+        entry = self._uses.get(id(attr))
+        if entry is not None and entry[0] is attr and entry[2] is not None:
+            self._by_key.pop(entry[2], None)
+            entry[2] = None
+
+    def release(self, attr):
+        """Give one use of ``attr`` back; True when no use is left (nothing else draws it)."""
+        entry = self._uses.get(id(attr))
+        if entry is None or entry[0] is not attr:
+            return True
+        entry[1] -= 1
+        if entry[1] > 0:
+            return False
+        self._forget(attr)
+        return True
+
+    def _forget(self, attr):
+        entry = self._uses.pop(id(attr), None)
+        if entry is not None and entry[2] is not None and self._by_key.get(entry[2]) is attr:
+            del self._by_key[entry[2]]
+
+    def __len__(self):
+        return len(self._uses)
+
+
+#: the kernel's one store: every view's buffers (see BufferStore)
+buffers = BufferStore()
+
+
 def _index(flat, n_vertices):
     """A flat index buffer: uint16 when ``n_vertices`` <= 65536, else uint32 (WebGL reads both)."""
     return flat.astype(np.uint16) if n_vertices <= 65536 else flat
@@ -324,13 +409,20 @@ def _mesh_arrays(obj):
     return out
 
 
-def _geometry(arrays):
+def _geometry(arrays, private=()):
     """A BufferGeometry of ``arrays`` (name -> array; 'index' is the index buffer, if any).
 
     Returns the geometry and name -> BufferAttribute (the index under 'index'),
     the buffers that updates patch. uint8 arrays (colour codes, RGB) are normalized.
+    Each buffer comes from the :data:`buffers` store (shared with any other
+    view showing the same bytes), except those named in ``private``: a buffer
+    of their own, out of the store (a frame player rewrites them in the browser).
     """
-    attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in arrays.items()}
+    attrs = {}
+    for name, a in arrays.items():
+        normalized = a.dtype == np.uint8
+        attrs[name] = (_attr(a, normalized=normalized) if name in private
+                       else buffers.get(a, normalized))
     index = attrs.pop("index", None)
     if index is None:
         return _3.BufferGeometry(attributes=attrs), attrs
@@ -338,9 +430,9 @@ def _geometry(arrays):
     return geometry, {**attrs, "index": index}
 
 
-def _mesh(obj):
+def _mesh(obj, private=()):
     spec, style = obj.color, obj.style
-    geometry, attrs = _geometry(_mesh_arrays(obj))
+    geometry, attrs = _geometry(_mesh_arrays(obj), private)
     material = dict(side=_side(style["side"]), flatShading=bool(style["flat"]),
                     roughness=float(style["roughness"]), metalness=float(style["metalness"]),
                     polygonOffset=True, polygonOffsetFactor=1, polygonOffsetUnits=1,
@@ -392,9 +484,9 @@ def object_arrays(obj):
     return {"mesh": _mesh_arrays, "lines": _line_arrays, "points": _point_arrays}[obj.kind](obj)
 
 
-def _lines(obj):
+def _lines(obj, private=()):
     spec, style = obj.color, obj.style
-    geometry, attrs = _geometry(_line_arrays(obj))
+    geometry, attrs = _geometry(_line_arrays(obj), private)
     mat = dict(linewidth=float(style["line_width"]), **_opacity(style))
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
@@ -405,9 +497,9 @@ def _lines(obj):
     return _Drawn([node], geometry, _layout(obj), attrs)
 
 
-def _points(obj, size):
+def _points(obj, size, private=()):
     spec, style = obj.color, obj.style
-    geometry, attrs = _geometry(_point_arrays(obj))
+    geometry, attrs = _geometry(_point_arrays(obj), private)
     mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
@@ -550,6 +642,7 @@ class SceneView:
         cam = scene.view_camera()
         self.links = []
         self.drawn = {}
+        self.private = {}      # oid -> buffer names of its own (frame player targets), see own()
         self.pickable = None   # the Object3D holding the mesh surfaces once picking is on
         self.pickers = {}      # DOM event -> Picker
         self.readout = None    # the HTML widget of the value under the pointer
@@ -604,14 +697,38 @@ class SceneView:
     # -- objects
     def _draw(self, oid):
         obj = self.scene.objects[oid]
+        private = self.private.get(oid, ())
+        old = self.drawn.get(oid)
         if obj.kind == "text":  # page text in the label overlay, no three.js node
             self.drawn[oid] = _Drawn([], None, _layout(obj), {})
         elif obj.kind == "mesh":
-            self.drawn[oid] = _mesh(obj)
+            self.drawn[oid] = _mesh(obj, private)
         elif obj.kind == "lines":
-            self.drawn[oid] = _lines(obj)
+            self.drawn[oid] = _lines(obj, private)
         else:
-            self.drawn[oid] = _points(obj, self.scene.point_size(obj))
+            self.drawn[oid] = _points(obj, self.scene.point_size(obj), private)
+        if old is not None:  # after the new buffers were taken: unchanged ones stay in the store
+            self._release(old)
+
+    @staticmethod
+    def _release(drawn):
+        """Give back the store's buffers of an object no longer drawn (see BufferStore)."""
+        for attr in drawn.attrs.values():
+            buffers.release(attr)
+
+    def own(self, oid, names):
+        """Make the buffers ``names`` of object ``oid`` its own: out of the store, in no other
+        view (a frame player rewrites them in the browser). A shared one is drawn again."""
+        d = self.drawn[oid]
+        self.private[oid] = set(self.private.get(oid, ())) | set(names)
+        if any(buffers.shared(d.attrs[n]) for n in names if n in d.attrs):
+            self._draw(oid)
+            self._sync_children()
+        else:
+            for n in names:
+                if n in d.attrs:
+                    buffers.detach(d.attrs[n])
+        return self.drawn[oid]
 
     def _surfaces(self):
         """oid -> the surface node of each mesh (what a pick can hit)."""
@@ -700,12 +817,18 @@ class SceneView:
         self.refresh_colorbar()
 
     def remove(self, oid):
-        self.drawn.pop(oid, None)
+        d = self.drawn.pop(oid, None)
+        self.private.pop(oid, None)
+        if d is not None:
+            self._release(d)
         self._sync_children()
         self.refresh_colorbar()
 
     def clear(self):
+        for d in self.drawn.values():
+            self._release(d)
         self.drawn.clear()
+        self.private.clear()
         self._sync_children()
         self.refresh_colorbar()
 
@@ -716,17 +839,19 @@ class SceneView:
         if obj.kind == "text":
             self._sync_labels()
             return
-        if "faces" in changed or _layout(obj) != d.layout:
-            # a new buffer layout (or a new index, whose wireframe three.js caches): redraw
+        parts = {"vertices": ("position",), "colors": ("uv", "color")}
+        names = [n for part in sorted(changed) for n in parts.get(part, ()) if n in d.attrs]
+        if ("faces" in changed or _layout(obj) != d.layout
+                or any(buffers.shared(d.attrs[n]) for n in names)):
+            # a new buffer layout (or a new index, whose wireframe three.js caches), or a
+            # buffer another view shows too (copy on write: that view keeps it): redraw
             self._draw(oid)
             self._sync_children()
         else:
             arrays = object_arrays(obj)
-            parts = {"vertices": ("position",), "colors": ("uv", "color")}
-            for part in sorted(changed):
-                for name in parts.get(part, ()):
-                    if name in d.attrs:
-                        d.attrs[name].array = arrays[name]
+            for name in names:
+                buffers.detach(d.attrs[name])  # its content changes: no longer what the store knew
+                d.attrs[name].array = arrays[name]
             if "vertices" in changed:
                 _compute_normals(d, obj)
         if "colors" in changed:
