@@ -28,11 +28,11 @@ def _mesh():
 
 def test_payload_is_raw_bytes_one_buffer_per_attribute():
     position, uv, geometry, verts, cols = _mesh()
-    box = frame_player({position: verts, uv: cols}, geometry=geometry)
+    box = frame_player({position: verts, uv: cols}, geometry=geometry, quantized=False)
     p = box.player
     assert isinstance(box, FramePlayerBox) and isinstance(p, FramePlayer)
     assert p.count == K
-    assert p.dtypes == ["float32", "uint8"]
+    assert p.dtypes == ["float32", "uint8"] and p.decode == [{}, {}]
     # 12 bytes of position + 1 byte of colour code per vertex and frame
     assert p.frame_bytes == 13 * N == box.frame_bytes
     assert p.payload_bytes == 13 * N * K
@@ -40,6 +40,7 @@ def test_payload_is_raw_bytes_one_buffer_per_attribute():
     # frame k of each attribute is bytes [k * per, (k + 1) * per)
     back = np.frombuffer(p.data[0], dtype=np.float32).reshape(K, N, 3)
     np.testing.assert_array_equal(back[3], verts[3])
+    np.testing.assert_array_equal(p.frames(0)[3], verts[3])
     np.testing.assert_array_equal(np.frombuffer(p.data[1], np.uint8).reshape(K, N)[6], cols[6])
     # the bytes travel as binary buffers, not inside the JSON state
     state, paths, buffers = _remove_buffers(p.get_state())
@@ -47,6 +48,37 @@ def test_payload_is_raw_bytes_one_buffer_per_attribute():
     assert [len(b) for b in buffers] == [12 * N * K, N * K]
     assert state["data"] == [None, None]  # placeholders; the JSON carries no frame data
     assert p.targets == [position, uv] and p.geometry is geometry
+
+
+def test_float32_frames_travel_as_uint16_steps_of_their_range():
+    position, uv, geometry, verts, cols = _mesh()
+    p = frame_player({position: verts, uv: cols}, geometry=geometry).player
+    assert p.dtypes == ["uint16", "uint8"]
+    # 6 bytes of position (half of float32) + 1 byte of colour code per vertex and frame
+    assert p.frame_bytes == 7 * N and [len(b) for b in p.data] == [6 * N * K, N * K]
+    stack = np.stack(verts).astype(np.float64)
+    lo, hi = stack.reshape(-1, 3).min(axis=0), stack.reshape(-1, 3).max(axis=0)
+    np.testing.assert_allclose(p.decode[0]["offset"], lo)
+    np.testing.assert_allclose(p.decode[0]["scale"], (hi - lo) / 65535)
+    assert p.decode[1] == {}                       # colour codes are shipped as they are
+    steps = np.frombuffer(p.data[0], np.uint16).reshape(K, N, 3)
+    assert steps.min() == 0 and steps.max() == 65535
+    # decoded as the browser does it: within half a step of every value, in every frame
+    shown = p.frames(0)
+    assert shown.dtype == np.float32 and shown.shape == (K, N, 3)
+    err = np.abs(shown - stack).max(axis=(0, 1))
+    assert np.all(err <= (hi - lo) / 65535 / 2 * 1.001 + 1e-7), err
+    np.testing.assert_array_equal(p.frames(1)[6], cols[6])
+    # the decoder is in the page's code
+    assert "q.offset[j % c] + q.scale[j % c] * f[j]" in ESM
+
+
+def test_constant_component_decodes_exactly():
+    position, uv, geometry, verts, cols = _mesh()
+    flat = [np.column_stack([v[:, :2], np.full(N, 0.25, np.float32)]) for v in verts]  # z = 0.25 always
+    p = frame_player({position: flat}, geometry=geometry).player
+    assert p.decode[0]["scale"][2] == 0.0 and p.decode[0]["offset"][2] == 0.25
+    assert np.all(p.frames(0)[:, :, 2] == np.float32(0.25))
 
 
 def test_widgets_are_linked_in_the_browser():
@@ -123,7 +155,8 @@ def test_float64_frames_for_a_float32_attribute_raise():
     assert a.array.dtype == np.float32
     with pytest.raises(ValueError, match="dtype float64; the attribute holds float32"):
         frame_player({a: [np.zeros((N, 3))]})
-    assert frame_player({a: [np.zeros((N, 3), np.float32)]}).player.dtypes == ["float32"]
+    assert frame_player({a: [np.zeros((N, 3), np.float32)]}, quantized=False).player.dtypes == ["float32"]
+    assert frame_player({a: [np.zeros((N, 3), np.float32)]}).player.dtypes == ["uint16"]
 
 
 def _re(text):

@@ -37,7 +37,7 @@ def test_viewer_animates_mesh_and_lines_with_one_player(sphere):
                                      lines: {"vertices": [skeleton(k) for k in range(K)]}})
     fp = player.player
     assert fp.count == K and len(fp.targets) == 3           # mesh position, mesh colour codes, line positions
-    assert fp.frame_bytes == len(V) * 13 + 4 * 12           # float32 xyz + 1 byte per mesh vertex, xyz per line end
+    assert fp.frame_bytes == len(V) * 7 + 4 * 6             # uint16-quantised xyz + 1 byte per mesh vertex, xyz per line end
     assert fp.geometry is p._view.drawn[mesh].geometry and fp.others == [p._view.drawn[lines].geometry]
     assert p.widget.children[1] is player
     text = p.summary()
@@ -90,7 +90,7 @@ def test_subplot_one_slider_drives_every_cell(sphere):
     player = grid.add_animation(frames)
     fp = player.player
     assert fp.count == K and len(fp.targets) == 6 and len(fp.geometries) == 2 and len(fp.others) == 3
-    assert fp.frame_bytes == 3 * (12 * len(V) + 12 * 4)
+    assert fp.frame_bytes == 3 * (6 * len(V) + 6 * 4)        # uint16-quantised positions
     assert grid.widget.children == (grid._grid, player)
     assert grid.summary().splitlines()[0] == f"Subplot 1x3 (linked cameras), one slider over {K} frames for the whole grid:"
     meta, blob = html.payload(grid.scenes(), grid=grid.shape, link_cameras=True)

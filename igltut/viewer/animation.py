@@ -12,7 +12,8 @@ display happens in the page:
 2. the player's JavaScript (:data:`ESM`) looks the target pythreejs models up
    with ``model.widget_manager.get_model(id)``, waits for their three.js
    objects (``initPromise``) and copies frame k into each
-   ``THREE.BufferAttribute``'s typed array (``array.set``), sets
+   ``THREE.BufferAttribute``'s typed array (``array.set``; float32 frames
+   travel as uint16 steps of their range and are decoded there), sets
    ``needsUpdate``; after a position change it recomputes the geometry's
    vertex normals and bounding sphere;
 3. it triggers ``childchange`` on the attribute models, the event pythreejs
@@ -110,6 +111,8 @@ async function setup(model) {
   const others = new Set(await Promise.all((model.get("others") || []).map((r) => threeModel(manager, r))));
   const geometries = meshes.concat(Array.from(others));
   const frames = targets.map((t, i) => splitFrames(data[i], dtypes[i], count));
+  // quantised frames (uint16 steps of a float range): value = offset + scale * step, per component
+  const decode = model.get("decode") || [];
   // for each target, the geometry whose position attribute it is (normals follow it), or null
   const owners = targets.map((t) => geometries.find((g) =>
     g.obj.attributes && g.obj.attributes.position === t.obj) || null);
@@ -134,7 +137,13 @@ async function setup(model) {
           `${attr.array.length} values, a frame ${frames[i][k].length}; not switched`);
         return;
       }
-      attr.array.set(frames[i][k]);
+      const q = decode[i] && decode[i].offset ? decode[i] : null;
+      if (q) {
+        const a = attr.array, f = frames[i][k], c = q.offset.length;
+        for (let j = 0; j < f.length; j++) a[j] = q.offset[j % c] + q.scale[j % c] * f[j];
+      } else {
+        attr.array.set(frames[i][k]);
+      }
       attr.needsUpdate = true;
       if (owners[i]) moved.add(owners[i]);
     });
@@ -183,7 +192,9 @@ class FramePlayer(_Base):
     ``geometry`` (BufferGeometry or None) and ``geometries`` (more of them:
     several animated meshes), ``others`` (geometries of animated lines and
     points: only their bounds are recomputed), ``data`` (one ``bytes`` per target:
-    its frames, C order, concatenated), ``dtypes`` (numpy dtype names),
+    its frames, C order, concatenated), ``dtypes`` (numpy dtype names of
+    those bytes), ``decode`` (per target: ``{}``, or ``{"offset": [...],
+    "scale": [...]}`` for frames quantised to uint16, see :func:`quantize`),
     ``count`` (number of frames) and ``frame`` (the frame asked for); the
     browser sets ``shown`` to the frame it has drawn (-1 before its first).
     """
@@ -199,6 +210,7 @@ class FramePlayer(_Base):
         sync=True, **widgets.widget_serialization)
     data = traitlets.List(traitlets.Bytes()).tag(sync=True)
     dtypes = traitlets.List(traitlets.Unicode()).tag(sync=True)
+    decode = traitlets.List(traitlets.Dict()).tag(sync=True)
     count = traitlets.Int(1).tag(sync=True)
     frame = traitlets.Int(0).tag(sync=True)
     shown = traitlets.Int(-1, read_only=True).tag(sync=True)
@@ -212,6 +224,41 @@ class FramePlayer(_Base):
     def payload_bytes(self):
         """Bytes of all frames: what is shipped once to the browser (raw, not base64)."""
         return sum(len(b) for b in self.data)
+
+    def frames(self, i):
+        """The frames of target ``i`` as the browser shows them: (count, ...) in the target's
+        dtype and shape, quantised frames decoded (what :data:`ESM` writes into the attribute)."""
+        target = _attribute_array(self.targets[i])
+        raw = np.frombuffer(self.data[i], dtype=self.dtypes[i]).reshape((self.count,) + target.shape)
+        q = self.decode[i] if i < len(self.decode) else {}
+        if not q:
+            return raw
+        c = len(q["offset"])
+        flat = raw.reshape(self.count, -1, c).astype(np.float64)
+        return (np.asarray(q["offset"]) + np.asarray(q["scale"]) * flat).astype(target.dtype).reshape(raw.shape)
+
+
+#: float32 frames travel as uint16 steps of their range (see quantize)
+STEPS = 65535
+
+
+def quantize(frames):
+    """float frames -> (uint16 frames, offset, scale), value = offset + scale * step.
+
+    Per component (the last axis of a (n, c) attribute; one component for
+    (n,)), over all frames: offset is the smallest value, scale the range
+    divided into 65535 steps. Half the bytes of float32 positions; a value
+    moves by at most scale / 2, 1 / 131070 of the frames' extent along that
+    axis (0.008 px of a 1000 px view). The attribute itself stays float32,
+    so bounds, normals and picking in the browser see ordinary positions.
+    """
+    stack = np.stack(frames).astype(np.float64)
+    c = stack.shape[-1] if stack.ndim >= 3 else 1
+    flat = stack.reshape(len(frames), -1, c)
+    lo, hi = flat.min(axis=(0, 1)), flat.max(axis=(0, 1))
+    scale = (hi - lo) / STEPS
+    steps = np.rint((flat - lo) / np.where(scale > 0, scale, 1.0)).clip(0, STEPS).astype(np.uint16)
+    return list(steps.reshape(stack.shape)), [float(x) for x in lo], [float(x) for x in scale]
 
 
 class FramePlayerBox(widgets.HBox):
@@ -279,7 +326,7 @@ def _frames_of(attr, frames, where):
     return out
 
 
-def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame"):
+def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame", quantized=True):
     """A play button and a slider that switch precomputed frames in the browser.
 
     Parameters
@@ -302,6 +349,11 @@ def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame"
         Frames per second of the play button.
     description : str
         The slider's label.
+    quantized : bool
+        Ship float32 frames (positions) as uint16 steps of their range,
+        half the bytes, decoded into the float32 attribute in the browser
+        (see :func:`quantize`: an error of at most 1/131070 of the extent).
+        False: the float32 bytes as given.
 
     Returns
     -------
@@ -309,7 +361,8 @@ def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame"
         ``HBox(Play, IntSlider, FramePlayer)``, to display next to the
         renderer. Frame switching happens in JavaScript only: it works with
         no kernel, and from a notebook's saved widget state. The frames are
-        shipped once, as raw bytes: ``box.frame_bytes`` bytes per frame.
+        shipped once, as raw bytes: ``box.frame_bytes`` bytes per frame
+        (``box.player.frames(i)``: target i's frames as the browser shows them).
 
     Raises
     ------
@@ -340,7 +393,7 @@ def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame"
         if not isinstance(g, three.BufferGeometry):
             raise ValueError(f"others must hold pythreejs.BufferGeometry widgets, got {type(g).__name__}")
     held = [a for g in geoms + others for a in list(g.attributes.values()) + ([g.index] if g.index is not None else [])]
-    targets, data, dtypes, count = [], [], [], None
+    targets, data, dtypes, decode, count = [], [], [], [], None
     for i, (attr, fr) in enumerate(frames.items()):
         where = f"frames[{i}]"
         if not isinstance(attr, three.BufferAttribute):
@@ -354,10 +407,15 @@ def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame"
             raise ValueError(f"{where} has {len(checked)} frames but frames[0] has {count}")
         count = len(checked)
         targets.append(attr)
+        if quantized and checked[0].dtype == np.float32:
+            checked, offset, scale = quantize(checked)
+            decode.append({"offset": offset, "scale": scale})
+        else:
+            decode.append({})
         data.append(b"".join(f.tobytes() for f in checked))
         dtypes.append(checked[0].dtype.name)
     player = FramePlayer(targets=targets, geometry=geoms[0] if geoms else None, geometries=geoms[1:],
-                         others=others, data=data, dtypes=dtypes, count=count, frame=0)
+                         others=others, data=data, dtypes=dtypes, decode=decode, count=count, frame=0)
     play = widgets.Play(value=0, min=0, max=count - 1, step=1,
                         interval=max(1, int(round(1000 / float(fps)))),
                         description="play", show_repeat=True)

@@ -316,8 +316,9 @@ class Viewer(_Displayed):
             frames. Frames of lines made by ``add_lines`` may be ``(beginning,
             ending)`` pairs.
 
-        All frames travel to the browser once, as raw bytes (float32
-        positions, one byte per scalar); moving the slider then needs no
+        All frames travel to the browser once, as raw bytes (positions as
+        uint16 steps of their range, decoded to float32 there, within
+        1/131070 of the extent; one byte per scalar); moving the slider then needs no
         kernel, so it also works in a notebook reopened later and in the
         exported HTML. The objects show frame 0. Returns the player widget
         (``.slider``, ``.play``); shown below the view, or in the current
