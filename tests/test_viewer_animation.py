@@ -70,7 +70,7 @@ def test_float32_frames_travel_as_uint16_steps_of_their_range():
     assert np.all(err <= (hi - lo) / 65535 / 2 * 1.001 + 1e-7), err
     np.testing.assert_array_equal(p.frames(1)[6], cols[6])
     # the decoder is in the page's code
-    assert "q.offset[j % c] + q.scale[j % c] * f[j]" in ESM
+    assert "q.offset[j % c] + q.scale[j % c] * f[j]" in ESM  # tests/browser/test_browser_checks.py runs it
 
 
 def test_constant_component_decodes_exactly():

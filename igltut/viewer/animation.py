@@ -100,6 +100,17 @@ function splitFrames(buf, dtype, count) {
   return frames;
 }
 
+// Frame f (typed array) into the attribute's array a: as it is, or, for quantised frames
+// (q = {offset, scale}, one entry per component), value = offset + scale * step.
+function decodeInto(a, f, q) {
+  if (!q || !q.offset) {
+    a.set(f);
+    return;
+  }
+  const c = q.offset.length;
+  for (let j = 0; j < f.length; j++) a[j] = q.offset[j % c] + q.scale[j % c] * f[j];
+}
+
 async function setup(model) {
   const manager = model.widget_manager;
   const count = model.get("count");
@@ -137,13 +148,7 @@ async function setup(model) {
           `${attr.array.length} values, a frame ${frames[i][k].length}; not switched`);
         return;
       }
-      const q = decode[i] && decode[i].offset ? decode[i] : null;
-      if (q) {
-        const a = attr.array, f = frames[i][k], c = q.offset.length;
-        for (let j = 0; j < f.length; j++) a[j] = q.offset[j % c] + q.scale[j % c] * f[j];
-      } else {
-        attr.array.set(frames[i][k]);
-      }
+      decodeInto(attr.array, frames[i][k], decode[i]);
       attr.needsUpdate = true;
       if (owners[i]) moved.add(owners[i]);
     });

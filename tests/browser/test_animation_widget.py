@@ -284,7 +284,7 @@ def test_slider_and_play_switch_frames_with_the_kernel_dead(frontend, notebook_f
     assert not run.widget_errors and not run.pending_widgets, (run.widget_errors, run.pending_widgets)
     assert not _our_errors(run), _our_errors(run)
     assert "2002 vertices" in run.outputs_text(1)
-    assert f"{2002 * 13} bytes per frame" in run.outputs_text(2)
+    assert f"{2002 * 7} bytes per frame" in run.outputs_text(2)  # uint16-quantised xyz + 1 colour byte
     assert len(run.views) == 1
     m = _drive_without_kernel(run, jupyter_server, f"{frontend}-live", live=True)
     _check(m, f"{frontend}, kernel shut down")
@@ -335,3 +335,40 @@ def test_reopened_from_saved_widget_state(frontend, tmp_path, browser, jupyter_s
     finally:
         run.close()
         jupyter_server.shutdown_kernels()
+
+
+def test_quantised_frames_decode_in_the_page_as_in_python(browser):
+    """The page's own code (ESM: splitFrames, decodeInto) turns the uint16 steps of each frame
+    into the float32 values FramePlayer.frames gives, bit for bit, including a constant axis."""
+    import base64
+
+    import pythreejs as three
+
+    from igltut.viewer.animation import ESM, frame_player
+
+    rng = np.random.default_rng(3)
+    V = (rng.random((500, 3)) * [40.0, 2.0, 1e-3] - [7.0, 1.0, 0.0]).astype(np.float32)
+    V[:, 2] = 0.5                                    # one component constant over every frame
+    verts = [(V * [1 + 0.1 * k, 1 - 0.05 * k, 1]).astype(np.float32) for k in range(6)]
+    attr = three.BufferAttribute(array=verts[0].copy())
+    p = frame_player({attr: verts}).player
+    assert p.dtypes == ["uint16"]
+    page = browser.new_page()
+    try:
+        page.goto("about:blank")
+        got = page.evaluate("""async ([src, data, dtype, count, q, k]) => {
+          const url = URL.createObjectURL(new Blob([src + "\\nexport { splitFrames, decodeInto };"],
+                                                   {type: "text/javascript"}));
+          const m = await import(url);
+          const bytes = Uint8Array.from(atob(data), (c) => c.charCodeAt(0));
+          const frames = m.splitFrames(bytes, dtype, count);
+          const a = new Float32Array(frames[k].length);
+          m.decodeInto(a, frames[k], q);
+          return Array.from(a);
+        }""", [ESM, base64.b64encode(p.data[0]).decode(), p.dtypes[0], p.count, p.decode[0], 4])
+    finally:
+        page.close()
+    want = p.frames(0)[4]
+    np.testing.assert_array_equal(np.asarray(got, np.float32).reshape(want.shape), want)
+    assert np.abs(want.astype(np.float64) - verts[4]).max() <= 46.0 / 65535  # half a step of x's range, twice
+    assert np.all(want[:, 2] == np.float32(0.5))
