@@ -66,6 +66,7 @@ def test_update_of_a_shared_buffer_is_copy_on_write():
     a = plot(V, F, c=V[:, 0])
     b = plot(V, F, c=V[:, 0])
     pos, index = attrs(b)["position"], attrs(b)["index"]
+    assert attrs(a)["position"] is pos                      # both drawn (views are built on first use)
     a.update_object(vertices=V * 1.5)
     # a shows the new positions in a buffer of its own; b keeps its buffer and its bytes
     assert attrs(a)["position"] is not pos
@@ -115,6 +116,7 @@ def test_frame_player_targets_belong_to_their_view():
 def test_removed_objects_give_their_uses_back():
     a = plot(V, F)
     b = plot(V, F)
+    attrs(a)
     b.add_points(V)                                         # the same positions once more
     pos = attrs(a)["position"]
     assert attrs(b, 1)["position"] is pos and widget.buffers.uses(pos) == 3
@@ -124,3 +126,67 @@ def test_removed_objects_give_their_uses_back():
     assert widget.buffers.uses(pos) == 1
     a.remove_object(0)
     assert widget.buffers.uses(pos) == 0 and len(widget.buffers) == 0
+
+
+def is_open(w):
+    return w.comm is not None
+
+
+def test_closing_one_view_leaves_the_buffers_another_view_uses():
+    a = plot(V, F, c=V[:, 0])
+    b = plot(V, F)
+    pos, index, codes = attrs(a)["position"], attrs(a)["index"], attrs(a)["uv"]
+    assert pos is attrs(b)["position"] and index is attrs(b)["index"]
+    a.close()
+    # a's own buffer (its colour codes) is closed; the shared ones stay open for b, one use each
+    assert not is_open(codes)
+    assert is_open(pos) and is_open(index)
+    assert widget.buffers.uses(pos) == 1 and widget.buffers.uses(index) == 1
+    assert len(buffer_models(b)) == 2          # b still saves both buffers
+    b.close()
+    assert not is_open(pos) and not is_open(index) and len(widget.buffers) == 0
+    # a new view of the same mesh gets fresh, open buffers (not the closed ones)
+    c = plot(V, F)
+    assert is_open(attrs(c)["position"]) and attrs(c)["position"] is not pos
+
+
+def test_copy_on_write_and_remove_then_close_keep_the_other_views_buffers():
+    a = plot(V, F)
+    b = plot(V, F)
+    pos, index = attrs(b)["position"], attrs(b)["index"]
+    assert attrs(a)["position"] is pos and widget.buffers.uses(pos) == 2
+    a.update_object(vertices=V * 2)              # copy on write: a draws again
+    assert is_open(pos) and widget.buffers.uses(pos) == 1 and widget.buffers.uses(index) == 2
+    mine = attrs(a)["position"]
+    a.remove_object(0)                           # a's own positions closed, the index stays
+    assert not is_open(mine) and is_open(index) and widget.buffers.uses(index) == 1
+    a.close()
+    assert is_open(pos) and is_open(index)
+    b.close()
+    assert not is_open(pos) and not is_open(index)
+
+
+def test_closing_an_animated_view_closes_its_own_targets_only():
+    still = plot(V, F)
+    moving = plot(V, F)
+    assert attrs(still)["position"] is attrs(moving)["position"]
+    box = moving.add_animation(vertices=[V, V * 1.2])
+    target, pos = box.player.targets[0], attrs(still)["position"]
+    moving.close()
+    assert not is_open(target) and not is_open(box.player)
+    assert is_open(pos) and is_open(attrs(still)["index"])
+    still.close()
+    assert not is_open(pos) and len(widget.buffers) == 0
+
+
+def test_plot_and_close_in_a_loop_keeps_the_store_and_the_registry_flat():
+    from igltut.viewer.widget import live_widgets
+
+    keep = plot(V, F)                            # a view that stays, sharing every buffer
+    attrs(keep)                                  # (built on first use)
+    start = len(live_widgets())
+    for k in range(20):
+        p = plot(V, F, c=V[:, k % 3])
+        p.close()
+    assert len(live_widgets()) == start and len(widget.buffers) == 2
+    assert widget.buffers.uses(attrs(keep)["position"]) == 1

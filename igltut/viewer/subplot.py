@@ -6,46 +6,86 @@ creates and shows the grid, later calls pass it back as ``data=``), and
 :mod:`igltut.viewer.viewer` for the display convention.
 """
 
+from pathlib import Path
+from typing import Optional
+
 import numpy as np
 import ipywidgets as widgets
 from ipywidgets import interact  # noqa: F401  (re-exported, as meshplot does)
 
-from . import options as opts
+from . import config, options as opts
+from .options import Options, Unpack
 from .viewer import Viewer, _Displayed, _merge
-from .widget import COLORBAR_WIDTH, SceneView, SharedCamera
+from .widget import COLORBAR_WIDTH, Owned, SceneView, SharedCamera
 
 #: default cell size of a subplot grid (a 1 x 4 strip fits a notebook's width)
 CELL_SIZE = 300
+#: the largest grid: rows * cols cells at most (each cell is a WebGL view; browsers keep
+#: about 16 WebGL contexts alive, and 64 views of 300 px already make a 2400 px square)
+MAX_CELLS = 64
 
 
-def plot(v, f=None, c=None, uv=None, n=None, shading=None, plot=None, return_plot=True, **options):
+def jupyter():
+    """meshplot's default mode: ``plot()`` and ``subplot()`` show their view in the notebook."""
+    config.mode = "jupyter"
+
+
+def offline():
+    """meshplot's offline mode: nothing is shown; ``plot()`` writes each view to an HTML file."""
+    config.mode = "offline"
+
+
+def website():
+    """meshplot's website mode: nothing is shown; ``plot()`` and ``subplot()`` return the view."""
+    config.mode = "website"
+
+
+def _offline_name():
+    k = 1
+    while Path(f"igltut-plot-{k}.html").exists():
+        k += 1
+    return f"igltut-plot-{k}.html"
+
+
+def plot(v, f=None, c=None, uv=None, n=None, shading: Optional[Options] = None, plot=None,
+         return_plot=True, filename="", texture_data=None, **options: Unpack[Options]):
     """Draw a mesh (or points if ``f`` is None, edges if ``f`` has two columns); meshplot's call.
 
     Parameters
     ----------
-    v : (n, 3) float vertices; f : (m, 3) int faces, (k, 2) int edges or None
+    v : (n, 3) float vertices; f : (m, 3) int faces, (k, 2) int edges, (t, 4) int tetrahedra or None
     c : colour argument (see :meth:`Viewer.add_mesh`)
     uv, n : (n, 2) texture coordinates, (n, 3) normals
     shading : dict of options, merged with ``**options`` (view options such
         as ``width`` and object options such as ``wireframe`` together)
     plot : an existing :class:`Viewer` to add to (it is not shown again)
     return_plot : return the Viewer (True, default) or None
+    filename : also write the view to this HTML file (``.html`` added when it has no suffix)
+    texture_data : an image shown through ``uv`` (see :meth:`Viewer.add_mesh`)
 
     Returns
     -------
-    Viewer or None. A new view is displayed at once when running in IPython.
+    Viewer or None. A new view is shown when the cell ends (``igltut.jupyter()``
+    mode, the default); see :mod:`igltut.viewer.config` for the offline and
+    website modes.
     """
     merged = _merge(shading, options)
     if plot is None:
         viewer = Viewer(settings=merged)
-        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
-        viewer.show()
+        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged, texture_data=texture_data)
+        if config.mode == "jupyter":
+            viewer.show()
     else:
         if not isinstance(plot, Viewer):
             raise TypeError(f"plot= must be a Viewer returned by plot(), got {type(plot).__name__}")
         viewer = plot
-        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
-    return viewer if return_plot else None
+        viewer.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged, texture_data=texture_data)
+    if filename:
+        viewer.save(filename)
+    elif config.mode == "offline":
+        path = viewer.save(_offline_name())
+        print(f"igltut: the view is in {path}")
+    return viewer if return_plot or config.mode == "website" else None
 
 
 def _grid_shape(s):
@@ -53,20 +93,30 @@ def _grid_shape(s):
         rows, cols, index = (int(x) for x in s)
     except (TypeError, ValueError):
         raise ValueError(f"s must be [rows, cols, index], got {s!r}") from None
-    if rows < 1 or cols < 1:
-        raise ValueError(f"s = {list(s)!r}: the grid needs at least 1 row and 1 column")
+    _check_grid(rows, cols, f"s = {list(s)!r}")
     return rows, cols, index
 
 
-def subplot(v, f=None, c=None, uv=None, n=None, shading=None, s=(1, 1, 0), data=None,
-            link=False, **options):
+def _check_grid(rows, cols, what):
+    if rows < 1 or cols < 1:
+        raise ValueError(f"{what}: the grid needs at least 1 row and 1 column")
+    if rows * cols > MAX_CELLS:
+        raise ValueError(f"{what}: a {rows}x{cols} grid has {rows * cols} cells; at most "
+                         f"{MAX_CELLS} are allowed (igltut.viewer.subplot.MAX_CELLS): split it "
+                         "into several grids")
+
+
+def subplot(v, f=None, c=None, uv=None, n=None, shading: Optional[Options] = None, s=(1, 1, 0),
+            data=None, link=False, texture_data=None, **options: Unpack[Options]):
     """Draw a mesh in cell ``index`` of a ``rows x cols`` grid; meshplot's call.
 
     ``s = [rows, cols, index]``, index counted row by row from 0. The first
     call (``data=None``) creates the grid, shows it and returns it; later
     calls pass it as ``data=`` to fill more cells. ``link=True`` (first call)
     links the cameras: turning one view turns all. Cells are 300 x 300 unless
-    ``width`` / ``height`` say otherwise. Other arguments as :func:`plot`.
+    ``width`` / ``height`` say otherwise; a grid has at most :data:`MAX_CELLS`
+    cells. Other arguments as :func:`plot`. In the offline and website modes
+    (``igltut.offline()``, ``igltut.website()``) the grid is not shown.
     """
     rows, cols, index = _grid_shape(s)
     merged = _merge(shading, options)
@@ -81,9 +131,9 @@ def subplot(v, f=None, c=None, uv=None, n=None, shading=None, s=(1, 1, 0), data=
             raise ValueError(f"s = {list(s)!r} does not match the grid's shape {grid.shape}")
     grid.check_index(index)
     cell = grid.viewer(index, merged)
-    cell.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged)
+    cell.add_mesh(v, f, c=c, uv=uv, n=n, shading=merged, texture_data=texture_data)
     grid._place(index)
-    if data is None:
+    if data is None and config.mode == "jupyter":
         grid.show()
     return grid
 
@@ -97,26 +147,37 @@ class Subplot(_Displayed):
     """
 
     def __init__(self, rows, cols, link=False):
+        _check_grid(int(rows), int(cols), "Subplot(rows, cols)")
         self.shape = (int(rows), int(cols))
         self.link = bool(link)
-        self.cells = [None] * (rows * cols)
+        self.cells = [None] * (self.shape[0] * self.shape[1])
         self._shared = None  # the SharedCamera of a linked grid, made with its first view
-        self._placeholders = [widgets.Box(layout=widgets.Layout(width=f"{CELL_SIZE}px",
-                                                                 height=f"{CELL_SIZE}px"))
-                              for _ in self.cells]
-        self._grid = widgets.GridBox(list(self._placeholders), layout=widgets.Layout(
-            grid_template_columns=f"repeat({cols}, max-content)", grid_gap="4px",
-            width="max-content"))
+        self._grid = None    # the GridBox, built on first use
+        self._owned = Owned()
         self._players = []   # frame players of the whole grid, shown below it (add_animation)
         self._box = None
 
+    def _grid_box(self):
+        """The ``ipywidgets.GridBox`` of the cells (empty cells hold a placeholder box), built on first use."""
+        if self._grid is None:
+            with self._owned.collect():
+                self._placeholders = [widgets.Box(layout=widgets.Layout(
+                    width=f"{CELL_SIZE}px", height=f"{CELL_SIZE}px")) for _ in self.cells]
+                self._grid = widgets.GridBox(list(self._placeholders), layout=widgets.Layout(
+                    grid_template_columns=f"repeat({self.shape[1]}, max-content)", grid_gap="4px",
+                    width="max-content"))
+            self._relayout()
+        return self._grid
+
     @property
     def widget(self):
-        """The ipywidgets GridBox of the cells, in a VBox with the grid's frame players if any."""
+        """The GridBox of the cells, in a VBox with the grid's frame players if any."""
+        grid = self._grid_box()
         if not self._players:
-            return self._grid
+            return grid
         if self._box is None or self._box.children[1:] != tuple(self._players):
-            self._box = widgets.VBox([self._grid, *self._players])
+            with self._owned.collect():
+                self._box = widgets.VBox([grid, *self._players])
         return self._box
 
     def add_animation(self, frames, fps=5):
@@ -171,13 +232,29 @@ class Subplot(_Displayed):
             targets.update(t)
             meshes += m
             others += o
-        player = frame_player(targets, geometry=meshes, others=others, fps=fps, description="frame")
+        with self._owned.collect():
+            player = frame_player(targets, geometry=meshes, others=others, fps=fps, description="frame")
         if self._shown_in is not None and not self._fresh():
             from .viewer import _show_widget
             _show_widget(player)
         else:
             self._players.append(player)
         return player
+
+    def close(self):
+        """Release every widget of the grid: each cell's (see :meth:`Viewer.close`), the shared
+        camera of a linked grid, the frame players, the placeholders and the grid box."""
+        from .viewer import _pending
+        if self in _pending:
+            _pending.remove(self)
+        for c in self.cells:
+            if c is not None:
+                c.close()
+        self._shared = None
+        self._grid = None
+        self._players, self._box = [], None
+        self._owned.close()
+
 
     def __getitem__(self, index):
         self.check_index(index)
@@ -232,10 +309,13 @@ class Subplot(_Displayed):
             if c is not None and c._built is None:
                 if self._shared is None:
                     o = c.scene.options
-                    self._shared = SharedCamera(c.scene.view_camera(), o["width"], o["height"])
+                    with self._owned.collect():
+                        self._shared = SharedCamera(c.scene.view_camera(), o["width"], o["height"])
                 c._built = SceneView(c.scene, shared=self._shared)
 
     def _relayout(self):
+        if self._grid is None:
+            return  # built on first use of .widget
         self._grid.children = [c.widget if c is not None else p
                                 for c, p in zip(self.cells, self._placeholders)]
 
@@ -276,10 +356,20 @@ class Subplot(_Displayed):
     def _export(self):
         return self.scenes(), self.shape, self.link
 
-    def save(self, path):
-        """Write the grid as one self-contained offline HTML file (see igltut.viewer.html)."""
+    def save(self, filename=""):
+        """Write the grid as one self-contained offline HTML file (see igltut.viewer.html); return its path.
+
+        A name without a suffix gets ``.html`` (as meshplot's ``save``).
+        """
         from . import html
-        return html.save(path, self.scenes(), grid=self.shape, link_cameras=self.link)
+        from .viewer import _html_path
+        return html.save(_html_path(filename), self.scenes(), grid=self.shape, link_cameras=self.link)
+
+    def to_html(self, imports=True, html_frame=True):
+        """The grid as HTML text; see :meth:`Viewer.to_html`."""
+        from . import html
+        return html.fragment(self.scenes(), grid=self.shape, link_cameras=self.link, imports=imports,
+                             html_frame=html_frame)
 
     def screenshot(self, path):
         """Write a PNG of the grid (headless Chromium; see igltut.viewer.html)."""
@@ -288,4 +378,5 @@ class Subplot(_Displayed):
 
 
 # keep COLORBAR_WIDTH importable from here for layout code that sizes cells
-__all__ = ["plot", "subplot", "interact", "Subplot", "CELL_SIZE", "COLORBAR_WIDTH"]
+__all__ = ["plot", "subplot", "interact", "jupyter", "offline", "website", "Subplot", "CELL_SIZE",
+           "COLORBAR_WIDTH", "MAX_CELLS"]

@@ -27,6 +27,9 @@ buffer travels) and never touch the camera or its controls.
 
 import hashlib
 import html as _html
+import warnings
+from contextlib import contextmanager
+from itertools import islice
 
 import numpy as np
 import ipywidgets as widgets
@@ -34,7 +37,7 @@ import pythreejs as three
 from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
 from . import colors as _colors
-from . import scene as _scene
+from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 #: Light set-up: ambient light plus a head light that travels with the camera, as
 #: irradiance AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis).
@@ -298,10 +301,10 @@ class BufferStore:
             entry[2] = None
 
     def release(self, attr):
-        """Give one use of ``attr`` back; True when no use is left (nothing else draws it)."""
+        """Give one use of ``attr`` back; True when that was the last (close it: nothing draws it)."""
         entry = self._uses.get(id(attr))
         if entry is None or entry[0] is not attr:
-            return True
+            return False  # not the store's (a buffer of the view's own): its view closes it
         entry[1] -= 1
         if entry[1] > 0:
             return False
@@ -334,16 +337,12 @@ def lut_texture(spec):
         wrapS="ClampToEdgeWrapping", wrapT="ClampToEdgeWrapping")
 
 
-def _checker_texture():
-    n = _scene.CHECKER_SQUARES
-    c = (np.indices((n, n)).sum(axis=0) % 2).astype(np.uint8)
-    data = np.where(c[..., None], np.uint8(_scene.CHECKER_LIGHT),
-                    np.uint8(_scene.CHECKER_DARK)).repeat(4, axis=2)
-    data[..., 3] = 255
-    return _3.DataTexture(data=np.ascontiguousarray(data), format="RGBAFormat",
-                             type="UnsignedByteType", magFilter="NearestFilter",
-                             minFilter="NearestFilter", wrapS="RepeatWrapping",
-                             wrapT="RepeatWrapping")
+def image_texture(img):
+    """A DataTexture of an (h, w, 4) uint8 image with power-of-two sides (see scene.texture_image),
+    repeated; nearest-pixel sampling for small images (the 8 x 8 checkerboard), linear otherwise."""
+    filt = "LinearFilter" if min(img.shape[:2]) > 16 else "NearestFilter"
+    return _3.DataTexture(data=img, format="RGBAFormat", type="UnsignedByteType", magFilter=filt,
+                          minFilter=filt, wrapS="RepeatWrapping", wrapT="RepeatWrapping")
 
 
 def _side(side):
@@ -362,6 +361,54 @@ def element_rgb(spec):
     return spec.lut()[spec.codes, :3]
 
 
+# -- lifecycle ----------------------------------------------------------------------
+def live_widgets():
+    """ipywidgets' registry of open widgets (model id -> widget): ``Widget.widgets``.
+
+    ipywidgets 8 deprecates that name (its warning walks the stack on every
+    read) for the module dict ``ipywidgets.widgets.widget._instances``, the same
+    object; that is read when present.
+    """
+    from ipywidgets.widgets import widget as _module
+    registry = getattr(_module, "_instances", None)
+    if registry is not None:
+        return registry
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        return widgets.Widget.widgets
+
+
+class Owned:
+    """The widgets created inside :meth:`collect` blocks, closed together by :meth:`close`.
+
+    Every widget a view builds (pythreejs nodes, buffers, textures, layouts,
+    links, frame players) opens a comm and sits in ipywidgets' registry until
+    ``Widget.close()``; a view that only drops its references keeps them all
+    alive. The set is taken as the registry's new entries, so nothing needs
+    to know which widgets a builder made: the registry is a dict, in the order
+    widgets opened, so the entries past its length at the start are the new
+    ones (a widget closed meanwhile only shifts them left, so an old widget is
+    never taken for a new one).
+    """
+
+    def __init__(self):
+        self.widgets = []
+
+    @contextmanager
+    def collect(self):
+        registry = live_widgets()
+        start = len(registry)
+        try:
+            yield self
+        finally:
+            self.widgets.extend(islice(registry.values(), start, None))
+
+    def close(self):
+        for w in self.widgets:
+            w.close()
+        self.widgets.clear()
+
+
 class _Drawn:
     """The pythreejs nodes of one scene object and the buffers that updates patch."""
 
@@ -370,6 +417,7 @@ class _Drawn:
         self.geometry = geometry
         self.layout = layout        # what decides the buffers' shapes (see _layout)
         self.attrs = attrs          # name -> BufferAttribute
+        self.owned = Owned()        # every widget made for it (closed when it is removed)
 
 
 def _layout(obj):
@@ -378,7 +426,7 @@ def _layout(obj):
         return ("text",)
     c = obj.color
     return (obj.kind, c.kind, c.location, c.colormap if c.kind == "scalar" else None,
-            obj.uv is not None if obj.kind == "mesh" else None,
+            obj.texture is not None if obj.kind == "mesh" else None,
             obj.normals is not None if obj.kind == "mesh" else None)
 
 
@@ -402,8 +450,8 @@ def _mesh_arrays(obj):
             out["uv"] = spec.codes
         elif spec.kind == "rgb":
             out["color"] = spec.rgb
-        elif obj.uv is not None:
-            out["uv"] = obj.texture_uv()
+        elif obj.texture is not None:
+            out["uv"] = obj.texture_coordinates()
         if obj.normals is not None:
             out["normal"] = obj.normals
     return out
@@ -441,17 +489,25 @@ def _mesh(obj, private=()):
         material.update(color="#ffffff", map=lut_texture(spec))
     elif spec.kind == "rgb":
         material.update(color="#ffffff", vertexColors="VertexColors")
-    elif obj.uv is not None:
-        material.update(color="#ffffff", map=_checker_texture())
+    elif obj.texture is not None:
+        material.update(color="#ffffff", map=image_texture(obj.texture))
     else:
         material.update(color=_colors.hex_color(spec.color))
     surface = _3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(**material),
                          frustumCulled=False)
     nodes = [surface]
     if style["wireframe"]:
-        wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]),
-                                       wireframe=True, **_opacity(style))
+        wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,
+                                    wireframeLinewidth=float(style["wire_width"]), **_opacity(style))
         nodes.append(_3.Mesh(geometry=geometry, material=wire, frustumCulled=False))
+    if style["bbox"]:
+        corners = _attr(bbox_corners(obj.vertices))
+        box_geometry = _3.BufferGeometry(attributes={"position": corners},
+                                         index=_attr(BBOX_EDGES.reshape(-1)))
+        box_material = _3.LineBasicMaterial(color=_colors.hex_color(style["wire_color"]),
+                                            linewidth=float(style["wire_width"]))
+        nodes.append(_3.LineSegments(geometry=box_geometry, material=box_material, frustumCulled=False))
+        attrs = {**attrs, "bbox": corners}
     drawn = _Drawn(nodes, geometry, _layout(obj), attrs)
     _compute_normals(drawn, obj)
     return drawn
@@ -501,6 +557,8 @@ def _points(obj, size, private=()):
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_point_arrays(obj), private)
     mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
+    if style["point_shape"] == "circle":  # a disc sprite; the corners are discarded
+        mat.update(map=image_texture(disc_texture()), alphaTest=0.5)
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
     else:
@@ -646,10 +704,16 @@ class SceneView:
         self.pickable = None   # the Object3D holding the mesh surfaces once picking is on
         self.pickers = {}      # DOM event -> Picker
         self.readout = None    # the HTML widget of the value under the pointer
+        self._pending_close = []    # _Drawn replaced or removed, closed once out of the scene
         for oid in scene.objects:
             self._draw(oid)
         # every widget gets its final state in its constructor: a trait set afterwards
         # is one more state serialisation and message
+        self.owned = Owned()
+        with self.owned.collect():
+            self._build_view(scene, shared, o, cam)
+
+    def _build_view(self, scene, shared, o, cam):
         self.light = head_light()
         if shared is None:
             self.camera = make_camera(cam, o["width"] / o["height"], children=(self.light,))
@@ -670,7 +734,7 @@ class SceneView:
         box_layout = _w.Layout()
         self.renderer = _3.Renderer(
             camera=self.camera, scene=self.three_scene, controls=[self.controls],
-            width=o["width"], height=o["height"], antialias=True, layout=box_layout)
+            width=o["width"], height=o["height"], antialias=o["antialias"], layout=box_layout)
         spec = scene.colorbar()
         height = o["height"]
         bar_layout = _w.Layout(margin="0", width="max-content",
@@ -699,22 +763,32 @@ class SceneView:
         obj = self.scene.objects[oid]
         private = self.private.get(oid, ())
         old = self.drawn.get(oid)
-        if obj.kind == "text":  # page text in the label overlay, no three.js node
-            self.drawn[oid] = _Drawn([], None, _layout(obj), {})
-        elif obj.kind == "mesh":
-            self.drawn[oid] = _mesh(obj, private)
-        elif obj.kind == "lines":
-            self.drawn[oid] = _lines(obj, private)
-        else:
-            self.drawn[oid] = _points(obj, self.scene.point_size(obj), private)
-        if old is not None:  # after the new buffers were taken: unchanged ones stay in the store
-            self._release(old)
+        owned = Owned()
+        with owned.collect():
+            if obj.kind == "text":  # page text in the label overlay, no three.js node
+                drawn = _Drawn([], None, _layout(obj), {})
+            elif obj.kind == "mesh":
+                drawn = _mesh(obj, private)
+            elif obj.kind == "lines":
+                drawn = _lines(obj, private)
+            else:
+                drawn = _points(obj, self.scene.point_size(obj), private)
+        # the store's buffers are closed by their last use (_close_dropped), not with this object
+        owned.widgets = [w for w in owned.widgets if not buffers.uses(w)]
+        drawn.owned = owned
+        self.drawn[oid] = drawn
+        if old is not None:  # closed after the new buffers were taken: unchanged ones stay
+            self._pending_close.append(old)
 
-    @staticmethod
-    def _release(drawn):
-        """Give back the store's buffers of an object no longer drawn (see BufferStore)."""
-        for attr in drawn.attrs.values():
-            buffers.release(attr)
+    def _close_dropped(self):
+        """Close the widgets of objects no longer drawn (after the scene stopped showing them);
+        their buffers from the store are given back, and closed when no view uses them any more."""
+        while self._pending_close:
+            drawn = self._pending_close.pop()
+            for attr in drawn.attrs.values():
+                if buffers.release(attr):
+                    attr.close()
+            drawn.owned.close()
 
     def own(self, oid, names):
         """Make the buffers ``names`` of object ``oid`` its own: out of the store, in no other
@@ -729,6 +803,17 @@ class SceneView:
                 if n in d.attrs:
                     buffers.detach(d.attrs[n])
         return self.drawn[oid]
+
+    def close(self):
+        """Close every widget this view made (its objects', its renderer's, its colorbar's);
+        a buffer it shares with another view stays open for that view (BufferStore)."""
+        self._pending_close.extend(self.drawn.values())
+        self.drawn.clear()
+        self.private.clear()
+        self._close_dropped()
+        if self.shared is not None and getattr(self, "rig", None) in self.shared.lights:
+            self.shared.lights.remove(self.rig)
+        self.owned.close()
 
     def _surfaces(self):
         """oid -> the surface node of each mesh (what a pick can hit)."""
@@ -745,6 +830,7 @@ class SceneView:
         if self.pickable is not None:
             self.pickable.children = tuple(self._surfaces().values())
         self.three_scene.children = self._fixed + self._nodes()
+        self._close_dropped()
         self._sync_labels()
 
     def _sync_labels(self):
@@ -756,8 +842,9 @@ class SceneView:
             if not items:
                 return
             o = self.scene.options
-            self.labels = LabelOverlay(camera=self.camera, width=o["width"], height=o["height"],
-                                       items=items)
+            with self.owned.collect():
+                self.labels = LabelOverlay(camera=self.camera, width=o["width"], height=o["height"],
+                                           items=items)
             self.body.children = (self.labels,) + tuple(self.body.children)
         elif self.labels.items != items:
             self.labels.items = items
@@ -772,11 +859,13 @@ class SceneView:
         Returns the Picker (one per event; calling again replaces the handler).
         """
         if self.pickable is None:
-            self.pickable = _3.Object3D()
+            with self.owned.collect():
+                self.pickable = _3.Object3D()
             self._sync_children()
         picker = self.pickers.get(event)
         if picker is None:
-            picker = self.pickers[event] = Picker(controlling=self.pickable, event=event)
+            with self.owned.collect():
+                picker = self.pickers[event] = Picker(controlling=self.pickable, event=event)
             self.renderer.controls = tuple(self.renderer.controls) + (picker,)
 
         def handle(p):
@@ -799,7 +888,8 @@ class SceneView:
         """Show the scalar value under the pointer next to the colorbar (updated on mousemove)."""
         if self.readout is not None:
             return self.readout
-        self.readout = _w.HTML("", layout=self.colorbar.layout, style=self.colorbar_bar.style)
+        with self.owned.collect():
+            self.readout = _w.HTML("", layout=self.colorbar.layout, style=self.colorbar_bar.style)
         self.body.children = tuple(self.body.children) + (self.readout,)
 
         def show(oid, face, point):
@@ -817,16 +907,14 @@ class SceneView:
         self.refresh_colorbar()
 
     def remove(self, oid):
-        d = self.drawn.pop(oid, None)
+        if oid in self.drawn:
+            self._pending_close.append(self.drawn.pop(oid))
         self.private.pop(oid, None)
-        if d is not None:
-            self._release(d)
         self._sync_children()
         self.refresh_colorbar()
 
     def clear(self):
-        for d in self.drawn.values():
-            self._release(d)
+        self._pending_close.extend(self.drawn.values())
         self.drawn.clear()
         self.private.clear()
         self._sync_children()
@@ -854,6 +942,8 @@ class SceneView:
                 d.attrs[name].array = arrays[name]
             if "vertices" in changed:
                 _compute_normals(d, obj)
+                if "bbox" in d.attrs:
+                    d.attrs["bbox"].array = bbox_corners(obj.vertices)
         if "colors" in changed:
             self.refresh_colorbar()
 
