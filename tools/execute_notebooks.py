@@ -21,6 +21,9 @@ so running this twice on an unchanged tree leaves ``git status`` clean
   changes. (Deriving ids inside igltut instead would miss ipywidgets' widgets.)
 - No timing: ``record_timing=False``, and stale ``metadata.execution``
   timestamps are removed.
+- Printed text: consecutive stream outputs of a cell are merged
+  (``coalesce_streams``); how the kernel's flushes cut a cell's prints
+  into messages depends on timing (nbval merges them too before comparing).
 - No HTML fallbacks: the kernel runs with ``IGLTUT_FALLBACK=none``, the
   choice igltut makes by itself in JupyterLab and Notebook 7 (see
   ``igltut/viewer/config.py``), so a run from VS Code's terminal stores the
@@ -69,7 +72,7 @@ def execute(path, timeout=600):
     for cell in nb.cells:
         cell.metadata.pop("execution", None)
     client = NotebookClient(nb, timeout=timeout, kernel_name="python3", record_timing=False,
-                            store_widget_state=True,
+                            store_widget_state=True, coalesce_streams=True,
                             resources={"metadata": {"path": str(path.parent)}})
 
     async def seed(notebook):
