@@ -76,3 +76,29 @@ def test_two_executions_give_the_same_bytes(tmp_path):
                         .get("application/vnd.jupyter.widget-state+json", {}).get("state", {}))
     if committed_ids & ids:
         assert committed_ids == ids
+
+
+def test_closed_widgets_are_not_stored_and_prints_are_one_output(tmp_path):
+    """A widget the kernel closed (a view's close(), an object drawn again) is left out of the
+    saved state, nbclient would keep it; a cell's prints, however the kernel flushed them, are
+    one stream output."""
+    import nbformat
+
+    nb = nbformat.v4.new_notebook(cells=[
+        nbformat.v4.new_code_cell("import ipywidgets as w\nkept, gone = w.IntSlider(value=1), w.IntSlider(value=2)\n"
+                                  "gone_id = gone.model_id\ngone.close()\nkept"),
+        nbformat.v4.new_code_cell("import sys, time\nprint('one')\nsys.stdout.flush()\ntime.sleep(0.5)\n"
+                                  "print('two')"),
+        nbformat.v4.new_code_cell("print(gone_id)"),
+    ])
+    path = tmp_path / "closed.ipynb"
+    nbformat.write(nb, path)
+    _tool().execute(path)
+    nb = json.loads(path.read_text())
+    state = nb["metadata"]["widgets"]["application/vnd.jupyter.widget-state+json"]["state"]
+    gone = "".join(nb["cells"][2]["outputs"][0]["text"]).strip()
+    kept = nb["cells"][0]["outputs"][0]["data"]["application/vnd.jupyter.widget-view+json"]["model_id"]
+    assert kept in state and state[kept]["state"]["value"] == 1
+    assert re.fullmatch(r"[0-9a-f]{32}", gone) and gone not in state
+    assert [o["output_type"] for o in nb["cells"][1]["outputs"]] == ["stream"]
+    assert "".join(nb["cells"][1]["outputs"][0]["text"]) == "one\ntwo\n"

@@ -21,6 +21,7 @@ so running this twice on an unchanged tree leaves ``git status`` clean
   changes. (Deriving ids inside igltut instead would miss ipywidgets' widgets.)
 - No timing: ``record_timing=False``, and stale ``metadata.execution``
   timestamps are removed.
+- Closed widgets: left out of the saved state (nbclient keeps them).
 - Printed text: consecutive stream outputs of a cell are merged
   (``coalesce_streams``); how the kernel's flushes cut a cell's prints
   into messages depends on timing (nbval merges them too before comparing).
@@ -60,6 +61,23 @@ del _igltut_seed_comm_ids
 """
 
 
+class _Client(NotebookClient):
+    """nbclient's client, whose saved widget state leaves out the widgets the kernel closed.
+
+    nbclient records every widget the kernel opens and ignores ``comm_close``,
+    so a widget closed during the run (a view's ``close()``, the nodes of an
+    object drawn again, a buffer no view uses any more) would still be
+    stored in the notebook, with its buffers.
+    """
+
+    def handle_comm_msg(self, outs, msg, cell_index):
+        super().handle_comm_msg(outs, msg, cell_index)
+        if msg["msg_type"] == "comm_close":
+            comm_id = msg["content"]["comm_id"]
+            self.widget_state.pop(comm_id, None)
+            self.widget_buffers.pop(comm_id, None)
+
+
 def seed_for(path):
     """The id seed of a notebook: from its file name, so a copy elsewhere gets the same ids."""
     return int.from_bytes(hashlib.sha256(Path(path).name.encode()).digest()[:8], "big")
@@ -71,7 +89,7 @@ def execute(path, timeout=600):
     nb = nbformat.read(path, as_version=4)
     for cell in nb.cells:
         cell.metadata.pop("execution", None)
-    client = NotebookClient(nb, timeout=timeout, kernel_name="python3", record_timing=False,
+    client = _Client(nb, timeout=timeout, kernel_name="python3", record_timing=False,
                             store_widget_state=True, coalesce_streams=True,
                             resources={"metadata": {"path": str(path.parent)}})
 
