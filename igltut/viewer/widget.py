@@ -21,8 +21,14 @@ the scene already decided, in the smallest form WebGL reads directly:
   then un-indexed (3 corners per face).
 - the wireframe is a second mesh sharing the same geometry: no bytes.
 
+Byte-identical buffers of different views and objects are ONE
+``BufferAttribute`` model (:class:`BufferStore`), so they travel, and are
+saved in a notebook, once.
+
 Updates assign a new array to the existing ``BufferAttribute`` (only that
-buffer travels) and never touch the camera or its controls.
+buffer travels) and never touch the camera or its controls; a buffer that
+another view shares is not changed: the updated object is drawn again with
+a buffer of its own (copy on write).
 """
 
 import hashlib
