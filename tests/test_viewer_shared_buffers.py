@@ -190,3 +190,18 @@ def test_plot_and_close_in_a_loop_keeps_the_store_and_the_registry_flat():
         p.close()
     assert len(live_widgets()) == start and len(widget.buffers) == 2
     assert widget.buffers.uses(attrs(keep)["position"]) == 1
+
+
+def test_a_lone_buffer_is_never_hashed(monkeypatch):
+    hashed = []
+    real = widget.BufferStore.digest
+    monkeypatch.setattr(widget.BufferStore, "digest", staticmethod(lambda a: hashed.append(a.shape) or real(a)))
+    a = plot(V, F)
+    attrs(a)
+    assert hashed == []                          # nothing else of that dtype and shape: no hash
+    a.update_object(vertices=V * 2)              # an update patches in place: no hash
+    assert hashed == []
+    b = plot(V, F)
+    attrs(b)                                     # same groups as a's buffers (detached positions
+    assert hashed == [(3840,), (3840,)]          # left the store): the index is hashed, both copies
+    assert attrs(b)["index"] is attrs(a)["index"]

@@ -255,8 +255,11 @@ class BufferStore:
     model; pythreejs geometries may share attribute models, and three.js
     r97 draws one ``THREE.BufferAttribute`` from several geometries (each
     renderer uploads it once). Its bytes then travel, and are saved in a
-    notebook's widget state, once. The content is addressed by its BLAKE2b
-    digest (16 bytes), computed when a view is drawn, never on updates.
+    notebook's widget state, once. Buffers are grouped by dtype, shape and
+    ``normalized``; the bytes are compared by their BLAKE2b digest (16
+    bytes), computed only when another buffer of that group exists (about
+    5 ms a MB here), so a lone mesh, however big, is never hashed, and
+    updates are never hashed.
 
     Each view holds a reference per use (:meth:`get`), given back by
     :meth:`release` when the object is redrawn or removed; a buffer whose
@@ -268,59 +271,76 @@ class BufferStore:
     """
 
     def __init__(self):
-        self._by_key = {}    # content key -> BufferAttribute
-        self._uses = {}      # id(attr) -> [attr, number of uses, content key or None]
+        self._groups = {}    # (dtype, shape, normalized) -> [entry]: the buffers others may get
+        self._uses = {}      # id(attr) -> entry
+
+    class _Entry:
+        __slots__ = ("attr", "uses", "group", "digest")
+
+        def __init__(self, attr, group, digest):
+            self.attr, self.uses, self.group, self.digest = attr, 0, group, digest
 
     @staticmethod
-    def key(array, normalized):
-        a = np.ascontiguousarray(array)
-        digest = hashlib.blake2b(memoryview(a).cast("B"), digest_size=16).digest()
-        return (a.dtype.str, a.shape, bool(normalized), digest)
+    def digest(array):
+        return hashlib.blake2b(memoryview(np.ascontiguousarray(array)).cast("B"), digest_size=16).digest()
 
     def get(self, array, normalized=False):
         """The BufferAttribute holding ``array`` (one use more), made when new."""
-        key = self.key(array, normalized)
-        attr = self._by_key.get(key)
-        if attr is not None and getattr(attr, "comm", None) is None:  # closed by someone else
-            self._forget(attr)
-            attr = None
-        if attr is None:
-            attr = _attr(np.ascontiguousarray(array), normalized=normalized)
-            self._by_key[key] = attr
-            self._uses[id(attr)] = [attr, 0, key]
-        self._uses[id(attr)][1] += 1
+        a = np.ascontiguousarray(array)
+        group = (a.dtype.str, a.shape, bool(normalized))
+        for e in [e for e in self._groups.get(group, ()) if getattr(e.attr, "comm", None) is None]:
+            self._forget(e.attr)   # closed by someone else (Widget.close_all, ...)
+        entries = self._groups.get(group, [])
+        digest = None
+        if entries:
+            digest = self.digest(a)
+            for e in entries:
+                if e.digest is None:
+                    e.digest = self.digest(e.attr.array)
+                if e.digest == digest:
+                    e.uses += 1
+                    return e.attr
+        attr = _attr(a, normalized=normalized)
+        entry = self._uses[id(attr)] = self._Entry(attr, group, digest)
+        self._groups.setdefault(group, []).append(entry)
+        entry.uses = 1
         return attr
+
+    def _entry(self, attr):
+        e = self._uses.get(id(attr))
+        return e if e is not None and e.attr is attr else None
 
     def uses(self, attr):
         """How many uses hold ``attr`` (0: not from this store, or given back)."""
-        entry = self._uses.get(id(attr))
-        return entry[1] if entry is not None and entry[0] is attr else 0
+        e = self._entry(attr)
+        return e.uses if e is not None else 0
 
     def shared(self, attr):
         return self.uses(attr) > 1
 
     def detach(self, attr):
-        """Take ``attr`` out of the content index (its bytes will change); uses stay counted."""
-        entry = self._uses.get(id(attr))
-        if entry is not None and entry[0] is attr and entry[2] is not None:
-            self._by_key.pop(entry[2], None)
-            entry[2] = None
+        """Take ``attr`` out of the groups others get from (its bytes will change); uses stay counted."""
+        e = self._entry(attr)
+        if e is not None and e.group is not None:
+            self._groups[e.group].remove(e)
+            if not self._groups[e.group]:
+                del self._groups[e.group]
+            e.group = None
 
     def release(self, attr):
         """Give one use of ``attr`` back; True when that was the last (close it: nothing draws it)."""
-        entry = self._uses.get(id(attr))
-        if entry is None or entry[0] is not attr:
+        e = self._entry(attr)
+        if e is None:
             return False  # not the store's (a buffer of the view's own): its view closes it
-        entry[1] -= 1
-        if entry[1] > 0:
+        e.uses -= 1
+        if e.uses > 0:
             return False
         self._forget(attr)
         return True
 
     def _forget(self, attr):
-        entry = self._uses.pop(id(attr), None)
-        if entry is not None and entry[2] is not None and self._by_key.get(entry[2]) is attr:
-            del self._by_key[entry[2]]
+        self.detach(attr)
+        self._uses.pop(id(attr), None)
 
     def __len__(self):
         return len(self._uses)
