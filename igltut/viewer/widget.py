@@ -21,10 +21,17 @@ the scene already decided, in the smallest form WebGL reads directly:
   then un-indexed (3 corners per face).
 - the wireframe is a second mesh sharing the same geometry: no bytes.
 
+Byte-identical buffers of different views and objects are ONE
+``BufferAttribute`` model (:class:`BufferStore`), so they travel, and are
+saved in a notebook, once.
+
 Updates assign a new array to the existing ``BufferAttribute`` (only that
-buffer travels) and never touch the camera or its controls.
+buffer travels) and never touch the camera or its controls; a buffer that
+another view shares is not changed: the updated object is drawn again with
+a buffer of its own (copy on write).
 """
 
+import hashlib
 import html as _html
 import warnings
 from contextlib import contextmanager
@@ -239,6 +246,110 @@ def _attr(array, normalized=False):
     return BufferAttribute(array=array, normalized=normalized)
 
 
+class BufferStore:
+    """Byte-identical buffers stored once: one BufferAttribute widget per content, shared.
+
+    Two views (or two objects, or a mesh and its points) of one kernel that
+    ship the same array (same dtype, shape, ``normalized`` flag and bytes:
+    the same positions, the same faces) get the SAME ``BufferAttribute``
+    model; pythreejs geometries may share attribute models, and three.js
+    r97 draws one ``THREE.BufferAttribute`` from several geometries (each
+    renderer uploads it once). Its bytes then travel, and are saved in a
+    notebook's widget state, once. Buffers are grouped by dtype, shape and
+    ``normalized``; the bytes are compared by their BLAKE2b digest (16
+    bytes), computed only when another buffer of that group exists (about
+    5 ms a MB here), so a lone mesh, however big, is never hashed, and
+    updates are never hashed.
+
+    Each view holds a reference per use (:meth:`get`), given back by
+    :meth:`release` when the object is redrawn or removed; a buffer whose
+    content is about to change in place (an update of an unshared buffer,
+    a frame player's target) is first taken out of the store (:meth:`detach`),
+    so that no later view is handed bytes that are no longer there. A shared
+    buffer is never changed in place: the view that updates it draws its
+    object again with a buffer of its own (copy on write, ``SceneView.update``).
+    """
+
+    def __init__(self):
+        self._groups = {}    # (dtype, shape, normalized) -> [entry]: the buffers others may get
+        self._uses = {}      # id(attr) -> entry
+
+    class _Entry:
+        __slots__ = ("attr", "uses", "group", "digest")
+
+        def __init__(self, attr, group, digest):
+            self.attr, self.uses, self.group, self.digest = attr, 0, group, digest
+
+    @staticmethod
+    def digest(array):
+        return hashlib.blake2b(memoryview(np.ascontiguousarray(array)).cast("B"), digest_size=16).digest()
+
+    def get(self, array, normalized=False):
+        """The BufferAttribute holding ``array`` (one use more), made when new."""
+        a = np.ascontiguousarray(array)
+        group = (a.dtype.str, a.shape, bool(normalized))
+        for e in [e for e in self._groups.get(group, ()) if getattr(e.attr, "comm", None) is None]:
+            self._forget(e.attr)   # closed by someone else (Widget.close_all, ...)
+        entries = self._groups.get(group, [])
+        digest = None
+        if entries:
+            digest = self.digest(a)
+            for e in entries:
+                if e.digest is None:
+                    e.digest = self.digest(e.attr.array)
+                if e.digest == digest:
+                    e.uses += 1
+                    return e.attr
+        attr = _attr(a, normalized=normalized)
+        entry = self._uses[id(attr)] = self._Entry(attr, group, digest)
+        self._groups.setdefault(group, []).append(entry)
+        entry.uses = 1
+        return attr
+
+    def _entry(self, attr):
+        e = self._uses.get(id(attr))
+        return e if e is not None and e.attr is attr else None
+
+    def uses(self, attr):
+        """How many uses hold ``attr`` (0: not from this store, or given back)."""
+        e = self._entry(attr)
+        return e.uses if e is not None else 0
+
+    def shared(self, attr):
+        return self.uses(attr) > 1
+
+    def detach(self, attr):
+        """Take ``attr`` out of the groups others get from (its bytes will change); uses stay counted."""
+        e = self._entry(attr)
+        if e is not None and e.group is not None:
+            self._groups[e.group].remove(e)
+            if not self._groups[e.group]:
+                del self._groups[e.group]
+            e.group = None
+
+    def release(self, attr):
+        """Give one use of ``attr`` back; True when that was the last (close it: nothing draws it)."""
+        e = self._entry(attr)
+        if e is None:
+            return False  # not the store's (a buffer of the view's own): its view closes it
+        e.uses -= 1
+        if e.uses > 0:
+            return False
+        self._forget(attr)
+        return True
+
+    def _forget(self, attr):
+        self.detach(attr)
+        self._uses.pop(id(attr), None)
+
+    def __len__(self):
+        return len(self._uses)
+
+
+#: the kernel's one store: every view's buffers (see BufferStore)
+buffers = BufferStore()
+
+
 def _index(flat, n_vertices):
     """A flat index buffer: uint16 when ``n_vertices`` <= 65536, else uint32 (WebGL reads both)."""
     return flat.astype(np.uint16) if n_vertices <= 65536 else flat
@@ -372,13 +483,20 @@ def _mesh_arrays(obj):
     return out
 
 
-def _geometry(arrays):
+def _geometry(arrays, private=()):
     """A BufferGeometry of ``arrays`` (name -> array; 'index' is the index buffer, if any).
 
     Returns the geometry and name -> BufferAttribute (the index under 'index'),
     the buffers that updates patch. uint8 arrays (colour codes, RGB) are normalized.
+    Each buffer comes from the :data:`buffers` store (shared with any other
+    view showing the same bytes), except those named in ``private``: a buffer
+    of their own, out of the store (a frame player rewrites them in the browser).
     """
-    attrs = {name: _attr(a, normalized=a.dtype == np.uint8) for name, a in arrays.items()}
+    attrs = {}
+    for name, a in arrays.items():
+        normalized = a.dtype == np.uint8
+        attrs[name] = (_attr(a, normalized=normalized) if name in private
+                       else buffers.get(a, normalized))
     index = attrs.pop("index", None)
     if index is None:
         return _3.BufferGeometry(attributes=attrs), attrs
@@ -386,9 +504,9 @@ def _geometry(arrays):
     return geometry, {**attrs, "index": index}
 
 
-def _mesh(obj):
+def _mesh(obj, private=()):
     spec, style = obj.color, obj.style
-    geometry, attrs = _geometry(_mesh_arrays(obj))
+    geometry, attrs = _geometry(_mesh_arrays(obj), private)
     material = dict(side=_side(style["side"]), flatShading=bool(style["flat"]),
                     roughness=float(style["roughness"]), metalness=float(style["metalness"]),
                     polygonOffset=True, polygonOffsetFactor=1, polygonOffsetUnits=1,
@@ -448,9 +566,9 @@ def object_arrays(obj):
     return {"mesh": _mesh_arrays, "lines": _line_arrays, "points": _point_arrays}[obj.kind](obj)
 
 
-def _lines(obj):
+def _lines(obj, private=()):
     spec, style = obj.color, obj.style
-    geometry, attrs = _geometry(_line_arrays(obj))
+    geometry, attrs = _geometry(_line_arrays(obj), private)
     mat = dict(linewidth=float(style["line_width"]), **_opacity(style))
     if spec.kind == "uniform":
         mat["color"] = _colors.hex_color(spec.color)
@@ -461,9 +579,9 @@ def _lines(obj):
     return _Drawn([node], geometry, _layout(obj), attrs)
 
 
-def _points(obj, size):
+def _points(obj, size, private=()):
     spec, style = obj.color, obj.style
-    geometry, attrs = _geometry(_point_arrays(obj))
+    geometry, attrs = _geometry(_point_arrays(obj), private)
     mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
     if style["point_shape"] == "circle":  # a disc sprite; the corners are discarded
         mat.update(map=image_texture(disc_texture()), alphaTest=0.5)
@@ -608,6 +726,7 @@ class SceneView:
         cam = scene.view_camera()
         self.links = []
         self.drawn = {}
+        self.private = {}      # oid -> buffer names of its own (frame player targets), see own()
         self.pickable = None   # the Object3D holding the mesh surfaces once picking is on
         self.pickers = {}      # DOM event -> Picker
         self.readout = None    # the HTML widget of the value under the pointer
@@ -668,31 +787,55 @@ class SceneView:
     # -- objects
     def _draw(self, oid):
         obj = self.scene.objects[oid]
+        private = self.private.get(oid, ())
         old = self.drawn.get(oid)
         owned = Owned()
         with owned.collect():
             if obj.kind == "text":  # page text in the label overlay, no three.js node
                 drawn = _Drawn([], None, _layout(obj), {})
             elif obj.kind == "mesh":
-                drawn = _mesh(obj)
+                drawn = _mesh(obj, private)
             elif obj.kind == "lines":
-                drawn = _lines(obj)
+                drawn = _lines(obj, private)
             else:
-                drawn = _points(obj, self.scene.point_size(obj))
+                drawn = _points(obj, self.scene.point_size(obj), private)
+        # the store's buffers are closed by their last use (_close_dropped), not with this object
+        owned.widgets = [w for w in owned.widgets if not buffers.uses(w)]
         drawn.owned = owned
         self.drawn[oid] = drawn
-        if old is not None:
+        if old is not None:  # closed after the new buffers were taken: unchanged ones stay
             self._pending_close.append(old)
 
     def _close_dropped(self):
-        """Close the widgets of objects no longer drawn (after the scene stopped showing them)."""
+        """Close the widgets of objects no longer drawn (after the scene stopped showing them);
+        their buffers from the store are given back, and closed when no view uses them any more."""
         while self._pending_close:
-            self._pending_close.pop().owned.close()
+            drawn = self._pending_close.pop()
+            for attr in drawn.attrs.values():
+                if buffers.release(attr):
+                    attr.close()
+            drawn.owned.close()
+
+    def own(self, oid, names):
+        """Make the buffers ``names`` of object ``oid`` its own: out of the store, in no other
+        view (a frame player rewrites them in the browser). A shared one is drawn again."""
+        d = self.drawn[oid]
+        self.private[oid] = set(self.private.get(oid, ())) | set(names)
+        if any(buffers.shared(d.attrs[n]) for n in names if n in d.attrs):
+            self._draw(oid)
+            self._sync_children()
+        else:
+            for n in names:
+                if n in d.attrs:
+                    buffers.detach(d.attrs[n])
+        return self.drawn[oid]
 
     def close(self):
-        """Close every widget this view made (its objects', its renderer's, its colorbar's)."""
+        """Close every widget this view made (its objects', its renderer's, its colorbar's);
+        a buffer it shares with another view stays open for that view (BufferStore)."""
         self._pending_close.extend(self.drawn.values())
         self.drawn.clear()
+        self.private.clear()
         self._close_dropped()
         if self.shared is not None and getattr(self, "rig", None) in self.shared.lights:
             self.shared.lights.remove(self.rig)
@@ -792,12 +935,14 @@ class SceneView:
     def remove(self, oid):
         if oid in self.drawn:
             self._pending_close.append(self.drawn.pop(oid))
+        self.private.pop(oid, None)
         self._sync_children()
         self.refresh_colorbar()
 
     def clear(self):
         self._pending_close.extend(self.drawn.values())
         self.drawn.clear()
+        self.private.clear()
         self._sync_children()
         self.refresh_colorbar()
 
@@ -808,17 +953,19 @@ class SceneView:
         if obj.kind == "text":
             self._sync_labels()
             return
-        if "faces" in changed or _layout(obj) != d.layout:
-            # a new buffer layout (or a new index, whose wireframe three.js caches): redraw
+        parts = {"vertices": ("position",), "colors": ("uv", "color")}
+        names = [n for part in sorted(changed) for n in parts.get(part, ()) if n in d.attrs]
+        if ("faces" in changed or _layout(obj) != d.layout
+                or any(buffers.shared(d.attrs[n]) for n in names)):
+            # a new buffer layout (or a new index, whose wireframe three.js caches), or a
+            # buffer another view shows too (copy on write: that view keeps it): redraw
             self._draw(oid)
             self._sync_children()
         else:
             arrays = object_arrays(obj)
-            parts = {"vertices": ("position",), "colors": ("uv", "color")}
-            for part in sorted(changed):
-                for name in parts.get(part, ()):
-                    if name in d.attrs:
-                        d.attrs[name].array = arrays[name]
+            for name in names:
+                buffers.detach(d.attrs[name])  # its content changes: no longer what the store knew
+                d.attrs[name].array = arrays[name]
             if "vertices" in changed:
                 _compute_normals(d, obj)
                 if "bbox" in d.attrs:
