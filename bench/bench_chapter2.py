@@ -9,6 +9,7 @@ that are already in the dtypes libigl wants. Times are the best of
 dense operations slow down many times when OpenBLAS threads compete for cores.
 """
 
+import os
 import sys
 import time
 
@@ -35,7 +36,7 @@ def line(name, ours, theirs, other_name):
 
 
 def direct_mqwf(Q, known, values):
-    """The scipy solve min_quad_with_fixed wraps, without the checks: reduce, factor, solve."""
+    """SuperLU on the free block (igltut's fallback when the Cholesky result is in doubt): reduce, factor, solve."""
     n = Q.shape[0]
     free = np.ones(n, dtype=bool)
     free[known] = False
@@ -49,6 +50,8 @@ def direct_mqwf(Q, known, values):
 
 
 def main(repeats=3):
+    print(f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}, "
+          f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}")
     print(f"{'case':44s} {'igltut ms':>10s} {'direct ms':>10s}   {'ratio':>6s}")
     V, F = igltut.read_mesh(igltut.data_path("camelhead.off"))
     t1, loop = best_of(lambda: op.boundary_loop(F), repeats)
@@ -64,12 +67,12 @@ def main(repeats=3):
     Q = (-L).tocsc()
     g = V[loop, 2]
     t1, z = best_of(lambda: op.min_quad_with_fixed(Q, None, loop, g), repeats)
-    t2, z2 = best_of(lambda: direct_mqwf(Q, loop, g), repeats)
-    assert np.allclose(z, z2, atol=1e-12)
-    line("min_quad_with_fixed Laplace camelhead", t1, t2, "scipy splu, same steps")
-    t3, z3 = best_of(lambda: igl.min_quad_with_fixed(Q, np.zeros((len(V), 1)), loop, g[:, None]), repeats)
-    print(f"{'  igl.min_quad_with_fixed (same problem)':44s} {'':10s} {t3 * 1e3:10.2f}   "
-          f"{t1 / t3:6.2f}   (max |difference| {np.abs(z3[:, 0] - z).max():.1e})")
+    t2, z2 = best_of(lambda: igl.min_quad_with_fixed(Q, np.zeros((len(V), 1)), loop, g[:, None]), repeats)
+    assert np.allclose(z, z2[:, 0], atol=1e-12)
+    line("min_quad_with_fixed Laplace camelhead", t1, t2, "igl.min_quad_with_fixed, the Cholesky solve it wraps")
+    t3, z3 = best_of(lambda: direct_mqwf(Q, loop, g), repeats)
+    print(f"{'  scipy splu, symmetric mode (the fallback)':44s} {'':10s} {t3 * 1e3:10.2f}   "
+          f"{t1 / t3:6.2f}   (max |difference| {np.abs(z3 - z).max():.1e})")
 
     V, F = igltut.read_mesh(igltut.data_path("cheburashka.off"))
     L = igl.cotmatrix(V, F)

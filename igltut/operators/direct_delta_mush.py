@@ -3,7 +3,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from .. import _validate
-from ._rotations import closest_rotations
+from ._rotations import polar_rotations
 
 
 class DirectDeltaMush:
@@ -109,18 +109,19 @@ class DirectDeltaMush:
         Pbar = np.hstack([P, np.ones((n, 1))])
         Omega = (1 - self.alpha) * Psi + self.alpha * Wp[:, :, None, None] * \
             (Pbar[:, :, None] * Pbar[:, None, :])[:, None]
-        self._P = P
-        self._V = V
+        self._P = np.ascontiguousarray(P.T)                 # (3, n): components first, for the pose
+        self._V_minus_P = np.ascontiguousarray((V - P).T)  # (3, n)
         _validate.finite_result(Omega.reshape(n, -1), "DirectDeltaMush",
                                 why="the smoothing diverged (a zero cotangent diagonal: an isolated or flat vertex?)")
-        # columns 4 i + c, rows 4 j + a: one product with the bones' [M_1 | M_2 | ...] poses all vertices
-        self._Omega_matrix = np.ascontiguousarray(Omega.transpose(1, 2, 0, 3).reshape(4 * B, 4 * n))
+        # rows 4 j + a, columns n c + i: one product with the bones' [M_1 | M_2 | ...] poses all
+        # vertices, and gives a (3, 4, n) stack whose (k,) slices the rotations work on
+        self._Omega_matrix = np.ascontiguousarray(Omega.transpose(1, 2, 3, 0).reshape(4 * B, 4 * n))
 
     @property
     def Omega(self):
         """(n, B, 4, 4) float64: the precomputed matrices Omega_ij, in the units of ``V``."""
         n, B = self.W.shape
-        Omega = self._Omega_matrix.reshape(B, 4, n, 4).transpose(2, 0, 1, 3).copy()
+        Omega = self._Omega_matrix.reshape(B, 4, 4, n).transpose(3, 0, 1, 2).copy()
         e = self._exponent  # rows and columns 0..2 carry a length each, row and column 3 none
         Omega[:, :, :3, :3] = _validate.rescale(Omega[:, :, :3, :3], e, 2, "DirectDeltaMush.Omega")
         Omega[:, :, :3, 3] = _validate.rescale(Omega[:, :, :3, 3], e, 1, "DirectDeltaMush.Omega")
@@ -179,12 +180,11 @@ class DirectDeltaMush:
         T = _validate.bone_transforms(T, B).copy()
         T[:, :, 3] = _validate.rescale(T[:, :, 3], self._exponent, -1, "T's translations / size")
         n = len(self.V)
-        blocks = (T.transpose(1, 0, 2).reshape(3, 4 * B) @ self._Omega_matrix).reshape(3, n, 4).transpose(1, 0, 2)
-        Q, q = blocks[:, :, :3], blocks[:, :, 3]
-        S = Q - q[:, :, None] * self._P[:, None, :]
-        R = closest_rotations(S.transpose(0, 2, 1))   # R_i = U V^T for S_i = U Sigma V^T
-        t = q - np.einsum("nxy,ny->nx", R, self._P)
-        U = np.einsum("nxy,ny->nx", R, self._V) + t
+        blocks = (T.transpose(1, 0, 2).reshape(3, 4 * B) @ self._Omega_matrix).reshape(3, 4, n)
+        Q, q = blocks[:, :3], blocks[:, 3]                  # (3, 3, n) and (3, n)
+        R = polar_rotations(Q - q[:, None, :] * self._P[None])   # R_i = U V^T for Q_i - q_i p_i^T = U Sigma V^T
+        # v_i' = R_i u_i + t_i with t_i = q_i - R_i p_i, i.e. R_i (u_i - p_i) + q_i
+        U = (np.einsum("xcn,cn->xn", R, self._V_minus_P) + q).T
         _validate.finite_result(U, "DirectDeltaMush.deform", why="the transforms are too large for float64")
         return _validate.rescale(U, self._exponent, 1, "DirectDeltaMush.deform")
 

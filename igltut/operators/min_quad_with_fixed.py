@@ -1,3 +1,4 @@
+import igl
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
@@ -26,9 +27,11 @@ def min_quad_with_fixed(Q, B, known, known_values, Aeq=None, Beq=None):
         \begin{pmatrix} -B_u - Q_{uk} y \\ B_{eq} - A_k y \end{pmatrix},
 
     solved here by the Schur complement :math:`S = A_u Q_{uu}^{-1} A_u^\top`
-    with one sparse factorisation of :math:`Q_{uu}` (SuperLU, symmetric mode
-    with diagonal pivots, so its pivots show whether :math:`Q_{uu}` is
-    positive definite). See Nocedal & Wright, *Numerical Optimization*
+    with one sparse Cholesky factorisation of :math:`Q_{uu}` (libigl's, the
+    solver ``igl.min_quad_with_fixed`` uses; its result is checked, and any
+    doubt is settled by SuperLU in symmetric mode with diagonal pivots,
+    whose pivots show whether :math:`Q_{uu}` is positive definite: see
+    ``positive_definite_solve``). See Nocedal & Wright, *Numerical Optimization*
     (2006), section 16.1; libigl's ``min_quad_with_fixed`` solves the same
     problem. Each column of ``B`` / ``known_values`` / ``Beq`` is an
     independent problem sharing the factorisation.
@@ -88,17 +91,67 @@ def solve(Q, B, known, Y, Aeq, Beq):
         return Z, mu
     Qf = Q[free]
     rhs = -(B[free] + Qf[:, known] @ Y)
-    factor = positive_definite_factor(Qf[:, free])
-    X = factor.solve(rhs)
+    Au = Au.tocsc()
+    # every solve with Q_uu at once: the right-hand sides, then Q_uu^-1 A_u' for the Schur complement
+    solved = positive_definite_solve(Qf[:, free], np.hstack([rhs, Au.T.toarray()]))
+    X, W = solved[:, :d], solved[:, d:]   # W = Q_uu^-1 A_u', (n_free, m)
     if Aeq.shape[0] == 0:
         Z[free] = X
         return Z, np.zeros((0, d))
-    W = factor.solve(Au.T.toarray())  # Q_uu^-1 A_u', (n_free, m)
     S = np.atleast_2d(Au @ W)
     mu = np.linalg.lstsq(S, Au @ X - c, rcond=None)[0]  # lstsq: redundant rows are fine
     Z[free] = X - W @ mu
     _check_consistent(Au @ Z[free] - c, Aeq, Z, Beq)
     return Z, mu
+
+
+_NOT_POSITIVE_DEFINITE = (
+    "Q is not positive definite on the free variables (the minimum does not exist or is not "
+    "unique): fix more values (a Laplacian needs a known value in every connected piece) or "
+    "check the sign of Q (libigl's cotangent Laplacian L is negative semi-definite: use -L)"
+)
+_PROBE_RATIO = 1e10  # a probe with r'A^-1 r / r'r above this over max diag(A): let the pivots decide
+_RESIDUAL = 1e-9     # relative residual a solve must reach, else the pivots decide
+
+
+def positive_definite_solve(A, rhs):
+    """``A^-1 rhs`` for a symmetric sparse ``A`` (k, k) and rhs (k, c), raising ValueError unless A is positive definite.
+
+    Fast path: libigl's ``min_quad_with_fixed`` with nothing known and no
+    constraints, i.e. one sparse Cholesky factorisation (Eigen's
+    SimplicialLLT) of ``A``; libigl raises when a pivot is not positive.
+    A Cholesky factorisation of a singular ``A`` can still succeed on
+    rounding-level pivots, and then returns huge values, so the result is
+    checked: it must be finite, solve ``A x = rhs`` to a relative residual
+    of 1e-9, and an extra fixed pseudo-random probe column ``r`` must give
+    ``r' A^-1 r / r' r`` positive and below 1e10 / max diag(A) (a singular
+    or nearly singular ``A`` gives a huge or non-positive value). If libigl
+    fails or any check fails, the answer is recomputed by
+    :func:`positive_definite_factor`, whose pivots decide (and raise the
+    clear error). A diagonal ``A`` is solved by division (exactly).
+    """
+    k = A.shape[0]
+    A = sp.csc_matrix(A)
+    diagonal = A.diagonal()
+    if A.count_nonzero() == np.count_nonzero(diagonal):  # a diagonal A: division is exact
+        if diagonal.min(initial=1) <= _PIVOT_RATIO * np.abs(diagonal).max(initial=0):
+            raise ValueError(_NOT_POSITIVE_DEFINITE)
+        return rhs / diagonal[:, None]
+    probe = np.random.default_rng(12345).standard_normal(k)
+    B = -np.column_stack([rhs, probe])
+    try:
+        X = igl.min_quad_with_fixed(A, B, np.zeros(0, dtype=np.int64), np.zeros((0, B.shape[1])),
+                                    sp.csc_matrix((0, k)), np.zeros((0, B.shape[1])), True)
+    except RuntimeError:  # "Optimization failed": a pivot of the Cholesky factorisation was not positive
+        X = None
+    if X is not None and np.isfinite(X).all():
+        quotient = probe @ X[:, -1] / (probe @ probe)
+        X = X[:, :-1]
+        scale = abs(A).max() * np.abs(X).max(initial=0) + np.abs(rhs).max(initial=0)
+        residual = np.abs(A @ X - rhs).max(initial=0)
+        if 0 < quotient * diagonal.max() < _PROBE_RATIO and residual <= _RESIDUAL * scale:
+            return X
+    return positive_definite_factor(A).solve(rhs)
 
 
 def positive_definite_factor(A):
@@ -109,11 +162,7 @@ def positive_definite_factor(A):
     holds the pivots of an LDL' factorisation: by Sylvester's law of inertia
     they are all positive exactly when ``A`` is positive definite.
     """
-    error = ValueError(
-        "Q is not positive definite on the free variables (the minimum does not exist or is not "
-        "unique): fix more values (a Laplacian needs a known value in every connected piece) or "
-        "check the sign of Q (libigl's cotangent Laplacian L is negative semi-definite: use -L)"
-    )
+    error = ValueError(_NOT_POSITIVE_DEFINITE)
     try:
         factor = splu(sp.csc_matrix(A), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                       options={"SymmetricMode": True})
