@@ -13,6 +13,7 @@ Run: python bench/bench_deformation.py [repeats]
   (goal <= 13).
 """
 
+import os
 import sys
 import time
 
@@ -140,6 +141,8 @@ def animation_sizes(V, F, W, A, ddm):
 
 
 def main(repeats=3):
+    print(f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}, "
+          f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}")
     arap_case("decimated-knight.off", "decimated-knight-selection.dmat", repeats)
     arap_case("decimated-max.obj", "decimated-max-selection.dmat", repeats)
     live_step(repeats)

@@ -109,7 +109,8 @@ class DirectDeltaMush:
         Pbar = np.hstack([P, np.ones((n, 1))])
         Omega = (1 - self.alpha) * Psi + self.alpha * Wp[:, :, None, None] * \
             (Pbar[:, :, None] * Pbar[:, None, :])[:, None]
-        self._P = np.ascontiguousarray(P.T)                 # (3, n): components first, for the pose
+        self._P = P
+        self._P_components = np.ascontiguousarray(P.T)      # (3, n): components first, for the pose
         self._V_minus_P = np.ascontiguousarray((V - P).T)  # (3, n)
         _validate.finite_result(Omega.reshape(n, -1), "DirectDeltaMush",
                                 why="the smoothing diverged (a zero cotangent diagonal: an isolated or flat vertex?)")
@@ -182,7 +183,7 @@ class DirectDeltaMush:
         n = len(self.V)
         blocks = (T.transpose(1, 0, 2).reshape(3, 4 * B) @ self._Omega_matrix).reshape(3, 4, n)
         Q, q = blocks[:, :3], blocks[:, 3]                  # (3, 3, n) and (3, n)
-        R = polar_rotations(Q - q[:, None, :] * self._P[None])   # R_i = U V^T for Q_i - q_i p_i^T = U Sigma V^T
+        R = polar_rotations(Q - q[:, None, :] * self._P_components[None])   # R_i = U V^T for Q_i - q_i p_i^T = U Sigma V^T
         # v_i' = R_i u_i + t_i with t_i = q_i - R_i p_i, i.e. R_i (u_i - p_i) + q_i
         U = (np.einsum("xcn,cn->xn", R, self._V_minus_P) + q).T
         _validate.finite_result(U, "DirectDeltaMush.deform", why="the transforms are too large for float64")

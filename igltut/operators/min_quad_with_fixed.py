@@ -134,7 +134,7 @@ def positive_definite_solve(A, rhs):
     A = sp.csc_matrix(A)
     diagonal = A.diagonal()
     if A.count_nonzero() == np.count_nonzero(diagonal):  # a diagonal A: division is exact
-        if diagonal.min(initial=1) <= _PIVOT_RATIO * np.abs(diagonal).max(initial=0):
+        if diagonal.min() <= _PIVOT_RATIO * np.abs(diagonal).max():
             raise ValueError(_NOT_POSITIVE_DEFINITE)
         return rhs / diagonal[:, None]
     probe = np.random.default_rng(12345).standard_normal(k)
