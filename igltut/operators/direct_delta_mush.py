@@ -47,6 +47,10 @@ class DirectDeltaMush:
 
     .. math:: t_i = q_i - R_i p_i, \qquad v_i' = R_i u_i + t_i.
 
+    The rotations :math:`R_i` come from a scaled Newton polar iteration,
+    vectorised over the vertices, with an SVD only for the few matrices
+    where that is unsafe (``_rotations.polar_rotations``).
+
     A rigid motion of all bones moves every vertex rigidly, and the identity
     pose returns the rest mesh.
 
