@@ -1,0 +1,514 @@
+"""Latency in the browser: igltut against K3D in JupyterLab, headless Chromium.
+
+Run: ``python bench/bench_latency.py [--sizes 14k,220k,890k] [--runs 5] [--drag 3]``
+(needs the ``bench`` extra: ``pip install -e .[bench]`` for K3D; prints a table;
+never a timed test).
+
+What it does. One JupyterLab server (``tests/browser/browser_harness.py``'s
+``JupyterServer``) and one headless Chromium (Debian's, ``igltut._browser``
+flags: WebGL through SwiftShader). Each library gets its own notebook in its
+own browser context; the kernel builds the bunny at each size by midpoint
+subdivision of ``data/bunny_small.off`` (``igltut.operators.upsample``:
+3.5k -> 14k -> 56k -> 223k -> 892k vertices). Runs are interleaved: run r,
+size s, then each library in turn (the order flips every run): first frame,
+one colour step, one vertex step, a sustained drag. Medians over the runs.
+
+meshplot is not measured: it is not on PyPI, and this machine reaches only
+package registries, so it cannot be installed here (the script says so).
+
+How it times (one clock: the page's ``performance.now()``). An init script
+wraps, before the page's own code runs,
+
+* ``WebSocket``: a listener added at construction (so before JupyterLab's
+  handler) stamps each kernel message larger than the step's payload as it
+  reaches the page (before any deserialisation);
+* the WebGL(2) ``bufferData`` / ``bufferSubData`` calls (bytes uploaded) and
+  ``drawElements`` / ``drawArrays``: a draw of at least the mesh's index count
+  is "a mesh draw". After the first mesh draw following the step's upload, a
+  microtask (it runs once the renderer's synchronous frame is issued) reads
+  one pixel back with ``gl.readPixels``, which returns only when the GPU
+  (SwiftShader) has finished the frame: that is "pixels" (a read-back after
+  the draw, not a screenshot; a screenshot takes 250-440 ms here);
+* a ``requestAnimationFrame`` loop keeps a tiny element changing every frame,
+  so Chrome keeps producing frames (nothing is dropped as idle), and counts
+  the frames that contained a mesh draw (the drag's frames per second).
+
+A step is sent from the page itself (``kernel.requestExecute`` on the
+notebook's own kernel connection, so the clock starts in the page, as a key
+press would), for igltut ``p.update_object(colors=...)`` /
+``p.update_object(vertices=...)``, for K3D ``mesh.attribute = ...`` /
+``mesh.vertices = ...``. Each step is split into
+
+* kernel+transport: request sent -> the payload message reaches the page;
+* start of drawing: message -> first mesh draw after the upload (the
+  front end's deserialisation, model update, buffer upload, normals);
+* render: first mesh draw -> its pixels read back.
+
+First frame: ``notebook:run-cell`` on the display cell -> pixels of the first
+mesh draw (kernel+transport ends at the last payload-sized message before
+that draw). Drag: the left button held in the middle of the view, the mouse
+moved in small steps for ``--drag`` seconds; frames with a mesh draw per second.
+
+Variants (``--variants``): igltut's scene patched in the kernel after the
+display (igltut's viewer code is not changed), to see where its render time
+goes: ``basic`` (MeshBasicMaterial with the same LUT map: no lighting),
+``lambert`` (MeshLambertMaterial: per-vertex lighting), ``nooffset`` (the
+standard material without polygon offset), ``rgb`` (per-vertex RGB colours
+through ``colors=`` an (n, 3) array: no LUT texture lookup; its colour step
+sends 3 bytes a vertex).
+
+Findings: see the end of this docstring (filled in from the figures printed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests" / "browser"))
+
+from browser_harness import JupyterServer, make_notebook, open_notebook  # noqa: E402
+
+SIZES = {"3.5k": 0, "14k": 1, "56k": 2, "220k": 3, "890k": 4}
+
+MESHPLOT_NOTE = ("meshplot: not measured (not on PyPI; this machine reaches only package "
+                 "registries, so it cannot be installed from its repository)")
+
+# -- page instrumentation ----------------------------------------------------------
+INIT_JS = r"""
+(() => {
+  const B = window.__bench = {
+    armed: false, t0: 0, minBytes: 1e15, meshCount: 1e15, readback: true,
+    msgs: [], uploads: [], upBytes: 0, draws: 0, drawStart: null, done: null,
+    pending: false, frameHadMesh: false, meshFrames: 0,
+  };
+  const now = () => performance.now();
+  const WS = window.WebSocket;
+  function BenchWS(...args) {
+    const ws = new WS(...args);
+    ws.addEventListener('message', ev => {
+      if (!B.armed) return;
+      const d = ev.data;
+      const n = d.byteLength !== undefined ? d.byteLength : (d.size !== undefined ? d.size : d.length);
+      if (n >= B.minBytes) B.msgs.push([now(), n]);
+    });
+    return ws;
+  }
+  BenchWS.prototype = WS.prototype;
+  for (const k of ['CONNECTING', 'OPEN', 'CLOSING', 'CLOSED']) BenchWS[k] = WS[k];
+  window.WebSocket = BenchWS;
+
+  function hook(proto) {
+    if (!proto) return;
+    const bd = proto.bufferData, bsd = proto.bufferSubData;
+    proto.bufferData = function (t, d, ...rest) {
+      if (B.armed) {
+        const n = typeof d === 'number' ? d : (d ? d.byteLength : 0);
+        B.upBytes += n;
+        if (n >= B.minBytes && B.msgs.length) B.uploads.push([now(), n]);
+      }
+      return bd.call(this, t, d, ...rest);
+    };
+    proto.bufferSubData = function (t, o, d, ...rest) {
+      if (B.armed) {
+        const n = d ? d.byteLength : 0;
+        B.upBytes += n;
+        if (n >= B.minBytes && B.msgs.length) B.uploads.push([now(), n]);
+      }
+      return bsd.call(this, t, o, d, ...rest);
+    };
+    const meshDraw = (gl, count) => {
+      B.maxCount = Math.max(B.maxCount || 0, count);
+      if (count < B.meshCount) return;
+      B.frameHadMesh = true;
+      if (!B.armed || B.done || B.drawStart !== null) return;
+      if (!B.uploads.length) return;  // a frame drawn before the new data arrived
+      B.drawStart = now();
+      B.draws += 1;
+      if (!B.readback) return;
+      Promise.resolve().then(() => {
+        const px = new Uint8Array(4);
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        B.done = now();
+      });
+    };
+    const de = proto.drawElements, da = proto.drawArrays;
+    proto.drawElements = function (m, c, ...r) { const v = de.call(this, m, c, ...r); meshDraw(this, c); return v; };
+    proto.drawArrays = function (m, f, c, ...r) { const v = da.call(this, m, f, c, ...r); meshDraw(this, c); return v; };
+  }
+  hook(window.WebGLRenderingContext && WebGLRenderingContext.prototype);
+  hook(window.WebGL2RenderingContext && WebGL2RenderingContext.prototype);
+
+  const tick = () => {
+    if (B.frameHadMesh) B.meshFrames += 1;
+    B.frameHadMesh = false;
+    const el = document.getElementById('__bench_tick');
+    if (el) el.textContent = String(B.meshFrames % 10);
+    requestAnimationFrame(tick);
+  };
+  const start = () => {
+    const el = document.createElement('div');
+    el.id = '__bench_tick';
+    el.style.cssText = 'position:fixed;right:0;bottom:0;width:8px;height:12px;font:8px monospace;z-index:99999;background:#fff';
+    document.body.appendChild(el);
+    requestAnimationFrame(tick);
+  };
+  if (document.body) start(); else document.addEventListener('DOMContentLoaded', start);
+})();
+"""
+
+JS_ARM = """
+([minBytes, meshCount, readback]) => {
+  const B = window.__bench;
+  Object.assign(B, {armed: true, t0: performance.now(), minBytes, meshCount, readback,
+                    msgs: [], uploads: [], upBytes: 0, drawStart: null, done: null, draws: 0});
+  return B.t0;
+}
+"""
+
+JS_EXECUTE = """
+([id, code]) => {
+  const app = window.jupyterapp;
+  const w = Array.from(app.shell.widgets('main')).find(x => x.id === id);
+  const k = w.sessionContext.session.kernel;
+  window.__bench.t0 = performance.now();
+  const f = k.requestExecute({code, silent: false, store_history: false});
+  return new Promise(res => { f.done.then(() => res(true), () => res(false)); });
+}
+"""
+
+JS_RUN_CELL = """
+([id, index]) => {
+  const app = window.jupyterapp;
+  const w = Array.from(app.shell.widgets('main')).find(x => x.id === id);
+  app.shell.activateById(id);
+  w.content.activeCellIndex = index;
+  window.__bench.t0 = performance.now();
+  app.commands.execute('notebook:run-cell');
+  return true;
+}
+"""
+
+JS_RESULT = """
+() => {
+  const B = window.__bench;
+  B.armed = false;
+  return {t0: B.t0, msgs: B.msgs, uploads: B.uploads, upBytes: B.upBytes,
+          drawStart: B.drawStart, done: B.done};
+}
+"""
+
+# -- kernel code -----------------------------------------------------------------------
+SETUP = r"""
+import numpy as np, igltut
+from igltut.operators import upsample
+V0, F0 = igltut.io.read_mesh({data!r})
+MESHES = {{0: (V0, F0)}}
+for _l in range(1, {max_level} + 1):
+    MESHES[_l] = upsample(*MESHES[_l - 1], levels=1)
+def fields(level):
+    V, F = MESHES[level]
+    V = np.ascontiguousarray(V, dtype=np.float64)
+    c = [V[:, 1].copy(), V[:, 0].copy()]
+    vv = [V.copy(), V + 0.01 * (V.max() - V.min()) * np.sin(7 * V[:, [1, 2, 0]])]
+    return V, np.asarray(F), c, vv
+CUR = None
+"""
+
+LIB_SETUP = {
+    "igltut": r"""
+def show(level, variant="std"):
+    global CUR, P, C, VV, CSTEP, VSTEP
+    if CUR is not None:
+        CUR.close()
+    V, F, C, VV = fields(level)
+    CSTEP = VSTEP = 0
+    if variant == "rgb":
+        import matplotlib
+        _cm = matplotlib.colormaps["viridis"]
+        C = [(_cm((c - c.min()) / (c.max() - c.min()))[:, :3] * 255).astype(np.uint8) / 255.0 for c in C]
+    P = igltut.plot(V, F, c=C[0])
+    CUR = P
+    return P
+def patch(variant):
+    import pythreejs as p3
+    def meshes(node):
+        for ch in node.children:
+            if isinstance(ch, p3.Mesh):
+                yield ch
+            yield from meshes(ch)
+    surf = next(meshes(P._built.renderer.scene))
+    m = surf.material
+    if variant == "basic":
+        surf.material = p3.MeshBasicMaterial(map=m.map, color=m.color, side=m.side)
+    elif variant == "lambert":
+        surf.material = p3.MeshLambertMaterial(map=m.map, color=m.color, side=m.side)
+    elif variant == "nooffset":
+        m.polygonOffset = False
+def colour_step():
+    global CSTEP
+    CSTEP += 1
+    P.update_object(colors=C[CSTEP % 2])
+def vertex_step():
+    global VSTEP
+    VSTEP += 1
+    P.update_object(vertices=VV[VSTEP % 2])
+""",
+    "k3d": r"""
+import k3d
+def show(level, variant="std"):
+    global CUR, MESH, C, VV, CSTEP, VSTEP
+    if CUR is not None:
+        CUR[1].close(); CUR[0].close()
+    V, F, C, VV = fields(level)
+    CSTEP = VSTEP = 0
+    C = [c.astype(np.float32) for c in C]
+    VV = [v.astype(np.float32) for v in VV]
+    lo, hi = float(min(c.min() for c in C)), float(max(c.max() for c in C))
+    plot = k3d.plot(grid_visible=False, menu_visibility=False, axes_helper=0)
+    MESH = k3d.mesh(VV[0], F.astype(np.uint32), attribute=C[0],
+                    color_map=k3d.colormaps.matplotlib_color_maps.Viridis, color_range=[lo, hi])
+    plot += MESH
+    CUR = (plot, MESH)
+    plot.display()
+def patch(variant):
+    pass
+def colour_step():
+    global CSTEP
+    CSTEP += 1
+    MESH.attribute = C[CSTEP % 2]
+def vertex_step():
+    global VSTEP
+    VSTEP += 1
+    MESH.vertices = VV[VSTEP % 2]
+""",
+}
+
+
+class Page:
+    """One library's notebook, open in its own browser context."""
+
+    def __init__(self, browser, server, lib, home, max_level):
+        self.lib = lib
+        data = str(ROOT / "data" / "bunny_small.off")
+        nb = make_notebook(Path(home) / f"latency_{lib}.ipynb", [
+            SETUP.format(data=data, max_level=max_level) + LIB_SETUP[lib],
+            "show(LEVEL, VARIANT)" if lib == "k3d" else "show(LEVEL, VARIANT);",
+        ])
+        rel = server.add_notebook(nb)
+        self.run = open_notebook(browser, server, rel, label=f"latency-{lib}", viewport=(1200, 900))
+        self.run.context.add_init_script(INIT_JS)  # for safety on reloads
+        self.page = self.run.page
+        self.page.set_default_timeout(600_000)
+        self.panel = self.run.panel_id
+        self.page.reload(wait_until="domcontentloaded")
+        self._reopen()
+        self.run_cell(0)
+        self.run.wait_idle(timeout=600)
+
+    def _reopen(self):
+        from browser_harness import _JS_FIND_PANEL, _JS_PREPARE
+        self.page.wait_for_function("() => window.jupyterapp !== undefined", timeout=120_000)
+        self.page.wait_for_function(_JS_FIND_PANEL, arg=self.run.path, timeout=120_000)
+        self.panel = self.run.panel_id = self.page.evaluate(_JS_FIND_PANEL, self.run.path)
+        if not self.page.evaluate(_JS_PREPARE, [self.panel, 120_000]):
+            raise TimeoutError(f"{self.lib}: kernel did not become idle")
+
+    def execute(self, code):
+        return self.page.evaluate(JS_EXECUTE, [self.panel, code])
+
+    def run_cell(self, index):
+        self.page.evaluate(JS_RUN_CELL, [self.panel, index])
+
+    def wait_done(self, timeout=60.0):
+        try:
+            self.page.wait_for_function("() => window.__bench.done !== null", timeout=timeout * 1000)
+        except Exception:
+            state = self.page.evaluate("""() => { const B = window.__bench;
+                return {msgs: B.msgs.slice(-5), uploads: B.uploads.slice(-5), upBytes: B.upBytes,
+                        drawStart: B.drawStart, t0: B.t0, meshFrames: B.meshFrames,
+                        minBytes: B.minBytes, meshCount: B.meshCount, maxCount: B.maxCount, armed: B.armed}; }""")
+            raise TimeoutError(f"{self.lib}: no frame after the step; page state {state}")
+        return self.page.evaluate(JS_RESULT)
+
+    def canvas_centre(self):
+        sel = ".jupyter-threejs canvas" if self.lib == "igltut" else ".k3d-target canvas, canvas"
+        box = self.page.evaluate("""(sel) => {
+            const cs = Array.from(document.querySelectorAll(sel)).filter(c => c.width > 50);
+            const c = cs[cs.length - 1]; c.scrollIntoView({block: 'center'});
+            const r = c.getBoundingClientRect();
+            return {x: r.x, y: r.y, w: r.width, h: r.height, cw: c.width, ch: c.height};
+        }""", sel)
+        self.canvas_size = (box["cw"], box["ch"])
+        return box["x"] + box["w"] / 2, box["y"] + box["h"] / 2
+
+    def close(self):
+        self.run.close()
+
+
+def split(res, first=False):
+    """(kernel+transport, start of drawing, render, total) in ms from a JS_RESULT."""
+    t0, draw, done = res["t0"], res["drawStart"], res["done"]
+    msgs = [t for t, _ in res["msgs"] if t <= draw]
+    t_msg = msgs[-1] if first else msgs[0]
+    return t_msg - t0, draw - t_msg, done - draw, done - t0
+
+
+def measure(pg, level, n, m, variant, drag_s):
+    """One run of one library at one size: dict of figure -> ms (fps for the drag)."""
+    page = pg.page
+    page.bring_to_front()
+    out = {}
+    # first frame
+    pg.execute(f"LEVEL = {level}; VARIANT = {variant!r}")
+    page.evaluate(JS_ARM, [4 * n, 3 * m, True])
+    pg.run_cell(1)
+    res = pg.wait_done()
+    out["first"] = split(res, first=True)
+    pg.run.wait_idle(timeout=300)
+    page.wait_for_timeout(300)
+    x, y = pg.canvas_centre()
+    page.mouse.move(x, y)  # pythreejs hands a WebGL context to a hovered view
+    page.mouse.move(x + 2, y + 2)
+    page.wait_for_timeout(500)
+    if variant != "std":
+        pg.execute(f"patch({variant!r})")
+        page.wait_for_timeout(800)
+    steps = [("colour", "colour_step()", (3 * n if variant == "rgb" else n) // 2),
+             ("vertex", "vertex_step()", 4 * n)]
+    for name, code, min_bytes in steps:
+        page.evaluate(JS_ARM, [min_bytes, 3 * m, True])
+        pg.execute(code)
+        res = pg.wait_done()
+        out[name] = split(res)
+        out[name + "_upload"] = res["upBytes"]
+        page.wait_for_timeout(300)
+    # sustained drag
+    page.mouse.move(x, y)
+    page.mouse.down()
+    f0 = page.evaluate("() => [window.__bench.meshFrames, performance.now()]")
+    t_end = time.monotonic() + drag_s
+    k = 0
+    while time.monotonic() < t_end:
+        k += 1
+        page.mouse.move(x + 80 * ((k % 40) / 40 - 0.5), y + 10 * ((k // 40) % 2))
+    f1 = page.evaluate("() => [window.__bench.meshFrames, performance.now()]")
+    page.mouse.up()
+    out["drag_fps"] = (f1[0] - f0[0]) / ((f1[1] - f0[1]) / 1000)
+    out["canvas"] = pg.canvas_size
+    page.wait_for_timeout(300)
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", default="14k,220k", help="comma list of " + ",".join(SIZES))
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--drag", type=float, default=3.0, help="seconds of drag per run")
+    ap.add_argument("--libs", default="igltut,k3d")
+    ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,nooffset,rgb")
+    args = ap.parse_args(argv)
+    sizes = [s.strip() for s in args.sizes.split(",") if s.strip()]
+    libs = [s.strip() for s in args.libs.split(",") if s.strip()]
+    variants = [v.strip() for v in args.variants.split(",") if v.strip()]
+    entries = [(lib, "std") for lib in libs] + [("igltut", v) for v in variants]
+    max_level = max(SIZES[s] for s in sizes)
+    print(MESHPLOT_NOTE, flush=True)
+
+    import numpy as np
+    from playwright.sync_api import sync_playwright
+
+    from igltut import _browser
+    from igltut.io import read_mesh
+    from igltut.operators import upsample
+
+    V, F = read_mesh(ROOT / "data" / "bunny_small.off")
+    counts = {0: (len(V), len(F))}
+    for lvl in range(1, max_level + 1):
+        V, F = upsample(V, F, levels=1)
+        counts[lvl] = (len(V), len(F))
+
+    results = {}  # (size, entry) -> list of run dicts
+    with tempfile.TemporaryDirectory(prefix="igltut-latency-") as home:
+        server = JupyterServer(Path(home) / "server").start()
+        pages = {}
+        try:
+            with sync_playwright() as pw:
+                browser = _browser.launch(pw)
+                try:
+                    for lib in libs:
+                        pages[lib] = Page(browser, server, lib, home, max_level)
+                    for r in range(args.runs):
+                        for size in sizes:
+                            level = SIZES[size]
+                            n, m = counts[level]
+                            order = entries if r % 2 == 0 else entries[::-1]
+                            for lib, variant in order:
+                                out = measure(pages[lib], level, n, m, variant, args.drag)
+                                results.setdefault((size, lib, variant), []).append(out)
+                                print(f"run {r + 1} {size} {lib}:{variant} " + _brief(out), flush=True)
+                finally:
+                    for p in pages.values():
+                        p.close()
+                    browser.close()
+        finally:
+            server.shutdown_kernels()
+            server.stop()
+    report(results, sizes, entries, counts, args.runs)
+
+
+def _brief(out):
+    f = lambda t: "/".join(f"{x:.0f}" for x in t)  # noqa: E731
+    return (f"first {f(out['first'])}  colour {f(out['colour'])}  vertex {f(out['vertex'])}"
+            f"  drag {out['drag_fps']:.1f} fps  canvas {out['canvas'][0]}x{out['canvas'][1]}"
+            "  (ms: transport/start/render/total)")
+
+
+def report(results, sizes, entries, counts, runs):
+    med = statistics.median
+    print()
+    print(f"Medians of {runs} interleaved runs (ms; drag in frames/s). "
+          "Split: kernel+transport / start of drawing / render = total.")
+    for size in sizes:
+        level = SIZES[size]
+        n, m = counts[level]
+        print(f"\n== bunny {size}: {n} vertices, {m} faces ==")
+        print(f"{'':22s}{'transport':>10s}{'start':>8s}{'render':>8s}{'total':>8s}   upload bytes")
+        table = {}
+        for lib, variant in entries:
+            runs_ = results.get((size, lib, variant), [])
+            if not runs_:
+                continue
+            key = lib if variant == "std" else f"igltut:{variant}"
+            row = {}
+            for fig in ("first", "colour", "vertex"):
+                row[fig] = [med([o[fig][i] for o in runs_]) for i in range(4)]
+                row[fig + "_upload"] = med([o.get(fig + "_upload", 0) for o in runs_])
+            row["drag_fps"] = med([o["drag_fps"] for o in runs_])
+            table[key] = row
+        for fig in ("first", "colour", "vertex"):
+            for key, row in table.items():
+                a = row[fig]
+                up = f"   {row[fig + '_upload'] / 1e6:.2f} MB" if fig != "first" else ""
+                print(f"{fig:7s}{key:15s}{a[0]:10.0f}{a[1]:8.0f}{a[2]:8.0f}{a[3]:8.0f}{up}")
+        for key, row in table.items():
+            print(f"{'drag':7s}{key:15s}{row['drag_fps']:10.1f} frames/s")
+        if "igltut" in table and "k3d" in table:
+            g, k = table["igltut"], table["k3d"]
+            print("igltut / K3D (lower is better; drag: K3D fps / igltut fps):")
+            for fig in ("first", "colour", "vertex"):
+                parts = [f"{name} {g[fig][i] / k[fig][i]:.2f}" for i, name in
+                         enumerate(("transport", "start", "render", "total")) if k[fig][i] > 0]
+                print(f"  {fig:7s} " + "  ".join(parts))
+            print(f"  drag    {k['drag_fps'] / g['drag_fps']:.2f}")
+    print("\n" + MESHPLOT_NOTE)
+
+
+if __name__ == "__main__":
+    main()
