@@ -57,7 +57,37 @@ standard material without polygon offset), ``rgb`` (per-vertex RGB colours
 through ``colors=`` an (n, 3) array: no LUT texture lookup; its colour step
 sends 3 bytes a vertex).
 
-Findings: see the end of this docstring (filled in from the figures printed).
+Findings (2026-12-15, this 2-core machine shared with six other jobs, so
+single runs scatter by 2x; canvases: igltut 600x600, K3D 1016x512 = 1.44x the
+pixels). ``--sizes 14k,220k --runs 5 --drag 3``, medians, ms
+(transport / start / render = total):
+
+* 14k:  first frame igltut 244/3213/293 = 3633, K3D 730/3174/238 = 4652 (0.78x);
+  colour 44/40/218 = 327 against 56/14/225 = 313 (1.04x);
+  vertex 50/57/167 = 271 against 66/479/240 = 639 (0.42x);
+  drag 7.0 against 4.5 frames/s.
+* 220k: first frame 945/1202/922 = 3274 against 1859/4152/1067 = 6537 (0.50x);
+  colour 38/53/1010 = 1215 against 172/32/645 = 844 (1.44x);
+  vertex 139/128/998 = 1172 against 285/498/561 = 1142 (1.03x);
+  drag 1.3 against 1.9 frames/s (K3D 1.42x faster).
+
+So igltut's transport is always at or below K3D's (it sends a quarter of the
+bytes on a colour step: 0.22 MB uploaded against 0.89 MB at 220k; 2.67 MB
+against 8.92 MB on a vertex step: no buffer is re-uploaded whole, only the
+changed attribute), and its start of drawing is shorter except on the colour
+step (tens of ms). What is left is render: at 220k igltut's frame takes
+1.0 s against K3D's 0.56-0.65 s on fewer pixels. Variants at 220k
+(``--libs igltut --variants basic,lambert,nooffset,rgb --runs 3 --drag 2``,
+only 3 runs: indicative), render ms of the colour / vertex step and drag fps:
+standard 1298 / 1141, 1.2 fps; basic (no lighting) 868 / 817, 1.3 fps; lambert
+1040 / 936, 1.4 fps; no polygon offset 707 / 1016, 1.4 fps; RGB vertex colours
+instead of the LUT texture 842 / 966, 1.8 fps. Every variant renders faster
+than the lit standard material with its LUT map, none alone by enough to be
+sure at this noise; the per-fragment lit MeshStandardMaterial and the LUT
+lookup are the likeliest costs, polygon offset a possible one. There is no second pass
+(no wireframe by default: one mesh draw a frame). Not yet
+measured: 890k (run ``--sizes 890k`` when the machine is quiet) and the
+variants with 5 runs.
 """
 
 from __future__ import annotations
