@@ -95,7 +95,9 @@ def test_payload_round_trip(sphere):
         np.testing.assert_array_equal(array(blob, objs[1]["segments"]), s.objects[1].segments)
         np.testing.assert_array_equal(array(blob, objs[1]["color"]["codes"]), s.objects[1].color.codes)
         assert objs[2]["color"] == {"kind": "uniform", "location": None, "rgb": "#0000ff"}
-        assert objs[2]["size"] == pytest.approx(0.05)
+        fov = s.view_camera().fov  # point_size 0.05 scene units, drawn by style.point_size_rule
+        assert objs[2]["draw"]["point_size"] == pytest.approx(0.05 / np.tan(np.radians(fov) / 2))
+        assert objs[2]["draw"]["size_attenuation"] is True
         assert objs[3]["color"]["location"] == "face"
         np.testing.assert_array_equal(array(blob, objs[3]["normals"]), s.objects[3].normals)
         np.testing.assert_array_equal(array(blob, objs[4]["color"]["rgb"]), s.objects[4].color.rgb)

@@ -116,7 +116,10 @@ def test_options_opacity_side_smooth_and_no_leak():
 def test_f_none_draws_points_and_two_columns_draw_edges():
     p = plot(V, c=V[:, 2], point_size=0.1)
     node = drawn(p).nodes[0]
-    assert isinstance(node, three.Points) and node.material.size == 0.1
+    # point_size is in scene units: 0.1 / tan(fov / 2) for three.js's attenuated points (igltut.viewer.style)
+    fov = p.scene.view_camera().fov
+    assert isinstance(node, three.Points) and node.material.sizeAttenuation is True
+    assert node.material.size == pytest.approx(0.1 / np.tan(np.radians(fov) / 2), rel=1e-12)
     assert node.geometry.attributes["color"].array.shape == (162, 3)
     E = np.array([[0, 1], [1, 2], [2, 3]])
     q = plot(V, E)

@@ -38,14 +38,14 @@ from pathlib import Path
 
 import numpy as np
 
-from . import colors as _colors, options as opts
+from . import colors as _colors, options as opts, style as _style
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 FORMAT = "igltut-view 1"
 STATIC = Path(__file__).parent / "static"
 
 # Mirrors igltut-view.css: pixel sizes of the parts of a cell.
-_LAYOUT = {"title": 22, "colorbar": 76, "controls": 30, "gap": 8, "pad": 4, "colorbar_pad": 8}
+_LAYOUT = {"title": 22, "colorbar": 76, "controls": 30, "gap": 8, "pad": 4}
 
 
 class ScreenshotUnavailable(RuntimeError):
@@ -153,19 +153,9 @@ def _color(spec, blob, luts):
 def _colorbar(spec, luts, height):
     if spec is None:
         return None
-    lo, hi = spec.vmin, spec.vmax
-    bar = max(height - 2 * _LAYOUT["colorbar_pad"], 1)
-    if hi > lo:
-        ticks = [[0.0, _colors.fmt(lo), True], [1.0, _colors.fmt(hi), True]]
-        room = 14.0 / bar  # keep inner labels clear of the end labels
-        for t in spec.ticks():
-            frac = (t - lo) / (hi - lo)
-            if room < frac < 1 - room:
-                ticks.append([frac, _colors.fmt(t), False])
-    else:
-        ticks = [[0.5, _colors.fmt(lo), True]]
-    return {"lut": luts.index(spec), "vmin": lo, "vmax": hi, "ticks": ticks, "label": spec.colormap,
-            "pad": _LAYOUT["colorbar_pad"]}
+    return {"lut": luts.index(spec), "vmin": spec.vmin, "vmax": spec.vmax,
+            "ticks": _style.colorbar_ticks(spec, height), "label": spec.colormap,
+            "pad": _style.COLORBAR_PAD}
 
 
 def _object(scene, oid, obj, blob, luts):
@@ -173,6 +163,7 @@ def _object(scene, oid, obj, blob, luts):
     option of its kind (:func:`igltut.viewer.options.style_json`)."""
     st = obj.style
     o = {"id": int(oid), "kind": obj.kind, "style": opts.style_json(st),
+         "draw": _style.object_draw(scene, obj, int(scene.options["height"])),
          "positions": blob.positions(obj.vertices), "color": _color(obj.color, blob, luts)}
     if obj.kind == "mesh":
         o.update(faces=blob.add(obj.faces, np.uint32), normals=blob.add(obj.normals, np.float32),
@@ -190,8 +181,7 @@ def _object(scene, oid, obj, blob, luts):
     elif obj.kind == "text":
         o.update(labels=list(obj.labels), css=obj.css())
     else:
-        o.update(size=scene.point_size(obj),
-                 sprite=blob.add(disc_texture(), np.uint8) if st["point_shape"] == "circle" else None)
+        o.update(sprite=blob.add(disc_texture(), np.uint8) if st["point_shape"] == "circle" else None)
     return o
 
 
@@ -238,17 +228,6 @@ def _view(scene, blob, luts, any_title):
     }
 
 
-def _lights():
-    # The same light as the widget backend, so that both draw alike: one HemisphereLight,
-    # a child of the camera on its +z axis (see widget.HEMI_INTENSITY and HEAD_DISTANCE).
-    try:
-        from .widget import HEAD_DISTANCE, HEMI_GROUND, HEMI_INTENSITY, HEMI_SKY
-    except ImportError:  # pragma: no cover - the widget module needs pythreejs, a dependency
-        HEAD_DISTANCE, HEMI_GROUND, HEMI_INTENSITY, HEMI_SKY = 1e12, "#0c0c0c", 1.05, "#ffffff"
-    return {"sky": HEMI_SKY, "ground": HEMI_GROUND, "intensity": float(HEMI_INTENSITY),
-            "distance": float(HEAD_DISTANCE)}
-
-
 def payload(scenes, grid=None, link_cameras=False, quantize=False):
     """The page's data: ``(meta, blob)``, a JSON-able dict and the bytes its refs point into.
 
@@ -276,7 +255,7 @@ def payload(scenes, grid=None, link_cameras=False, quantize=False):
     size = [sum(col_w) + gap * (cols - 1) + 2 * pad, sum(row_h) + gap * (rows - 1) + 2 * pad +
             (_LAYOUT["controls"] if shared else 0)]
     antialias = any(s is not None and s.options["antialias"] for s in cells)
-    meta = {"format": FORMAT, "grid": [rows, cols], "link_cameras": bool(link_cameras), "lights": _lights(),
+    meta = {"format": FORMAT, "grid": [rows, cols], "link_cameras": bool(link_cameras), "style": _style.page_contract(),
             "antialias": antialias,
             "luts": luts.refs, "columns": col_w, "rows": row_h, "size": size, "views": views,
             "grid_frames": max(shared) if shared else 0}

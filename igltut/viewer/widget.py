@@ -35,27 +35,14 @@ import ipywidgets as widgets
 import pythreejs as three
 from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
-from . import colors as _colors
+from . import colors as _colors, style as _style
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
-#: Light set-up: ambient light plus a head light that travels with the camera, as
-#: irradiance AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis).
-AMBIENT = 0.55
-HEADLIGHT = 0.5
+#: the lights (see igltut.viewer.style: one HemisphereLight is the ambient and the head light)
+AMBIENT, HEADLIGHT = _style.AMBIENT, _style.HEADLIGHT
+HEMI_INTENSITY, HEMI_SKY, HEMI_GROUND = _style.HEMI_INTENSITY, _style.HEMI_SKY, _style.HEMI_GROUND
+HEAD_DISTANCE = _style.HEAD_DISTANCE
 COLORBAR_WIDTH = 78
-
-#: Both are drawn by ONE three.js ``HemisphereLight`` (no shadow, so no LightShadow and
-#: shadow camera widgets, and no AmbientLight): its irradiance is
-#: I * mix(ground, sky, (1 + cos) / 2) = I (sky + ground) / 2 + I (sky - ground) / 2 * cos,
-#: which with a white sky is AMBIENT + HEADLIGHT * cos for I = AMBIENT + HEADLIGHT and
-#: ground = (AMBIENT - HEADLIGHT) / (AMBIENT + HEADLIGHT) (grey #0c0c0c: 0.5497 + 0.5003 cos).
-HEMI_INTENSITY = AMBIENT + HEADLIGHT
-HEMI_SKY = "#ffffff"
-HEMI_GROUND = "#{0:02x}{0:02x}{0:02x}".format(round(255 * (AMBIENT - HEADLIGHT) / (AMBIENT + HEADLIGHT)))
-#: three.js r97 takes a hemisphere light's direction from its WORLD position (rotated
-#: into view space), so the light sits on the camera's +z axis, this far behind it: the
-#: camera's own offset from the origin then tilts the direction by |position| / 1e12.
-HEAD_DISTANCE = 1e12
 
 
 def head_light():
@@ -265,8 +252,7 @@ def _side(side):
 
 
 def _opacity(style):
-    op = float(style["opacity"])
-    return dict(opacity=op, transparent=op < 1.0)
+    return _style.opacity(style)
 
 
 def element_rgb(spec):
@@ -389,9 +375,10 @@ def _geometry(arrays):
 def _mesh(obj):
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_mesh_arrays(obj))
-    material = dict(side=_side(style["side"]), flatShading=bool(style["flat"]),
+    factor, units = _style.POLYGON_OFFSET
+    material = dict(flatShading=bool(style["flat"]),
                     roughness=float(style["roughness"]), metalness=float(style["metalness"]),
-                    polygonOffset=True, polygonOffsetFactor=1, polygonOffsetUnits=1,
+                    polygonOffset=True, polygonOffsetFactor=factor, polygonOffsetUnits=units,
                     **_opacity(style))
     if spec.kind == "scalar":
         material.update(color="#ffffff", map=lut_texture(spec))
@@ -401,13 +388,16 @@ def _mesh(obj):
         material.update(color="#ffffff", map=image_texture(obj.texture))
     else:
         material.update(color=_colors.hex_color(spec.color))
-    surface = _3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(**material),
-                         frustumCulled=False)
-    nodes = [surface]
+    # one node per pass (style.mesh_passes); the last is the surface a pick hits
+    passes = [_3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(side=_side(side), **material),
+                      frustumCulled=False, renderOrder=order)
+              for side, order in _style.mesh_passes(style)]
+    nodes = [passes[-1]] + passes[:-1]
     if style["wireframe"]:
         wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,
                                     wireframeLinewidth=float(style["wire_width"]), **_opacity(style))
-        nodes.append(_3.Mesh(geometry=geometry, material=wire, frustumCulled=False))
+        nodes.append(_3.Mesh(geometry=geometry, material=wire, frustumCulled=False,
+                             renderOrder=_style.WIRE_RENDER_ORDER))
     if style["bbox"]:
         corners = _attr(bbox_corners(obj.vertices))
         box_geometry = _3.BufferGeometry(attributes={"position": corners},
@@ -461,10 +451,12 @@ def _lines(obj):
     return _Drawn([node], geometry, _layout(obj), attrs)
 
 
-def _points(obj, size):
+def _points(obj, size, camera, view_height):
+    """``size``: scene units, drawn by the rule of igltut.viewer.style.point_size_rule."""
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_point_arrays(obj))
-    mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
+    pixels, attenuation = _style.point_size_rule(size, camera, view_height)
+    mat = dict(size=pixels, sizeAttenuation=attenuation, **_opacity(style))
     if style["point_shape"] == "circle":  # a disc sprite; the corners are discarded
         mat.update(map=image_texture(disc_texture()), alphaTest=0.5)
     if spec.kind == "uniform":
@@ -678,7 +670,8 @@ class SceneView:
             elif obj.kind == "lines":
                 drawn = _lines(obj)
             else:
-                drawn = _points(obj, self.scene.point_size(obj))
+                drawn = _points(obj, self.scene.point_size(obj), self.scene.view_camera(),
+                                self.scene.options["height"])
         drawn.owned = owned
         self.drawn[oid] = drawn
         if old is not None:
@@ -852,11 +845,24 @@ class SceneView:
                 self.camera.fov = cam.fov
             self.camera.quaternion = look_at_quaternion(cam.position, cam.target, cam.up)
         self.controls.target = cam.target
+        self._resize_points()
         if self.shared is not None:  # the front end's links do it too; keep the kernel's copy equal
             for rig in self.shared.lights:
                 with rig.hold_sync():
                     rig.position = tuple(self.camera.position)
                     rig.quaternion = tuple(self.camera.quaternion)
+
+    def _resize_points(self):
+        """Points keep their scene size when the camera's fov or orthographic height changes."""
+        o = self.scene.options
+        for oid, d in self.drawn.items():
+            obj = self.scene.objects[oid]
+            if obj.kind == "points":
+                size, _ = _style.point_size_rule(self.scene.point_size(obj), self.scene.view_camera(),
+                                                 o["height"])
+                material = d.nodes[0].material
+                if material.size != size:
+                    material.size = size
 
     def camera_state(self):
         """(position, target, up) as the front end last reported them."""

@@ -24,6 +24,8 @@
   var NS = global.IGLTUT_NS = global.IGLTUT_NS || {};
   var THREE = null;
   var shared = null; // {renderer, width, height}
+  // meta.style of the page being mounted: the style contract (igltut/viewer/style.py page_contract)
+  var STYLE = null;
 
   // ------------------------------------------------------------------ data
   function b64bytes(text) {
@@ -119,9 +121,10 @@
     return out;
   }
 
+  // u = c / code_divisor (style.code_u), item size 1 (v = 0), as the live view's normalized uint8 uv
   function codesToUV(codes, out) {
-    out = out || new Float32Array(codes.length * 2);
-    for (var i = 0; i < codes.length; i++) { out[2 * i] = (codes[i] + 0.5) / 256; out[2 * i + 1] = 0.5; }
+    out = out || new Float32Array(codes.length);
+    for (var i = 0; i < codes.length; i++) out[i] = codes[i] / STYLE.code_divisor;
     return out;
   }
 
@@ -161,10 +164,10 @@
     return s === "front" ? THREE.FrontSide : s === "back" ? THREE.BackSide : THREE.DoubleSide;
   }
 
+  // style.opacity: opacity, transparent, depthWrite
   function setOpacity(mat, o) {
-    mat.opacity = o.style.opacity;
-    mat.transparent = o.style.opacity < 1;
-    if (o.style.opacity < 1) mat.depthWrite = false;
+    var d = o.draw.opacity;
+    mat.opacity = d.opacity; mat.transparent = d.transparent; mat.depthWrite = d.depthWrite;
   }
 
   // ---------------------------------------------------------------- objects
@@ -173,14 +176,15 @@
 
   function buildMesh(o, blob, luts) {
     var P = arr(blob, o.positions), F = arr(blob, o.faces), N0 = arr(blob, o.normals);
-    var col = o.color, perFace = col.kind !== "uniform" && col.location === "face";
+    var col = o.color, perFace = o.draw.per_face, corners = STYLE.face_corners;
     var smooth = !o.style.flat;
     var geom = new THREE.BufferGeometry();
     var textured = !!o.texture;
     var mat = new THREE.MeshStandardMaterial({
       color: col.kind === "uniform" && !textured ? hexColor(col.rgb) : 0xffffff,
       roughness: o.style.roughness, metalness: o.style.metalness, side: sideOf(o.style.side),
-      flatShading: !smooth, polygonOffset: !!o.style.wireframe, polygonOffsetFactor: 1, polygonOffsetUnits: 1
+      flatShading: !smooth, polygonOffset: true,
+      polygonOffsetFactor: STYLE.polygon_offset[0], polygonOffsetUnits: STYLE.polygon_offset[1]
     });
     setOpacity(mat, o);
     var positions, normals = null, normalsGiven = !!N0;
@@ -224,12 +228,12 @@
       if (c.kind === "uniform") { setMaterials(function (m) { m.color = hexColor(c.rgb); m.needsUpdate = true; }); return; }
       if (c.kind === "scalar") {
         var uv = codesToUV(c.codes);
-        if (perFace) uv = repeat(uv, 2, 3);
-        if (!uvAttr) { uvAttr = new THREE.BufferAttribute(uv, 2); geom.addAttribute("uv", uvAttr); }
+        if (perFace) uv = repeat(uv, 1, corners);
+        if (!uvAttr) { uvAttr = new THREE.BufferAttribute(uv, 1); geom.addAttribute("uv", uvAttr); }
         else { uvAttr.array.set(uv); uvAttr.needsUpdate = true; }
         if (!mat.map) { var tex = lutTexture(luts[c.lut]); setMaterials(function (m) { m.map = tex; m.needsUpdate = true; }); }
       } else { // rgb
-        var rgb = perFace ? repeat(c.rgb, 3, 3) : new Uint8Array(c.rgb);
+        var rgb = perFace ? repeat(c.rgb, 3, corners) : new Uint8Array(c.rgb);
         if (!colAttr) {
           colAttr = new THREE.BufferAttribute(rgb, 3, true); geom.addAttribute("color", colAttr);
           setMaterials(function (m) { m.vertexColors = THREE.VertexColors; m.needsUpdate = true; });
@@ -237,21 +241,17 @@
       }
     }
 
-    var group = new THREE.Group();
-    if (o.style.opacity < 1 && o.style.side === "double") {
-      // see-through and two-sided: back faces first, then front faces over them
-      var back = mat.clone();
-      back.side = THREE.BackSide;
-      mat.side = THREE.FrontSide;
-      var mb = new THREE.Mesh(geom, back);
-      mb.frustumCulled = false; mb.renderOrder = 0;
-      group.add(mb);
-      var mats = [back, mat];
-      setMaterials = function (f) { mats.forEach(f); };
-    }
-    var mesh = new THREE.Mesh(geom, mat);
-    mesh.frustumCulled = false; mesh.renderOrder = 1;
-    group.add(mesh);
+    // style.mesh_passes: [side, render order]; the last pass is the main material
+    var group = new THREE.Group(), mats = [];
+    o.draw.passes.forEach(function (p, i) {
+      var m = i === o.draw.passes.length - 1 ? mat : mat.clone();
+      m.side = sideOf(p[0]);
+      var node = new THREE.Mesh(geom, m);
+      node.frustumCulled = false; node.renderOrder = p[1];
+      group.add(node);
+      mats.push(m);
+    });
+    setMaterials = function (f) { mats.forEach(f); };
     var wire = null;
     if (o.style.wireframe) {
       var wg = new THREE.BufferGeometry();
@@ -261,7 +261,7 @@
       var wm = new THREE.LineBasicMaterial({ color: hexColor(o.style.wire_color), linewidth: o.style.wire_width });
       setOpacity(wm, o);
       var ws = new THREE.LineSegments(wg, wm);
-      ws.frustumCulled = false;
+      ws.frustumCulled = false; ws.renderOrder = STYLE.wire_render_order;
       group.add(ws);
       wire = { pos: wpos };
     }
@@ -280,21 +280,20 @@
   }
 
   // lines (index: (k, 2) segments) and points (index: null)
-  function buildPrimitive(o, blob, luts, camFov) {
+  function buildPrimitive(o, blob, luts) {
     var P = arr(blob, o.positions), S = o.kind === "lines" ? arr(blob, o.segments) : null;
     var col = o.color;
-    var perElement = S && col.kind !== "uniform" && col.location !== "vertex";
+    var perElement = S && o.draw.per_face, corners = STYLE.segment_corners;
     var geom = new THREE.BufferGeometry(), positions = null, colAttr = null;
     var mat;
     if (o.kind === "lines") {
       mat = new THREE.LineBasicMaterial({ color: 0xffffff, linewidth: o.style.line_width });
     } else {
-      // sizeAttenuation: pixels = size * (height / 2) / depth; a world size s spans
-      // s * height / (2 depth tan(fov / 2)) pixels, hence size = s / tan(fov / 2).
-      // The renderer's height is that of the shared canvas: Cell.render rescales.
-      mat = new THREE.PointsMaterial({ color: 0xffffff, sizeAttenuation: true });
+      // style.point_size_rule: the size (CSS pixels, or per (view height / 2) / depth when
+      // attenuated) is the view's; Cell.render rescales an attenuated one to the shared canvas
+      mat = new THREE.PointsMaterial({ color: 0xffffff, sizeAttenuation: o.draw.size_attenuation });
       if (o.sprite) { mat.map = imageTexture(arr(blob, o.sprite), o.sprite.shape[1], o.sprite.shape[0], true); mat.alphaTest = 0.5; }
-      mat.userData.worldSize = o.size / Math.tan(camFov * Math.PI / 360);
+      mat.userData.viewSize = o.draw.point_size;
     }
     setOpacity(mat, o);
     function setPositions(Pn) {
@@ -314,7 +313,7 @@
         return;
       }
       var rgb = c.kind === "scalar" ? codesToRGB(c.codes, luts[c.lut]) : new Uint8Array(c.rgb);
-      if (perElement) rgb = repeat(rgb, 3, 2);
+      if (perElement) rgb = repeat(rgb, 3, corners);
       if (!colAttr) {
         colAttr = new THREE.BufferAttribute(rgb, 3, true); geom.addAttribute("color", colAttr);
       } else { colAttr.array.set(rgb); colAttr.needsUpdate = true; }
@@ -483,11 +482,11 @@
       ? new THREE.OrthographicCamera(-w / h, w / h, 1, -1, view.camera.near, view.camera.far)
       : new THREE.PerspectiveCamera(view.camera.fov, w / h, view.camera.near, view.camera.far);
     this.scene.add(this.camera);
-    // the widget's light (igltut/viewer/widget.py HEMI_*): ambient plus a head light in one
-    // HemisphereLight, which takes its direction from its world position: on the camera's axis
-    var head = new THREE.HemisphereLight(hexColor(meta.lights.sky), hexColor(meta.lights.ground),
-                                         meta.lights.intensity);
-    head.position.set(0, 0, meta.lights.distance);
+    // style.lights: ambient plus a head light in one HemisphereLight, which takes its
+    // direction from its world position: on the camera's axis
+    var L = meta.style.lights;
+    var head = new THREE.HemisphereLight(hexColor(L.sky), hexColor(L.ground), L.intensity);
+    head.position.set(0, 0, L.distance);
     this.camera.add(head);
     this.objects = {};
     this.labels = [];
@@ -504,7 +503,7 @@
         return;
       }
       var built = o.kind === "mesh" ? buildMesh(o, blob, luts)
-        : buildPrimitive(o, blob, luts, view.camera.fov);
+        : buildPrimitive(o, blob, luts);
       self.objects[o.id] = built;
       self.scene.add(built.object3d);
     });
@@ -609,7 +608,7 @@
     this.camState.apply(this.camera, w / h);
     for (var id in this.objects) {
       var pm = this.objects[id].pointsMaterial;
-      if (pm) pm.size = pm.userData.worldSize * h / s.height;
+      if (pm) pm.size = pm.sizeAttenuation ? pm.userData.viewSize * h / s.height : pm.userData.viewSize;
     }
     r.setScissorTest(false);
     r.setViewport(0, 0, w, h);
@@ -661,6 +660,7 @@
   /** Mount one view: `root` is the element to fill, `meta` the parsed JSON, `blob` its bytes. */
   function mount(root, meta, blob) {
     THREE = three();
+    STYLE = meta.style;
     var luts = meta.luts.map(function (ref) { return arr(blob, ref); });
     var grid = el("div", "igltut-grid", root);
     grid.style.gridTemplateColumns = meta.columns.map(function (c) { return c + "px"; }).join(" ");

@@ -1,0 +1,161 @@
+"""The style contract: what the live view (widget.py) and the saved page (html.py + igltut-view.js) must agree on.
+
+Widget-free (numpy only). The live backend reads these names directly; the
+saved page receives them in its JSON payload (:func:`page_contract`, under
+``meta.style``, and per object under ``o.draw``), so igltut-view.js holds no
+copy of any constant below.
+
+Lights
+    Ambient plus a head light travelling with the camera, irradiance
+    AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis),
+    drawn by ONE three.js ``HemisphereLight`` on the camera's +z axis:
+    I * mix(ground, sky, (1 + cos) / 2) with a white sky is AMBIENT +
+    HEADLIGHT * cos for I = AMBIENT + HEADLIGHT and ground =
+    (AMBIENT - HEADLIGHT) / I. three.js r97 takes a hemisphere light's
+    direction from its world position, hence HEAD_DISTANCE behind the camera.
+
+Point size (:func:`point_size_rule`)
+    ``point_size`` is in scene units: a point is as wide as a segment of that
+    length through the view's target. three.js r97 draws a point
+    ``size * pixel_ratio`` device pixels wide, times ``(H / 2) / depth`` with
+    ``sizeAttenuation`` (H: the drawing buffer's height in CSS pixels). A
+    perspective camera shows ``2 depth tan(fov / 2)`` units over H pixels, so
+    ``size = s / tan(fov / 2)`` with attenuation. r97 attenuates by depth for
+    an orthographic camera too (it has no ``isPerspective`` test), which is
+    wrong there: an orthographic view gets no attenuation and
+    ``size = s * H / camera.height`` pixels (fixed on screen when zooming).
+    The saved page draws every view into one shared canvas; it rescales an
+    attenuated size by view height / canvas height (the rule's H is the view's).
+
+Colour codes (:func:`code_u`)
+    A scalar code c (0..254, 255 NaN) samples the 256 x 1 colormap texture
+    (nearest filtering) at u = c / CODE_DIVISOR, v = 0: texel i covers
+    [i / 256, (i + 1) / 256), and c / 255 lies in texel c for every c
+    (255 -> u = 1, clamped to the last texel). The live view ships the codes
+    as a normalized uint8 ``uv`` of item size 1 (WebGL divides by 255); the
+    page computes the same float.
+
+Per-face layout (:func:`per_face`)
+    Per-face colours (scalar or RGB) need the three corners of each face
+    apart: the geometry is un-indexed, FACE_CORNERS corners per face, each
+    carrying its face's colour. Segments coloured per segment likewise take
+    SEGMENT_CORNERS corners each.
+
+Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
+    The surface always has polygon offset POLYGON_OFFSET (factor, units), so
+    that a wireframe or lines on it are not hidden by depth fighting. The
+    wireframe is the faces' edges drawn as lines of ``wire_color`` /
+    ``wire_width``, after the surface, with the object's opacity. A see-through
+    object (opacity < 1) writes no depth; a see-through two-sided surface is
+    drawn in two passes, back faces (render order 0) then front faces (1).
+
+Colorbar (:func:`colorbar_ticks`)
+    End labels at vmin and vmax, inner ticks (matplotlib's round values)
+    kept clear of them by COLORBAR_TICK_ROOM pixels; a constant field shows
+    one label in the middle.
+"""
+
+import math
+
+import numpy as np
+
+# -- lights
+AMBIENT = 0.55
+HEADLIGHT = 0.5
+HEMI_INTENSITY = AMBIENT + HEADLIGHT
+HEMI_SKY = "#ffffff"
+HEMI_GROUND = "#{0:02x}{0:02x}{0:02x}".format(round(255 * (AMBIENT - HEADLIGHT) / (AMBIENT + HEADLIGHT)))
+HEAD_DISTANCE = 1e12
+
+# -- colour codes and layouts
+CODE_DIVISOR = 255
+FACE_CORNERS = 3
+SEGMENT_CORNERS = 2
+
+# -- materials
+POLYGON_OFFSET = (1.0, 1.0)  # (factor, units) of the surface
+
+# -- colorbar
+COLORBAR_PAD = 8          # pixels above and below the bar
+COLORBAR_TICK_ROOM = 14   # pixels an inner tick keeps from an end label
+
+
+def lights():
+    """The head light as plain JSON (the page's ``meta.style.lights``)."""
+    return {"sky": HEMI_SKY, "ground": HEMI_GROUND, "intensity": float(HEMI_INTENSITY),
+            "distance": float(HEAD_DISTANCE)}
+
+
+def code_u(codes):
+    """(k,) float32 texture coordinate u of uint8 colour codes: c / 255."""
+    return np.asarray(codes, dtype=np.float32) / CODE_DIVISOR
+
+
+def per_face(spec):
+    """True when a ColorSpec colours faces (or segments) one by one: the un-indexed layout."""
+    return spec.kind != "uniform" and spec.location == "face"
+
+
+def point_size_rule(size, camera, view_height):
+    """``(size, size_attenuation)`` for a three.js r97 PointsMaterial drawing points ``size`` scene units wide.
+
+    size : float, scene units; camera : scene Camera (``projection``, ``fov``
+    in degrees, ``height`` in scene units for orthographic); view_height :
+    int, the view's height in CSS pixels. See the module docstring.
+    """
+    if camera.projection == "orthographic":
+        return float(size) * float(view_height) / float(camera.height), False
+    return float(size) / math.tan(math.radians(float(camera.fov)) / 2), True
+
+
+def opacity(style):
+    """Material keys of the object's opacity: opacity, transparent, depthWrite."""
+    op = float(style["opacity"])
+    return {"opacity": op, "transparent": op < 1.0, "depthWrite": op >= 1.0}
+
+
+def mesh_passes(style):
+    """[(side, render_order)] of a surface: one pass, or back then front faces when see-through and two-sided."""
+    if float(style["opacity"]) < 1.0 and style["side"] == "double":
+        return [("back", 0), ("front", 1)]
+    return [(style["side"], 1)]
+
+
+WIRE_RENDER_ORDER = 2
+
+
+def colorbar_ticks(spec, height):
+    """[[fraction of the bar from the bottom, label, is_end]] of a scalar ColorSpec, ``height`` the view's pixels."""
+    from .colors import fmt
+    lo, hi = spec.vmin, spec.vmax
+    if not hi > lo:
+        return [[0.5, fmt(lo), True]]
+    bar = max(height - 2 * COLORBAR_PAD, 1)
+    ticks = [[0.0, fmt(lo), True], [1.0, fmt(hi), True]]
+    room = COLORBAR_TICK_ROOM / bar
+    for t in spec.ticks():
+        frac = (t - lo) / (hi - lo)
+        if room < frac < 1 - room:
+            ticks.append([frac, fmt(t), False])
+    return ticks
+
+
+def page_contract():
+    """The constants the page's JavaScript reads (``meta.style``)."""
+    return {"lights": lights(), "code_divisor": CODE_DIVISOR, "face_corners": FACE_CORNERS,
+            "segment_corners": SEGMENT_CORNERS, "polygon_offset": list(POLYGON_OFFSET),
+            "wire_render_order": WIRE_RENDER_ORDER}
+
+
+def object_draw(scene, obj, view_height):
+    """Per-object decisions the page reads (``o.draw``): layout, passes, opacity, point size."""
+    st = obj.style
+    if obj.kind == "text":
+        return {}
+    out = {"per_face": per_face(obj.color), "opacity": opacity(st)}
+    if obj.kind == "mesh":
+        out["passes"] = [list(p) for p in mesh_passes(st)]
+    elif obj.kind == "points":
+        size, att = point_size_rule(scene.point_size(obj), scene.view_camera(), view_height)
+        out["point_size"], out["size_attenuation"] = size, att
+    return out

@@ -1,0 +1,92 @@
+"""The style contract (igltut/viewer/style.py): values, and both backends reading it."""
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+from igltut.viewer import html, style
+from igltut.viewer.colors import ColorSpec
+from igltut.viewer.scene import Camera, Scene
+
+JS = (html.STATIC / "igltut-view.js").read_text()
+
+
+def _cam(projection="perspective", fov=30.0, height=2.0):
+    return Camera(position=(0, 0, 5), target=(0, 0, 0), up=(0, 1, 0), fov=fov, near=0.1, far=100,
+                  projection=projection, height=height)
+
+
+@pytest.mark.parametrize("fov", [20.0, 30.0, 60.0])
+def test_perspective_point_spans_its_scene_size(fov):
+    # three.js r97 with sizeAttenuation: pixels = size * (H / 2) / depth; a segment of s units at
+    # that depth spans s * H / (2 depth tan(fov / 2)) pixels
+    s, H, depth = 0.12, 240, 3.7
+    size, att = style.point_size_rule(s, _cam(fov=fov), H)
+    assert att is True
+    drawn = size * (H / 2) / depth
+    spanned = s * H / (2 * depth * math.tan(math.radians(fov) / 2))
+    assert drawn == pytest.approx(spanned, rel=1e-12)
+    if fov == 30.0:  # the factor the live view used to lack
+        assert size / s == pytest.approx(3.7320508, rel=1e-6)
+
+
+def test_orthographic_point_is_fixed_pixels():
+    size, att = style.point_size_rule(0.1, _cam("orthographic", height=4.0), 300)
+    assert att is False and size == pytest.approx(0.1 * 300 / 4.0)
+
+
+def test_code_u_samples_texel_c():
+    c = np.arange(256, dtype=np.uint8)
+    u = style.code_u(c)
+    texel = np.minimum(np.floor(u.astype(np.float64) * 256), 255).astype(int)
+    np.testing.assert_array_equal(texel, c)
+    assert u[255] == 1.0
+
+
+def test_lights_are_ambient_plus_headlight():
+    g = int(style.HEMI_GROUND[1:3], 16) / 255
+    # I * mix(ground, 1, (1 + cos) / 2) at cos = 0 and cos = 1
+    side = style.HEMI_INTENSITY * (g + 1) / 2
+    front = style.HEMI_INTENSITY
+    assert side == pytest.approx(style.AMBIENT, abs=0.01)
+    assert front - side == pytest.approx(style.HEADLIGHT, abs=0.01)
+
+
+def test_passes_and_opacity():
+    assert style.mesh_passes({"opacity": 1.0, "side": "double"}) == [("double", 1)]
+    assert style.mesh_passes({"opacity": 0.5, "side": "double"}) == [("back", 0), ("front", 1)]
+    assert style.mesh_passes({"opacity": 0.5, "side": "front"}) == [("front", 1)]
+    assert style.opacity({"opacity": 0.5}) == {"opacity": 0.5, "transparent": True, "depthWrite": False}
+    assert style.opacity({"opacity": 1}) == {"opacity": 1.0, "transparent": False, "depthWrite": True}
+
+
+def test_colorbar_ticks_keep_clear_of_the_ends():
+    spec = ColorSpec(kind="scalar", location="vertex", vmin=0.0, vmax=1.0, codes=np.zeros(1, np.uint8))
+    ticks = style.colorbar_ticks(spec, 240)
+    assert ticks[:2] == [[0.0, "0", True], [1.0, "1", True]]
+    inner = [t[0] for t in ticks[2:]]
+    assert inner == pytest.approx([0.25, 0.5, 0.75])
+    flat = ColorSpec(kind="scalar", location="vertex", vmin=2.0, vmax=2.0, codes=np.zeros(1, np.uint8))
+    assert style.colorbar_ticks(flat, 240) == [[0.5, "2", True]]
+
+
+def test_page_payload_carries_the_contract():
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    s = Scene()
+    s.add_mesh(V, np.array([[0, 1, 2]]), c=np.array([0.5]), shading={"opacity": 0.5, "side": "double"})
+    s.add_points(V, shading={"point_size": 0.2})
+    meta, _ = html.payload(s)
+    assert meta["style"] == style.page_contract()
+    mesh, pts = meta["views"][0]["objects"]
+    assert mesh["draw"]["per_face"] is True and mesh["draw"]["passes"] == [["back", 0], ["front", 1]]
+    size, att = style.point_size_rule(0.2, s.view_camera(), s.options["height"])
+    assert pts["draw"]["point_size"] == pytest.approx(size) and pts["draw"]["size_attenuation"] is att
+
+
+def test_page_javascript_has_no_copy_of_the_constants():
+    code = re.sub(r"//[^\n]*|/\*.*?\*/", "", JS, flags=re.S)
+    for constant in ("1e12", "0.55", "#0c0c0c", "/ 256", "0.5) /", "polygonOffsetFactor: 1",
+                     "worldSize"):
+        assert constant not in code, constant
