@@ -90,3 +90,18 @@ def test_page_javascript_has_no_copy_of_the_constants():
     for constant in ("1e12", "0.55", "#0c0c0c", "/ 256", "0.5) /", "polygonOffsetFactor: 1",
                      "worldSize"):
         assert constant not in code, constant
+
+
+def test_live_view_draws_the_passes_in_order():
+    import igltut
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    p = igltut.plot(V, np.array([[0, 1, 2]]), c=V[:, 0], opacity=0.5, side="double")
+    d = p._view.drawn[0]
+    assert [(n.material.side, n.renderOrder) for n in d.nodes] == [("BackSide", 0), ("FrontSide", 1)]
+    assert d.surface is d.nodes[1] and p._view._surfaces() == {0: d.nodes[1]}
+    assert all(n.material.depthWrite is False and n.material.polygonOffset for n in d.nodes)
+    q = igltut.plot(V, c="red", point_size=0.2, camera="orthographic")
+    m = q._view.drawn[0].nodes[0].material
+    cam = q.scene.view_camera()
+    assert m.sizeAttenuation is False
+    assert m.size == pytest.approx(0.2 * q.scene.options["height"] / cam.height)

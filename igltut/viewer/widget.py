@@ -319,6 +319,7 @@ class _Drawn:
         self.layout = layout        # what decides the buffers' shapes (see _layout)
         self.attrs = attrs          # name -> BufferAttribute
         self.owned = Owned()        # every widget made for it (closed when it is removed)
+        self.surface = nodes[0] if nodes else None  # what a pick hits (meshes)
 
 
 def _layout(obj):
@@ -388,11 +389,13 @@ def _mesh(obj):
         material.update(color="#ffffff", map=image_texture(obj.texture))
     else:
         material.update(color=_colors.hex_color(spec.color))
-    # one node per pass (style.mesh_passes); the last is the surface a pick hits
-    passes = [_3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(side=_side(side), **material),
-                      frustumCulled=False, renderOrder=order)
-              for side, order in _style.mesh_passes(style)]
-    nodes = [passes[-1]] + passes[:-1]
+    # one node per pass (style.mesh_passes), in drawing order; the last is the surface a pick hits.
+    # The live front end draws same-depth transparent nodes in the order their three.js objects
+    # were made (the renderOrder it is sent does not reorder them: tests/browser/test_style_parity.py)
+    nodes = [_3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(side=_side(side), **material),
+                     frustumCulled=False, renderOrder=order)
+             for side, order in _style.mesh_passes(style)]
+    surface = nodes[-1]
     if style["wireframe"]:
         wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,
                                     wireframeLinewidth=float(style["wire_width"]), **_opacity(style))
@@ -407,6 +410,7 @@ def _mesh(obj):
         nodes.append(_3.LineSegments(geometry=box_geometry, material=box_material, frustumCulled=False))
         attrs = {**attrs, "bbox": corners}
     drawn = _Drawn(nodes, geometry, _layout(obj), attrs)
+    drawn.surface = surface
     _compute_normals(drawn, obj)
     return drawn
 
@@ -693,7 +697,7 @@ class SceneView:
 
     def _surfaces(self):
         """oid -> the surface node of each mesh (what a pick can hit)."""
-        return {oid: d.nodes[0] for oid, d in self.drawn.items() if self.scene.objects[oid].kind == "mesh"}
+        return {oid: d.surface for oid, d in self.drawn.items() if self.scene.objects[oid].kind == "mesh"}
 
     def _nodes(self):
         if self.pickable is None:
