@@ -20,10 +20,11 @@ Point size (:func:`point_size_rule`)
     ``size * pixel_ratio`` device pixels wide, times ``(H / 2) / depth`` with
     ``sizeAttenuation`` (H: the drawing buffer's height in CSS pixels). A
     perspective camera shows ``2 depth tan(fov / 2)`` units over H pixels, so
-    ``size = s / tan(fov / 2)`` with attenuation. r97 attenuates by depth for
-    an orthographic camera too (it has no ``isPerspective`` test), which is
-    wrong there: an orthographic view gets no attenuation and
-    ``size = s * H / camera.height`` pixels (fixed on screen when zooming).
+    ``size = s / tan(fov / 2)`` with attenuation. r97 ignores attenuation
+    under an orthographic camera (its ``isPerspective`` test) and draws
+    ``size`` pixels; an orthographic camera shows ``camera.height`` units
+    over H pixels, so ``size = s * H / camera.height``, attenuation off (the
+    size stays fixed on screen when the view zooms, in both backends).
     The saved page draws every view into one shared canvas; it rescales an
     attenuated size by view height / canvas height (the rule's H is the view's).
 
