@@ -64,12 +64,12 @@ def test_passes_and_opacity():
 
 def test_colorbar_ticks_keep_clear_of_the_ends():
     spec = ColorSpec(kind="scalar", location="vertex", vmin=0.0, vmax=1.0, codes=np.zeros(1, np.uint8))
-    ticks = style.colorbar_ticks(spec, 240)
+    ticks = style.colorbar_ticks(spec, 224)
     assert ticks[:2] == [[0.0, "0", True], [1.0, "1", True]]
     inner = [t[0] for t in ticks[2:]]
     assert inner == pytest.approx([0.25, 0.5, 0.75])
     flat = ColorSpec(kind="scalar", location="vertex", vmin=2.0, vmax=2.0, codes=np.zeros(1, np.uint8))
-    assert style.colorbar_ticks(flat, 240) == [[0.5, "2", True]]
+    assert style.colorbar_ticks(flat, 224) == [[0.5, "2", True]]
 
 
 def test_page_payload_carries_the_contract():
@@ -105,3 +105,15 @@ def test_live_view_draws_the_passes_in_order():
     cam = q.scene.view_camera()
     assert m.sizeAttenuation is False
     assert m.size == pytest.approx(0.2 * q.scene.options["height"] / cam.height)
+
+
+def test_both_colorbars_show_the_same_ticks():
+    import igltut
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    p = igltut.plot(V, np.array([[0, 1, 2]]), c=np.array([-1.0, 0.3, 4.5]))
+    live = re.findall(r"<i style=bottom:([0-9.e+-]+)%>([^<]*)</i>", p._view.colorbar_ticks.value)
+    meta, _ = html.payload(p.scene)
+    saved = meta["views"][0]["colorbar"]["ticks"]
+    assert [label for _, label in live] == [t[1] for t in saved]
+    assert [float(f) / 100 for f, _ in live] == pytest.approx([t[0] for t in saved], abs=1e-3)
+    assert {t[1] for t in saved if t[2]} == {"-1", "4.5"}

@@ -154,7 +154,7 @@ def _colorbar(spec, luts, height):
     if spec is None:
         return None
     return {"lut": luts.index(spec), "vmin": spec.vmin, "vmax": spec.vmax,
-            "ticks": _style.colorbar_ticks(spec, height), "label": spec.colormap,
+            "ticks": _style.colorbar_ticks(spec, height - 2 * _style.COLORBAR_PAD), "label": spec.colormap,
             "pad": _style.COLORBAR_PAD}
 
 

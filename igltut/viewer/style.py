@@ -53,7 +53,9 @@ Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
 Colorbar (:func:`colorbar_ticks`)
     End labels at vmin and vmax, inner ticks (matplotlib's round values)
     kept clear of them by COLORBAR_TICK_ROOM pixels; a constant field shows
-    one label in the middle.
+    one label in the middle. Both backends place these labels; the bar's
+    own layout is each backend's (the page's bar spans the view less
+    COLORBAR_PAD at each end, the widget's 70 % of it).
 """
 
 import math
@@ -125,13 +127,13 @@ def mesh_passes(style):
 WIRE_RENDER_ORDER = 2
 
 
-def colorbar_ticks(spec, height):
-    """[[fraction of the bar from the bottom, label, is_end]] of a scalar ColorSpec, ``height`` the view's pixels."""
+def colorbar_ticks(spec, bar_height):
+    """[[fraction of the bar from the bottom, label, is_end]] of a scalar ColorSpec; ``bar_height``: the bar's pixels."""
     from .colors import fmt
     lo, hi = spec.vmin, spec.vmax
     if not hi > lo:
         return [[0.5, fmt(lo), True]]
-    bar = max(height - 2 * COLORBAR_PAD, 1)
+    bar = max(bar_height, 1)
     ticks = [[0.0, fmt(lo), True], [1.0, fmt(hi), True]]
     room = COLORBAR_TICK_ROOM / bar
     for t in spec.ticks():

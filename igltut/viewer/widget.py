@@ -515,10 +515,8 @@ def colorbar_ticks_html(spec, height):
     """The tick labels beside the bar: what a change of range updates (about 25 bytes a tick)."""
     if spec is None:
         return ""
-    span = spec.vmax - spec.vmin
-    ticks = "".join(
-        f'<i style=bottom:{100 * (0.5 if span == 0 else (t - spec.vmin) / span):.3g}%>'
-        f'{_colors.fmt(t)}</i>' for t in spec.ticks())
+    ticks = "".join(f'<i style=bottom:{100 * frac:.3g}%>{label}</i>'
+                    for frac, label, _end in _style.colorbar_ticks(spec, _bar_height(height)))
     return (f'<div class="{_TICK_CLASS} {_TICK_CLASS}{height}" '
             f'style=width:{COLORBAR_WIDTH - BAR_WIDTH - 4}px>{ticks}</div>')
 
