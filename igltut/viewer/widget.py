@@ -26,16 +26,15 @@ buffer travels) and never touch the camera or its controls.
 """
 
 import html as _html
-import warnings
 from contextlib import contextmanager
 from itertools import islice
 
 import numpy as np
 import ipywidgets as widgets
 import pythreejs as three
-from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
 from . import colors as _colors, style as _style
+from ._fast_widgets import _HTMLStyle, _ArrayTrait, _FastState, _Namespace, _fast, live_widgets
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 #: the lights (see igltut.viewer.style: one HemisphereLight is the ambient and the head light)
@@ -78,117 +77,13 @@ def look_at_quaternion(position, target, up):
     return tuple(float(c) for c in q)
 
 
-class _FastState:
-    """Mixin: a full ``get_state()`` that serialises only the traits this instance holds.
-
-    ``ipywidgets.Widget.open`` (run by every constructor) serialises every synced
-    trait; for a pythreejs object most of them (matrix, matrixWorld, scale,
-    castShadow, ... 30 to 70 a class) still hold their class default, and
-    generating, validating and converting those defaults is most of a widget's
-    construction time. A trait that this instance has never set or read is
-    still at its default, so its JSON is the same for every instance of the
-    class: it is taken from the first instance's state (per class, once). Left
-    out of that cache: defaults that are widgets (``IPY_MODEL_`` references:
-    a new Layout or WebGLShadowMap per instance) and anything that is not plain
-    JSON. The state is the same, key for key, as upstream's
-    (tests/test_viewer_widget.py compares them for every widget of a view).
-    """
-
-    def _keys_default(self):
-        # traitlets' name for the default of ``keys`` (the mixin is no HasTraits, so no @default):
-        # ipywidgets lists the synced traits per instance (``traits(sync=True)``); once per class here
-        cls = type(self)
-        names = cls.__dict__.get("_igltut_keys")
-        if names is None:
-            names = cls._igltut_keys = tuple(self.traits(sync=True))
-        return list(names)
-
-    def get_state(self, key=None, drop_defaults=False):
-        cls = type(self)
-        plan = cls.__dict__.get("_igltut_plan")
-        if key is not None or drop_defaults or plan is None:
-            untouched = [k for k in self.keys if k not in self._trait_values]
-            state = super().get_state(key, drop_defaults)
-            if key is None and not drop_defaults and plan is None:
-                cls._igltut_plan = _state_plan(self, state, untouched)
-            return state
-        to_json_of, defaults = plan
-        values = self._trait_values
-        state = {}
-        for k, to_json in to_json_of:
-            if k in values or k not in defaults:
-                state[k] = (to_json or self._trait_to_json)(getattr(self, k), self)
-            else:
-                state[k] = defaults[k]
-        return state
-
-
-def _plain_json(value):
-    """True when ``value`` is plain JSON (None, bool, numbers, strings, lists, dicts) without
-    widget references."""
-    if value is None or isinstance(value, (bool, int, float)):
-        return True
-    if isinstance(value, str):
-        return not value.startswith("IPY_MODEL_")
-    if isinstance(value, (list, tuple)):
-        return all(_plain_json(v) for v in value)
-    if isinstance(value, dict):
-        return all(isinstance(k, str) and _plain_json(v) for k, v in value.items())
-    return False
-
-
-def _state_plan(widget, state, untouched):
-    """(key, to_json) in ``keys`` order, and the cacheable JSON of the defaults in ``untouched``."""
-    cls = type(widget)
-    to_json_of = tuple((k, getattr(cls, k).metadata.get("to_json")) for k in widget.keys)
-    defaults = {}
-    for k in untouched:
-        if k in state and _plain_json(state[k]):
-            defaults[k] = state[k]  # shared by the class's states: nothing writes into a state
-    return to_json_of, defaults
-
-
-_FAST_CLASSES = {}
-
-
-def _fast(cls):
-    """The subclass of widget class ``cls`` (same model, same name) with :class:`_FastState`."""
-    sub = _FAST_CLASSES.get(cls)
-    if sub is None:
-        sub = _FAST_CLASSES[cls] = type(cls.__name__, (_FastState, cls), {"__module__": __name__})
-    return sub
-
-
-class _Namespace:
-    def __init__(self, module, names):
-        for name in names:
-            setattr(self, name, _fast(getattr(module, name)))
-
-
-#: the widget classes SceneView builds, with :class:`_FastState`
+#: the widget classes SceneView builds (with the serialisation shortcut of _fast_widgets, unless switched off)
 _3 = _Namespace(three, ("PerspectiveCamera", "OrthographicCamera", "OrbitControls", "HemisphereLight",
                         "Object3D", "Scene", "Renderer", "Mesh", "LineSegments", "Points", "BufferGeometry", "DataTexture",
                         "MeshStandardMaterial", "MeshBasicMaterial", "LineBasicMaterial",
                         "PointsMaterial"))
 _w = _Namespace(widgets, ("HTML", "HBox", "VBox", "Layout"))
 _w.HTMLStyle = _fast(_HTMLStyle)
-
-
-class _ArrayTrait(three.traits.WebGLDataUnion):
-    """pythreejs's array trait, without the element-wise comparison of an array with itself.
-
-    traitlets' ``HasTraits.__init__`` sets every keyword twice (the second time
-    after cross-validation, with the value already stored), and ipydatawidgets'
-    ``DataUnion.set`` decides whether to notify with ``np.array_equal(old, new)``:
-    building a BufferAttribute compared its whole array with itself (2.5 ms for
-    an 892k-vertex mesh). Setting the very object that is already stored is a
-    no-op here, as it is upstream (equal, so silent); everything else is upstream's.
-    """
-
-    def set(self, obj, value):
-        if obj._trait_values.get(self.name, None) is value and value is not None:
-            return
-        super().set(obj, value)
 
 
 class Picker(three.Picker):
@@ -263,22 +158,6 @@ def element_rgb(spec):
 
 
 # -- lifecycle ----------------------------------------------------------------------
-def live_widgets():
-    """ipywidgets' registry of open widgets (model id -> widget): ``Widget.widgets``.
-
-    ipywidgets 8 deprecates that name (its warning walks the stack on every
-    read) for the module dict ``ipywidgets.widgets.widget._instances``, the same
-    object; that is read when present.
-    """
-    from ipywidgets.widgets import widget as _module
-    registry = getattr(_module, "_instances", None)
-    if registry is not None:
-        return registry
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)
-        return widgets.Widget.widgets
-
-
 class Owned:
     """The widgets created inside :meth:`collect` blocks, closed together by :meth:`close`.
 
