@@ -14,91 +14,15 @@ page (``static/igltut-view.js``) draws the same labels with the same style
 (:meth:`igltut.viewer.scene.TextObject.css`).
 """
 
+from pathlib import Path
+
 import traitlets
 import ipywidgets as widgets
 
 from .animation import _Base
 
-ESM = r"""
-function modelId(ref) {
-  return typeof ref === "string" && ref.startsWith("IPY_MODEL_") ? ref.slice(10) : ref;
-}
-
-async function cameraObject(manager, ref) {
-  for (let attempt = 0; attempt < 200; attempt++) {
-    try {
-      const m = await manager.get_model(modelId(ref));
-      if (m) {
-        if (m.initPromise) await m.initPromise;
-        if (m.obj) return m.obj;
-      }
-    } catch (e) { /* not registered yet: a restored notebook registers models one by one */ }
-    await new Promise((r) => setTimeout(r, 50));
-  }
-  throw new Error("igltut labels: camera model not found");
-}
-
-function render({ model, el }) {
-  el.classList.add("igltut-labels");
-  el.style.cssText = "position:relative;width:0;height:0;overflow:visible;flex:none;z-index:2";
-  const layer = document.createElement("div");
-  layer.className = "igltut-label-layer";
-  el.appendChild(layer);
-  let spans = [];   // [span, x, y, z]
-  let camera = null;
-  let key = "";
-  function build() {
-    const w = model.get("width"), h = model.get("height");
-    layer.style.cssText = `position:absolute;left:0;top:0;width:${w}px;height:${h}px;` +
-      "overflow:hidden;pointer-events:none";
-    layer.replaceChildren();
-    spans = [];
-    for (const item of model.get("items")) {
-      item.labels.forEach((text, i) => {
-        const span = document.createElement("span");
-        span.className = "igltut-label";
-        span.style.cssText = item.css;
-        span.textContent = text;
-        layer.appendChild(span);
-        const p = item.positions[i];
-        spans.push([span, p[0], p[1], p[2]]);
-      });
-    }
-    key = "";
-  }
-  function place() {
-    if (!camera) return;
-    camera.updateMatrixWorld();
-    const now = camera.matrixWorld.elements.join(",") + camera.projectionMatrix.elements.join(",");
-    if (now === key) return;
-    key = now;
-    const w = model.get("width"), h = model.get("height");
-    const v = new camera.position.constructor();  // a THREE.Vector3, without the global THREE
-    if (camera.matrixWorldInverse.getInverse) camera.matrixWorldInverse.getInverse(camera.matrixWorld);
-    else camera.matrixWorldInverse.copy(camera.matrixWorld).invert();
-    for (const [span, x, y, z] of spans) {
-      v.set(x, y, z).project(camera);
-      const visible = v.z > -1 && v.z < 1;
-      span.style.display = visible ? "" : "none";
-      span.style.transform = `translate(${((v.x + 1) / 2 * w).toFixed(1)}px, ` +
-        `${((1 - v.y) / 2 * h).toFixed(1)}px) translate(-50%, -50%)`;
-    }
-    el.dataset.placed = String(spans.length);
-  }
-  let frame = 0;
-  function tick() { place(); frame = requestAnimationFrame(tick); }
-  build();
-  model.on("change:items", build);
-  model.on("change:width", build);
-  model.on("change:height", build);
-  cameraObject(model.widget_manager, model.get("camera"))
-    .then((c) => { camera = c; tick(); })
-    .catch((e) => console.error("igltut labels:", e));
-  return () => cancelAnimationFrame(frame);
-}
-
-export default { render };
-"""
+#: the overlay's JavaScript (an anywidget ES module): static/igltut-labels.js
+ESM = (Path(__file__).parent / "static" / "igltut-labels.js").read_text(encoding="utf-8")
 
 
 class LabelOverlay(_Base):
