@@ -65,9 +65,9 @@ def test_passes_and_opacity():
 def test_colorbar_ticks_keep_clear_of_the_ends():
     spec = ColorSpec(kind="scalar", location="vertex", vmin=0.0, vmax=1.0, codes=np.zeros(1, np.uint8))
     ticks = style.colorbar_ticks(spec, 224)
-    assert ticks[:2] == [[0.0, "0", True], [1.0, "1", True]]
-    inner = [t[0] for t in ticks[2:]]
-    assert inner == pytest.approx([0.25, 0.5, 0.75])
+    assert ticks[0] == [0.0, "0", True] and ticks[-1] == [1.0, "1", True]
+    inner = [t[0] for t in ticks[1:-1]]
+    assert inner == pytest.approx([0.25, 0.5, 0.75]) and not any(t[2] for t in ticks[1:-1])
     flat = ColorSpec(kind="scalar", location="vertex", vmin=2.0, vmax=2.0, codes=np.zeros(1, np.uint8))
     assert style.colorbar_ticks(flat, 224) == [[0.5, "2", True]]
 
