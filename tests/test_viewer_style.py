@@ -65,9 +65,9 @@ def test_passes_and_opacity():
 def test_colorbar_ticks_keep_clear_of_the_ends():
     spec = ColorSpec(kind="scalar", location="vertex", vmin=0.0, vmax=1.0, codes=np.zeros(1, np.uint8))
     ticks = style.colorbar_ticks(spec, 224)
-    assert ticks[0] == [0.0, "0", True] and ticks[-1] == [1.0, "1", True]
-    inner = [t[0] for t in ticks[1:-1]]
-    assert inner == pytest.approx([0.25, 0.5, 0.75]) and not any(t[2] for t in ticks[1:-1])
+    assert ticks[:2] == [[0.0, "0", True], [1.0, "1", True]]
+    inner = [t[0] for t in ticks[2:]]
+    assert inner == pytest.approx([0.25, 0.5, 0.75]) and not any(t[2] for t in ticks[2:])
     flat = ColorSpec(kind="scalar", location="vertex", vmin=2.0, vmax=2.0, codes=np.zeros(1, np.uint8))
     assert style.colorbar_ticks(flat, 224) == [[0.5, "2", True]]
 
@@ -114,6 +114,7 @@ def test_both_colorbars_show_the_same_ticks():
     live = re.findall(r"<i style=bottom:([0-9.e+-]+)%>([^<]*)</i>", p._view.colorbar_ticks.value)
     meta, _ = html.payload(p.scene)
     saved = meta["views"][0]["colorbar"]["ticks"]
+    saved = sorted(saved)  # the live labels read bottom to top
     assert [label for _, label in live] == [t[1] for t in saved]
     assert [float(f) / 100 for f, _ in live] == pytest.approx([t[0] for t in saved], abs=1e-3)
     assert {t[1] for t in saved if t[2]} == {"-1", "4.5"}

@@ -128,7 +128,7 @@ WIRE_RENDER_ORDER = 2
 
 
 def colorbar_ticks(spec, bar_height):
-    """[[fraction of the bar from the bottom, label, is_end]], bottom to top, of a scalar ColorSpec; ``bar_height``: the bar's pixels."""
+    """[[fraction of the bar from the bottom, label, is_end]] of a scalar ColorSpec, the two ends first; ``bar_height``: the bar's pixels."""
     from .colors import fmt
     lo, hi = spec.vmin, spec.vmax
     if not hi > lo:
@@ -140,7 +140,7 @@ def colorbar_ticks(spec, bar_height):
         frac = (t - lo) / (hi - lo)
         if room < frac < 1 - room:
             ticks.append([frac, fmt(t), False])
-    return sorted(ticks)
+    return ticks
 
 
 def page_contract():

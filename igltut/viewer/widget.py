@@ -395,7 +395,7 @@ def colorbar_ticks_html(spec, height):
     if spec is None:
         return ""
     ticks = "".join(f'<i style=bottom:{100 * frac:.3g}%>{label}</i>'
-                    for frac, label, _end in _style.colorbar_ticks(spec, _bar_height(height)))
+                    for frac, label, _end in sorted(_style.colorbar_ticks(spec, _bar_height(height))))
     return (f'<div class="{_TICK_CLASS} {_TICK_CLASS}{height}" '
             f'style=width:{COLORBAR_WIDTH - BAR_WIDTH - 4}px>{ticks}</div>')
 
