@@ -35,4 +35,9 @@ def test_live_and_saved_views_agree(parity):
                 bad.append(lines[-1])
     print("\n" + "\n".join(lines))
     assert not bad, "live and saved views differ:\n" + "\n".join(bad)
-    run.assert_clean()
+
+
+def test_parity_notebook_runs_clean(parity):
+    # separate from the pixels: under load anywidget's front end has been seen to time out
+    # initialising a model ("[anywidget] Failed to initialize model.") with the views drawn
+    parity[1].assert_clean()
