@@ -33,36 +33,22 @@ a buffer of its own (copy on write).
 
 import hashlib
 import html as _html
-import warnings
 from contextlib import contextmanager
 from itertools import islice
 
 import numpy as np
 import ipywidgets as widgets
 import pythreejs as three
-from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
-from . import colors as _colors
+from . import colors as _colors, style as _style
+from ._fast_widgets import _HTMLStyle, _ArrayTrait, _FastState, _Namespace, _fast, live_widgets
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
-#: Light set-up: ambient light plus a head light that travels with the camera, as
-#: irradiance AMBIENT + HEADLIGHT * cos(angle between the normal and the view axis).
-AMBIENT = 0.55
-HEADLIGHT = 0.5
+#: the lights (see igltut.viewer.style: one HemisphereLight is the ambient and the head light)
+AMBIENT, HEADLIGHT = _style.AMBIENT, _style.HEADLIGHT
+HEMI_INTENSITY, HEMI_SKY, HEMI_GROUND = _style.HEMI_INTENSITY, _style.HEMI_SKY, _style.HEMI_GROUND
+HEAD_DISTANCE = _style.HEAD_DISTANCE
 COLORBAR_WIDTH = 78
-
-#: Both are drawn by ONE three.js ``HemisphereLight`` (no shadow, so no LightShadow and
-#: shadow camera widgets, and no AmbientLight): its irradiance is
-#: I * mix(ground, sky, (1 + cos) / 2) = I (sky + ground) / 2 + I (sky - ground) / 2 * cos,
-#: which with a white sky is AMBIENT + HEADLIGHT * cos for I = AMBIENT + HEADLIGHT and
-#: ground = (AMBIENT - HEADLIGHT) / (AMBIENT + HEADLIGHT) (grey #0c0c0c: 0.5497 + 0.5003 cos).
-HEMI_INTENSITY = AMBIENT + HEADLIGHT
-HEMI_SKY = "#ffffff"
-HEMI_GROUND = "#{0:02x}{0:02x}{0:02x}".format(round(255 * (AMBIENT - HEADLIGHT) / (AMBIENT + HEADLIGHT)))
-#: three.js r97 takes a hemisphere light's direction from its WORLD position (rotated
-#: into view space), so the light sits on the camera's +z axis, this far behind it: the
-#: camera's own offset from the origin then tilts the direction by |position| / 1e12.
-HEAD_DISTANCE = 1e12
 
 
 def head_light():
@@ -98,117 +84,13 @@ def look_at_quaternion(position, target, up):
     return tuple(float(c) for c in q)
 
 
-class _FastState:
-    """Mixin: a full ``get_state()`` that serialises only the traits this instance holds.
-
-    ``ipywidgets.Widget.open`` (run by every constructor) serialises every synced
-    trait; for a pythreejs object most of them (matrix, matrixWorld, scale,
-    castShadow, ... 30 to 70 a class) still hold their class default, and
-    generating, validating and converting those defaults is most of a widget's
-    construction time. A trait that this instance has never set or read is
-    still at its default, so its JSON is the same for every instance of the
-    class: it is taken from the first instance's state (per class, once). Left
-    out of that cache: defaults that are widgets (``IPY_MODEL_`` references:
-    a new Layout or WebGLShadowMap per instance) and anything that is not plain
-    JSON. The state is the same, key for key, as upstream's
-    (tests/test_viewer_widget.py compares them for every widget of a view).
-    """
-
-    def _keys_default(self):
-        # traitlets' name for the default of ``keys`` (the mixin is no HasTraits, so no @default):
-        # ipywidgets lists the synced traits per instance (``traits(sync=True)``); once per class here
-        cls = type(self)
-        names = cls.__dict__.get("_igltut_keys")
-        if names is None:
-            names = cls._igltut_keys = tuple(self.traits(sync=True))
-        return list(names)
-
-    def get_state(self, key=None, drop_defaults=False):
-        cls = type(self)
-        plan = cls.__dict__.get("_igltut_plan")
-        if key is not None or drop_defaults or plan is None:
-            untouched = [k for k in self.keys if k not in self._trait_values]
-            state = super().get_state(key, drop_defaults)
-            if key is None and not drop_defaults and plan is None:
-                cls._igltut_plan = _state_plan(self, state, untouched)
-            return state
-        to_json_of, defaults = plan
-        values = self._trait_values
-        state = {}
-        for k, to_json in to_json_of:
-            if k in values or k not in defaults:
-                state[k] = (to_json or self._trait_to_json)(getattr(self, k), self)
-            else:
-                state[k] = defaults[k]
-        return state
-
-
-def _plain_json(value):
-    """True when ``value`` is plain JSON (None, bool, numbers, strings, lists, dicts) without
-    widget references."""
-    if value is None or isinstance(value, (bool, int, float)):
-        return True
-    if isinstance(value, str):
-        return not value.startswith("IPY_MODEL_")
-    if isinstance(value, (list, tuple)):
-        return all(_plain_json(v) for v in value)
-    if isinstance(value, dict):
-        return all(isinstance(k, str) and _plain_json(v) for k, v in value.items())
-    return False
-
-
-def _state_plan(widget, state, untouched):
-    """(key, to_json) in ``keys`` order, and the cacheable JSON of the defaults in ``untouched``."""
-    cls = type(widget)
-    to_json_of = tuple((k, getattr(cls, k).metadata.get("to_json")) for k in widget.keys)
-    defaults = {}
-    for k in untouched:
-        if k in state and _plain_json(state[k]):
-            defaults[k] = state[k]  # shared by the class's states: nothing writes into a state
-    return to_json_of, defaults
-
-
-_FAST_CLASSES = {}
-
-
-def _fast(cls):
-    """The subclass of widget class ``cls`` (same model, same name) with :class:`_FastState`."""
-    sub = _FAST_CLASSES.get(cls)
-    if sub is None:
-        sub = _FAST_CLASSES[cls] = type(cls.__name__, (_FastState, cls), {"__module__": __name__})
-    return sub
-
-
-class _Namespace:
-    def __init__(self, module, names):
-        for name in names:
-            setattr(self, name, _fast(getattr(module, name)))
-
-
-#: the widget classes SceneView builds, with :class:`_FastState`
+#: the widget classes SceneView builds (with the serialisation shortcut of _fast_widgets, unless switched off)
 _3 = _Namespace(three, ("PerspectiveCamera", "OrthographicCamera", "OrbitControls", "HemisphereLight",
                         "Object3D", "Scene", "Renderer", "Mesh", "LineSegments", "Points", "BufferGeometry", "DataTexture",
                         "MeshStandardMaterial", "MeshBasicMaterial", "LineBasicMaterial",
                         "PointsMaterial"))
 _w = _Namespace(widgets, ("HTML", "HBox", "VBox", "Layout"))
 _w.HTMLStyle = _fast(_HTMLStyle)
-
-
-class _ArrayTrait(three.traits.WebGLDataUnion):
-    """pythreejs's array trait, without the element-wise comparison of an array with itself.
-
-    traitlets' ``HasTraits.__init__`` sets every keyword twice (the second time
-    after cross-validation, with the value already stored), and ipydatawidgets'
-    ``DataUnion.set`` decides whether to notify with ``np.array_equal(old, new)``:
-    building a BufferAttribute compared its whole array with itself (2.5 ms for
-    an 892k-vertex mesh). Setting the very object that is already stored is a
-    no-op here, as it is upstream (equal, so silent); everything else is upstream's.
-    """
-
-    def set(self, obj, value):
-        if obj._trait_values.get(self.name, None) is value and value is not None:
-            return
-        super().set(obj, value)
 
 
 class Picker(three.Picker):
@@ -376,8 +258,7 @@ def _side(side):
 
 
 def _opacity(style):
-    op = float(style["opacity"])
-    return dict(opacity=op, transparent=op < 1.0)
+    return _style.opacity(style)
 
 
 def element_rgb(spec):
@@ -388,22 +269,6 @@ def element_rgb(spec):
 
 
 # -- lifecycle ----------------------------------------------------------------------
-def live_widgets():
-    """ipywidgets' registry of open widgets (model id -> widget): ``Widget.widgets``.
-
-    ipywidgets 8 deprecates that name (its warning walks the stack on every
-    read) for the module dict ``ipywidgets.widgets.widget._instances``, the same
-    object; that is read when present.
-    """
-    from ipywidgets.widgets import widget as _module
-    registry = getattr(_module, "_instances", None)
-    if registry is not None:
-        return registry
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)
-        return widgets.Widget.widgets
-
-
 class Owned:
     """The widgets created inside :meth:`collect` blocks, closed together by :meth:`close`.
 
@@ -444,6 +309,7 @@ class _Drawn:
         self.layout = layout        # what decides the buffers' shapes (see _layout)
         self.attrs = attrs          # name -> BufferAttribute
         self.owned = Owned()        # every widget made for it (closed when it is removed)
+        self.surface = nodes[0] if nodes else None  # what a pick hits (meshes)
 
 
 def _layout(obj):
@@ -507,9 +373,10 @@ def _geometry(arrays, private=()):
 def _mesh(obj, private=()):
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_mesh_arrays(obj), private)
-    material = dict(side=_side(style["side"]), flatShading=bool(style["flat"]),
+    factor, units = _style.POLYGON_OFFSET
+    material = dict(flatShading=bool(style["flat"]),
                     roughness=float(style["roughness"]), metalness=float(style["metalness"]),
-                    polygonOffset=True, polygonOffsetFactor=1, polygonOffsetUnits=1,
+                    polygonOffset=True, polygonOffsetFactor=factor, polygonOffsetUnits=units,
                     **_opacity(style))
     if spec.kind == "scalar":
         material.update(color="#ffffff", map=lut_texture(spec))
@@ -519,13 +386,18 @@ def _mesh(obj, private=()):
         material.update(color="#ffffff", map=image_texture(obj.texture))
     else:
         material.update(color=_colors.hex_color(spec.color))
-    surface = _3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(**material),
-                         frustumCulled=False)
-    nodes = [surface]
+    # one node per pass (style.mesh_passes), in drawing order; the last is the surface a pick hits.
+    # The live front end draws same-depth transparent nodes in the order their three.js objects
+    # were made (the renderOrder it is sent does not reorder them: tests/browser/test_style_parity.py)
+    nodes = [_3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(side=_side(side), **material),
+                     frustumCulled=False, renderOrder=order)
+             for side, order in _style.mesh_passes(style)]
+    surface = nodes[-1]
     if style["wireframe"]:
         wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,
                                     wireframeLinewidth=float(style["wire_width"]), **_opacity(style))
-        nodes.append(_3.Mesh(geometry=geometry, material=wire, frustumCulled=False))
+        nodes.append(_3.Mesh(geometry=geometry, material=wire, frustumCulled=False,
+                             renderOrder=_style.WIRE_RENDER_ORDER))
     if style["bbox"]:
         corners = _attr(bbox_corners(obj.vertices))
         box_geometry = _3.BufferGeometry(attributes={"position": corners},
@@ -535,6 +407,7 @@ def _mesh(obj, private=()):
         nodes.append(_3.LineSegments(geometry=box_geometry, material=box_material, frustumCulled=False))
         attrs = {**attrs, "bbox": corners}
     drawn = _Drawn(nodes, geometry, _layout(obj), attrs)
+    drawn.surface = surface
     _compute_normals(drawn, obj)
     return drawn
 
@@ -579,10 +452,12 @@ def _lines(obj, private=()):
     return _Drawn([node], geometry, _layout(obj), attrs)
 
 
-def _points(obj, size, private=()):
+def _points(obj, size, camera, view_height, private=()):
+    """``size``: scene units, drawn by the rule of igltut.viewer.style.point_size_rule."""
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_point_arrays(obj), private)
-    mat = dict(size=float(size), sizeAttenuation=True, **_opacity(style))
+    pixels, attenuation = _style.point_size_rule(size, camera, view_height)
+    mat = dict(size=pixels, sizeAttenuation=attenuation, **_opacity(style))
     if style["point_shape"] == "circle":  # a disc sprite; the corners are discarded
         mat.update(map=image_texture(disc_texture()), alphaTest=0.5)
     if spec.kind == "uniform":
@@ -637,10 +512,8 @@ def colorbar_ticks_html(spec, height):
     """The tick labels beside the bar: what a change of range updates (about 25 bytes a tick)."""
     if spec is None:
         return ""
-    span = spec.vmax - spec.vmin
-    ticks = "".join(
-        f'<i style=bottom:{100 * (0.5 if span == 0 else (t - spec.vmin) / span):.3g}%>'
-        f'{_colors.fmt(t)}</i>' for t in spec.ticks())
+    ticks = "".join(f'<i style=bottom:{100 * frac:.3g}%>{label}</i>'
+                    for frac, label, _end in sorted(_style.colorbar_ticks(spec, _bar_height(height))))
     return (f'<div class="{_TICK_CLASS} {_TICK_CLASS}{height}" '
             f'style=width:{COLORBAR_WIDTH - BAR_WIDTH - 4}px>{ticks}</div>')
 
@@ -798,7 +671,8 @@ class SceneView:
             elif obj.kind == "lines":
                 drawn = _lines(obj, private)
             else:
-                drawn = _points(obj, self.scene.point_size(obj), private)
+                drawn = _points(obj, self.scene.point_size(obj), self.scene.view_camera(),
+                                self.scene.options["height"], private)
         # the store's buffers are closed by their last use (_close_dropped), not with this object
         owned.widgets = [w for w in owned.widgets if not buffers.uses(w)]
         drawn.owned = owned
@@ -843,7 +717,7 @@ class SceneView:
 
     def _surfaces(self):
         """oid -> the surface node of each mesh (what a pick can hit)."""
-        return {oid: d.nodes[0] for oid, d in self.drawn.items() if self.scene.objects[oid].kind == "mesh"}
+        return {oid: d.surface for oid, d in self.drawn.items() if self.scene.objects[oid].kind == "mesh"}
 
     def _nodes(self):
         if self.pickable is None:
@@ -999,11 +873,24 @@ class SceneView:
                 self.camera.fov = cam.fov
             self.camera.quaternion = look_at_quaternion(cam.position, cam.target, cam.up)
         self.controls.target = cam.target
+        self._resize_points()
         if self.shared is not None:  # the front end's links do it too; keep the kernel's copy equal
             for rig in self.shared.lights:
                 with rig.hold_sync():
                     rig.position = tuple(self.camera.position)
                     rig.quaternion = tuple(self.camera.quaternion)
+
+    def _resize_points(self):
+        """Points keep their scene size when the camera's fov or orthographic height changes."""
+        o = self.scene.options
+        for oid, d in self.drawn.items():
+            obj = self.scene.objects[oid]
+            if obj.kind == "points":
+                size, _ = _style.point_size_rule(self.scene.point_size(obj), self.scene.view_camera(),
+                                                 o["height"])
+                material = d.nodes[0].material
+                if material.size != size:
+                    material.size = size
 
     def camera_state(self):
         """(position, target, up) as the front end last reported them."""
