@@ -85,9 +85,15 @@ instead of the LUT texture 842 / 966, 1.8 fps. Every variant renders faster
 than the lit standard material with its LUT map, none alone by enough to be
 sure at this noise; the per-fragment lit MeshStandardMaterial and the LUT
 lookup are the likeliest costs, polygon offset a possible one. There is no second pass
-(no wireframe by default: one mesh draw a frame). Not yet
-measured: 890k (run ``--sizes 890k`` when the machine is quiet) and the
-variants with 5 runs.
+(no wireframe by default: one mesh draw a frame). 
+890k (``--sizes 890k --runs 5 --drag 2``; medians taken by hand from the
+per-run lines: that run hit its time limit in the clean-up, before the table):
+first frame igltut 3343/7146/4722 = 15248 against K3D 10134/10392/4903 = 23557
+(0.65x); colour 436/3549/3276 = 6872 against 127/38/4733 = 4889 (1.41x);
+vertex 665/798/5980 = 7897 against 315/2012/2409 = 4850 (1.63x); drag 0.7
+against 1.0 frames/s. At 890k igltut's colour step waits about 3.5 s between
+the message and its first draw in 4 runs of 5 (K3D: 38 ms): not investigated.
+Not measured: the variants with 5 runs, and at 890k.
 """
 
 from __future__ import annotations
@@ -483,6 +489,8 @@ def main(argv=None):
                                 out = measure(pages[lib], level, n, m, variant, args.drag)
                                 results.setdefault((size, lib, variant), []).append(out)
                                 print(f"run {r + 1} {size} {lib}:{variant} " + _brief(out), flush=True)
+                    # printed before the (slow, at 890k) clean-up
+                    report(results, sizes, entries, counts, args.runs)
                 finally:
                     for p in pages.values():
                         p.close()
@@ -490,7 +498,6 @@ def main(argv=None):
         finally:
             server.shutdown_kernels()
             server.stop()
-    report(results, sizes, entries, counts, args.runs)
 
 
 def _brief(out):
