@@ -47,6 +47,9 @@ JUPYTER_NOISE = (
     r"Cannot read properties of undefined \(reading 'schema'\)",
     r"Failed to restore the file browser",
     r"Unsatisfied version .* of shared singleton module",
+    # JupyterLab's debugger asks the kernel for its state on opening; a test that shuts the
+    # kernel down before it answers (the reopened-without-kernel tests) cancels that request
+    r"Could not restore the debugger state: Canceled future for debug_request",
 )
 # (message, url) pairs: Notebook 7.6.6 references MathJax fonts it does not ship
 # (the server answers 403 "not in root static directory").
