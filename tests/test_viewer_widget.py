@@ -1,9 +1,8 @@
 """The pythreejs backend and the meshplot-compatible API, headless (no kernel, no browser).
 
-Bytes are measured as a front end receives them (bench/bench_viewer.py's helpers).
+Bytes are measured as a front end receives them (tests/widget_bytes.py).
 """
 
-import importlib.util
 import subprocess
 import sys
 import types
@@ -21,9 +20,7 @@ from igltut.viewer import viewer as viewer_module
 from igltut.viewer.widget import HEAD_DISTANCE
 
 ROOT = Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("bench_viewer", ROOT / "bench" / "bench_viewer.py")
-bench = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(bench)
+import widget_bytes as bench  # noqa: E402  (tests/widget_bytes.py, shared with bench/bench_viewer.py)
 
 V, F = icosphere(2)  # 162 vertices, 320 faces
 

@@ -48,8 +48,7 @@ STATIC = Path(__file__).parent / "static"
 _LAYOUT = {"title": 22, "colorbar": 76, "controls": 30, "gap": 8, "pad": 4}
 
 
-class ScreenshotUnavailable(RuntimeError):
-    """Raised by :func:`screenshot` when playwright or Chromium is missing; says what to install."""
+from .._browser import ScreenshotUnavailable, render_in_browser  # noqa: E402,F401  (re-exported)
 
 
 # ---------------------------------------------------------------------------- payload
@@ -502,87 +501,12 @@ def mimebundle(scenes, grid=None, link_cameras=False):
 
 
 # ------------------------------------------------------------------------ screenshot
-def _require_browser():
-    try:
-        import playwright.sync_api  # noqa: F401
-    except ImportError:
-        raise ScreenshotUnavailable(
-            "screenshots render the view in headless Chromium through Playwright: "
-            "pip install playwright (igltut uses the system Chromium, so `playwright install` "
-            "is not needed), and install Chromium (Debian/Ubuntu: apt-get install chromium)") from None
-    from .. import _browser
-    if _browser.chromium_path() is None:
-        raise ScreenshotUnavailable(
-            "screenshots need Chromium: install it (Debian/Ubuntu: apt-get install chromium) "
-            "or set IGLTUT_CHROMIUM to a Chromium executable")
-
-
-def render_in_browser(page_html, out_png=None, timeout=30.0, action=None):
-    """Open ``page_html`` from a temporary file:// URL in headless Chromium, every network request refused.
-
-    Waits for the views to draw (``document.body.dataset.ready``), runs
-    ``action(page)`` if given, writes a PNG of the view to ``out_png`` when
-    given and returns ``(png_bytes_or_None, refused_urls)``. Runs in a worker
-    thread so that it also works inside a running asyncio loop (a Jupyter kernel).
-    """
-    import tempfile
-    import threading
-    _require_browser()
-    result = {}
-
-    def work():
-        from playwright.sync_api import sync_playwright
-        from .. import _browser
-        refused, errors = [], []
-        try:
-            with tempfile.TemporaryDirectory(prefix="igltut-") as tmp:
-                f = Path(tmp) / "view.html"
-                f.write_text(page_html, encoding="utf-8")
-                with sync_playwright() as p:
-                    browser = _browser.launch(p)
-                    try:
-                        pg = browser.new_page(device_scale_factor=1, viewport={"width": 1280, "height": 800})
-
-                        def route(r):
-                            url = r.request.url
-                            if url.startswith(("file:", "data:", "blob:", "about:")):
-                                r.continue_()
-                            else:
-                                refused.append(url)
-                                r.abort()
-                        pg.route("**/*", route)
-                        pg.on("pageerror", lambda e: errors.append(str(e)))
-                        pg.goto(f.as_uri())
-                        pg.wait_for_function("document.body && (document.body.dataset.ready === '1'"
-                                             " || document.body.dataset.error !== undefined)",
-                                             timeout=timeout * 1000)
-                        err = pg.evaluate("document.body.dataset.error || null")
-                        if err or errors:
-                            raise RuntimeError(f"the view failed to draw: {err or errors[0]}")
-                        if action is not None:
-                            action(pg)
-                        png = pg.locator(".igltut-view").first.screenshot(path=out_png and str(out_png))
-                        result["value"] = (png, refused)
-                    finally:
-                        browser.close()
-        except BaseException as e:  # re-raised in the caller's thread
-            result["error"] = e
-
-    t = threading.Thread(target=work, name="igltut-screenshot")
-    t.start()
-    t.join()
-    if "error" in result:
-        raise result["error"]
-    return result["value"]
-
-
 def screenshot(path, scenes, grid=None, link_cameras=False, timeout=30.0):
     """Write a PNG of the view to ``path`` by rendering :func:`page` in headless Chromium; return the path.
 
     Raises :class:`ScreenshotUnavailable` (a RuntimeError) naming what to
     install when playwright or Chromium is missing.
     """
-    _require_browser()
     path = Path(path)
     render_in_browser(page(scenes, grid, link_cameras), out_png=path, timeout=timeout)
     return path

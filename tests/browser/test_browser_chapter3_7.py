@@ -115,11 +115,19 @@ def press_slider(run, index, presses, key):
         at = float(handle.get_attribute("aria-valuenow"))
         lo, hi = float(handle.get_attribute("aria-valuemin")), float(handle.get_attribute("aria-valuemax"))
         key = "ArrowLeft" if at - lo > hi - at else "ArrowRight"
-    handle.click()
-    for _ in range(presses):
-        handle.press(key)
-    run.page.wait_for_timeout(300)
-    return slider.locator(".widget-readout").first.inner_text().strip()
+    readout = slider.locator(".widget-readout").first
+    start = readout.inner_text().strip()
+    for attempt in range(2):
+        # JupyterLab may raise a dialog about the stopped kernel, which takes the keyboard:
+        # dismiss it, then focus the handle again (the presses must reach the slider)
+        run.page.keyboard.press("Escape")
+        handle.click()
+        for _ in range(presses):
+            handle.press(key)
+        run.page.wait_for_timeout(300)
+        if readout.inner_text().strip() != start:
+            break
+    return readout.inner_text().strip()
 
 
 def slider_changes(run, name, presses, key="ArrowRight", tag="", kernel=True):
