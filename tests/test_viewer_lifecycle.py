@@ -1,8 +1,6 @@
 """Viewer.close() and Subplot.close() release every widget; grids have an upper size."""
 
-import gc
 import time
-import tracemalloc
 
 import numpy as np
 import pytest
@@ -59,29 +57,47 @@ def test_every_part_of_a_view_is_released():
     assert len(live_widgets()) == widgets0
 
 
-def test_200_plot_close_cycles_keep_widgets_and_memory_flat():
-    def cycle():
-        p = plot(V, F, V[:, 0], wireframe=True)
-        p.add_points(V[:10])
-        p.widget
-        p.close()
+_CYCLES = """
+import gc, sys, tracemalloc
+sys.path.insert(0, {tests!r})
+from _meshes import icosphere
+from igltut.viewer import plot
+from igltut.viewer.widget import live_widgets
+V, F = icosphere(2)
 
-    tracemalloc.start()
-    try:
-        for _ in range(30):  # warm caches (colormap tables, widget class plans, interned names)
-            cycle()
-        gc.collect()
-        widgets0, mem0 = len(live_widgets()), tracemalloc.get_traced_memory()[0]
-        for _ in range(200):
-            cycle()
-        gc.collect()
-        widgets1, mem1 = len(live_widgets()), tracemalloc.get_traced_memory()[0]
-    finally:
-        tracemalloc.stop()
-    print(f"200 cycles: live widgets {widgets0} -> {widgets1}, traced memory {(mem1 - mem0) / 1024:+.1f} KiB")
+def cycle():
+    p = plot(V, F, V[:, 0], wireframe=True)
+    p.add_points(V[:10])
+    p.widget
+    p.close()
+
+tracemalloc.start()
+for _ in range(30):  # warm caches (colormap tables, widget class plans, interned names)
+    cycle()
+gc.collect()
+widgets0, mem0 = len(live_widgets()), tracemalloc.get_traced_memory()[0]
+for _ in range(200):
+    cycle()
+gc.collect()
+widgets1, mem1 = len(live_widgets()), tracemalloc.get_traced_memory()[0]
+print(widgets0, widgets1, mem1 - mem0)
+"""
+
+
+def test_200_plot_close_cycles_keep_widgets_and_memory_flat():
+    """Measured in a fresh interpreter, so that what other tests left in this process (a
+    test worker's registries and caches keep growing) is not counted as igltut's."""
+    import subprocess
+    import sys
+    from pathlib import Path
+    tests = str(Path(__file__).parent)
+    out = subprocess.run([sys.executable, "-c", _CYCLES.format(tests=tests)], capture_output=True,
+                         text=True, timeout=300, check=True).stdout.split()
+    widgets0, widgets1, grown = (int(x) for x in out[-3:])
+    print(f"200 cycles: live widgets {widgets0} -> {widgets1}, traced memory {grown / 1024:+.1f} KiB")
     assert widgets1 == widgets0
     # one view left alive per cycle would be 200 x ~25 widgets, several MB
-    assert mem1 - mem0 < 200_000
+    assert grown < 200_000
 
 
 def test_removed_and_redrawn_objects_close_their_widgets():
