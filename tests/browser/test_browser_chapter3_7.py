@@ -179,6 +179,20 @@ def test_lab_chapter7_grid_one_slider_moves_all_cells_with_the_skeleton(ch7_lab)
         print(f"[browser] skinning cell {i} at frame 8: {n} skeleton pixels, {inside:.0%} over the mesh")
 
 
+# Before the Notebook 7 pages open: run after them, this test failed in every full run (the
+# poly view of the older JupyterLab page stopped changing) and passed alone. Chromium keeps
+# at most 16 WebGL contexts, and the four pages together show 22 views: the likely cause.
+def test_lab_sliders_work_after_the_kernels_stopped(ch3_lab, ch7_lab, jupyter_server):
+    jupyter_server.shutdown_kernels()
+    ch3_lab.page.wait_for_timeout(1000)
+    assert jupyter_server.api("GET", "/api/kernels") == [], "a kernel is still running"
+    slider_changes(ch3_lab, "knight", 10, key="auto", tag="-nokernel", kernel=False)
+    slider_changes(ch3_lab, "poly", 2, key="auto", tag="-nokernel", kernel=False)
+    _, after = slider_changes(ch7_lab, "grid", 6, key="auto", tag="-nokernel", kernel=False)
+    for i, img in enumerate(after):
+        assert_skeleton_on_mesh(img, f"cell {i}, kernel stopped")
+
+
 # ----------------------------------------------------------------------- Notebook 7
 
 
@@ -193,17 +207,6 @@ def test_notebook7_chapter7_grid_slider(ch7_nb7):
 
 
 # ------------------------------------------------------------ no kernel, saved page
-
-
-def test_lab_sliders_work_after_the_kernels_stopped(ch3_lab, ch7_lab, jupyter_server):
-    jupyter_server.shutdown_kernels()
-    ch3_lab.page.wait_for_timeout(1000)
-    assert jupyter_server.api("GET", "/api/kernels") == [], "a kernel is still running"
-    slider_changes(ch3_lab, "knight", 10, key="auto", tag="-nokernel", kernel=False)
-    slider_changes(ch3_lab, "poly", 2, key="auto", tag="-nokernel", kernel=False)
-    _, after = slider_changes(ch7_lab, "grid", 6, key="auto", tag="-nokernel", kernel=False)
-    for i, img in enumerate(after):
-        assert_skeleton_on_mesh(img, f"cell {i}, kernel stopped")
 
 
 def test_saved_skinning_grid_page_one_slider_moves_all(browser, tmp_path):
