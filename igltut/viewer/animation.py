@@ -29,11 +29,11 @@ The kernel still learns the slider's value while it is alive (``jslink``
 saves the linked values), so Python can read ``player.frame``.
 """
 
-from pathlib import Path
-
 import numpy as np
 import ipywidgets as widgets
 import traitlets
+
+from ._esm import module_text
 
 try:  # optional at import time: only frame_player needs it
     import anywidget
@@ -51,7 +51,7 @@ TYPED_ARRAYS = {
 }
 
 #: the player's JavaScript (an anywidget ES module): static/igltut-frame-player.js
-ESM = (Path(__file__).parent / "static" / "igltut-frame-player.js").read_text(encoding="utf-8")
+ESM = module_text("igltut-frame-player.js")
 
 
 class FramePlayer(_Base):

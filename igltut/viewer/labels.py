@@ -14,15 +14,14 @@ page (``static/igltut-view.js``) draws the same labels with the same style
 (:meth:`igltut.viewer.scene.TextObject.css`).
 """
 
-from pathlib import Path
-
 import traitlets
 import ipywidgets as widgets
 
+from ._esm import module_text
 from .animation import _Base
 
 #: the overlay's JavaScript (an anywidget ES module): static/igltut-labels.js
-ESM = (Path(__file__).parent / "static" / "igltut-labels.js").read_text(encoding="utf-8")
+ESM = module_text("igltut-labels.js")
 
 
 class LabelOverlay(_Base):

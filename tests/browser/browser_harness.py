@@ -51,11 +51,24 @@ JUPYTER_NOISE = (
     # kernel down before it answers (the reopened-without-kernel tests) cancels that request
     r"Could not restore the debugger state: Canceled future for debug_request",
 )
+# anywidget (0.9-0.11) gives each model a fixed two seconds, from its creation in the
+# page, to load its module and run initialize(). A page busy for longer (a notebook's
+# first pythreejs views under SwiftShader on a loaded 2-core machine: the label module
+# ran 0.3-0.5 s after the timer started with two busy processes beside it, more in a
+# full CI run) misses the window: anywidget logs this error, then draws the widget
+# anyway, and igltut-late-init.js keeps the model hearing the kernel. Listed in the
+# report, not a failure: the tests check that the widgets work (labels placed, frames
+# switched), and test_browser_late_init.py makes every model miss the window on purpose.
+ANYWIDGET_LATE = r"^(Error: )?\[anywidget\] Failed to initialize model\.$"
 # (message, url) pairs: Notebook 7.6.6 references MathJax fonts it does not ship
 # (the server answers 403 "not in root static directory").
 JUPYTER_NOISE_URLS = (
     (r"status of 403", r"/static/notebook/[0-9a-f]+\.woff2?$"),
 )
+
+
+#: seconds the set of views must stay unchanged before a run counts as displayed
+SETTLE_VIEWS = 1.5
 
 
 def free_port() -> int:
@@ -564,8 +577,10 @@ class NotebookRun:
 
     @staticmethod
     def classify(m: dict) -> str:
-        """'pythreejs', 'jupyter' (known front-end noise) or 'other'."""
+        """'pythreejs', 'jupyter' (known front-end noise), 'anywidget-late' or 'other'."""
         blob = f"{m.get('text', '')} {m.get('url', '')} {m.get('stack', '')}"
+        if re.search(ANYWIDGET_LATE, m.get("text", "").strip()):
+            return "anywidget-late"
         if any(s in blob for s in PYTHREEJS_MARKERS):
             return "pythreejs"
         if any(re.search(p, m.get("text", "")) for p in JUPYTER_NOISE):
@@ -684,6 +699,57 @@ class NotebookRun:
     def views_in_cell(self, cell: int) -> list:
         return [v for v in self.views if v.cell == cell]
 
+    def wait_views_settled(self, timeout: float = 30.0, settle: float = SETTLE_VIEWS) -> None:
+        """Wait until no widget output is pending and the page's views (cell, kind)
+        have stayed the same for ``settle`` seconds; give up quietly after ``timeout``
+        (what is missing then is reported by the test that needs it)."""
+        deadline = time.monotonic() + timeout
+        last, since = None, time.monotonic()
+        while True:
+            self.refresh()
+            now = time.monotonic()
+            seen = [(v.cell, v.kind) for v in self.views]
+            if seen != last:
+                last, since = seen, now
+            elif not self.pending_widgets and now - since >= settle:
+                return
+            if now > deadline:
+                return
+            time.sleep(0.2)
+
+    def wait_view_counts(self, expected: dict, timeout: float = 60.0) -> bool:
+        """Wait until every cell of ``expected`` ({cell index: number of views}) shows
+        that many views; True if they all do, False after ``timeout`` (the test's
+        own count assertion then says which cell is short)."""
+        def check():
+            short = {c: len(self.views_in_cell(c)) for c, n in expected.items()
+                     if len(self.views_in_cell(c)) != n}
+            assert not short, f"views per cell {short}, expected {expected}"
+        try:
+            self.wait_until(check, timeout=timeout)
+            return True
+        except AssertionError:
+            return False
+
+    def wait_until(self, check, timeout: float = 60.0):
+        """Call ``check()`` after a refresh until it returns without an AssertionError
+        (views still arriving); return its value, or raise its last error after ``timeout``.
+        New views get their first frames waited for before returning."""
+        deadline = time.monotonic() + timeout
+        n_views = len(self.views)
+        while True:
+            self.refresh()
+            try:
+                value = check()
+            except AssertionError:
+                if time.monotonic() > deadline:
+                    raise
+                time.sleep(0.5)
+                continue
+            if len(self.views) != n_views:
+                self.wait_frames(timeout=30.0)
+            return value
+
     def wait_idle(self, timeout: float = 60.0) -> None:
         """Wait until no cell is queued or running and the kernel is idle."""
         deadline = time.monotonic() + timeout
@@ -790,10 +856,14 @@ def _console_entry(msg) -> dict:
 
 
 def open_notebook(browser, server: JupyterServer, rel_path: str, frontend: str = "lab",
-                  label: str | None = None, viewport=(1600, 1000)) -> NotebookRun:
-    """Open ``rel_path`` (relative to the server root) in a fresh browser context."""
+                  label: str | None = None, viewport=(1600, 1000),
+                  init_script: str | None = None) -> NotebookRun:
+    """Open ``rel_path`` (relative to the server root) in a fresh browser context;
+    ``init_script`` (JavaScript) runs in the page before the page's own code."""
     context = browser.new_context(viewport={"width": viewport[0], "height": viewport[1]},
                                   device_scale_factor=1)
+    if init_script:
+        context.add_init_script(init_script)
     # Nothing may come from outside the server (no CDN, no news feed).
     context.route(re.compile(r"^(?!http://127\.0\.0\.1:%d/).*" % server.port),
                   lambda route: route.abort())
@@ -827,11 +897,11 @@ def run_all(run: NotebookRun, timeout: float = 180.0, frame_timeout: float = 30.
     run.page.evaluate(_JS_RUN_ALL, run.panel_id)
     run.timings["run_all"] = time.monotonic() - t0
     run.wait_idle(timeout=timeout)
-    # Widget views attach asynchronously after the kernel is idle.
-    deadline = time.monotonic() + 30
-    while run.pending_widgets and time.monotonic() < deadline:
-        time.sleep(0.2)
-        run.refresh()
+    # Widget views attach asynchronously after the kernel is idle: a cell's widget
+    # output may still be on its way (Notebook 7 lags most), and a box's renderer
+    # views are built after the box. Wait until nothing is pending and the views
+    # have not changed for SETTLE_VIEWS seconds.
+    run.wait_views_settled(timeout=30.0)
     t1 = time.monotonic()
     run.timings["first_frame"] = run.wait_frames(timeout=frame_timeout)
     # seconds from the run-all command to each view's first non-blank frame
@@ -851,13 +921,14 @@ class NotebookRunner:
         self.opened: list[NotebookRun] = []
 
     def run(self, path, frontend: str = "lab", subdir: str = "", label: str | None = None,
-            timeout: float = 180.0, frame_timeout: float = 30.0) -> NotebookRun:
+            timeout: float = 180.0, frame_timeout: float = 30.0,
+            init_script: str | None = None) -> NotebookRun:
         """Copy ``path`` under the server root, open it in ``frontend`` ("lab" or
         "notebook"), run all cells and wait for cells, widgets and first frames."""
         rel = self.server.add_notebook(path, subdir=subdir)
         r = run_notebook(self.browser, self.server, rel, frontend=frontend,
                          label=label or f"{frontend}-{Path(rel).stem}",
-                         timeout=timeout, frame_timeout=frame_timeout)
+                         timeout=timeout, frame_timeout=frame_timeout, init_script=init_script)
         self.opened.append(r)
         if self.on_run:
             self.on_run(r)
@@ -876,8 +947,9 @@ class NotebookRunner:
 
 def run_notebook(browser, server: JupyterServer, rel_path: str, frontend: str = "lab",
                  label: str | None = None, timeout: float = 180.0,
-                 frame_timeout: float = 30.0) -> NotebookRun:
-    run = open_notebook(browser, server, rel_path, frontend=frontend, label=label)
+                 frame_timeout: float = 30.0, init_script: str | None = None) -> NotebookRun:
+    run = open_notebook(browser, server, rel_path, frontend=frontend, label=label,
+                        init_script=init_script)
     try:
         return run_all(run, timeout=timeout, frame_timeout=frame_timeout)
     except Exception:

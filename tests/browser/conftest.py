@@ -143,7 +143,7 @@ def _report(run) -> None:
     print(f"\n[browser] {line}")
     with open(BUILD_DIR / "timings.txt", "a") as f:
         f.write(line + "\n")
-    for kind in ("pythreejs", "jupyter", "other"):
+    for kind in ("pythreejs", "jupyter", "anywidget-late", "other"):
         errs = run._errors_of(kind)
         if errs:
             print(f"[browser] {run.label}: console errors from {kind}: "

@@ -258,6 +258,8 @@ def _our_errors(run) -> list:
         blob = f"{m.get('text', '')} {m.get('url', '')} {m.get('stack', '')}"
         if m.get("text", "").startswith(SYNC_FAILURE):
             continue
+        if run.classify(m) == "anywidget-late":  # see browser_harness.ANYWIDGET_LATE
+            continue
         if any(s in blob for s in OURS):
             found.append(m)
     return found

@@ -76,6 +76,8 @@ def _run(notebook_runner, chapter, frontend, tmp_dir):
                               label=f"{chapter}-{frontend}", timeout=TIMEOUT, frame_timeout=FRAME_TIMEOUT)
     run.chapter = chapter
     run.cell_of = find_cells(run, chapter)
+    # a late cell's views can arrive after the run settled (Notebook 7)
+    run.wait_view_counts({run.cell_of[k]: n for k, (_, n) in CELLS[chapter].items()})
     return run
 
 

@@ -99,7 +99,9 @@ def _run(notebook_runner, frontend, tmp_dir):
                               frame_timeout=FRAME_TIMEOUT)
     run.cell_of = None
     try:
-        run.cell_of = find_cells(run)
+        # a late cell's views can arrive after the run settled (Notebook 7)
+        run.cell_of = run.wait_until(lambda: find_cells(run), timeout=60)
+        run.wait_view_counts({run.cell_of[k]: CELLS[k][1] for k in CELLS if CELLS[k][1]})
     except AssertionError as exc:
         run.find_error = exc
     return run

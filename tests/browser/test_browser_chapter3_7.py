@@ -56,6 +56,8 @@ def _run(notebook_runner, chapter, frontend, tmp_dir):
     run = notebook_runner.run(_without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
                               label=f"{chapter}-{frontend}", timeout=TIMEOUT, frame_timeout=FRAME_TIMEOUT)
     run.chapter = chapter
+    # a late cell's views can arrive after the run settled (Notebook 7)
+    run.wait_view_counts({cell(run, k): n for k, (ch, _, n) in CELLS.items() if ch == chapter})
     return run
 
 

@@ -41,13 +41,16 @@ TIMEOUT, FRAME_TIMEOUT = 300, 60
 
 
 def find_cells(run) -> dict:
+    """{name: cell index}: the one code cell whose source matches and that shows views."""
     found, problems = {}, []
     for name, (patterns, n_views) in CELLS.items():
-        hits = [c["index"] for c in run.cells if c["type"] == "code"
-                and all(re.search(p, c["source"]) for p in patterns)
-                and len(run.views_in_cell(c["index"])) > 0]
+        by_source = [c["index"] for c in run.cells if c["type"] == "code"
+                     and all(re.search(p, c["source"]) for p in patterns)]
+        hits = [i for i in by_source if len(run.views_in_cell(i)) > 0]
         if len(hits) != 1:
-            problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
+            problems.append(f"{name}: {len(hits)} cells match {patterns} and show views "
+                            f"(views of the cells matching by source: "
+                            f"{ {i: len(run.views_in_cell(i)) for i in by_source} })")
         else:
             found[name] = hits[0]
     assert not problems, "chapter 4 cells not found by their source:\n  " + "\n  ".join(problems)
@@ -74,7 +77,9 @@ def _run(notebook_runner, frontend, tmp_dir):
                               frame_timeout=FRAME_TIMEOUT)
     run.cell_of = None
     try:
-        run.cell_of = find_cells(run)
+        # a late cell's views can arrive after the run settled (Notebook 7)
+        run.cell_of = run.wait_until(lambda: find_cells(run), timeout=60)
+        run.wait_view_counts({run.cell_of[k]: CELLS[k][1] for k in CELLS}, timeout=60)
     except AssertionError as exc:
         run.find_error = exc
     return run
@@ -170,7 +175,7 @@ def test_lab_runs_clean(lab):
     print(f"[browser] chapter 4 in JupyterLab: {len(lab.views)} views, open {lab.timings['open']:.1f} s, "
           f"run all -> settled {lab.timings['stable_from_run']:.1f} s")
     lab.assert_clean()
-    for name in find_cells(lab):
+    for name in lab.cell_of:
         views(lab, name)
 
 
@@ -209,7 +214,9 @@ def test_lab_quads_show_edges_and_are_linked(lab):
 
 # --------------------------------------------------------------------------- Notebook 7
 def test_notebook7_runs_clean_and_draws(nb7):
-    found = find_cells(nb7)
+    if nb7.cell_of is None:
+        raise nb7.find_error
+    found = nb7.cell_of
     surface, domain = views(nb7, "harmonic")
     assert_checkerboard(surface.screenshot("nb7-harmonic-checker"), "Notebook 7 harmonic checkerboard")
     assert_domain_fills(domain.screenshot("nb7-harmonic-domain"), "Notebook 7 harmonic uv domain", disk=True)

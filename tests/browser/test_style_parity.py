@@ -38,6 +38,5 @@ def test_live_and_saved_views_agree(parity):
 
 
 def test_parity_notebook_runs_clean(parity):
-    # separate from the pixels: under load anywidget's front end has been seen to time out
-    # initialising a model ("[anywidget] Failed to initialize model.") with the views drawn
+    # separate from the pixels, so that a failure here says what it is
     parity[1].assert_clean()

@@ -121,6 +121,7 @@ async function setup(model) {
 // up; building many pythreejs views can take longer. So initialize returns at once
 // and the frame switching starts when the pythreejs models are ready.
 function initialize({ model }) {
+  keepHearingKernel(model);
   let show = null;
   model.on("change:frame", () => { if (show) show(); });
   setup(model).then((fn) => { show = fn; show(); })

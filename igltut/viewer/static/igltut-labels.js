@@ -76,4 +76,9 @@ function render({ model, el }) {
   return () => cancelAnimationFrame(frame);
 }
 
-export default { render };
+// Nothing to set up before the views but the message route (igltut-late-init.js).
+function initialize({ model }) {
+  keepHearingKernel(model);
+}
+
+export default { initialize, render };
