@@ -1007,6 +1007,14 @@ def bone_transforms(T, n_bones, name="T"):
     return finite_matrix(a, name, ndim=(3,))
 
 
+def skinning_inputs(V, W, T):
+    """Check the three inputs of a skinning: rest positions V (n, 3), weights W (n, B)
+    and one pose T (B, 3, 4); return them as float64 arrays."""
+    V = vertices(V, "V")
+    W = skinning_weights(W, len(V))
+    return V, W, bone_transforms(T, W.shape[1])
+
+
 def anchored_components(F, n_vertices, fixed, purpose):
     """Check that every connected piece of the mesh (and every vertex in no face) has a vertex in ``fixed``.
 

@@ -38,9 +38,7 @@ def linear_blend_skinning(V, W, T):
     size from 1e-150 to 1e150 works without rescaling; a result beyond
     float64's range raises instead of returning inf.
     """
-    V = _validate.vertices(V, "V")
-    W = _validate.skinning_weights(W, len(V))
-    T = _validate.bone_transforms(T, W.shape[1])
+    V, W, T = _validate.skinning_inputs(V, W, T)
     blended = (W @ T.reshape(len(T), 12)).reshape(-1, 3, 4)   # each vertex's averaged transform
     U = np.einsum("nxy,ny->nx", blended[:, :, :3], V) + blended[:, :, 3]
     _validate.finite_result(U, "linear_blend_skinning", why="the transforms times the positions exceed float64")

@@ -34,9 +34,7 @@ def rigid_skinning(V, W, T):
     size from 1e-150 to 1e150 works without rescaling; a result beyond
     float64's range raises instead of returning inf.
     """
-    V = _validate.vertices(V, "V")
-    W = _validate.skinning_weights(W, len(V))
-    T = _validate.bone_transforms(T, W.shape[1])
+    V, W, T = _validate.skinning_inputs(V, W, T)
     b = np.argmax(W, axis=1)
     U = np.einsum("nxy,ny->nx", T[b, :, :3], V) + T[b, :, 3]
     _validate.finite_result(U, "rigid_skinning", why="the transforms times the positions exceed float64")
