@@ -311,6 +311,29 @@ class JupyterServer:
         notary.store.close()
 
 
+def without_outputs(path, out_dir) -> Path:
+    """A copy of notebook ``path`` in ``out_dir`` with no stored outputs or widget
+    state: what running it shows. (Opening the stored outputs first makes Notebook 7
+    log "widget model not found" now and then, before its widget manager has
+    restored the saved state; reopening from saved state is test_browser_reopened.py.)"""
+    import nbformat
+
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nb.metadata.pop("widgets", None)
+    out = Path(out_dir) / Path(path).name
+    nbformat.write(nb, out)
+    return out
+
+
+def cells_matching(run, patterns) -> list:
+    """Indices of the code cells whose source matches every regular expression of ``patterns``."""
+    return [c["index"] for c in run.cells if c["type"] == "code"
+            and all(re.search(p, c["source"]) for p in patterns)]
+
+
 def make_notebook(path, cells, kernel="python3") -> Path:
     """Write a notebook of code cells (strings) or ("markdown", text) pairs."""
     import nbformat

@@ -17,13 +17,11 @@ source text. Checked:
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, drag
+from browser_harness import REPO_ROOT, cells_matching, without_outputs, drag
 
 NOTEBOOKS = REPO_ROOT / "notebooks"
 TIMEOUT, FRAME_TIMEOUT = 300, 60
@@ -46,23 +44,10 @@ CELLS = {
 LABELS = ["v0", "v1", "v2", "v3", "f0", "f1"]
 
 
-def _without_outputs(chapter, tmp_dir):
-    import nbformat
-    nb = nbformat.read(NOTEBOOKS / f"{chapter}.ipynb", as_version=4)
-    for cell in nb.cells:
-        if cell.cell_type == "code":
-            cell.outputs, cell.execution_count = [], None
-    nb.metadata.pop("widgets", None)
-    path = tmp_dir / f"{chapter}.ipynb"
-    nbformat.write(nb, path)
-    return path
-
-
 def find_cells(run, chapter) -> dict:
     found, problems = {}, []
     for name, (patterns, _) in CELLS[chapter].items():
-        hits = [c["index"] for c in run.cells if c["type"] == "code"
-                and all(re.search(p, c["source"]) for p in patterns)]
+        hits = cells_matching(run, patterns)
         if len(hits) != 1:
             problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
         else:
@@ -72,7 +57,7 @@ def find_cells(run, chapter) -> dict:
 
 
 def _run(notebook_runner, chapter, frontend, tmp_dir):
-    run = notebook_runner.run(_without_outputs(chapter, tmp_dir), frontend=frontend, subdir="notebooks",
+    run = notebook_runner.run(without_outputs(NOTEBOOKS / f"{chapter}.ipynb", tmp_dir), frontend=frontend, subdir="notebooks",
                               label=f"{chapter}-{frontend}", timeout=TIMEOUT, frame_timeout=FRAME_TIMEOUT)
     run.chapter = chapter
     run.cell_of = find_cells(run, chapter)

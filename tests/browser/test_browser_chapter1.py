@@ -29,13 +29,12 @@ test_browser_notebook7.py and test_animation_widget.py on small notebooks.
 
 from __future__ import annotations
 
-import re
 from io import BytesIO
 
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, drag
+from browser_harness import REPO_ROOT, cells_matching, without_outputs, drag
 
 CHAPTER1 = REPO_ROOT / "notebooks" / "chapter1.ipynb"
 
@@ -61,9 +60,8 @@ def find_cells(run) -> dict:
     """{name: index of the cell in the front end} for every entry of CELLS."""
     found, problems = {}, []
     for name, (patterns, n_views) in CELLS.items():
-        hits = [c["index"] for c in run.cells if c["type"] == "code"
-                and all(re.search(p, c["source"]) for p in patterns)
-                and (n_views == 0 or len(run.views_in_cell(c["index"])) > 0)]
+        hits = [i for i in cells_matching(run, patterns)
+                if n_views == 0 or len(run.views_in_cell(i)) > 0]
         if len(hits) != 1:
             problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
         else:
@@ -72,29 +70,11 @@ def find_cells(run) -> dict:
     return found
 
 
-def _without_outputs(tmp_dir):
-    """A copy of chapter 1 with no stored outputs or widget state: what running it shows.
-
-    (Opening the stored outputs first makes Notebook 7 log "widget model not
-    found" now and then, before its widget manager has restored the saved
-    state; reopening from saved state is tested in test_animation_widget.py.)
-    """
-    import nbformat
-    nb = nbformat.read(CHAPTER1, as_version=4)
-    for cell in nb.cells:
-        if cell.cell_type == "code":
-            cell.outputs, cell.execution_count = [], None
-    nb.metadata.pop("widgets", None)
-    path = tmp_dir / CHAPTER1.name
-    nbformat.write(nb, path)
-    return path
-
-
 def _run(notebook_runner, frontend, tmp_dir):
     if not CHAPTER1.exists():
         pytest.skip("notebooks/chapter1.ipynb does not exist")
     # subdir keeps ../data reachable (the server root links data/ to the repo's).
-    run = notebook_runner.run(_without_outputs(tmp_dir), frontend=frontend, subdir="notebooks",
+    run = notebook_runner.run(without_outputs(CHAPTER1, tmp_dir), frontend=frontend, subdir="notebooks",
                               label=f"chapter1-{frontend}", timeout=TIMEOUT,
                               frame_timeout=FRAME_TIMEOUT)
     run.cell_of = None

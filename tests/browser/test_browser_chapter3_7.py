@@ -16,13 +16,11 @@ found by their source text, never by index. In file order:
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT
+from browser_harness import REPO_ROOT, cells_matching, without_outputs
 
 NOTEBOOKS = {"chapter3": REPO_ROOT / "notebooks" / "chapter3.ipynb",
              "chapter7": REPO_ROOT / "notebooks" / "chapter7.ipynb"}
@@ -37,23 +35,11 @@ CELLS = {
 TIMEOUT, FRAME_TIMEOUT = 400, 90
 
 
-def _without_outputs(path, tmp_dir):
-    import nbformat
-    nb = nbformat.read(path, as_version=4)
-    for cell in nb.cells:
-        if cell.cell_type == "code":
-            cell.outputs, cell.execution_count = [], None
-    nb.metadata.pop("widgets", None)
-    out = tmp_dir / path.name
-    nbformat.write(nb, out)
-    return out
-
-
 def _run(notebook_runner, chapter, frontend, tmp_dir):
     path = NOTEBOOKS[chapter]
     if not path.exists():
         pytest.skip(f"{path} does not exist")
-    run = notebook_runner.run(_without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
+    run = notebook_runner.run(without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
                               label=f"{chapter}-{frontend}", timeout=TIMEOUT, frame_timeout=FRAME_TIMEOUT)
     run.chapter = chapter
     # a late cell's views can arrive after the run settled (Notebook 7)
@@ -63,8 +49,7 @@ def _run(notebook_runner, chapter, frontend, tmp_dir):
 
 def cell(run, name):
     chapter, patterns, n_views = CELLS[name]
-    hits = [c["index"] for c in run.cells if c["type"] == "code"
-            and all(re.search(p, c["source"]) for p in patterns)]
+    hits = cells_matching(run, patterns)
     assert len(hits) == 1, f"{name}: {len(hits)} cells of {chapter} match {patterns}"
     return hits[0]
 

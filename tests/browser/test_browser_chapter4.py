@@ -18,13 +18,11 @@ Notebook 7: the notebook runs clean, the checkerboard and the flat disk as above
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, drag
+from browser_harness import REPO_ROOT, cells_matching, without_outputs, drag
 
 CHAPTER4 = REPO_ROOT / "notebooks" / "chapter4.ipynb"
 
@@ -44,8 +42,7 @@ def find_cells(run) -> dict:
     """{name: cell index}: the one code cell whose source matches and that shows views."""
     found, problems = {}, []
     for name, (patterns, n_views) in CELLS.items():
-        by_source = [c["index"] for c in run.cells if c["type"] == "code"
-                     and all(re.search(p, c["source"]) for p in patterns)]
+        by_source = cells_matching(run, patterns)
         hits = [i for i in by_source if len(run.views_in_cell(i)) > 0]
         if len(hits) != 1:
             problems.append(f"{name}: {len(hits)} cells match {patterns} and show views "
@@ -57,22 +54,10 @@ def find_cells(run) -> dict:
     return found
 
 
-def _without_outputs(tmp_dir):
-    import nbformat
-    nb = nbformat.read(CHAPTER4, as_version=4)
-    for c in nb.cells:
-        if c.cell_type == "code":
-            c.outputs, c.execution_count = [], None
-    nb.metadata.pop("widgets", None)
-    path = tmp_dir / CHAPTER4.name
-    nbformat.write(nb, path)
-    return path
-
-
 def _run(notebook_runner, frontend, tmp_dir):
     if not CHAPTER4.exists():
         pytest.skip("notebooks/chapter4.ipynb does not exist")
-    run = notebook_runner.run(_without_outputs(tmp_dir), frontend=frontend, subdir="notebooks",
+    run = notebook_runner.run(without_outputs(CHAPTER4, tmp_dir), frontend=frontend, subdir="notebooks",
                               label=f"chapter4-{frontend}", timeout=TIMEOUT,
                               frame_timeout=FRAME_TIMEOUT)
     run.cell_of = None

@@ -16,13 +16,10 @@ their source text. Checked on pixels:
 
 from __future__ import annotations
 
-import re
-
-import numpy as np
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT
+from browser_harness import REPO_ROOT, cells_matching, without_outputs
 
 NOTEBOOKS = {5: REPO_ROOT / "notebooks" / "chapter5.ipynb", 6: REPO_ROOT / "notebooks" / "chapter6.ipynb"}
 CELLS = {
@@ -36,23 +33,10 @@ CELLS = {
 TIMEOUT, FRAME_TIMEOUT = 300, 60
 
 
-def _without_outputs(path, tmp_dir):
-    import nbformat
-    nb = nbformat.read(path, as_version=4)
-    for cell in nb.cells:
-        if cell.cell_type == "code":
-            cell.outputs, cell.execution_count = [], None
-    nb.metadata.pop("widgets", None)
-    out = tmp_dir / path.name
-    nbformat.write(nb, out)
-    return out
-
-
 def _find(run, chapter):
     found, problems = {}, []
     for name, (patterns, n_views) in CELLS[chapter].items():
-        hits = [c["index"] for c in run.cells if c["type"] == "code"
-                and all(re.search(p, c["source"]) for p in patterns)]
+        hits = cells_matching(run, patterns)
         if len(hits) != 1:
             problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
         else:
@@ -65,7 +49,7 @@ def _run(notebook_runner, chapter, frontend, tmp_dir):
     path = NOTEBOOKS[chapter]
     if not path.exists():
         pytest.skip(f"{path.name} does not exist")
-    run = notebook_runner.run(_without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
+    run = notebook_runner.run(without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
                               label=f"chapter{chapter}-{frontend}", timeout=TIMEOUT,
                               frame_timeout=FRAME_TIMEOUT)
     run.cell_of = _find(run, chapter)

@@ -5,7 +5,6 @@ The notebook uses the chapter-1 call shapes on a generated ellipsoid (stretched
 along x, so its silhouette shows how the camera is turned).
 """
 
-import numpy as np
 import pytest
 
 import browser_pixels as px
