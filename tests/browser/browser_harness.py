@@ -947,8 +947,18 @@ class NotebookRunner:
             timeout: float = 180.0, frame_timeout: float = 30.0,
             init_script: str | None = None) -> NotebookRun:
         """Copy ``path`` under the server root, open it in ``frontend`` ("lab" or
-        "notebook"), run all cells and wait for cells, widgets and first frames."""
-        rel = self.server.add_notebook(path, subdir=subdir)
+        "notebook"), run all cells and wait for cells, widgets and first frames.
+
+        A notebook whose path is open already (the same chapter in JupyterLab and
+        in Notebook 7, both kept by module fixtures) is copied under a new name
+        (``chapter4-2.ipynb``): two pages on one path would share one kernel and one
+        document, and each page's run would disturb the other's outputs.
+        """
+        name, stem, k = Path(path).name, Path(path).stem, 2
+        taken = {r.path for r in self.opened}
+        while (Path(subdir) / name).as_posix() in taken:
+            name, k = f"{stem}-{k}.ipynb", k + 1
+        rel = self.server.add_notebook(path, subdir=subdir, name=name)
         r = run_notebook(self.browser, self.server, rel, frontend=frontend,
                          label=label or f"{frontend}-{Path(rel).stem}",
                          timeout=timeout, frame_timeout=frame_timeout, init_script=init_script)

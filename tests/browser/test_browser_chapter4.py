@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, cells_matching, without_outputs, drag
+from browser_harness import BUILD_DIR, REPO_ROOT, cells_matching, without_outputs, drag
 
 CHAPTER4 = REPO_ROOT / "notebooks" / "chapter4.ipynb"
 
@@ -66,7 +66,15 @@ def _run(notebook_runner, frontend, tmp_dir):
         run.cell_of = run.wait_until(lambda: find_cells(run), timeout=60)
         run.wait_view_counts({run.cell_of[k]: CELLS[k][1] for k in CELLS}, timeout=60)
     except AssertionError as exc:
-        run.find_error = exc
+        run.refresh()
+        outputs = {c["index"]: [sorted(o.get("data", {})) or o.get("output_type") for o in c.get("outputs", [])]
+                   for c in run.cells if c["type"] == "code"}
+        run.find_error = AssertionError(
+            f"{exc}\n  outputs per cell: {outputs}\n  pending: {run.pending_widgets}\n"
+            f"  widget errors: {run.widget_errors}\n  pythreejs: {run.pythreejs_console_errors}\n"
+            f"  other: {run.other_console_errors}\n  views: {[(v.cell, v.kind) for v in run.views]}")
+        BUILD_DIR.mkdir(parents=True, exist_ok=True)
+        run.page.screenshot(path=str(BUILD_DIR / f"{run.label}-find-error.png"), full_page=True)
     return run
 
 
