@@ -13,22 +13,13 @@ Run: python bench/needle_cotangents.py [trials]
 
 import sys
 import warnings
+from pathlib import Path
 
 import igl
 import numpy as np
 
-
-def accurate_cotmatrix(V, F):
-    L = np.zeros((len(V), len(V)))
-    for f in F:
-        for k in range(3):
-            o, i, j = f[k], f[(k + 1) % 3], f[(k + 2) % 3]
-            a, b = V[i] - V[o], V[j] - V[o]
-            c = 0.5 * a @ b / np.linalg.norm(np.cross(a, b))
-            L[i, j] += c
-            L[j, i] += c
-    L[np.diag_indices(len(V))] = -L.sum(axis=1)
-    return L
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from _meshes import exact_cotangent_laplacian  # noqa: E402  (shared with tests/test_properties.py)
 
 
 def thin_fan(rng, q):
@@ -51,7 +42,7 @@ def main(trials=3000):
         V, F = thin_fan(rng, 10 ** rng.uniform(-12, -2))
         cross = np.linalg.norm(np.cross(V[1] - V[0], V[4] - V[0]))
         longest2 = max(np.sum((V[a] - V[b]) ** 2) for a, b in ((0, 1), (1, 4), (4, 0)))
-        L, ref = igl.cotmatrix(V, F).toarray(), accurate_cotmatrix(V, F)
+        L, ref = igl.cotmatrix(V, F).toarray(), exact_cotangent_laplacian(V, F)
         err = np.abs(L - ref).max() / np.abs(ref).max() if np.isfinite(L).all() else np.inf
         rows.append((cross / longest2, err))
     rows = np.array(rows)

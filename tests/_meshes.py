@@ -166,3 +166,20 @@ def annulus(n=24, rings=4, inner=0.5, outer=1.0):
     c, d = np.roll(idx[1:], -1, axis=1), idx[1:]
     F = np.concatenate([np.stack([a.ravel(), b.ravel(), c.ravel()], 1), np.stack([a.ravel(), c.ravel(), d.ravel()], 1)])
     return V, F.astype(np.int64)
+
+
+def exact_cotangent_laplacian(V, F):
+    """Dense (n, n) cotangent Laplacian (1/2 cot per angle, rows summing to zero) with each
+    cotangent computed as dot over |cross| of the angle's edge vectors: accurate even for
+    needle triangles, where libigl's formula from the edge lengths loses its digits.
+    O(n^2) memory: for small meshes only (tests, bench/needle_cotangents.py)."""
+    L = np.zeros((len(V), len(V)))
+    for f in F:
+        for k in range(3):
+            o, i, j = f[k], f[(k + 1) % 3], f[(k + 2) % 3]
+            a, b = V[i] - V[o], V[j] - V[o]
+            c = 0.5 * a @ b / np.linalg.norm(np.cross(a, b))
+            L[i, j] += c
+            L[j, i] += c
+    L[np.diag_indices(len(V))] = -L.sum(axis=1)
+    return L

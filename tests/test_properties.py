@@ -574,20 +574,6 @@ def needle_fan(height, x=0.5):
     return V, F
 
 
-def exact_cotangent_laplacian(V, F):
-    """Cotangents from the coordinates (dot over cross), which stay accurate for needles."""
-    L = np.zeros((len(V), len(V)))
-    for f in F:
-        for k in range(3):
-            o, i, j = f[k], f[(k + 1) % 3], f[(k + 2) % 3]
-            a, b = V[i] - V[o], V[j] - V[o]
-            c = 0.5 * a @ b / np.linalg.norm(np.cross(a, b))
-            L[i, j] += c
-            L[j, i] += c
-    L[np.diag_indices(len(V))] = -L.sum(axis=1)
-    return L
-
-
 def test_libigl_cotangents_break_on_a_needle_1e_9_high():
     """The measurement behind the threshold: NaN at 1e-9, digits lost long before, right at 1e-6."""
     import igl
@@ -595,10 +581,10 @@ def test_libigl_cotangents_break_on_a_needle_1e_9_high():
     assert not np.isfinite(igl.cotmatrix(V, F).data).all()  # what libigl gives on its own
     for height, worst in ((1e-6, 1e-4), (1e-7, 1e-2)):
         V, F = needle_fan(height)
-        err = relative_error(igl.cotmatrix(V, F).toarray(), exact_cotangent_laplacian(V, F))
+        err = relative_error(igl.cotmatrix(V, F).toarray(), _meshes.exact_cotangent_laplacian(V, F))
         assert err < worst
     V, F = needle_fan(1e-7)
-    assert relative_error(igl.cotmatrix(V, F).toarray(), exact_cotangent_laplacian(V, F)) > 1e-5
+    assert relative_error(igl.cotmatrix(V, F).toarray(), _meshes.exact_cotangent_laplacian(V, F)) > 1e-5
 
 
 @pytest.mark.parametrize("operator", ["cotangent_laplacian", "mean_curvature", "mean_curvature_normal",
@@ -639,7 +625,7 @@ def test_the_other_cotangent_operators_refuse_a_needle_too(operator):
 def test_cotangent_operators_accept_a_triangle_just_above_the_threshold():
     V, F = needle_fan(2e-6)  # relative height 2e-6 over the longest edge, 1
     L = op.cotangent_laplacian(V, F).toarray()
-    assert relative_error(L, exact_cotangent_laplacian(V, F)) < 1e-5
+    assert relative_error(L, _meshes.exact_cotangent_laplacian(V, F)) < 1e-5
     assert np.isfinite(op.mean_curvature(V, F)).all()
 
 
