@@ -11,24 +11,16 @@ dense operations slow down many times when OpenBLAS threads compete for cores.
 
 import os
 import sys
-import time
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import LinearOperator, eigsh, splu
+from scipy.sparse.linalg import eigsh, splu
 
 import igl
 import igltut
 from igltut import operators as op
+from _timing import best_with_result
 
-
-def best_of(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t)
-    return min(times), out
 
 
 def line(name, ours, theirs, other_name):
@@ -54,23 +46,23 @@ def main(repeats=3):
           f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}")
     print(f"{'case':44s} {'igltut ms':>10s} {'direct ms':>10s}   {'ratio':>6s}")
     V, F = igltut.read_mesh(igltut.data_path("camelhead.off"))
-    t1, loop = best_of(lambda: op.boundary_loop(F), repeats)
-    t2, loops = best_of(lambda: igl.boundary_loop_all(F), repeats)
+    t1, loop = best_with_result(lambda: op.boundary_loop(F), repeats)
+    t2, loops = best_with_result(lambda: igl.boundary_loop_all(F), repeats)
     assert sorted(loops[0]) == sorted(loop.tolist())
     line("boundary_loop camelhead", t1, t2, "igl.boundary_loop_all; ours: numpy, no libigl call")
-    t1, E = best_of(lambda: op.boundary_facets(F), repeats)
-    t2, E2 = best_of(lambda: igl.boundary_facets(F), repeats)
+    t1, E = best_with_result(lambda: op.boundary_facets(F), repeats)
+    t2, E2 = best_with_result(lambda: igl.boundary_facets(F), repeats)
     assert {tuple(e) for e in E.tolist()} == {tuple(e) for e in E2[0].tolist()}
     line("boundary_facets camelhead", t1, t2, "igl.boundary_facets; ours: numpy, no libigl call")
 
     L = igl.cotmatrix(V, F)
     Q = (-L).tocsc()
     g = V[loop, 2]
-    t1, z = best_of(lambda: op.min_quad_with_fixed(Q, None, loop, g), repeats)
-    t2, z2 = best_of(lambda: igl.min_quad_with_fixed(Q, np.zeros((len(V), 1)), loop, g[:, None]), repeats)
+    t1, z = best_with_result(lambda: op.min_quad_with_fixed(Q, None, loop, g), repeats)
+    t2, z2 = best_with_result(lambda: igl.min_quad_with_fixed(Q, np.zeros((len(V), 1)), loop, g[:, None]), repeats)
     assert np.allclose(z, z2[:, 0], atol=1e-12)
     line("min_quad_with_fixed Laplace camelhead", t1, t2, "igl.min_quad_with_fixed, the Cholesky solve it wraps")
-    t3, z3 = best_of(lambda: direct_mqwf(Q, loop, g), repeats)
+    t3, z3 = best_with_result(lambda: direct_mqwf(Q, loop, g), repeats)
     print(f"{'  scipy splu, symmetric mode (the fallback)':44s} {'':10s} {t3 * 1e3:10.2f}   "
           f"{t1 / t3:6.2f}   (max |difference| {np.abs(z3 - z).max():.1e})")
 
@@ -80,10 +72,10 @@ def main(repeats=3):
     Q = (L.T @ sp.diags(1 / m) @ L).tocsc()
     n = len(V)
     Aeq = sp.csc_matrix(m[None, :])
-    t1, zq = best_of(lambda: op.quadratic_program(Q, None, [2556], [1.0], 0.0, 1.0, Aeq, [0.08]), 1)
+    t1, zq = best_with_result(lambda: op.quadratic_program(Q, None, [2556], [1.0], 0.0, 1.0, Aeq, [0.08]), 1)
     print(f"quadratic_program cheburashka (tutorial QP)  {t1 * 1e3:10.2f} ms; z in "
           f"[{zq.min():.3g}, {zq.max():.3g}], integral {m @ zq:.6f}")
-    t2, za = best_of(lambda: igl.active_set(Q, np.zeros(n), np.array([2556]), np.array([1.0]), Aeq,
+    t2, za = best_with_result(lambda: igl.active_set(Q, np.zeros(n), np.array([2556]), np.array([1.0]), Aeq,
                                             np.array([0.08]), sp.csc_matrix((0, n)), np.zeros(0),
                                             np.zeros(n), np.ones(n), max_iter=8), 1)
     print(f"  igl.active_set (max_iter=8)                {t2 * 1e3:10.2f} ms; z in "
@@ -101,7 +93,7 @@ def main(repeats=3):
         settings = clarabel.DefaultSettings()
         settings.verbose = False
         cones = [clarabel.ZeroConeT(1), clarabel.NonnegativeConeT(2 * (n - 1))]
-        t3, sol = best_of(lambda: clarabel.DefaultSolver(sp.triu(Qf).tocsc(), q, A, rhs, cones,
+        t3, sol = best_with_result(lambda: clarabel.DefaultSolver(sp.triu(Qf).tocsc(), q, A, rhs, cones,
                                                          settings).solve(), 1)
         x = np.array(sol.x)
         print(f"  clarabel {clarabel.__version__} (interior point)          {t3 * 1e3:10.2f} ms; "
@@ -109,7 +101,7 @@ def main(repeats=3):
               f"bounds violated by {max(0, -x.min(), x.max() - 1):.1e}")
 
     V, F = igltut.read_mesh(igltut.data_path("beetle.off"))
-    t1, (lam, U) = best_of(lambda: op.eigen_decomposition(V, F, 10), repeats)
+    t1, (lam, U) = best_with_result(lambda: op.eigen_decomposition(V, F, 10), repeats)
 
     def plain():
         K = (-igl.cotmatrix(V, F)).tocsc()
@@ -117,7 +109,7 @@ def main(repeats=3):
         sigma = -1e-8 * K.diagonal().sum() / M.diagonal().sum()
         return eigsh(K, k=10, M=M, sigma=sigma, which="LM")
 
-    t2, (lam2, _) = best_of(plain, repeats)
+    t2, (lam2, _) = best_with_result(plain, repeats)
     line("eigen_decomposition beetle k=10", t1, t2, "scipy eigsh shift-invert, default LU")
     print(f"  eigenvalues agree to {np.abs(np.sort(lam2) - lam).max():.1e}; "
           f"|U'MU - I| = {np.abs(U.T @ (op.mass_matrix(V, F) @ U) - np.eye(10)).max():.1e}")

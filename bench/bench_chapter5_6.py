@@ -12,7 +12,6 @@ Run: python bench/bench_chapter5_6.py [repeats]
 """
 
 import sys
-import time
 
 import igl
 import igl.embree
@@ -22,15 +21,8 @@ import scipy.sparse.linalg as spla
 
 import igltut
 from igltut import operators as op
+from _timing import best_of
 
-
-def best_of(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def ambient_occlusion(repeats):

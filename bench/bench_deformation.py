@@ -22,15 +22,8 @@ import numpy as np
 
 import igltut
 from igltut import operators as op
+from _timing import best_of
 
-
-def best_of(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def arap_case(name, labels_name, repeats, iterations=20):

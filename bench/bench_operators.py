@@ -4,12 +4,12 @@ Run: python bench/bench_operators.py [repeats]
 """
 
 import sys
-import time
 
 import numpy as np
 
 import igltut
 from igltut import operators as op
+from _timing import best_of
 
 CASES = {
     "read_mesh": lambda V, F, path: igltut.read_mesh(path),
@@ -25,14 +25,6 @@ CASES = {
     "average_edge_length": lambda V, F, path: op.average_edge_length(V, F),
 }
 
-
-def best_of(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def main(repeats=3):

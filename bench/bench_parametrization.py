@@ -12,27 +12,19 @@ Run: python bench/bench_parametrization.py [repeats]
 """
 
 import sys
-import time
 
 import igl
 import numpy as np
 
 import igltut
 from igltut import operators as op
+from _timing import best_with_result
 
 try:
     import gpytoolbox
 except ImportError:  # optional
     gpytoolbox = None
 
-
-def best_of(fn, repeats):
-    times, out = [], None
-    for _ in range(repeats):
-        t = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t)
-    return min(times), out
 
 
 def igl_harmonic(V, F):
@@ -75,41 +67,41 @@ def main(repeats=3):
     print(f"camelhead.off: {len(V)} vertices, {len(F)} faces; best of {repeats}, ms")
     print(f"{'':34s} {'igltut':>10s} {'libigl':>10s} {'ratio':>8s} {'gpytoolbox':>12s} {'gpy/ours':>8s}")
 
-    t_ours, uv_h = best_of(lambda: op.harmonic_parametrization(V, F), repeats)
-    t_igl, uv_i = best_of(lambda: igl_harmonic(V, F), repeats)
+    t_ours, uv_h = best_with_result(lambda: op.harmonic_parametrization(V, F), repeats)
+    t_igl, uv_i = best_with_result(lambda: igl_harmonic(V, F), repeats)
     t_gpy = None
     note = f"up to a rotation: |igltut - libigl| = {rotation_gap(uv_h, uv_i):.1e}"
     if gpytoolbox is not None:
-        t_gpy, uv_g = best_of(lambda: gpy_harmonic(V, F), repeats)
+        t_gpy, uv_g = best_with_result(lambda: gpy_harmonic(V, F), repeats)
         note += f", |igltut - gpytoolbox| = {rotation_gap(uv_h, uv_g):.1e}"
     row("harmonic_parametrization", t_ours, t_igl, t_gpy, note)
 
     b = igl.boundary_loop(F)
     pinned = np.array([b[0], b[len(b) // 2]])
     bc = np.array([[0.0, 0.0], [1.0, 0.0]])
-    t_ours, uv_l = best_of(lambda: op.lscm(V, F, pinned, bc), repeats)
-    t_igl, (uv_li, _Q) = best_of(lambda: igl.lscm(V, F, pinned, bc), repeats)
+    t_ours, uv_l = best_with_result(lambda: op.lscm(V, F, pinned, bc), repeats)
+    t_igl, (uv_li, _Q) = best_with_result(lambda: igl.lscm(V, F, pinned, bc), repeats)
     row("lscm", t_ours, t_igl, None, f"|igltut - libigl| = {np.abs(uv_l - uv_li).max():.1e}")
 
     for it in (1, 20):
-        t_ours, uv_a = best_of(lambda: op.arap_parametrization(V, F, uv_h, it), repeats)
-        t_igl, uv_ai = best_of(lambda: igl_arap(V, F, uv_h, it), repeats)
+        t_ours, uv_a = best_with_result(lambda: op.arap_parametrization(V, F, uv_h, it), repeats)
+        t_igl, uv_ai = best_with_result(lambda: igl_arap(V, F, uv_h, it), repeats)
         A = op.face_areas(V, F)
         e = (A * op.uv_distortion(V, F, uv_a, "isometric")).sum() / A.sum()
         row(f"arap_parametrization x{it}", t_ours, t_igl, None,
             f"ARAP energy per area {e:.4f}, |igltut - libigl| = {np.abs(uv_a - uv_ai).max():.1e}")
 
-    t_d, _ = best_of(lambda: op.uv_distortion(V, F, uv_h, "angle"), repeats)
+    t_d, _ = best_with_result(lambda: op.uv_distortion(V, F, uv_h, "angle"), repeats)
     print(f"{'uv_distortion (angle)':34s} {t_d * 1e3:10.1f}   (numpy only)")
 
     VQ, Q = igltut.read_mesh(igltut.data_path("inspired_mesh_quads_Conjugate.off"), polygons=True)
     print(f"\ninspired_mesh_quads_Conjugate.off: {len(VQ)} vertices, {len(Q)} quads; ms")
-    t_ours, p = best_of(lambda: op.quad_planarity(VQ, Q), repeats)
-    t_igl, _ = best_of(lambda: igl.quad_planarity(VQ, Q), repeats)
+    t_ours, p = best_with_result(lambda: op.quad_planarity(VQ, Q), repeats)
+    t_igl, _ = best_with_result(lambda: igl.quad_planarity(VQ, Q), repeats)
     row("quad_planarity", t_ours, t_igl, None, f"max {p.max():.5f}")
     for tol in (0.0075, 0.005):  # the chapter's tolerance, then libigl's default (run once: slow)
-        t_ours, W = best_of(lambda: op.planarize_quad_mesh(VQ, Q, 100, tol), 1)
-        t_igl, _ = best_of(lambda: igl.planarize_quad_mesh(VQ, Q, 100, tol), 1)
+        t_ours, W = best_with_result(lambda: op.planarize_quad_mesh(VQ, Q, 100, tol), 1)
+        t_igl, _ = best_with_result(lambda: igl.planarize_quad_mesh(VQ, Q, 100, tol), 1)
         after = op.quad_planarity(W, Q).max()
         row(f"planarize_quad_mesh tol={tol}", t_ours, t_igl, None,
             f"max planarity {p.max():.5f} -> {after:.5f} (once)")
