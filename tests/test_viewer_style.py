@@ -99,7 +99,7 @@ def test_live_view_draws_the_passes_in_order():
     d = p._view.drawn[0]
     assert [(n.material.side, n.renderOrder) for n in d.nodes] == [("BackSide", 0), ("FrontSide", 1)]
     assert d.surface is d.nodes[1] and p._view._surfaces() == {0: d.nodes[1]}
-    assert all(n.material.depthWrite is False and n.material.polygonOffset for n in d.nodes)
+    assert all(n.material.depthWrite is False and not n.material.polygonOffset for n in d.nodes)  # nothing over it
     q = igltut.plot(V, c="red", point_size=0.2, camera="orthographic")
     m = q._view.drawn[0].nodes[0].material
     cam = q.scene.view_camera()
@@ -118,3 +118,81 @@ def test_both_colorbars_show_the_same_ticks():
     assert [label for _, label in live] == [t[1] for t in saved]
     assert [float(f) / 100 for f, _ in live] == pytest.approx([t[0] for t in saved], abs=1e-3)
     assert {t[1] for t in saved if t[2]} == {"-1", "4.5"}
+
+
+def test_surface_offset_only_when_something_is_drawn_over_the_surface():
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    F = np.array([[0, 1, 2]])
+
+    def scene(*adds, **shading):
+        s = Scene()
+        s.add_mesh(V, F, shading=shading)
+        for add in adds:
+            add(s)
+        return s
+
+    cases = {
+        "lone mesh": (scene(), False),
+        "two meshes": (scene(lambda s: s.add_mesh(V + 1, F)), False),
+        "text": (scene(lambda s: s.add_text(V, ["a", "b", "c"])), False),
+        "wireframe": (scene(wireframe=True), True),
+        "bbox": (scene(bbox=True), True),
+        "edges": (scene(lambda s: s.add_edges(V, np.array([[0, 1]]))), True),
+        "lines": (scene(lambda s: s.add_lines(V[:1], V[1:2])), True),
+        "points": (scene(lambda s: s.add_points(V)), True),
+    }
+    for name, (s, expected) in cases.items():
+        assert style.surface_offset(s.objects.values()) is expected, name
+        # the saved page: every mesh of the view carries the same decision, with the contract's values
+        meta, _ = html.payload(s)
+        meshes = [o for o in meta["views"][0]["objects"] if o["kind"] == "mesh"]
+        assert meshes and all(o["draw"]["polygon_offset"] is expected for o in meshes), name
+        assert meta["style"]["polygon_offset"] == list(style.POLYGON_OFFSET)
+    assert style.polygon_offset(True) == {"polygonOffset": True, "polygonOffsetFactor": 1.0,
+                                          "polygonOffsetUnits": 1.0}
+    assert style.polygon_offset(False)["polygonOffset"] is False
+    # the page's renderer reads the decision from o.draw, the values from the contract
+    assert "polygonOffset: o.draw.polygon_offset," in JS
+    assert "polygonOffsetFactor: STYLE.polygon_offset[0], polygonOffsetUnits: STYLE.polygon_offset[1]" in JS
+
+
+def _surface_offsets(p):
+    view = p._view
+    return [n.material.polygonOffset for oid, d in sorted(view.drawn.items()) for n in d.passes]
+
+
+def test_live_view_switches_the_polygon_offset_with_the_overlays():
+    import igltut
+    from tests.widget_bytes import recorded_messages
+
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    F = np.array([[0, 1, 2], [0, 2, 3], [0, 3, 1], [1, 3, 2]])
+    p = igltut.plot(V, F, c=V[:, 0])
+    m = p._view.drawn[0].surface.material
+    assert (m.polygonOffset, m.polygonOffsetFactor, m.polygonOffsetUnits) == (False, 1.0, 1.0)
+    assert _surface_offsets(p) == [False]
+    # with an overlay from the start (a see-through two-sided mesh: both passes)
+    q = igltut.plot(V, F, wireframe=True, opacity=0.5, side="double")
+    assert _surface_offsets(q) == [True, True]
+    assert igltut.plot(V, F, bbox=True)._view.drawn[0].surface.material.polygonOffset is True
+    # an overlay added after display: the shown mesh's material switches, one trait message,
+    # and a mesh added later starts with it
+    with recorded_messages() as log:
+        edges = p.add_edges(V, np.array([[0, 1], [1, 2]]))
+    switched = [msg for _, msg, _ in log if msg.get("method") == "update"
+                and msg.get("state", {}).get("polygonOffset") is True]
+    assert len(switched) == 1 and switched[0]["state"] == {"polygonOffset": True}
+    assert _surface_offsets(p) == [True]
+    p.add_mesh(V + 2, F)
+    assert _surface_offsets(p) == [True, True]
+    pts = p.add_points(V)
+    p.remove_object(edges)
+    assert _surface_offsets(p) == [True, True]   # the points are still over the surfaces
+    p.remove_object(pts)
+    assert _surface_offsets(p) == [False, False]
+    p.add_text(V[:1], ["label"])                  # page text: not drawn in depth
+    assert _surface_offsets(p) == [False, False]
+    # the same decision as the saved page's, view by view
+    meta, _ = html.payload(p.scene)
+    assert [o["draw"]["polygon_offset"] for o in meta["views"][0]["objects"] if o["kind"] == "mesh"] \
+        == [False, False]

@@ -43,8 +43,14 @@ Per-face layout (:func:`per_face`)
     SEGMENT_CORNERS corners each.
 
 Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
-    The surface always has polygon offset POLYGON_OFFSET (factor, units), so
-    that a wireframe or lines on it are not hidden by depth fighting. The
+    A surface has polygon offset POLYGON_OFFSET (factor, units) when
+    something is drawn over it in its view (:func:`surface_offset`: a
+    wireframe or bounding box, lines, edges or points), so that those are not
+    hidden by depth fighting; with nothing over it the offset is off (it
+    changes no pixel of a lone surface, and costs SwiftShader, the software
+    WebGL of a headless browser, about a third of a frame: bench/bench_latency.py).
+    The live view switches it on for the meshes already shown when an overlay
+    is added later (and off when the last one is removed). The
     wireframe is the faces' edges drawn as lines of ``wire_color`` /
     ``wire_width``, after the surface, with the object's opacity. A see-through
     object (opacity < 1) writes no depth; a see-through two-sided surface is
@@ -127,6 +133,24 @@ def mesh_passes(style):
 WIRE_RENDER_ORDER = 2
 
 
+def surface_offset(objects):
+    """True when a view of ``objects`` (the scene's objects, any iterable) draws something over
+    its surfaces: a mesh's wireframe or bounding box, lines (edges) or points; text is page
+    text over the canvas, not drawn in depth, and does not count."""
+    for obj in objects:
+        if obj.kind in ("lines", "points"):
+            return True
+        if obj.kind == "mesh" and (obj.style["wireframe"] or obj.style["bbox"]):
+            return True
+    return False
+
+
+def polygon_offset(on):
+    """The three.js material keys of a surface's polygon offset (on or off; POLYGON_OFFSET)."""
+    factor, units = POLYGON_OFFSET
+    return {"polygonOffset": bool(on), "polygonOffsetFactor": factor, "polygonOffsetUnits": units}
+
+
 def colorbar_ticks(spec, bar_height):
     """[[fraction of the bar from the bottom, label, is_end]] of a scalar ColorSpec, the two ends first; ``bar_height``: the bar's pixels."""
     from .colors import fmt
@@ -151,13 +175,14 @@ def page_contract():
 
 
 def object_draw(scene, obj, view_height):
-    """Per-object decisions the page reads (``o.draw``): layout, passes, opacity, point size."""
+    """Per-object decisions the page reads (``o.draw``): layout, passes, polygon offset, opacity, point size."""
     st = obj.style
     if obj.kind == "text":
         return {}
     out = {"per_face": per_face(obj.color), "opacity": opacity(st)}
     if obj.kind == "mesh":
         out["passes"] = [list(p) for p in mesh_passes(st)]
+        out["polygon_offset"] = surface_offset(scene.objects.values())
     elif obj.kind == "points":
         size, att = point_size_rule(scene.point_size(obj), scene.view_camera(), view_height)
         out["point_size"], out["size_attenuation"] = size, att

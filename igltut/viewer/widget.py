@@ -310,6 +310,7 @@ class _Drawn:
         self.attrs = attrs          # name -> BufferAttribute
         self.owned = Owned()        # every widget made for it (closed when it is removed)
         self.surface = nodes[0] if nodes else None  # what a pick hits (meshes)
+        self.passes = []            # a mesh's surface nodes (style.mesh_passes), with polygon offset
 
 
 def _layout(obj):
@@ -370,14 +371,13 @@ def _geometry(arrays, private=()):
     return geometry, {**attrs, "index": index}
 
 
-def _mesh(obj, private=()):
+def _mesh(obj, private=(), offset=True):
+    """``offset``: the surface's polygon offset (style.surface_offset of the view's objects)."""
     spec, style = obj.color, obj.style
     geometry, attrs = _geometry(_mesh_arrays(obj), private)
-    factor, units = _style.POLYGON_OFFSET
     material = dict(flatShading=bool(style["flat"]),
                     roughness=float(style["roughness"]), metalness=float(style["metalness"]),
-                    polygonOffset=True, polygonOffsetFactor=factor, polygonOffsetUnits=units,
-                    **_opacity(style))
+                    **_style.polygon_offset(offset), **_opacity(style))
     if spec.kind == "scalar":
         material.update(color="#ffffff", map=lut_texture(spec))
     elif spec.kind == "rgb":
@@ -392,7 +392,7 @@ def _mesh(obj, private=()):
     nodes = [_3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(side=_side(side), **material),
                      frustumCulled=False, renderOrder=order)
              for side, order in _style.mesh_passes(style)]
-    surface = nodes[-1]
+    surface, passes = nodes[-1], list(nodes)
     if style["wireframe"]:
         wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,
                                     wireframeLinewidth=float(style["wire_width"]), **_opacity(style))
@@ -407,7 +407,7 @@ def _mesh(obj, private=()):
         nodes.append(_3.LineSegments(geometry=box_geometry, material=box_material, frustumCulled=False))
         attrs = {**attrs, "bbox": corners}
     drawn = _Drawn(nodes, geometry, _layout(obj), attrs)
-    drawn.surface = surface
+    drawn.surface, drawn.passes = surface, passes
     _compute_normals(drawn, obj)
     return drawn
 
@@ -667,7 +667,7 @@ class SceneView:
             if obj.kind == "text":  # page text in the label overlay, no three.js node
                 drawn = _Drawn([], None, _layout(obj), {})
             elif obj.kind == "mesh":
-                drawn = _mesh(obj, private)
+                drawn = _mesh(obj, private, _style.surface_offset(self.scene.objects.values()))
             elif obj.kind == "lines":
                 drawn = _lines(obj, private)
             else:
@@ -732,6 +732,16 @@ class SceneView:
         self.three_scene.children = self._fixed + self._nodes()
         self._close_dropped()
         self._sync_labels()
+        self._sync_offsets()
+
+    def _sync_offsets(self):
+        """Polygon offset on the surfaces exactly when something is drawn over them (an
+        overlay added or removed after they were drawn switches it: one trait a material)."""
+        on = _style.surface_offset(self.scene.objects.values())
+        for d in self.drawn.values():
+            for node in d.passes:
+                if node.material.polygonOffset != on:
+                    node.material.polygonOffset = on
 
     def _sync_labels(self):
         """Create, update or empty the label overlay to match the scene's text objects."""
