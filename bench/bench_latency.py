@@ -285,8 +285,10 @@ def patch(variant):
         surf.material = p3.MeshBasicMaterial(map=m.map, color=m.color, side=m.side)
     elif variant == "lambert":
         surf.material = p3.MeshLambertMaterial(map=m.map, color=m.color, side=m.side)
-    elif variant == "nooffset":
-        m.polygonOffset = False
+    elif variant == "offset":
+        m.polygonOffset = True
+    elif variant == "front":
+        m.side = "FrontSide"
 def colour_step():
     global CSTEP
     CSTEP += 1
@@ -309,7 +311,8 @@ def show(level, variant="std"):
     lo, hi = float(min(c.min() for c in C)), float(max(c.max() for c in C))
     plot = k3d.plot(grid_visible=False, menu_visibility=False, axes_helper=0)
     MESH = k3d.mesh(VV[0], F.astype(np.uint32), attribute=C[0],
-                    color_map=k3d.colormaps.matplotlib_color_maps.Viridis, color_range=[lo, hi])
+                    color_map=k3d.colormaps.matplotlib_color_maps.Viridis, color_range=[lo, hi],
+                    side="double" if variant == "double" else "front")
     plot += MESH
     CUR = (plot, MESH)
     plot.display()
@@ -448,12 +451,15 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--drag", type=float, default=3.0, help="seconds of drag per run")
     ap.add_argument("--libs", default="igltut,k3d")
-    ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,nooffset,rgb")
+    ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,offset,front,rgb")
+    ap.add_argument("--k3d-variants", default="", help="K3D variants: double")
     args = ap.parse_args(argv)
     sizes = [s.strip() for s in args.sizes.split(",") if s.strip()]
     libs = [s.strip() for s in args.libs.split(",") if s.strip()]
     variants = [v.strip() for v in args.variants.split(",") if v.strip()]
-    entries = [(lib, "std") for lib in libs] + [("igltut", v) for v in variants]
+    k3d_variants = [v.strip() for v in args.k3d_variants.split(",") if v.strip()]
+    entries = ([(lib, "std") for lib in libs] + [("igltut", v) for v in variants]
+               + [("k3d", v) for v in k3d_variants])
     max_level = max(SIZES[s] for s in sizes)
     print(MESHPLOT_NOTE, flush=True)
 
@@ -522,7 +528,7 @@ def report(results, sizes, entries, counts, runs):
             runs_ = results.get((size, lib, variant), [])
             if not runs_:
                 continue
-            key = lib if variant == "std" else f"igltut:{variant}"
+            key = lib if variant == "std" else f"{lib}:{variant}"
             row = {}
             for fig in ("first", "colour", "vertex"):
                 row[fig] = [med([o[fig][i] for o in runs_]) for i in range(4)]
@@ -536,9 +542,13 @@ def report(results, sizes, entries, counts, runs):
                 print(f"{fig:7s}{key:15s}{a[0]:10.0f}{a[1]:8.0f}{a[2]:8.0f}{a[3]:8.0f}{up}")
         for key, row in table.items():
             print(f"{'drag':7s}{key:15s}{row['drag_fps']:10.1f} frames/s")
-        if "igltut" in table and "k3d" in table:
-            g, k = table["igltut"], table["k3d"]
-            print("igltut / K3D (lower is better; drag: K3D fps / igltut fps):")
+        pairs = [("igltut", "k3d")] + [(g, "k3d") for g in table if g.startswith("igltut:")] + [
+            ("igltut", k) for k in table if k.startswith("k3d:")]
+        for gk, kk in pairs:
+            if gk not in table or kk not in table:
+                continue
+            g, k = table[gk], table[kk]
+            print(f"{gk} / {kk} (lower is better; drag: K3D fps / igltut fps):")
             for fig in ("first", "colour", "vertex"):
                 parts = [f"{name} {g[fig][i] / k[fig][i]:.2f}" for i, name in
                          enumerate(("transport", "start", "render", "total")) if k[fig][i] > 0]

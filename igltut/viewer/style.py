@@ -46,11 +46,13 @@ Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
     A surface has polygon offset POLYGON_OFFSET (factor, units) when
     something is drawn over it in its view (:func:`surface_offset`: a
     wireframe or bounding box, lines, edges or points), so that those are not
-    hidden by depth fighting; with nothing over it the offset is off (it
-    changes no pixel of a lone surface, and costs SwiftShader, the software
-    WebGL of a headless browser, about a third of a frame: bench/bench_latency.py).
-    The live view switches it on for the meshes already shown when an overlay
-    is added later (and off when the last one is removed). The
+    hidden by depth fighting; with nothing over it the offset is off: the
+    depth test keeps the nearest face in every sample (the offset's slope term
+    differs from face to face, so with it a few samples at the outline, where
+    a grazing face and the one folding behind it meet, went to the farther
+    one: 0.6 % of the bunny's pixels changed, all at its outline). The live
+    view switches it on for the meshes already shown when an overlay is added
+    later (and off when the last one is removed). The
     wireframe is the faces' edges drawn as lines of ``wire_color`` /
     ``wire_width``, after the surface, with the object's opacity. A see-through
     object (opacity < 1) writes no depth; a see-through two-sided surface is
