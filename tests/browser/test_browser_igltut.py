@@ -1,5 +1,6 @@
 """igltut's own views (plot, add_lines, subplot with linked cameras, interact +
-update_object, NaN colours) in JupyterLab, checked from the pixels.
+update_object, NaN colours, edges added to a view already shown) in JupyterLab,
+checked from the pixels.
 
 The notebook uses the chapter-1 call shapes on a generated ellipsoid (stretched
 along x, so its silhouette shows how the camera is turned).
@@ -174,3 +175,31 @@ def test_all_nan_colours_are_caught(views):
     with pytest.raises(AssertionError, match="blank|not pseudocoloured") as e:
         px.assert_coloured_view(img)
     print(f"all-NaN view: {e.value}")
+
+
+def _dark_fraction(img):
+    """Share of the view's foreground pixels that are near black (edges drawn in black)."""
+    a = px.to_array(img).astype(int)
+    return float((a.max(axis=2)[px.foreground_mask(img)] < 40).mean())
+
+
+def test_edges_added_later_switch_the_surface_offset_on(views):
+    """Edges added from the kernel to a view already shown (the slider's; no new view: the
+    page holds pythreejs's 8 WebGL contexts already) lie exactly on the surface. The
+    surface's polygon offset, off while nothing was over it, is switched on, so they win
+    the depth test; switching it off again makes the surface hide part of them."""
+    (v,) = views.views_in_cell(C_SLIDER)
+    before = v.screenshot("edges-before")
+    offsets = views.kernel_execute(
+        "_E = np.unique(np.sort(np.vstack([FF[:, [0, 1]], FF[:, [1, 2]], FF[:, [2, 0]]]), axis=1), axis=0)\n"
+        "print([n.material.polygonOffset for n in live._view.drawn[0].passes], end=' ')\n"
+        "live.add_edges(VV, _E, shading={'line_color': 'black'})\n"
+        "print([n.material.polygonOffset for n in live._view.drawn[0].passes])")
+    assert offsets.strip() == "[False] [True]", offsets
+    on = v.wait_changed(before, name="edges-offset-on")
+    views.kernel_execute("for _n in live._view.drawn[0].passes: _n.material.polygonOffset = False")
+    off = v.wait_changed(on, name="edges-offset-off")
+    dark = [_dark_fraction(img) for img in (before, on, off)]
+    print("near-black share of the mesh: before the edges {:.1%}, with the offset {:.1%}, "
+          "without {:.1%}".format(*dark))
+    assert dark[1] > dark[0] + 0.15 and dark[1] > 1.3 * dark[2], dark
