@@ -122,8 +122,13 @@ INIT_JS = r"""
   const B = window.__bench = {
     armed: false, t0: 0, minBytes: 1e15, meshCount: 1e15, readback: true,
     msgs: [], uploads: [], upBytes: 0, draws: 0, drawStart: null, done: null,
-    pending: false, frameHadMesh: false, meshFrames: 0,
+    pending: false, frameHadMesh: false, meshFrames: 0, longtasks: [], frames: [],
   };
+  try {  // main-thread tasks over 50 ms (script, style, layout, garbage collection), for --longtasks
+    new PerformanceObserver(list => {
+      if (B.armed) for (const e of list.getEntries()) B.longtasks.push([e.startTime, e.duration]);
+    }).observe({entryTypes: ['longtask']});
+  } catch (e) {}
   const now = () => performance.now();
   const WS = window.WebSocket;
   function BenchWS(...args) {
@@ -181,7 +186,8 @@ INIT_JS = r"""
   hook(window.WebGLRenderingContext && WebGLRenderingContext.prototype);
   hook(window.WebGL2RenderingContext && WebGL2RenderingContext.prototype);
 
-  const tick = () => {
+  const tick = (t) => {
+    if (B.armed && B.drawStart === null && B.frames.length < 1000) B.frames.push(t);
     if (B.frameHadMesh) B.meshFrames += 1;
     B.frameHadMesh = false;
     const el = document.getElementById('__bench_tick');
@@ -203,7 +209,8 @@ JS_ARM = """
 ([minBytes, meshCount, readback]) => {
   const B = window.__bench;
   Object.assign(B, {armed: true, t0: performance.now(), minBytes, meshCount, readback,
-                    msgs: [], uploads: [], upBytes: 0, drawStart: null, done: null, draws: 0});
+                    msgs: [], uploads: [], upBytes: 0, drawStart: null, done: null, draws: 0,
+                    longtasks: [], frames: []});
   return B.t0;
 }
 """
@@ -236,7 +243,7 @@ JS_RESULT = """
   const B = window.__bench;
   B.armed = false;
   return {t0: B.t0, msgs: B.msgs, uploads: B.uploads, upBytes: B.upBytes,
-          drawStart: B.drawStart, done: B.done};
+          drawStart: B.drawStart, done: B.done, longtasks: B.longtasks, frames: B.frames};
 }
 """
 
@@ -399,6 +406,16 @@ def split(res, first=False):
     return t_msg - t0, draw - t_msg, done - draw, done - t0
 
 
+def gap(res):
+    """What the page did between the payload message and the first mesh draw: the
+    animation frames that passed and the long (> 50 ms) main-thread tasks, as text."""
+    t_msg, draw = res["msgs"][0][0], res["drawStart"]
+    frames = [t for t in res["frames"] if t_msg <= t <= draw]
+    tasks = [(s, d) for s, d in res["longtasks"] if s + d >= t_msg and s <= draw]
+    return (f"{len(frames)} frames, long tasks " +
+            (", ".join(f"+{s - t_msg:.0f}:{d:.0f}" for s, d in tasks) or "none"))
+
+
 def measure(pg, level, n, m, variant, drag_s):
     """One run of one library at one size: dict of figure -> ms (fps for the drag)."""
     page = pg.page
@@ -427,6 +444,7 @@ def measure(pg, level, n, m, variant, drag_s):
         res = pg.wait_done()
         out[name] = split(res)
         out[name + "_upload"] = res["upBytes"]
+        out[name + "_gap"] = gap(res)
         page.wait_for_timeout(300)
     # sustained drag
     page.mouse.move(x, y)
@@ -453,6 +471,8 @@ def main(argv=None):
     ap.add_argument("--libs", default="igltut,k3d")
     ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,offset,front,rgb")
     ap.add_argument("--k3d-variants", default="", help="K3D variants: double")
+    ap.add_argument("--longtasks", action="store_true",
+                    help="print, per step, the frames and long tasks between message and draw")
     args = ap.parse_args(argv)
     sizes = [s.strip() for s in args.sizes.split(",") if s.strip()]
     libs = [s.strip() for s in args.libs.split(",") if s.strip()]
@@ -495,6 +515,10 @@ def main(argv=None):
                                 out = measure(pages[lib], level, n, m, variant, args.drag)
                                 results.setdefault((size, lib, variant), []).append(out)
                                 print(f"run {r + 1} {size} {lib}:{variant} " + _brief(out), flush=True)
+                                if args.longtasks:
+                                    print(f"    colour step: {out['colour_gap']}; vertex step: "
+                                          f"{out['vertex_gap']} (ms after the message: duration)",
+                                          flush=True)
                     # printed before the (slow, at 890k) clean-up
                     report(results, sizes, entries, counts, args.runs)
                 finally:
