@@ -49,51 +49,99 @@ mesh draw (kernel+transport ends at the last payload-sized message before
 that draw). Drag: the left button held in the middle of the view, the mouse
 moved in small steps for ``--drag`` seconds; frames with a mesh draw per second.
 
-Variants (``--variants``): igltut's scene patched in the kernel after the
-display (igltut's viewer code is not changed), to see where its render time
-goes: ``basic`` (MeshBasicMaterial with the same LUT map: no lighting),
-``lambert`` (MeshLambertMaterial: per-vertex lighting), ``nooffset`` (the
-standard material without polygon offset), ``rgb`` (per-vertex RGB colours
-through ``colors=`` an (n, 3) array: no LUT texture lookup; its colour step
-sends 3 bytes a vertex).
+Variants (``--variants``, ``--k3d-variants``), to see where the render time
+goes. igltut's scene is patched in the kernel after the display (igltut's
+viewer code is not changed; the variant's first frame is the standard one):
+``basic`` (MeshBasicMaterial with the same LUT map: no lighting), ``lambert``
+(MeshLambertMaterial: per-vertex lighting), ``offset`` (the surface with
+polygon offset, as igltut draws it when something is drawn over it, and
+always did before 2026-12-15), ``front`` (back faces culled, as K3D's mesh
+default ``side='front'``; igltut's default draws both sides, as meshplot),
+``rgb`` (per-vertex RGB colours through ``colors=`` an (n, 3) array: no LUT
+texture lookup; its colour step sends 3 bytes a vertex). K3D: ``double``
+(``k3d.mesh(side='double')``: both sides, as igltut). ``--longtasks`` prints,
+per step, the animation frames and the main-thread tasks over 50 ms between
+the message and the draw. ``bench/bench_render.py`` times one frame's render
+by surface variant without JupyterLab.
 
-Findings (2026-12-15, this 2-core machine shared with six other jobs, so
-single runs scatter by 2x; canvases: igltut 600x600, K3D 1016x512 = 1.44x the
-pixels). ``--sizes 14k,220k --runs 5 --drag 3``, medians, ms
-(transport / start / render = total):
+Findings (2026-12-15; 2-core machine shared with six other jobs and the lead's
+browser tests, so single runs scatter by 2x and a median moves by 30 % from
+one session to the next; canvases: igltut 600x600, K3D 1016x512 = 1.44x the
+pixels). Medians of 5 interleaved runs, ``--sizes 14k,220k,890k --runs 5
+--drag 3``, ms as printed (transport / start / render, total; a total's median
+is not the sum of the parts' medians), igltut / K3D total ratios.
 
-* 14k:  first frame igltut 244/3213/293 = 3633, K3D 730/3174/238 = 4652 (0.78x);
-  colour 44/40/218 = 327 against 56/14/225 = 313 (1.04x);
-  vertex 50/57/167 = 271 against 66/479/240 = 639 (0.42x);
-  drag 7.0 against 4.5 frames/s.
-* 220k: first frame 945/1202/922 = 3274 against 1859/4152/1067 = 6537 (0.50x);
-  colour 38/53/1010 = 1215 against 172/32/645 = 844 (1.44x);
-  vertex 139/128/998 = 1172 against 285/498/561 = 1142 (1.03x);
-  drag 1.3 against 1.9 frames/s (K3D 1.42x faster).
+Before (polygon offset always on), igltut against K3D:
 
-So igltut's transport is always at or below K3D's (it sends a quarter of the
-bytes on a colour step: 0.22 MB uploaded against 0.89 MB at 220k; 2.67 MB
-against 8.92 MB on a vertex step: no buffer is re-uploaded whole, only the
-changed attribute), and its start of drawing is shorter except on the colour
-step (tens of ms). What is left is render: at 220k igltut's frame takes
-1.0 s against K3D's 0.56-0.65 s on fewer pixels. Variants at 220k
-(``--libs igltut --variants basic,lambert,nooffset,rgb --runs 3 --drag 2``,
-only 3 runs: indicative), render ms of the colour / vertex step and drag fps:
-standard 1298 / 1141, 1.2 fps; basic (no lighting) 868 / 817, 1.3 fps; lambert
-1040 / 936, 1.4 fps; no polygon offset 707 / 1016, 1.4 fps; RGB vertex colours
-instead of the LUT texture 842 / 966, 1.8 fps. Every variant renders faster
-than the lit standard material with its LUT map, none alone by enough to be
-sure at this noise; the per-fragment lit MeshStandardMaterial and the LUT
-lookup are the likeliest costs, polygon offset a possible one. There is no second pass
-(no wireframe by default: one mesh draw a frame). 
-890k (``--sizes 890k --runs 5 --drag 2``; medians taken by hand from the
-per-run lines: that run hit its time limit in the clean-up, before the table):
-first frame igltut 3343/7146/4722 = 15248 against K3D 10134/10392/4903 = 23557
-(0.65x); colour 436/3549/3276 = 6872 against 127/38/4733 = 4889 (1.41x);
-vertex 665/798/5980 = 7897 against 315/2012/2409 = 4850 (1.63x); drag 0.7
-against 1.0 frames/s. At 890k igltut's colour step waits about 3.5 s between
-the message and its first draw in 4 runs of 5 (K3D: 38 ms): not investigated.
-Not measured: the variants with 5 runs, and at 890k.
+* 14k: first 254/1406/183, 1910 against 564/3554/263, 4683 (0.41); colour
+  35/52/149, 234 against 56/10/186, 234 (1.00); vertex 36/54/133, 238 against
+  47/257/158, 466 (0.51); drag 6.7 against 5.3 frames/s (0.79).
+* 220k: first 423/1662/893, 3166 against 1988/3038/1246, 5501 (0.58); colour
+  50/48/706, 835 against 117/29/690, 798 (1.05); vertex 126/91/836, 1386
+  against 254/392/722, 1332 (1.04); drag 1.6 against 2.2 (1.36).
+* 890k: first 2297/2245/3360, 8958 against 5623/7310/3692, 17393 (0.52);
+  colour 74/133/3027, 4110 against 255/21/1770, 1860 (2.21); vertex
+  581/316/2668, 3548 against 569/1072/1723, 3362 (1.06); drag 0.8 against 1.0 (1.23).
+
+After (polygon offset only when something is drawn over the surface; the
+same run also measured ``--variants front --k3d-variants double``):
+
+* 14k: first 116/3585/200, 5621 against 239/2395/213, 2846 (1.97: igltut's
+  first frames were 1.2, 1.5, 5.6, 7.1 and 12.2 s, K3D's 2.1 to 3.9 s; 14k
+  comes first in each run, right after the 890k views are closed: not
+  investigated, it was 0.41 in the run before);
+  colour 39/42/144, 216 against 24/10/94, 135 (1.60); vertex 62/48/147, 318
+  against 47/206/148, 362 (0.88); drag 6.1 against 6.1 (1.00).
+* 220k: first 314/851/709, 2194 against 820/3418/955, 5283 (0.42); colour
+  23/84/773, 873 against 95/15/464, 580 (1.51); vertex 72/35/794, 901 against
+  89/332/510, 1004 (0.90); drag 1.9 against 2.3 (1.20).
+* 890k: first 1549/2306/2559, 6626 against 3741/5267/3677, 15118 (0.44);
+  colour 85/50/2721, 4126 against 110/29/2055, 2191 (1.88); vertex
+  620/272/2398, 3416 against 233/655/1746, 2769 (1.23); drag 0.8 against 1.0 (1.19).
+* Drawing the same faces: igltut (both sides) / K3D ``double``: 14k colour
+  1.19, vertex 0.79, drag 0.77; 220k colour 0.88, vertex 0.59, drag 0.81,
+  first 0.41; 890k colour 1.01, vertex 0.75, drag 0.92, first 0.46. igltut
+  ``front`` / K3D: 220k colour 1.17, vertex 0.98, drag 0.94; 890k colour 1.39
+  (its start-of-drawing median 918 ms: the re-render below), vertex 0.85,
+  drag 1.30. K3D ``double`` renders 1.5-2x slower than K3D (220k colour 915
+  against 464 ms, 890k 3805 against 2055).
+
+Where the time goes (``bench_render.py``, one frame, interleaved, ms):
+
+* Render is the gap, and it is the number of faces rasterised, not the
+  shading. ``bench_render.py --size 220k --frames 6 --rounds 3``: std 642,
+  std+offset 639, std+front 395, basic 583, phong 659 ms (18 frames each);
+  at 890k (the same page in a first version of the script, 10 frames each):
+  std 2577, std+offset 2712, std+front 1507, basic 2624. The lit
+  MeshStandardMaterial and the LUT lookup cost at most 10 % (basic against
+  standard); polygon offset nothing measurable (the earlier reading of 707
+  against 1298 ms was noise); culling the back faces 1.6-1.7x. Multisampling
+  (``antialias``, on in both libraries) multiplies the frame by 2.8 at 220k
+  (``--no-antialias``: std 233 ms) and 3.5 at 890k (725 ms), and at 890k the
+  cost barely falls with the canvas (64x64: 2008 ms): SwiftShader pays per
+  face and sample, so K3D's 1.44x pixels cost it little. So K3D's render
+  lead is structural: its mesh culls back faces by default, igltut's default
+  shows both sides (an open surface's inside, a view from inside a closed
+  one). Culling them automatically would change what a user sees (the
+  inside, and 682 outline pixels of the 220k bunny's 109,744:
+  ``bench_render.py --pixels``), so it is not done; ``side='front'`` does it
+  for a user who wants it.
+* Polygon offset off changes 677 of the 220k bunny's 109,744 pixels, all at
+  its outline (161 by more than 8/255; the offset's slope term differs from
+  face to face; without it the nearest face wins every sample).
+* Start of drawing: K3D draws inside the task that receives the message (0
+  animation frames between message and draw, ``--longtasks``); pythreejs
+  schedules the draw for the next animation frame (1 frame), hence igltut's
+  30-85 ms against K3D's 10-30 ms on a colour step.
+* The seconds-long waits before igltut's first draw of a step at 890k (1.9 s
+  and 2.8 s with ``--longtasks``, no long task and 1 animation frame in
+  between: Chrome waits for SwiftShader): after a display igltut draws the
+  same picture twice (mesh draws at 1632 and 1892 ms at 56k, the same pixels),
+  the second from the OrbitControls re-aim ``SceneView`` sends at build
+  (``controls.exec_three_obj_method("update")``, igltut/viewer/widget.py).
+  At 890k that second frame takes a render time (2-3 s), and a step sent
+  meanwhile waits for it. Not changed here (the re-aim guards against
+  pythreejs aiming the camera at (0, 0, 0) before the target arrives).
 """
 
 from __future__ import annotations
