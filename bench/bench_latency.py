@@ -135,13 +135,16 @@ Where the time goes (``bench_render.py``, one frame, interleaved, ms):
   30-85 ms against K3D's 10-30 ms on a colour step.
 * The seconds-long waits before igltut's first draw of a step at 890k (1.9 s
   and 2.8 s with ``--longtasks``, no long task and 1 animation frame in
-  between: Chrome waits for SwiftShader): after a display igltut draws the
-  same picture twice (mesh draws at 1632 and 1892 ms at 56k, the same pixels),
-  the second from the OrbitControls re-aim ``SceneView`` sends at build
-  (``controls.exec_three_obj_method("update")``, igltut/viewer/widget.py).
-  At 890k that second frame takes a render time (2-3 s), and a step sent
-  meanwhile waits for it. Not changed here (the re-aim guards against
-  pythreejs aiming the camera at (0, 0, 0) before the target arrives).
+  between): Chrome issues no animation frame while SwiftShader is still busy
+  with an earlier frame, and after a display igltut draws the same picture
+  twice (mesh draws at 1632 and 1892 ms after run-cell at 56k, the same
+  pixels; 2920 and 3783 ms at 220k); at 890k that second frame takes a render
+  time (2-3 s), and a step sent meanwhile waits for it. The second draw is
+  not the OrbitControls re-aim ``SceneView`` sends at build (without it there
+  are still two draws, and the view is then aimed wrong: tried, not kept);
+  its source was not found. K3D also draws several times after a display
+  (7 mesh draws at 220k), but it draws a step inside the message's task, so
+  the same backlog lands in its "render" figure, not in "start".
 """
 
 from __future__ import annotations
