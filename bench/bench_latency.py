@@ -139,10 +139,15 @@ Where the time goes (``bench_render.py``, one frame, interleaved, ms):
   with an earlier frame, and after a display igltut draws the same picture
   twice (mesh draws at 1632 and 1892 ms after run-cell at 56k, the same
   pixels; 2920 and 3783 ms at 220k); at 890k that second frame takes a render
-  time (2-3 s), and a step sent meanwhile waits for it. The second draw is
-  not the OrbitControls re-aim ``SceneView`` sends at build (without it there
-  are still two draws, and the view is then aimed wrong: tried, not kept);
-  its source was not found. K3D also draws several times after a display
+  time (2-3 s), and a step sent meanwhile waits for it. Before the second
+  draw the front end maps every BufferAttribute's array into three.js a
+  second time (each reports ``version`` 2 to the kernel right after the first
+  draw, with no kernel message received in between), so every buffer is
+  uploaded whole again. It is not the OrbitControls re-aim ``SceneView``
+  sends at build (without it there are still two draws, and the view is then
+  aimed wrong) nor ipywidgets' echo of the reported version (``version``
+  tagged ``echo_update=False``: still two draws); both tried, not kept. Its
+  trigger inside pythreejs's front end was not found. K3D also draws several times after a display
   (7 mesh draws at 220k), but it draws a step inside the message's task, so
   the same backlog lands in its "render" figure, not in "start".
 """
