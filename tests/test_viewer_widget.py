@@ -470,3 +470,20 @@ def test_index_is_uint16_up_to_65536_vertices_then_uint32(rows, dtype):
     oid = p.add_edges(verts, faces[:, :2])
     seg = drawn(p, oid).geometry.index.array
     assert seg.dtype == dtype and np.array_equal(seg.astype(np.int64), faces[:, :2].reshape(-1))
+
+
+def test_front_end_version_reports_are_stored_not_echoed():
+    # the front end reports a version each time it maps a buffer or texture into three.js; an
+    # echo of it made pythreejs map (and upload) every array of a new view a second time
+    p = plot(V, F, V[:, 0])
+    d = drawn(p)
+    lut = d.surface.material.map
+    for model in (d.attrs["position"], d.attrs["uv"], lut):
+        with bench.recorded_messages() as log:
+            model.set_state({"version": 7})
+        assert model.version == 7
+        assert [msg for _, msg, _ in log if msg.get("method") == "echo_update"] == []
+    # other traits are still echoed (ipywidgets' default)
+    with bench.recorded_messages() as log:
+        d.surface.set_state({"visible": False})
+    assert [msg["state"] for _, msg, _ in log if msg.get("method") == "echo_update"] == [{"visible": False}]

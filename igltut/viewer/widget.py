@@ -39,6 +39,7 @@ from itertools import islice
 import numpy as np
 import ipywidgets as widgets
 import pythreejs as three
+from traitlets import CInt
 
 from . import colors as _colors, style as _style
 from ._fast_widgets import _HTMLStyle, _ArrayTrait, _FastState, _Namespace, _fast, live_widgets
@@ -86,7 +87,7 @@ def look_at_quaternion(position, target, up):
 
 #: the widget classes SceneView builds (with the serialisation shortcut of _fast_widgets, unless switched off)
 _3 = _Namespace(three, ("PerspectiveCamera", "OrthographicCamera", "OrbitControls", "HemisphereLight",
-                        "Object3D", "Scene", "Renderer", "Mesh", "LineSegments", "Points", "BufferGeometry", "DataTexture",
+                        "Object3D", "Scene", "Renderer", "Mesh", "LineSegments", "Points", "BufferGeometry",
                         "MeshStandardMaterial", "MeshBasicMaterial", "LineBasicMaterial",
                         "PointsMaterial"))
 _w = _Namespace(widgets, ("HTML", "HBox", "VBox", "Layout"))
@@ -118,10 +119,35 @@ def front_end_pick(picker, node, face, point):
                       "modifiers": [False, False, False, False]})
 
 
+def _unechoed_version(default):
+    """pythreejs's ``version`` trait, not echoed back to the front end.
+
+    The front end reports a new ``version`` each time it maps an array into
+    three.js (a buffer's, a texture's). ipywidgets 8 echoes every report back,
+    and the front end applies the echoes of its first reports after a display:
+    pythreejs then maps every array again and uploads every buffer and texture
+    of the view whole a second time (33 MB at 890k vertices). Unechoed, each
+    is mapped once (bench/bench_latency.py, findings). The kernel still stores
+    the version.
+    """
+    return CInt(default, allow_none=False).tag(sync=True, echo_update=False)
+
+
 class BufferAttribute(_FastState, three.BufferAttribute):
-    """``pythreejs.BufferAttribute`` (same model) with :class:`_ArrayTrait` and :class:`_FastState`."""
+    """``pythreejs.BufferAttribute`` (same model) with :class:`_ArrayTrait`, :class:`_FastState`
+    and an unechoed ``version`` (:func:`_unechoed_version`)."""
 
     array = _ArrayTrait().tag(sync=True)
+    version = _unechoed_version(-1)
+
+
+class DataTexture(three.DataTexture):
+    """``pythreejs.DataTexture`` (same model) with an unechoed ``version`` (:func:`_unechoed_version`)."""
+
+    version = _unechoed_version(0)
+
+
+_3.DataTexture = _fast(DataTexture)
 
 
 def _attr(array, normalized=False):
