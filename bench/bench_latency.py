@@ -106,6 +106,18 @@ same run also measured ``--variants front --k3d-variants double``):
   drag 1.30. K3D ``double`` renders 1.5-2x slower than K3D (220k colour 915
   against 464 ms, 890k 3805 against 2055).
 
+After also the unechoed versions (below), ``--sizes 220k,890k --runs 3
+--drag 2 --longtasks`` (3 runs only):
+
+* 220k: first 311/1318/567, 2133 against 961/2187/788, 4231 (0.50); colour
+  27/27/567, 629 against 46/11/363, 421 (1.49); vertex 68/58/660, 779 against
+  60/250/435, 705 (1.10); drag 2.6 against 3.1 (1.22).
+* 890k: first 917/1203/2424, 4895 against 4897/4950/2718, 12645 (0.39);
+  colour 81/54/2180, 2313 against 88/18/1368, 1470 (1.57); vertex
+  278/172/2190, 2640 against 223/651/1374, 2235 (1.18); drag 1.5 against 1.3
+  (0.90). igltut's colour-step start of drawing at 890k was 54, 55 and 53 ms
+  (1 animation frame, no wait), against 1.6-2.8 s in 4 of the 10 runs above.
+
 Where the time goes (``bench_render.py``, one frame, interleaved, ms):
 
 * Render is the gap, and it is the number of faces rasterised, not the
@@ -140,16 +152,20 @@ Where the time goes (``bench_render.py``, one frame, interleaved, ms):
   twice (mesh draws at 1632 and 1892 ms after run-cell at 56k, the same
   pixels; 2920 and 3783 ms at 220k); at 890k that second frame takes a render
   time (2-3 s), and a step sent meanwhile waits for it. Before the second
-  draw the front end maps every BufferAttribute's array into three.js a
-  second time (each reports ``version`` 2 to the kernel right after the first
-  draw, with no kernel message received in between), so every buffer is
-  uploaded whole again. It is not the OrbitControls re-aim ``SceneView``
-  sends at build (without it there are still two draws, and the view is then
-  aimed wrong) nor ipywidgets' echo of the reported version (``version``
-  tagged ``echo_update=False``: still two draws); both tried, not kept. Its
-  trigger inside pythreejs's front end was not found. K3D also draws several times after a display
-  (7 mesh draws at 220k), but it draws a step inside the message's task, so
-  the same backlog lands in its "render" figure, not in "start".
+  draw the front end mapped every BufferAttribute's and the LUT texture's
+  array into three.js a second time (each reported ``version`` 2), uploading
+  them all whole again: ipywidgets 8 echoed the front end's first version
+  reports back and the front end applied the echoes. Since 2026-12-15 those
+  traits are not echoed (igltut/viewer/widget.py ``_unechoed_version``): no
+  second mapping or upload (no version 2 report), but still two draws (56k:
+  908 and 1161 ms; 220k: 1275 and 1950 ms). Removing the OrbitControls
+  re-aim ``SceneView`` sends at build (tried with the echo still on: two
+  draws, and the view aimed wrong; not kept) is no cure; whether the second
+  draw is the re-aim's was not settled. A step itself maps its one changed
+  buffer once and draws once (checked at 56k). K3D also draws several times
+  after a display (7 mesh draws at 220k), but it draws a step inside the
+  message's task, so the same backlog lands in its "render" figure, not in
+  "start".
 """
 
 from __future__ import annotations
