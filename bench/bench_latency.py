@@ -116,7 +116,8 @@ After also the unechoed versions (below), ``--sizes 220k,890k --runs 3
   colour 81/54/2180, 2313 against 88/18/1368, 1470 (1.57); vertex
   278/172/2190, 2640 against 223/651/1374, 2235 (1.18); drag 1.5 against 1.3
   (0.90). igltut's colour-step start of drawing at 890k was 54, 55 and 53 ms
-  (1 animation frame, no wait), against 1.6-2.8 s in 4 of the 10 runs above.
+  (1 animation frame, no wait), against 1.7-2.8 s in 5 of the 12 standard
+  runs before it (the two tables above and the ``--longtasks`` runs below).
 
 Where the time goes (``bench_render.py``, one frame, interleaved, ms):
 
