@@ -334,6 +334,88 @@ def cells_matching(run, patterns) -> list:
             and all(re.search(p, c["source"]) for p in patterns)]
 
 
+def find_cells(run, cells: dict, what: str) -> dict:
+    """{name: cell index}: for each ``cells[name] = (patterns, n_views)``, the one code cell
+    whose source matches every pattern and, when views are expected, shows some.
+    Raises AssertionError naming every name not found (``what`` says whose cells)."""
+    found, problems = {}, []
+    for name, (patterns, n_views) in cells.items():
+        by_source = cells_matching(run, patterns)
+        hits = [i for i in by_source if n_views == 0 or run.views_in_cell(i)]
+        if len(hits) != 1:
+            problems.append(f"{name}: {len(hits)} cells match {patterns}"
+                            f"{' and show views' if n_views else ''} (views of the cells matching "
+                            f"by source: { {i: len(run.views_in_cell(i)) for i in by_source} })")
+        else:
+            found[name] = hits[0]
+    assert not problems, f"{what} cells not found by their source:\n  " + "\n  ".join(problems)
+    return found
+
+
+def run_chapter(notebook_runner, path, cells: dict, frontend: str, tmp_dir, label: str,
+                timeout: float, frame_timeout: float):
+    """Run chapter notebook ``path`` without its stored outputs (:func:`without_outputs`) in
+    ``frontend`` and find its ``cells`` ({name: (source patterns, number of views)}).
+
+    The run gets ``cells`` and ``cell_of`` ({name: cell index}), its cells' views waited
+    for (a late cell's views can arrive after the run settled, in Notebook 7). If they are
+    not found, ``cell_of`` is None and ``find_error`` says what the page showed (with a
+    screenshot under build/browser/); :func:`chapter_views` raises it.
+    """
+    import pytest
+
+    if not Path(path).exists():
+        pytest.skip(f"{path} does not exist")
+    # subdir keeps ../data reachable (the server root links data/ to the repo's)
+    run = notebook_runner.run(without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
+                              label=label, timeout=timeout, frame_timeout=frame_timeout)
+    run.cells_wanted, run.cell_of = cells, None
+    try:
+        run.cell_of = run.wait_until(lambda: find_cells(run, cells, label), timeout=60)
+        run.wait_view_counts({run.cell_of[k]: n for k, (_, n) in cells.items()}, timeout=60)
+    except AssertionError as exc:
+        run.refresh()
+        outputs = {c["index"]: [sorted(o.get("data", {})) or o.get("output_type") for o in c.get("outputs", [])]
+                   for c in run.cells if c["type"] == "code"}
+        run.find_error = AssertionError(
+            f"{exc}\n  outputs per cell: {outputs}\n  pending: {run.pending_widgets}\n"
+            f"  widget errors: {run.widget_errors}\n  pythreejs: {run.pythreejs_console_errors}\n"
+            f"  other: {run.other_console_errors}\n  views: {[(v.cell, v.kind) for v in run.views]}")
+        BUILD_DIR.mkdir(parents=True, exist_ok=True)
+        run.page.screenshot(path=str(BUILD_DIR / f"{run.label}-find-error.png"), full_page=True)
+    return run
+
+
+def chapter_fixture(path, cells: dict, frontend: str, label: str, timeout: float, frame_timeout: float):
+    """A module-scoped pytest fixture: the :func:`run_chapter` run of ``path`` in ``frontend``,
+    shared by the module's tests and closed after them. Assign it to the fixture's name
+    in the test module (``lab0 = chapter_fixture(...)``)."""
+    import pytest
+
+    @pytest.fixture(scope="module")
+    def fixture(notebook_runner, tmp_path_factory):
+        run = run_chapter(notebook_runner, path, cells, frontend, tmp_path_factory.mktemp(label),
+                          label, timeout, frame_timeout)
+        yield run
+        notebook_runner.close(run)
+    return fixture
+
+
+def chapter_cell(run, name: str) -> int:
+    """The index of cell ``name`` of a :func:`run_chapter` run (raises its find error)."""
+    if run.cell_of is None:
+        raise run.find_error
+    return run.cell_of[name]
+
+
+def chapter_views(run, name: str) -> list:
+    """The views of cell ``name`` of a :func:`run_chapter` run, exactly as many as expected."""
+    i = chapter_cell(run, name)
+    vs, want = run.views_in_cell(i), run.cells_wanted[name][1]
+    assert len(vs) == want, f"{name} (cell {i}) shows {len(vs)} views, expected {want}"
+    return vs
+
+
 def make_notebook(path, cells, kernel="python3") -> Path:
     """Write a notebook of code cells (strings) or ("markdown", text) pairs."""
     import nbformat

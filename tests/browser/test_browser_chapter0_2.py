@@ -18,10 +18,9 @@ source text. Checked:
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, cells_matching, without_outputs, drag
+from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views, drag
 
 NOTEBOOKS = REPO_ROOT / "notebooks"
 TIMEOUT, FRAME_TIMEOUT = 300, 60
@@ -44,53 +43,21 @@ CELLS = {
 LABELS = ["v0", "v1", "v2", "v3", "f0", "f1"]
 
 
-def find_cells(run, chapter) -> dict:
-    found, problems = {}, []
-    for name, (patterns, _) in CELLS[chapter].items():
-        hits = cells_matching(run, patterns)
-        if len(hits) != 1:
-            problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
-        else:
-            found[name] = hits[0]
-    assert not problems, f"{chapter} cells not found by their source:\n  " + "\n  ".join(problems)
-    return found
-
-
-def _run(notebook_runner, chapter, frontend, tmp_dir):
-    run = notebook_runner.run(without_outputs(NOTEBOOKS / f"{chapter}.ipynb", tmp_dir), frontend=frontend, subdir="notebooks",
-                              label=f"{chapter}-{frontend}", timeout=TIMEOUT, frame_timeout=FRAME_TIMEOUT)
-    run.chapter = chapter
-    run.cell_of = find_cells(run, chapter)
-    # a late cell's views can arrive after the run settled (Notebook 7)
-    run.wait_view_counts({run.cell_of[k]: n for k, (_, n) in CELLS[chapter].items()})
-    return run
-
-
 def _fixture(chapter, frontend):
-    @pytest.fixture(scope="module")
-    def fixture(notebook_runner, tmp_path_factory):
-        run = _run(notebook_runner, chapter, frontend, tmp_path_factory.mktemp(f"{chapter}-{frontend}"))
-        yield run
-        notebook_runner.close(run)
-    return fixture
+    return chapter_fixture(NOTEBOOKS / f"{chapter}.ipynb", CELLS[chapter], frontend, f"{chapter}-{frontend}",
+                           TIMEOUT, FRAME_TIMEOUT)
 
 
 lab0 = _fixture("chapter0", "lab")
 lab2 = _fixture("chapter2", "lab")
 nb7_0 = _fixture("chapter0", "notebook")
 nb7_2 = _fixture("chapter2", "notebook")
-
-
-def views(run, name):
-    vs = run.views_in_cell(run.cell_of[name])
-    want = CELLS[run.chapter][name][1]
-    assert len(vs) == want, f"{name} (cell {run.cell_of[name]}) shows {len(vs)} views, expected {want}"
-    return vs
+views = chapter_views
 
 
 def colorbar_ticks(run, name) -> list:
     """The numbers of the colorbar's tick labels in the cell of ``name`` (first view)."""
-    out = run.cell(run.cell_of[name])
+    out = run.cell(chapter_cell(run, name))
     bar, ticks = out.locator(".igltut-colorbar"), out.locator(".igltut-cbt")
     assert bar.count() >= 1 and ticks.count() >= 1, f"{name}: no colorbar"
     assert bar.first.is_visible() and ticks.first.is_visible(), f"{name}: colorbar hidden"
@@ -114,7 +81,7 @@ def label_boxes(scope) -> dict:
 def check_labels(run):
     """The chapter-0 labels: readable page text, inside the canvas, following a drag."""
     (v,) = views(run, "labels")
-    out = run.cell(run.cell_of["labels"])
+    out = run.cell(chapter_cell(run, "labels"))
     v.locator.evaluate("el => el.scrollIntoView({block: 'center'})")
     run.page.wait_for_function(
         "el => el.querySelectorAll('.igltut-label').length === 6 && "
@@ -151,7 +118,7 @@ def check_scalar_views(run, names):
 
 def check_eigen_slider(run):
     (v,) = views(run, "eigen")
-    c = run.cell_of["eigen"]
+    c = chapter_cell(run, "eigen")
     out = run.cell(c)
     assert out.locator(".widget-play").count() == 1, "no Play widget under the eigenmode view"
     before = v.screenshot(f"{run.label}-eigen-mode1")

@@ -34,7 +34,7 @@ from io import BytesIO
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, cells_matching, without_outputs, drag
+from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views, drag
 
 CHAPTER1 = REPO_ROOT / "notebooks" / "chapter1.ipynb"
 
@@ -56,55 +56,9 @@ SCALAR_VIEWS = ["gauss", "pointwise", "mean", "principal", "gradient", "stripes"
 TIMEOUT, FRAME_TIMEOUT = 300, 60
 
 
-def find_cells(run) -> dict:
-    """{name: index of the cell in the front end} for every entry of CELLS."""
-    found, problems = {}, []
-    for name, (patterns, n_views) in CELLS.items():
-        hits = [i for i in cells_matching(run, patterns)
-                if n_views == 0 or len(run.views_in_cell(i)) > 0]
-        if len(hits) != 1:
-            problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
-        else:
-            found[name] = hits[0]
-    assert not problems, "chapter 1 cells not found by their source:\n  " + "\n  ".join(problems)
-    return found
-
-
-def _run(notebook_runner, frontend, tmp_dir):
-    if not CHAPTER1.exists():
-        pytest.skip("notebooks/chapter1.ipynb does not exist")
-    # subdir keeps ../data reachable (the server root links data/ to the repo's).
-    run = notebook_runner.run(without_outputs(CHAPTER1, tmp_dir), frontend=frontend, subdir="notebooks",
-                              label=f"chapter1-{frontend}", timeout=TIMEOUT,
-                              frame_timeout=FRAME_TIMEOUT)
-    run.cell_of = None
-    try:
-        # a late cell's views can arrive after the run settled (Notebook 7)
-        run.cell_of = run.wait_until(lambda: find_cells(run), timeout=60)
-        run.wait_view_counts({run.cell_of[k]: CELLS[k][1] for k in CELLS if CELLS[k][1]})
-    except AssertionError as exc:
-        run.find_error = exc
-    return run
-
-
-@pytest.fixture(scope="module")
-def lab(notebook_runner, tmp_path_factory):
-    run = _run(notebook_runner, "lab", tmp_path_factory.mktemp("chapter1-lab"))
-    yield run
-    notebook_runner.close(run)
-
-
-def cell(run, name: str) -> int:
-    if run.cell_of is None:
-        raise run.find_error
-    return run.cell_of[name]
-
-
-def views(run, name: str) -> list:
-    vs = run.views_in_cell(cell(run, name))
-    want = CELLS[name][1]
-    assert len(vs) == want, f"{name} (cell {cell(run, name)}) shows {len(vs)} views, expected {want}"
-    return vs
+lab = chapter_fixture(CHAPTER1, CELLS, "lab", "chapter1-lab", TIMEOUT, FRAME_TIMEOUT)
+cell = chapter_cell
+views = chapter_views
 
 
 def report_console(run) -> None:
@@ -160,10 +114,9 @@ def test_lab_runs_clean(lab):
           f"kinds {[v.kind for v in lab.views]}, open {lab.timings['open']:.1f} s, "
           f"run all -> settled {lab.timings['stable_from_run']:.1f} s")
     lab.assert_clean()
-    found = find_cells(lab)
-    for name in found:
+    for name in CELLS:
         views(lab, name)  # each cell shows the views it should
-    assert found["live"] < found["interact"], "the interact cell must come after the live view"
+    assert cell(lab, "live") < cell(lab, "interact"), "the interact cell must come after the live view"
 
 
 @pytest.mark.parametrize("name", SCALAR_VIEWS)

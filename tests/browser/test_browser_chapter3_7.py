@@ -20,59 +20,36 @@ import numpy as np
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, cells_matching, without_outputs
+from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views
 
 NOTEBOOKS = {"chapter3": REPO_ROOT / "notebooks" / "chapter3.ipynb",
              "chapter7": REPO_ROOT / "notebooks" / "chapter7.ipynb"}
-# name -> (chapter, regular expressions the cell's source must all match, number of views)
+# chapter -> name -> (regular expressions the cell's source must all match, number of views)
 CELLS = {
-    "poly": ("chapter3", (r"add_animation\(vertices=bumps",), 1),
-    "knight": ("chapter3", (r"knight_frames", r"add_animation\("), 1),
-    "live": ("chapter3", (r"\blive\s*=\s*plot\(",), 1),
-    "interact": ("chapter3", (r"@interact\b", r"arap\.solve"), 0),
-    "grid": ("chapter7", (r"grid\.add_animation\(",), 3),
+    "chapter3": {
+        "poly": ((r"add_animation\(vertices=bumps",), 1),
+        "knight": ((r"knight_frames", r"add_animation\("), 1),
+        "live": ((r"\blive\s*=\s*plot\(",), 1),
+        "interact": ((r"@interact\b", r"arap\.solve"), 0),
+    },
+    "chapter7": {
+        "grid": ((r"grid\.add_animation\(",), 3),
+    },
 }
 TIMEOUT, FRAME_TIMEOUT = 400, 90
 
 
-def _run(notebook_runner, chapter, frontend, tmp_dir):
-    path = NOTEBOOKS[chapter]
-    if not path.exists():
-        pytest.skip(f"{path} does not exist")
-    run = notebook_runner.run(without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
-                              label=f"{chapter}-{frontend}", timeout=TIMEOUT, frame_timeout=FRAME_TIMEOUT)
-    run.chapter = chapter
-    # a late cell's views can arrive after the run settled (Notebook 7)
-    run.wait_view_counts({cell(run, k): n for k, (ch, _, n) in CELLS.items() if ch == chapter})
-    return run
-
-
-def cell(run, name):
-    chapter, patterns, n_views = CELLS[name]
-    hits = cells_matching(run, patterns)
-    assert len(hits) == 1, f"{name}: {len(hits)} cells of {chapter} match {patterns}"
-    return hits[0]
-
-
-def views(run, name):
-    vs = run.views_in_cell(cell(run, name))
-    assert len(vs) == CELLS[name][2], f"{name} shows {len(vs)} views, expected {CELLS[name][2]}"
-    return vs
-
-
 def _fixture(chapter, frontend):
-    @pytest.fixture(scope="module")
-    def fixture(notebook_runner, tmp_path_factory):
-        run = _run(notebook_runner, chapter, frontend, tmp_path_factory.mktemp(f"{chapter}-{frontend}"))
-        yield run
-        notebook_runner.close(run)
-    return fixture
+    return chapter_fixture(NOTEBOOKS[chapter], CELLS[chapter], frontend, f"{chapter}-{frontend}",
+                           TIMEOUT, FRAME_TIMEOUT)
 
 
 ch3_lab = _fixture("chapter3", "lab")
 ch7_lab = _fixture("chapter7", "lab")
 ch3_nb7 = _fixture("chapter3", "notebook")
 ch7_nb7 = _fixture("chapter7", "notebook")
+cell = chapter_cell
+views = chapter_views
 
 
 def red_mask(img):

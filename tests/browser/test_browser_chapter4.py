@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 import browser_pixels as px
-from browser_harness import BUILD_DIR, REPO_ROOT, cells_matching, without_outputs, drag
+from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views, drag
 
 CHAPTER4 = REPO_ROOT / "notebooks" / "chapter4.ipynb"
 
@@ -38,66 +38,9 @@ PAIRS = ["harmonic", "harmonic_fine", "lscm", "arap"]
 TIMEOUT, FRAME_TIMEOUT = 300, 60
 
 
-def find_cells(run) -> dict:
-    """{name: cell index}: the one code cell whose source matches and that shows views."""
-    found, problems = {}, []
-    for name, (patterns, n_views) in CELLS.items():
-        by_source = cells_matching(run, patterns)
-        hits = [i for i in by_source if len(run.views_in_cell(i)) > 0]
-        if len(hits) != 1:
-            problems.append(f"{name}: {len(hits)} cells match {patterns} and show views "
-                            f"(views of the cells matching by source: "
-                            f"{ {i: len(run.views_in_cell(i)) for i in by_source} })")
-        else:
-            found[name] = hits[0]
-    assert not problems, "chapter 4 cells not found by their source:\n  " + "\n  ".join(problems)
-    return found
-
-
-def _run(notebook_runner, frontend, tmp_dir):
-    if not CHAPTER4.exists():
-        pytest.skip("notebooks/chapter4.ipynb does not exist")
-    run = notebook_runner.run(without_outputs(CHAPTER4, tmp_dir), frontend=frontend, subdir="notebooks",
-                              label=f"chapter4-{frontend}", timeout=TIMEOUT,
-                              frame_timeout=FRAME_TIMEOUT)
-    run.cell_of = None
-    try:
-        # a late cell's views can arrive after the run settled (Notebook 7)
-        run.cell_of = run.wait_until(lambda: find_cells(run), timeout=60)
-        run.wait_view_counts({run.cell_of[k]: CELLS[k][1] for k in CELLS}, timeout=60)
-    except AssertionError as exc:
-        run.refresh()
-        outputs = {c["index"]: [sorted(o.get("data", {})) or o.get("output_type") for o in c.get("outputs", [])]
-                   for c in run.cells if c["type"] == "code"}
-        run.find_error = AssertionError(
-            f"{exc}\n  outputs per cell: {outputs}\n  pending: {run.pending_widgets}\n"
-            f"  widget errors: {run.widget_errors}\n  pythreejs: {run.pythreejs_console_errors}\n"
-            f"  other: {run.other_console_errors}\n  views: {[(v.cell, v.kind) for v in run.views]}")
-        BUILD_DIR.mkdir(parents=True, exist_ok=True)
-        run.page.screenshot(path=str(BUILD_DIR / f"{run.label}-find-error.png"), full_page=True)
-    return run
-
-
-@pytest.fixture(scope="module")
-def lab(notebook_runner, tmp_path_factory):
-    run = _run(notebook_runner, "lab", tmp_path_factory.mktemp("chapter4-lab"))
-    yield run
-    notebook_runner.close(run)
-
-
-@pytest.fixture(scope="module")
-def nb7(notebook_runner, tmp_path_factory):
-    run = _run(notebook_runner, "notebook", tmp_path_factory.mktemp("chapter4-nb7"))
-    yield run
-    notebook_runner.close(run)
-
-
-def views(run, name: str) -> list:
-    if run.cell_of is None:
-        raise run.find_error
-    vs = run.views_in_cell(run.cell_of[name])
-    assert len(vs) == CELLS[name][1], f"{name}: {len(vs)} views, expected {CELLS[name][1]}"
-    return vs
+lab = chapter_fixture(CHAPTER4, CELLS, "lab", "chapter4-lab", TIMEOUT, FRAME_TIMEOUT)
+nb7 = chapter_fixture(CHAPTER4, CELLS, "notebook", "chapter4-notebook", TIMEOUT, FRAME_TIMEOUT)
+views = chapter_views
 
 
 # ------------------------------------------------------------------ pixel measures
@@ -168,7 +111,7 @@ def test_lab_runs_clean(lab):
     print(f"[browser] chapter 4 in JupyterLab: {len(lab.views)} views, open {lab.timings['open']:.1f} s, "
           f"run all -> settled {lab.timings['stable_from_run']:.1f} s")
     lab.assert_clean()
-    for name in lab.cell_of:
+    for name in CELLS:
         views(lab, name)
 
 
@@ -182,7 +125,7 @@ def test_lab_checkerboard_beside_flat_domain(lab, name):
     cmap = "coolwarm" if name == "harmonic_fine" else "magma"
     frac = px.assert_colormap(img, cmap, min_fraction=0.6, what=f"{name} uv domain")
     print(f"[browser] {name} uv domain: {frac:.0%} of pixels on {cmap}")
-    out = lab.cell(lab.cell_of[name])
+    out = lab.cell(chapter_cell(lab, name))
     assert out.locator(".igltut-colorbar").count() == 1, f"{name}: one colorbar expected (the domain's)"
 
 
@@ -207,13 +150,10 @@ def test_lab_quads_show_edges_and_are_linked(lab):
 
 # --------------------------------------------------------------------------- Notebook 7
 def test_notebook7_runs_clean_and_draws(nb7):
-    if nb7.cell_of is None:
-        raise nb7.find_error
-    found = nb7.cell_of
     surface, domain = views(nb7, "harmonic")
     assert_checkerboard(surface.screenshot("nb7-harmonic-checker"), "Notebook 7 harmonic checkerboard")
     assert_domain_fills(domain.screenshot("nb7-harmonic-domain"), "Notebook 7 harmonic uv domain", disk=True)
-    for name in found:
+    for name in CELLS:
         for i, v in enumerate(views(nb7, name)):
             px.assert_not_blank(v.screenshot(f"nb7-{name}{i}"), what=f"Notebook 7 {name} view {i}")
     nb7.assert_clean()

@@ -16,10 +16,9 @@ their source text. Checked on pixels:
 
 from __future__ import annotations
 
-import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, cells_matching, without_outputs
+from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views
 
 NOTEBOOKS = {5: REPO_ROOT / "notebooks" / "chapter5.ipynb", 6: REPO_ROOT / "notebooks" / "chapter6.ipynb"}
 CELLS = {
@@ -33,49 +32,14 @@ CELLS = {
 TIMEOUT, FRAME_TIMEOUT = 300, 60
 
 
-def _find(run, chapter):
-    found, problems = {}, []
-    for name, (patterns, n_views) in CELLS[chapter].items():
-        hits = cells_matching(run, patterns)
-        if len(hits) != 1:
-            problems.append(f"{name}: {len(hits)} cells match {patterns} (cells {hits})")
-        else:
-            found[name] = hits[0]
-    assert not problems, f"chapter {chapter} cells not found:\n  " + "\n  ".join(problems)
-    return found
-
-
-def _run(notebook_runner, chapter, frontend, tmp_dir):
-    path = NOTEBOOKS[chapter]
-    if not path.exists():
-        pytest.skip(f"{path.name} does not exist")
-    run = notebook_runner.run(without_outputs(path, tmp_dir), frontend=frontend, subdir="notebooks",
-                              label=f"chapter{chapter}-{frontend}", timeout=TIMEOUT,
-                              frame_timeout=FRAME_TIMEOUT)
-    run.cell_of = _find(run, chapter)
-    # a late cell's views can arrive after the run settled (Notebook 7)
-    run.wait_view_counts({run.cell_of[k]: n for k, (_, n) in CELLS[chapter].items()})
-    return run
-
-
 def _fixture(chapter, frontend):
-    @pytest.fixture(scope="module")
-    def fixture(notebook_runner, tmp_path_factory):
-        run = _run(notebook_runner, chapter, frontend, tmp_path_factory.mktemp(f"ch{chapter}-{frontend}"))
-        yield run
-        notebook_runner.close(run)
-    return fixture
+    return chapter_fixture(NOTEBOOKS[chapter], CELLS[chapter], frontend, f"chapter{chapter}-{frontend}",
+                           TIMEOUT, FRAME_TIMEOUT)
 
 
 lab5, lab6 = _fixture(5, "lab"), _fixture(6, "lab")
 nb7_5, nb7_6 = _fixture(5, "notebook"), _fixture(6, "notebook")
-
-
-def views(run, chapter, name):
-    vs = run.views_in_cell(run.cell_of[name])
-    want = CELLS[chapter][name][1]
-    assert len(vs) == want, f"{name} (cell {run.cell_of[name]}) shows {len(vs)} views, expected {want}"
-    return vs
+views = chapter_views
 
 
 def foreground_brightness(img):
@@ -92,7 +56,7 @@ def black_line_pixels(img) -> int:
 
 
 def check_occlusion(run, tag):
-    base, dark = views(run, 5, "occlusion")
+    base, dark = views(run, "occlusion")
     b_img, d_img = base.screenshot(f"{tag}-ao-base"), dark.screenshot(f"{tag}-ao-darkened")
     b_lum, b_dark, b_n = foreground_brightness(b_img)
     d_lum, d_dark, d_n = foreground_brightness(d_img)
@@ -101,12 +65,12 @@ def check_occlusion(run, tag):
     assert 0.8 < d_n / b_n < 1.25, "the two views should show the same statue (linked cameras)"
     assert d_lum < 0.9 * b_lum, f"ambient occlusion darkening not visible: {d_lum:.1f} vs {b_lum:.1f}"
     assert d_dark > b_dark + 0.05, f"too few dark pixels in the occluded view: {d_dark:.1%} vs {b_dark:.1%}"
-    (grey,) = views(run, 5, "grey")
+    (grey,) = views(run, "grey")
     px.assert_not_blank(grey.screenshot(f"{tag}-ao-grey"), what="grey occlusion view")
 
 
 def check_histograms(run, tag):
-    out = run.cell(run.cell_of["histograms"])
+    out = run.cell(chapter_cell(run, "histograms"))
     imgs = out.locator(".jp-OutputArea img, .jp-RenderedImage img")
     assert imgs.count() >= 1, "the histogram figure is not an image in the output"
     size = imgs.first.evaluate("el => [el.naturalWidth, el.naturalHeight]")
@@ -115,7 +79,7 @@ def check_histograms(run, tag):
 
 
 def check_subdivision(run, tag):
-    cells = views(run, 6, "subdivision")
+    cells = views(run, "subdivision")
     px.assert_grid(run.boxes(cells), rows=2, cols=3, what="subdivision grid")
     shots = [v.screenshot(f"{tag}-subdiv{i}") for i, v in enumerate(cells)]
     for i, img in enumerate(shots):
@@ -128,7 +92,7 @@ def check_subdivision(run, tag):
 
 
 def check_isolines(run, tag):
-    noisy, lap, hess = views(run, 6, "isolines")
+    noisy, lap, hess = views(run, "isolines")
     counts = [black_line_pixels(v.screenshot(f"{tag}-iso{i}")) for i, v in enumerate((noisy, lap, hess))]
     print(f"[browser] {tag} isolines: black pixels noisy {counts[0]}, laplacian {counts[1]}, hessian {counts[2]}")
     for name, n in zip(("laplacian", "hessian"), counts[1:]):
@@ -147,7 +111,7 @@ def test_lab_chapter5_runs_clean_and_occlusion_darkens(lab5):
 def test_lab_chapter6_runs_clean(lab6):
     lab6.assert_clean()
     for name in CELLS[6]:
-        views(lab6, 6, name)
+        views(lab6, name)
 
 
 def test_lab_chapter6_histograms_are_images(lab6):
@@ -163,7 +127,7 @@ def test_lab_chapter6_isolines_over_the_colours(lab6):
 
 
 def test_lab_chapter6_torus_drawn(lab6):
-    (v,) = views(lab6, 6, "torus")
+    (v,) = views(lab6, "torus")
     px.assert_coloured_view(v.screenshot("lab-torus"), min_hues=3, what="marching-tets torus")
 
 
