@@ -112,13 +112,7 @@ def surface(V, F):
     :func:`cotangents_defined`.
     """
     V, F = mesh(V, F)
-    repeated = (F[:, 0] == F[:, 1]) | (F[:, 1] == F[:, 2]) | (F[:, 2] == F[:, 0])
-    if repeated.any():
-        i = int(np.flatnonzero(repeated)[0])
-        raise ValueError(
-            f"F has {int(repeated.sum())} face(s) that repeat a vertex, first F[{i}] = "
-            f"{F[i].tolist()}: each triangle needs three different vertices"
-        )
+    distinct_corners(F, "F", "face(s)", "triangle")
     for a, b in ((0, 1), (1, 2), (2, 0)):
         same = (V[F[:, a]] == V[F[:, b]]).all(axis=1)
         if same.any():
@@ -129,6 +123,25 @@ def surface(V, F):
                 f"(V[{j}] == V[{k}]): merge duplicate vertices or remove the face"
             )
     return V, F
+
+
+_CORNER_WORDS = {3: "three", 4: "four"}
+
+
+def distinct_corners(cells, name, counted, each):
+    """Check that every row of the (m, k) int64 index array ``cells`` (triangles, quads,
+    tetrahedra) names k different vertices; the message counts ``counted`` ("face(s)") and
+    says what ``each`` one ("triangle") needs."""
+    k = cells.shape[1]
+    repeated = np.zeros(len(cells), dtype=bool)
+    for a in range(k):  # column pairs: cheaper than a row sort on the hot path of every surface
+        for b in range(a + 1, k):
+            repeated |= cells[:, a] == cells[:, b]
+    if repeated.any():
+        i = int(np.flatnonzero(repeated)[0])
+        raise ValueError(f"{name} has {int(repeated.sum())} {counted} that repeat a vertex, first "
+                         f"{name}[{i}] = {cells[i].tolist()}: each {each} needs "
+                         f"{_CORNER_WORDS.get(k, k)} different vertices")
 
 
 def manifold_edges(F, name="F"):
@@ -716,12 +729,7 @@ def quads(V, Q):
     """
     V = vertices(V, "V")
     Q = faces(Q, len(V), "Q", columns=4)
-    S = np.sort(Q, axis=1)
-    repeated = (S[:, 1:] == S[:, :-1]).any(axis=1)
-    if repeated.any():
-        i = int(np.flatnonzero(repeated)[0])
-        raise ValueError(f"Q has {int(repeated.sum())} quad(s) that repeat a vertex, first "
-                         f"Q[{i}] = {Q[i].tolist()}: each quad needs four different vertices")
+    distinct_corners(Q, "Q", "quad(s)", "quad")
     d1 = np.linalg.norm(V[Q[:, 2]] - V[Q[:, 0]], axis=1)
     d2 = np.linalg.norm(V[Q[:, 3]] - V[Q[:, 1]], axis=1)
     short = (d1 == 0) | (d2 == 0)
@@ -1093,12 +1101,7 @@ def tet_mesh(TV, TT):
     """
     TV = vertices(TV, "TV")
     TT = faces(TT, TV.shape[0], "TT", columns=4)
-    S = np.sort(TT, axis=1)
-    repeated = (S[:, 1:] == S[:, :-1]).any(axis=1)
-    if repeated.any():
-        i = int(np.flatnonzero(repeated)[0])
-        raise ValueError(f"TT has {int(repeated.sum())} tetrahedra that repeat a vertex, first "
-                         f"TT[{i}] = {TT[i].tolist()}: each tetrahedron needs four different vertices")
+    distinct_corners(TT, "TT", "tetrahedra", "tetrahedron")
     return TV, TT
 
 
