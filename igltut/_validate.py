@@ -1128,6 +1128,14 @@ def triangles_or_quads(F, name="F"):
     return indices(a, np.iinfo(np.int64).max, name)
 
 
+def subdivision_inputs(V, F, levels):
+    """Check a subdivision's inputs: an edge-manifold :func:`surface` and a number of
+    :func:`subdivision_levels`; return ``(V, F, levels)``."""
+    V, F = surface(V, F)
+    manifold_edges(F)
+    return V, F, subdivision_levels(levels, len(F))
+
+
 def subdivision_levels(levels, faces, name="levels"):
     """Check a number of subdivision levels (int >= 0) whose ``faces * 4**levels`` triangles fit in 4 GiB.
 

@@ -29,9 +29,7 @@ def loop_subdivision(V, F, levels=1):
     U : (n', 3) float64
     G : (m * 4**levels, 3) int64
     """
-    V, F = _validate.surface(V, F)
-    _validate.manifold_edges(F)
-    levels = _validate.subdivision_levels(levels, len(F))
+    V, F, levels = _validate.subdivision_inputs(V, F, levels)
     if levels == 0:
         return V.copy(), F.copy()
     return igl.loop(V, F, levels)

@@ -26,9 +26,7 @@ def upsample(V, F, levels=1):
         The first ``n`` rows are ``V`` unchanged.
     G : (m * 4**levels, 3) int64
     """
-    V, F = _validate.surface(V, F)
-    _validate.manifold_edges(F)
-    levels = _validate.subdivision_levels(levels, len(F))
+    V, F, levels = _validate.subdivision_inputs(V, F, levels)
     if levels == 0:
         return V.copy(), F.copy()
     return igl.upsample(V, F, levels)
