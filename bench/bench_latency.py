@@ -56,7 +56,9 @@ viewer code is not changed; the variant's first frame is the standard one):
 (MeshLambertMaterial: per-vertex lighting), ``offset`` (the surface with
 polygon offset, as igltut draws it when something is drawn over it, and
 always did before 2026-12-15), ``front`` (back faces culled, as K3D's mesh
-default ``side='front'``; igltut's default draws both sides, as meshplot),
+default ``side='front'``; igltut's default ``side='auto'`` does this on the
+closed bunny since 2026-12-15), ``double`` (both sides, ``side='double'``:
+igltut's default before, as meshplot's),
 ``rgb`` (per-vertex RGB colours through ``colors=`` an (n, 3) array: no LUT
 texture lookup; its colour step sends 3 bytes a vertex). K3D: ``double``
 (``k3d.mesh(side='double')``: both sides, as igltut). ``--longtasks`` prints,
@@ -369,6 +371,8 @@ def patch(variant):
         m.polygonOffset = True
     elif variant == "front":
         m.side = "FrontSide"
+    elif variant == "double":
+        m.side = "DoubleSide"
 def colour_step():
     global CSTEP
     CSTEP += 1
@@ -542,7 +546,7 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--drag", type=float, default=3.0, help="seconds of drag per run")
     ap.add_argument("--libs", default="igltut,k3d")
-    ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,offset,front,rgb")
+    ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,offset,front,double,rgb")
     ap.add_argument("--k3d-variants", default="", help="K3D variants: double")
     ap.add_argument("--longtasks", action="store_true",
                     help="print, per step, the frames and long tasks between message and draw")

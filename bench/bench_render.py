@@ -19,8 +19,9 @@ Variants: a material, then options joined by ``+``.
 ``std`` (MeshStandardMaterial, igltut's), ``phong`` (MeshPhongMaterial, no
 specular), ``lambert`` (per-vertex lighting), ``basic`` (no lighting);
 ``+offset`` (polygon offset (1, 1), igltut's surface when something is drawn
-over it), ``+front`` (back faces culled, K3D's default ``side='front'``;
-igltut's default is both sides).
+over it), ``+front`` (back faces culled: K3D's default ``side='front'``, and
+igltut's default ``side='auto'`` on a closed, oriented, opaque mesh such as
+this bunny; without it both sides are drawn, igltut's ``side='double'``).
 
 ``--pixels``: instead of timing, draw one frame of each variant and count the
 pixels that differ from the first variant's (what a variant changes in the picture).

@@ -8,7 +8,7 @@ from igltut.viewer import options as opts
 def test_mesh_defaults_are_the_declared_ones():
     o = opts.resolve(opts.MESH)
     assert o["flat"] is True and o["wireframe"] is False
-    assert o["wire_color"] == "black" and o["side"] == "double"
+    assert o["wire_color"] == "black" and o["side"] == "auto"
     assert o["colormap"] == "viridis" and o["normalize"] == (None, None)
     assert o["opacity"] == 1.0 and o["color_location"] == "auto"
     assert "line_color" not in o and "width" not in o
@@ -45,7 +45,7 @@ def test_unknown_option_names_the_closest():
     ("width", 10, r"option 'width' must be a number of pixels in 16..8192, got 10"),
     ("height", True, r"option 'height' must be a number of pixels"),
     ("opacity", 1.5, r"option 'opacity' must be a number in 0..1, got 1.5"),
-    ("side", "left", r"option 'side' must be one of \('front', 'back', 'double'\), got 'left'"),
+    ("side", "left", r"option 'side' must be one of \('auto', 'front', 'back', 'double'\), got 'left'"),
     ("color_location", "edge", r"option 'color_location' must be one of"),
     ("normalize", [2, 1], r"option 'normalize' needs vmin <= vmax, got \[2, 1\]"),
     ("normalize", [0, float("nan")], r"option 'normalize' ends must be finite"),

@@ -196,3 +196,85 @@ def test_live_view_switches_the_polygon_offset_with_the_overlays():
     meta, _ = html.payload(p.scene)
     assert [o["draw"]["polygon_offset"] for o in meta["views"][0]["objects"] if o["kind"] == "mesh"] \
         == [False, False]
+
+
+# -- sides: side='auto' culls the faces turned away from an opaque, closed, oriented mesh
+from _meshes import grid, icosphere, torus  # noqa: E402
+from igltut.viewer.scene import VOLUME_EPS, closed_oriented, signed_volume  # noqa: E402
+
+
+def _mesh(V, F, **options):
+    s = Scene()
+    s.add_mesh(V, F, shading=options)
+    return s, s.objects[0]
+
+
+def test_signed_volume_of_a_sphere_and_its_mirror():
+    V, F = icosphere(3)  # inscribed in the unit sphere: a bit less than 4 pi / 3
+    vol, diagonal = signed_volume(V, F)
+    assert 4.0 < vol < 4 * math.pi / 3 and diagonal == pytest.approx(2 * math.sqrt(3), rel=1e-6)
+    assert signed_volume(V, F[:, ::-1])[0] == pytest.approx(-vol, rel=1e-12)
+    # about the box centre: a far translation does not cancel the volume away
+    assert signed_volume(V + 1e9, F)[0] == pytest.approx(vol, rel=1e-6)
+
+
+@pytest.mark.parametrize("make, closed", [(lambda: icosphere(2), True), (lambda: torus(), True),
+                                          (lambda: grid(), False)])
+def test_closed_oriented_by_shape(make, closed):
+    V, F = make()
+    assert closed_oriented(F, len(V)) is closed
+    assert closed_oriented(F[:, ::-1], len(V)) is closed  # reversing every face keeps it oriented
+
+
+def test_closed_oriented_refuses_a_hole_a_flipped_face_a_repeat_and_two_sheets():
+    V, F = icosphere(2)
+    n = len(V)
+    assert not closed_oriented(F[1:], n)                     # a hole
+    flipped = F.copy()
+    flipped[7] = flipped[7, ::-1]
+    assert not closed_oriented(flipped, n)                   # one face against its neighbours
+    assert not closed_oriented(np.vstack([F, F[:1], F[:1, ::-1]]), n)  # a face twice, both ways
+    assert closed_oriented(np.vstack([F, F + n]), 2 * n)    # two closed spheres are closed
+    assert not closed_oriented(np.zeros((0, 3), np.int64), 0)
+
+
+def test_orientation_sign_scale_and_flat_sheets():
+    V, F = icosphere(2)
+    assert _mesh(V, F)[1].orientation() == 1
+    assert _mesh(V, F[:, ::-1])[1].orientation() == -1
+    for scale in (1e-30, 1e30):  # float32 vertices: the volume test is taken relative to the box
+        assert _mesh(V * scale, F)[1].orientation() == 1
+    # a closed but flat surface (a triangle pair glued back to back) has no inside
+    T = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    assert closed_oriented(np.array([[0, 1, 2], [0, 2, 1]]), 3)
+    assert _mesh(T, np.array([[0, 1, 2], [0, 2, 1]]))[1].orientation() == 0
+    assert VOLUME_EPS < 1e-6
+
+
+@pytest.mark.parametrize("shape, options, side", [
+    ("sphere", {}, "front"), ("inward", {}, "back"), ("open", {}, "double"),
+    ("sphere", {"opacity": 0.5}, "double"), ("sphere", {"side": "double"}, "double"),
+    ("open", {"side": "front"}, "front"), ("inward", {"side": "DoubleSide"}, "double"),
+])
+def test_drawn_side(shape, options, side):
+    V, F = icosphere(2)
+    F = {"sphere": F, "inward": F[:, ::-1], "open": F[1:]}[shape]
+    scene, obj = _mesh(V, F, **options)
+    assert style.drawn_side(obj) == side
+    # the saved page gets the same decision, in its passes
+    meta, _ = html.payload(scene)
+    passes = meta["views"][0]["objects"][0]["draw"]["passes"]
+    assert [p[0] for p in passes] == (["back", "front"] if side == "double" and "opacity" in options
+                                      else [side])
+
+
+def test_orientation_is_cached_for_the_faces_and_redone_when_they_change():
+    import igltut
+    V, F = icosphere(2)
+    p = igltut.plot(V, F)
+    assert [n.material.side for n in p._view.drawn[0].passes] == ["FrontSide"]
+    p.update_object(vertices=V * 2)             # a vertex update keeps the decision (no redraw)
+    assert p._view.drawn[0].passes[0].material.side == "FrontSide"
+    p.update_object(vertices=V[:-1], faces=F[np.all(F < len(V) - 1, axis=1)])  # a hole: both sides
+    assert [n.material.side for n in p._view.drawn[0].passes] == ["DoubleSide"]
+    assert style.drawn_side(p.scene.objects[0]) == "double"

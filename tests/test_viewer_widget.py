@@ -97,13 +97,13 @@ def test_wireframe_shares_the_geometry():
 
 
 def test_options_opacity_side_smooth_and_no_leak():
-    p = plot(V, F, opacity=0.4, side="front", flat=False, wireframe=True)
+    p = plot(V, F, opacity=0.4, side="back", flat=False, wireframe=True)
     m = drawn(p).nodes[0].material
-    assert (m.opacity, m.transparent, m.side, m.flatShading) == (0.4, True, "FrontSide", False)
+    assert (m.opacity, m.transparent, m.side, m.flatShading) == (0.4, True, "BackSide", False)
     q = plot(V, F)
     m = drawn(q).nodes[0].material
     assert (m.opacity, m.transparent, m.side, m.flatShading, len(drawn(q).nodes)) == \
-        (1.0, False, "DoubleSide", True, 1)
+        (1.0, False, "FrontSide", True, 1)  # side='auto' on the closed sphere: its outer side
     with pytest.raises(ValueError, match="unknown option 'opactiy'; did you mean 'opacity'"):
         plot(V, F, opactiy=0.5)
     with pytest.raises(ValueError, match="did you mean 'wireframe'"):

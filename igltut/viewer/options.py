@@ -123,8 +123,10 @@ class Options(TypedDict, total=False):
                                         drawn_max=1.0)]
     bbox: Annotated[bool, Option("bool", False, MESH, "draw the mesh's bounding box (in wire_color)")]
     side: Annotated[str, Option(
-        "choice", "double", MESH, "faces drawn: 'front', 'back' or 'double'",
-        choices=("front", "back", "double"),
+        "choice", "auto", MESH, "faces drawn: 'front', 'back', 'double', or 'auto': one side "
+        "(the one facing out) for an opaque, closed, consistently oriented mesh, else both "
+        "(the same picture from outside, half the triangles to draw)",
+        choices=("auto", "front", "back", "double"),
         aliases={"FrontSide": "front", "BackSide": "back", "DoubleSide": "double"})]
     roughness: Annotated[float, Option("number", 0.8, MESH,
                                        "material roughness, 0..1 (high: no glare over pseudocolour)", 0, 1)]

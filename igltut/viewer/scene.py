@@ -25,6 +25,51 @@ CHECKER_SQUARES = 8
 CHECKER_LIGHT, CHECKER_DARK = 230, 90
 
 
+#: a closed mesh whose |signed volume| is at most this times its bounding-box diagonal cubed
+#: (a doubly covered flat sheet, say) has no inside: MeshObject.orientation() gives 0
+VOLUME_EPS = 1e-9
+
+
+def closed_oriented(faces, n_vertices):
+    """True when the (m, 3) triangles ``faces`` (indices below ``n_vertices``) form closed,
+    consistently oriented surfaces: every directed edge (a, b) appears exactly once and its
+    twin (b, a) exactly once (so every edge has two faces, which traverse it in opposite
+    directions). One sort of 3m int64 keys (about 0.2 s for 1.8M faces).
+
+    Each edge is one key ``(min * n + max) * 2 + (a < b)``: after the sort the keys of a
+    closed, oriented mesh come in pairs (same edge, direction bits 0 then 1), and no edge
+    has a second pair.
+    """
+    F = np.asarray(faces)
+    if F.size == 0:
+        return False
+    a = F.reshape(-1).astype(np.int64)
+    b = F[:, [1, 2, 0]].reshape(-1).astype(np.int64)
+    keys = (np.minimum(a, b) * int(n_vertices) + np.maximum(a, b)) * 2 + (a < b)
+    keys.sort()
+    if len(keys) % 2:
+        return False
+    first, second = keys[0::2], keys[1::2]
+    if not np.array_equal(first >> 1, second >> 1) or (first & 1).any() or not (second & 1).all():
+        return False
+    return not np.any((second[:-1] >> 1) == (first[1:] >> 1))
+
+
+def signed_volume(vertices, faces):
+    """(volume, bounding-box diagonal) of the (m, 3) triangles ``faces`` over the (n, 3)
+    ``vertices``: V = sum over faces of (z0 + z1 + z2) / 3 times the signed area of the face's
+    xy projection (divergence theorem, float64, taken about the box centre so that a far
+    translation cancels nothing). V > 0 when a closed surface's faces turn counter-clockwise
+    seen from outside (outward normals)."""
+    P = np.asarray(vertices, dtype=np.float64)
+    lo, hi = P.min(axis=0), P.max(axis=0)
+    P = P - (lo + hi) / 2
+    x, y, z = P[:, 0], P[:, 1], P[:, 2]
+    i, j, k = faces[:, 0], faces[:, 1], faces[:, 2]
+    twice_area = (x[j] - x[i]) * (y[k] - y[i]) - (y[j] - y[i]) * (x[k] - x[i])
+    return float(np.dot(z[i] + z[j] + z[k], twice_area)) / 6, float(np.linalg.norm(hi - lo))
+
+
 @dataclass
 class MeshObject:
     """A triangle mesh. vertices (n, 3) float32; faces (m, 3) uint32; normals (n, 3) float32 or None."""
@@ -37,7 +82,22 @@ class MeshObject:
     uv: np.ndarray = None
     texture: np.ndarray = None   # (h, w, 4) uint8, power-of-two sides, row 0 at v = 0 (with uv)
     checker: bool = False        # the texture is the uv checkerboard (uv=, no c=, no texture_data=)
+    _closed: tuple = field(default=None, init=False, repr=False, compare=False)  # (faces, is_closed)
     kind = "mesh"
+
+    def orientation(self):
+        """+1 when the mesh is closed and its faces are oriented outward, -1 when closed and
+        oriented inward, 0 otherwise (open, inconsistently oriented, non-manifold, or of
+        no volume). The closedness is cached for the faces array (vertex updates keep it);
+        the sign is taken from the current vertices. See :func:`closed_oriented`."""
+        if self._closed is None or self._closed[0] is not self.faces:
+            self._closed = (self.faces, closed_oriented(self.faces, len(self.vertices)))
+        if not self._closed[1]:
+            return 0
+        volume, diagonal = signed_volume(self.vertices, self.faces)
+        if abs(volume) <= VOLUME_EPS * diagonal ** 3:
+            return 0
+        return 1 if volume > 0 else -1
 
     def counts(self):
         return {"vertex": len(self.vertices), "face": len(self.faces)}

@@ -42,6 +42,18 @@ Per-face layout (:func:`per_face`)
     carrying its face's colour. Segments coloured per segment likewise take
     SEGMENT_CORNERS corners each.
 
+Sides (:func:`drawn_side`)
+    ``side='auto'`` (the default) draws one side of an opaque mesh that is
+    closed and consistently oriented (every edge in two faces that traverse
+    it in opposite directions): the outer one, found from the sign of the
+    enclosed volume. From outside, the faces turned away are always hidden
+    behind nearer ones, so the picture is that of 'double' while the
+    rasteriser sets up half the triangles (1.6x faster frames on the 220k
+    bunny in SwiftShader: bench/bench_render.py). The decision is made
+    when the mesh is drawn (on display, and again when its faces change); a
+    vertex update keeps it. A camera inside such a mesh sees nothing of it;
+    ``side='double'`` keeps both sides.
+
 Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
     A surface has polygon offset POLYGON_OFFSET (factor, units) when
     something is drawn over it in its view (:func:`surface_offset`: a
@@ -125,11 +137,28 @@ def opacity(style):
     return {"opacity": op, "transparent": op < 1.0, "depthWrite": op >= 1.0}
 
 
-def mesh_passes(style):
-    """[(side, render_order)] of a surface: one pass, or back then front faces when see-through and two-sided."""
-    if float(style["opacity"]) < 1.0 and style["side"] == "double":
+def drawn_side(obj):
+    """The faces a mesh draws, 'front', 'back' or 'double': its ``side`` option, with 'auto'
+    resolved. 'auto' culls the faces that look away from the camera when no one can see
+    them: an opaque mesh that is closed and consistently oriented
+    (``obj.orientation()`` +1: front faces; -1, oriented inward: back faces, which three.js
+    then lights with flipped normals); anything else draws both sides. Seen from outside,
+    the picture is the same as 'double' but the rasteriser handles half the triangles."""
+    side = obj.style["side"]
+    if side != "auto":
+        return side
+    if float(obj.style["opacity"]) < 1.0:
+        return "double"
+    return {1: "front", -1: "back", 0: "double"}[obj.orientation()]
+
+
+def mesh_passes(style, side=None):
+    """[(side, render_order)] of a surface: one pass, or back then front faces when see-through
+    and two-sided. ``side``: the drawn side (:func:`drawn_side`); None: ``style['side']``."""
+    side = style["side"] if side is None else side
+    if float(style["opacity"]) < 1.0 and side == "double":
         return [("back", 0), ("front", 1)]
-    return [(style["side"], 1)]
+    return [(side, 1)]
 
 
 WIRE_RENDER_ORDER = 2
@@ -183,7 +212,7 @@ def object_draw(scene, obj, view_height):
         return {}
     out = {"per_face": per_face(obj.color), "opacity": opacity(st)}
     if obj.kind == "mesh":
-        out["passes"] = [list(p) for p in mesh_passes(st)]
+        out["passes"] = [list(p) for p in mesh_passes(st, drawn_side(obj))]
         out["polygon_offset"] = surface_offset(scene.objects.values())
     elif obj.kind == "points":
         size, att = point_size_rule(scene.point_size(obj), scene.view_camera(), view_height)

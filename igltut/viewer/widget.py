@@ -417,7 +417,7 @@ def _mesh(obj, private=(), offset=True):
     # were made (the renderOrder it is sent does not reorder them: tests/browser/test_style_parity.py)
     nodes = [_3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(side=_side(side), **material),
                      frustumCulled=False, renderOrder=order)
-             for side, order in _style.mesh_passes(style)]
+             for side, order in _style.mesh_passes(style, _style.drawn_side(obj))]
     surface, passes = nodes[-1], list(nodes)
     if style["wireframe"]:
         wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,

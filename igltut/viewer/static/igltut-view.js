@@ -182,7 +182,7 @@
     var textured = !!o.texture;
     var mat = new THREE.MeshStandardMaterial({
       color: col.kind === "uniform" && !textured ? hexColor(col.rgb) : 0xffffff,
-      roughness: o.style.roughness, metalness: o.style.metalness, side: sideOf(o.style.side),
+      roughness: o.style.roughness, metalness: o.style.metalness,
       // style.surface_offset: on only when something is drawn over the surfaces of this view
       flatShading: !smooth, polygonOffset: o.draw.polygon_offset,
       polygonOffsetFactor: STYLE.polygon_offset[0], polygonOffsetUnits: STYLE.polygon_offset[1]
