@@ -10,7 +10,10 @@ flags: WebGL through SwiftShader). Each library gets its own notebook in its
 own browser context; the kernel builds the bunny at each size by midpoint
 subdivision of ``data/bunny_small.off`` (``igltut.operators.upsample``:
 3.5k -> 14k -> 56k -> 223k -> 892k vertices). Runs are interleaved: run r,
-size s, then each library in turn (the order flips every run): first frame,
+size s, then each library in turn (the order rotates every run, and each
+entry starts once the browser is quiet: 10 animation frames in a row less
+than 40 ms apart, ``JS_SETTLE``, so an entry does not pay for the frames the
+one before it left queued, such as a drag's at 890k): first frame,
 one colour step, one vertex step, a sustained drag. Medians over the runs.
 
 meshplot is not measured: it is not on PyPI, and this machine reaches only
@@ -493,10 +496,34 @@ def gap(res):
             (", ".join(f"+{s - t_msg:.0f}:{d:.0f}" for s, d in tasks) or "none"))
 
 
+JS_SETTLE = r"""
+async (timeoutMs) => {
+  // until 10 animation frames in a row came less than 40 ms apart: the browser (and the
+  // GPU process, shared by every page: SwiftShader) has finished the work of earlier frames
+  const t0 = performance.now();
+  let last = t0, calm = 0;
+  while (performance.now() - t0 < timeoutMs) {
+    await new Promise((r) => requestAnimationFrame(r));
+    const t = performance.now();
+    calm = t - last < 40 ? calm + 1 : 0;
+    last = t;
+    if (calm >= 10) return t - t0;
+  }
+  return -1;
+}
+"""
+
+
+def settle(page, timeout_s=60):
+    """Wait until the browser is quiet (JS_SETTLE); ms waited, -1 on timeout."""
+    return page.evaluate(JS_SETTLE, timeout_s * 1000)
+
+
 def measure(pg, level, n, m, variant, drag_s):
     """One run of one library at one size: dict of figure -> ms (fps for the drag)."""
     page = pg.page
     page.bring_to_front()
+    settle(page)  # the previous entry's last frames (a drag at 890k) are done
     out = {}
     # first frame
     pg.execute(f"LEVEL = {level}; VARIANT = {variant!r}")
@@ -537,6 +564,7 @@ def measure(pg, level, n, m, variant, drag_s):
     out["drag_fps"] = (f1[0] - f0[0]) / ((f1[1] - f0[1]) / 1000)
     out["canvas"] = pg.canvas_size
     page.wait_for_timeout(300)
+    settle(page)  # the frames the drag queued are drawn before the next entry starts
     return out
 
 
@@ -587,7 +615,10 @@ def main(argv=None):
                         for size in sizes:
                             level = SIZES[size]
                             n, m = counts[level]
-                            order = entries if r % 2 == 0 else entries[::-1]
+                            # each entry takes each place in turn (with three entries,
+                            # flipping the order kept K3D always in the middle)
+                            k = r % len(entries)
+                            order = entries[k:] + entries[:k]
                             for lib, variant in order:
                                 out = measure(pages[lib], level, n, m, variant, args.drag)
                                 results.setdefault((size, lib, variant), []).append(out)

@@ -390,13 +390,20 @@ def _reachable(widget):
     return [_instances[mid] for mid in bench.reachable_states(widget)]
 
 
+def _upstream_models(widget):
+    """The reachable widgets that stand for a pythreejs or ipywidgets model: all but igltut's
+    own anywidgets (RenderNow beside each renderer, labels, frame players)."""
+    from igltut.viewer.animation import _Base
+    return [w for w in _reachable(widget) if not isinstance(w, _Base)]
+
+
 def test_widget_states_equal_upstreams_key_for_key():
     # _FastState takes untouched defaults from a per-class cache: the state must be
     # exactly what ipywidgets' own get_state computes, for every widget, on repeated builds
     from ipywidgets import Widget
     for _ in range(2):
         for v in _views_of_every_kind():
-            for w in _reachable(v.widget):
+            for w in _upstream_models(v.widget):
                 assert w.get_state() == Widget.get_state(w), type(w).__name__
                 assert w.keys == list(w.traits(sync=True)), type(w).__name__
     # and after a trait changed, a state (and a partial one) still follows it
@@ -410,7 +417,7 @@ def test_widget_states_equal_upstreams_key_for_key():
 def test_widgets_are_pythreejs_models():
     from igltut.viewer.widget import BufferAttribute
     p = plot(V, F, V[:, 0])
-    for w in _reachable(p.widget):
+    for w in _upstream_models(p.widget):
         base = next(c for c in type(w).__mro__ if c.__module__.split(".")[0] in ("pythreejs", "ipywidgets"))
         assert isinstance(w, base) and w._model_name == base._model_name.default_value
         assert type(w).__name__ == base.__name__
@@ -447,7 +454,29 @@ def test_one_hemisphere_light_is_ambient_plus_head_light():
     assert light.color == "#ffffff"
     assert light.intensity * (1 + g) / 2 == pytest.approx(W.AMBIENT, abs=2e-3)
     assert light.intensity * (1 - g) / 2 == pytest.approx(W.HEADLIGHT, abs=2e-3)
-    assert len(bench.reachable_states(p.widget)) == 19
+    assert len(bench.reachable_states(p.widget)) == 20  # 19 and the view's RenderNow
+
+
+def test_every_view_has_a_render_now_beside_its_renderer():
+    from igltut.viewer.render_now import RenderNow
+    p = plot(V, F, V[:, 0])
+    view = p._view
+    (now,) = [w for w in view.body.children if isinstance(w, RenderNow)]
+    assert now.renderer is view.renderer and now.layout is view.renderer.layout  # no Layout of its own
+    assert "igltut-render-now" in now._esm and "export default { render }" in now._esm
+    assert not [line for line in now._esm.splitlines() if line.lstrip().startswith("//")]  # stored per view
+    assert now.get_state()["renderer"] == "IPY_MODEL_" + view.renderer.model_id
+    g = subplot(V, F, V[:, 0], s=[1, 2, 0])
+    subplot(V, F, V[:, 1], s=[1, 2, 1], data=g)
+    g.widget  # builds the cells' views
+    views = [c._view for c in g.cells]
+    assert len(views) == 2 and all(v is not None for v in views)
+    for cell in views:  # one per cell, beside the cell's own renderer
+        assert [w.renderer for w in cell.body.children if isinstance(w, RenderNow)] == [cell.renderer]
+    # closed with its view
+    comm = now.comm
+    p.close()
+    assert now.comm is None and comm is not None
 
 
 def _grid(rows, cols):

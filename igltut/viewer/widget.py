@@ -43,6 +43,7 @@ from traitlets import CInt
 
 from . import colors as _colors, style as _style
 from ._fast_widgets import _HTMLStyle, _ArrayTrait, _FastState, _Namespace, _fast, live_widgets
+from .render_now import RenderNow
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 #: the lights (see igltut.viewer.style: one HemisphereLight is the ambient and the head light)
@@ -611,7 +612,8 @@ class SceneView:
     ``shared``: a :class:`SharedCamera` of a linked grid; the view then uses
     its camera and controls, and has its own head light in its scene.
 
-    Widgets are few (a first display of a scalar-coloured mesh builds 19): the
+    Widgets are few (a first display of a scalar-coloured mesh builds 20, its
+    RenderNow included, see render_now.py): the
     Renderer and the HBox share one (empty) Layout, the colorbar has no box of
     its own, and one HemisphereLight is both the ambient and the head light.
     In a linked grid the head light rides on an Object3D "rig" whose position
@@ -669,7 +671,9 @@ class SceneView:
         self.colorbar_ticks = _w.HTML(colorbar_ticks_html(spec, height), layout=bar_layout,
                                            style=style)
         self.colorbar = _Colorbar(bar_layout, (self.colorbar_bar, self.colorbar_ticks))
-        self.body = _w.HBox([self.renderer, self.colorbar_bar, self.colorbar_ticks],
+        # draws the kernel's changes without waiting for an animation frame (render_now.py)
+        self.render_now = RenderNow(renderer=self.renderer, layout=box_layout)
+        self.body = _w.HBox([self.renderer, self.colorbar_bar, self.colorbar_ticks, self.render_now],
                                  layout=box_layout)
         self.labels = None  # the LabelOverlay, made when the scene has text (igltut.viewer.labels)
         self._sync_labels()

@@ -1,0 +1,93 @@
+// igltut's RenderNow widget (igltut/viewer/render_now.py): draw a change from the kernel
+// in the task that brings it, not one animation frame later.
+//
+// pythreejs's renderer view answers every change of its scene ("rerender": a buffer, a
+// material, the camera) with tick(), which asks for an animation frame and renders in
+// it (tock). When nothing has been drawn for IDLE_MS, that frame is pure waiting: 20-40
+// ms in headless Chromium before a small mesh's colour step starts to draw. While the
+// view is busy (a drag, a playing slider, a burst of changes after a display), the
+// original tick is kept, so renders still coalesce to one per frame.
+//
+// The patch goes on the prototype that defines tick (pythreejs's RenderableView, shared
+// by every renderer view of the page), once; the renderer view of this widget's
+// Renderer is re-subscribed, because pythreejs bound the original tick to "rerender"
+// when it set the view up. If the classes do not look as expected, nothing is changed.
+
+const IDLE_MS = 50;
+
+function modelId(ref) {
+  return typeof ref === "string" && ref.startsWith("IPY_MODEL_") ? ref.slice(10) : ref;
+}
+
+function owner(obj, name) {
+  for (let p = Object.getPrototypeOf(obj); p; p = Object.getPrototypeOf(p)) {
+    if (Object.prototype.hasOwnProperty.call(p, name)) return p;
+  }
+  return null;
+}
+
+// Patch the prototype that defines tick and tock; true when it is (now or already) patched.
+function patchPrototype(view) {
+  const proto = owner(view, "tick");
+  if (!proto || owner(view, "tock") !== proto) return false;
+  if (proto.__igltutRenderNow) return true;
+  const tick = proto.tick, tock = proto.tock;
+  if (typeof tick !== "function" || typeof tock !== "function") return false;
+  proto.tock = function () {
+    const out = tock.apply(this, arguments);
+    this.__igltutLastDraw = performance.now();
+    return out;
+  };
+  proto.tick = function () {
+    if (this._ticking || this.__igltutSoon) return undefined;  // a draw is already coming
+    if (performance.now() - (this.__igltutLastDraw || 0) < IDLE_MS) return tick.call(this);
+    this.__igltutSoon = true;
+    setTimeout(() => {
+      this.__igltutSoon = false;
+      // a frame was asked for meanwhile, or the view was taken off the page
+      if (this._ticking || !this.el || !this.el.isConnected) return;
+      this.tock();
+    }, 0);
+    return undefined;
+  };
+  proto.__igltutRenderNow = true;
+  return true;
+}
+
+function adopt(view) {
+  if (view.__igltutAdopted || !patchPrototype(view)) return false;
+  if (typeof view.stopListening === "function" && typeof view.listenTo === "function") {
+    view.stopListening(view.model, "rerender");
+    view.listenTo(view.model, "rerender", () => view.tick());
+  }
+  view.__igltutAdopted = true;
+  return true;
+}
+
+async function rendererViews(manager, ref) {
+  for (let attempt = 0; attempt < 200; attempt++) {
+    try {
+      const m = await manager.get_model(modelId(ref));
+      const views = m && m.views ? await Promise.all(Object.values(m.views)) : [];
+      const ready = views.filter((v) => v && v.model === m && typeof v.tick === "function");
+      if (ready.length) return ready;
+    } catch (e) { /* not registered yet: a restored notebook registers models one by one */ }
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  return [];
+}
+
+function render({ model, el }) {
+  el.classList.add("igltut-render-now");
+  el.style.cssText = "width:0;height:0;flex:none;overflow:hidden";
+  const manager = model.widget_manager;
+  if (!manager || typeof manager.get_model !== "function") return undefined;
+  rendererViews(manager, model.get("renderer")).then((views) => {
+    let adopted = 0;
+    for (const v of views) if (adopt(v) || v.__igltutAdopted) adopted += 1;
+    el.dataset.adopted = String(adopted);
+  }, () => {});
+  return undefined;
+}
+
+export default { render };
