@@ -524,6 +524,8 @@ def measure(pg, level, n, m, variant, drag_s):
     page = pg.page
     page.bring_to_front()
     settle(page)  # the previous entry's last frames (a drag at 890k) are done
+    if pg.lib == "igltut":  # variant 'raf': RenderNow's switch off (pythreejs's own frame wait)
+        page.evaluate(f"() => {{ window.igltutRenderNow = {'false' if variant == 'raf' else 'true'}; }}")
     out = {}
     # first frame
     pg.execute(f"LEVEL = {level}; VARIANT = {variant!r}")
@@ -574,7 +576,7 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--drag", type=float, default=3.0, help="seconds of drag per run")
     ap.add_argument("--libs", default="igltut,k3d")
-    ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,offset,front,double,rgb")
+    ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,offset,front,double,rgb,raf")
     ap.add_argument("--k3d-variants", default="", help="K3D variants: double")
     ap.add_argument("--longtasks", action="store_true",
                     help="print, per step, the frames and long tasks between message and draw")

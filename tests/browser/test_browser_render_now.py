@@ -5,8 +5,9 @@ pythreejs draws a scene change in an animation frame; igltut's RenderNow
 right away. An init script marks the WebGL draws that run inside an
 animation-frame callback. Checked in JupyterLab: the RenderNow widget adopted
 its renderer view; a colour step sent while the view was idle is drawn outside
-any animation frame (without RenderNow it is drawn inside one: the check
-fails); a drag still draws in animation frames while the button is held (the
+any animation frame (without RenderNow it is drawn inside one, as it is with
+the page's switch ``window.igltutRenderNow = false``: checked too);
+a drag still draws in animation frames while the button is held (the
 orbit controls are left on pythreejs's own path); and the step changes the picture.
 """
 
@@ -84,6 +85,15 @@ def test_a_kernel_change_is_drawn_outside_an_animation_frame(notebook_runner, tm
         _quiet(run)
         after = view.screenshot("render-now-after")
         assert before.tobytes() != after.tobytes()  # the colours are reversed
+
+        # with the page's switch off, the same step waits for an animation frame (pythreejs's own way)
+        run.page.evaluate("() => { window.igltutRenderNow = false; }")
+        k = _quiet(run)
+        run.kernel_execute("p.update_object(colors=V[:, 0])")
+        run.page.wait_for_function("(k) => window.__draws.length > k", arg=k, timeout=20_000)
+        first = run.page.evaluate(NEW_DRAWS, k)[0]
+        assert first[1] is True, f"with window.igltutRenderNow = false the step was drawn outside a frame: {first}"
+        run.page.evaluate("() => { window.igltutRenderNow = true; }")
 
         # a drag stays on pythreejs's own path: its draws come in animation frames
         k = _quiet(run)

@@ -40,7 +40,8 @@ function patchPrototype(view) {
   };
   proto.tick = function () {
     if (this._ticking || this.__igltutSoon) return undefined;  // a draw is already coming
-    if (performance.now() - (this.__igltutLastDraw || 0) < IDLE_MS) return tick.call(this);
+    if (window.igltutRenderNow === false ||  // the switch (window.igltutRenderNow = false): off
+        performance.now() - (this.__igltutLastDraw || 0) < IDLE_MS) return tick.call(this);
     this.__igltutSoon = true;
     setTimeout(() => {
       this.__igltutSoon = false;
