@@ -273,8 +273,24 @@ def test_orientation_is_cached_for_the_faces_and_redone_when_they_change():
     V, F = icosphere(2)
     p = igltut.plot(V, F)
     assert [n.material.side for n in p._view.drawn[0].passes] == ["FrontSide"]
-    p.update_object(vertices=V * 2)             # a vertex update keeps the decision (no redraw)
-    assert p._view.drawn[0].passes[0].material.side == "FrontSide"
+    d = p._view.drawn[0]
+    p.update_object(vertices=V * 2)             # still outward: the buffers are patched, no redraw
+    assert p._view.drawn[0] is d and d.passes[0].material.side == "FrontSide"
+    p.update_object(vertices=-V)                # turned inside out: redrawn with its back faces
+    assert [n.material.side for n in p._view.drawn[0].passes] == ["BackSide"]
+    assert html.payload(p.scene)[0]["views"][0]["objects"][0]["draw"]["passes"] == [["back", 1]]
     p.update_object(vertices=V[:-1], faces=F[np.all(F < len(V) - 1, axis=1)])  # a hole: both sides
     assert [n.material.side for n in p._view.drawn[0].passes] == ["DoubleSide"]
     assert style.drawn_side(p.scene.objects[0]) == "double"
+
+
+def test_orientation_is_computed_once_per_pair_of_arrays(monkeypatch):
+    from igltut.viewer import scene as scene_module
+    V, F = icosphere(2)
+    s, obj = _mesh(V, F)
+    calls = []
+    real = scene_module.signed_volume
+    monkeypatch.setattr(scene_module, "signed_volume", lambda *a: calls.append(1) or real(*a))
+    assert [obj.orientation() for _ in range(3)] == [1, 1, 1] and len(calls) == 1
+    s.update_object(0, vertices=-V)  # a point reflection turns the faces inward
+    assert obj.orientation() == -1 and len(calls) == 2

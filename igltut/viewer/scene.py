@@ -83,21 +83,24 @@ class MeshObject:
     texture: np.ndarray = None   # (h, w, 4) uint8, power-of-two sides, row 0 at v = 0 (with uv)
     checker: bool = False        # the texture is the uv checkerboard (uv=, no c=, no texture_data=)
     _closed: tuple = field(default=None, init=False, repr=False, compare=False)  # (faces, is_closed)
+    _sign: tuple = field(default=None, init=False, repr=False, compare=False)    # (vertices, faces, sign)
     kind = "mesh"
 
     def orientation(self):
         """+1 when the mesh is closed and its faces are oriented outward, -1 when closed and
         oriented inward, 0 otherwise (open, inconsistently oriented, non-manifold, or of
-        no volume). The closedness is cached for the faces array (vertex updates keep it);
-        the sign is taken from the current vertices. See :func:`closed_oriented`."""
+        no volume). The closedness is cached for the faces array (a vertex update keeps
+        it), the volume's sign for the pair of arrays (the live view and the saved page
+        of one scene compute it once). See :func:`closed_oriented`, :func:`signed_volume`."""
         if self._closed is None or self._closed[0] is not self.faces:
             self._closed = (self.faces, closed_oriented(self.faces, len(self.vertices)))
         if not self._closed[1]:
             return 0
-        volume, diagonal = signed_volume(self.vertices, self.faces)
-        if abs(volume) <= VOLUME_EPS * diagonal ** 3:
-            return 0
-        return 1 if volume > 0 else -1
+        if self._sign is None or self._sign[0] is not self.vertices or self._sign[1] is not self.faces:
+            volume, diagonal = signed_volume(self.vertices, self.faces)
+            sign = 0 if abs(volume) <= VOLUME_EPS * diagonal ** 3 else (1 if volume > 0 else -1)
+            self._sign = (self.vertices, self.faces, sign)
+        return self._sign[2]
 
     def counts(self):
         return {"vertex": len(self.vertices), "face": len(self.faces)}

@@ -49,10 +49,12 @@ Sides (:func:`drawn_side`)
     enclosed volume. From outside, the faces turned away are always hidden
     behind nearer ones, so the picture is that of 'double' while the
     rasteriser sets up half the triangles (1.6x faster frames on the 220k
-    bunny in SwiftShader: bench/bench_render.py). The decision is made
-    when the mesh is drawn (on display, and again when its faces change); a
-    vertex update keeps it. A camera inside such a mesh sees nothing of it;
-    ``side='double'`` keeps both sides.
+    bunny in SwiftShader: bench/bench_render.py). Closedness is decided
+    when the faces are given (about 0.2 s for 1.8M faces), the side again
+    after every vertex update (the volume's sign, about 0.1 s), so a mesh
+    turned inside out by new vertices is redrawn with its other side. A
+    camera inside such a mesh sees nothing of it; ``side='double'`` keeps
+    both sides.
 
 Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
     A surface has polygon offset POLYGON_OFFSET (factor, units) when

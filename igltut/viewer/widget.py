@@ -439,6 +439,15 @@ def _mesh(obj, private=(), offset=True):
     return drawn
 
 
+def _sides_changed(drawn, obj):
+    """True when new vertices turned a closed mesh inside out (or flat): side='auto' now
+    draws the other side (style.drawn_side; the volume's sign, about 0.1 s at 1.8M faces)."""
+    if obj.kind != "mesh" or obj.style["side"] != "auto" or not drawn.passes:
+        return False
+    wanted = [_side(side) for side, _ in _style.mesh_passes(obj.style, _style.drawn_side(obj))]
+    return [n.material.side for n in drawn.passes] != wanted
+
+
 def _compute_normals(drawn, obj):
     """Smooth shading without given normals: have three.js compute them in the browser."""
     if obj.kind == "mesh" and not obj.style["flat"] and obj.normals is None:
@@ -869,7 +878,7 @@ class SceneView:
             return
         parts = {"vertices": ("position",), "colors": ("uv", "color")}
         names = [n for part in sorted(changed) for n in parts.get(part, ()) if n in d.attrs]
-        if ("faces" in changed or _layout(obj) != d.layout
+        if ("faces" in changed or _layout(obj) != d.layout or _sides_changed(d, obj)
                 or any(buffers.shared(d.attrs[n]) for n in names)):
             # a new buffer layout (or a new index, whose wireframe three.js caches), or a
             # buffer another view shows too (copy on write: that view keeps it): redraw
