@@ -61,13 +61,15 @@ def signed_volume(vertices, faces):
     xy projection (divergence theorem, float64, taken about the box centre so that a far
     translation cancels nothing). V > 0 when a closed surface's faces turn counter-clockwise
     seen from outside (outward normals)."""
-    P = np.asarray(vertices, dtype=np.float64)
+    P = np.array(vertices, dtype=np.float64)
     lo, hi = P.min(axis=0), P.max(axis=0)
-    P = P - (lo + hi) / 2
-    x, y, z = P[:, 0], P[:, 1], P[:, 2]
-    i, j, k = faces[:, 0], faces[:, 1], faces[:, 2]
-    twice_area = (x[j] - x[i]) * (y[k] - y[i]) - (y[j] - y[i]) * (x[k] - x[i])
-    return float(np.dot(z[i] + z[j] + z[k], twice_area)) / 6, float(np.linalg.norm(hi - lo))
+    P -= (lo + hi) / 2
+    # contiguous columns and intp indices: np.take then gathers ~1.4x faster than P[F[:, 0], 0]
+    x, y, z = (np.ascontiguousarray(P[:, c]) for c in range(3))
+    i, j, k = (np.ascontiguousarray(faces[:, c], dtype=np.intp) for c in range(3))
+    xi, yi = x.take(i), y.take(i)
+    twice_area = (x.take(j) - xi) * (y.take(k) - yi) - (y.take(j) - yi) * (x.take(k) - xi)
+    return float(np.dot(z.take(i) + z.take(j) + z.take(k), twice_area)) / 6, float(np.linalg.norm(hi - lo))
 
 
 @dataclass

@@ -51,8 +51,9 @@ Sides (:func:`drawn_side`)
     rasteriser sets up half the triangles (1.6x faster frames on the 220k
     bunny in SwiftShader: bench/bench_render.py). Closedness is decided
     when the faces are given (about 0.2 s for 1.8M faces), the side again
-    after every vertex update (the volume's sign, about 0.1 s), so a mesh
-    turned inside out by new vertices is redrawn with its other side. A
+    after every vertex update (the volume's sign, about 0.13 s, computed
+    once the new vertices have been sent), so a mesh turned inside out by
+    new vertices is redrawn with its other side. A
     camera inside such a mesh sees nothing of it; ``side='double'`` keeps
     both sides.
 

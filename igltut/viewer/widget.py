@@ -441,7 +441,8 @@ def _mesh(obj, private=(), offset=True):
 
 def _sides_changed(drawn, obj):
     """True when new vertices turned a closed mesh inside out (or flat): side='auto' now
-    draws the other side (style.drawn_side; the volume's sign, about 0.1 s at 1.8M faces)."""
+    draws the other side (style.drawn_side; the volume's sign, about 0.13 s at 1.8M faces,
+    checked after the new vertices have been sent)."""
     if obj.kind != "mesh" or obj.style["side"] != "auto" or not drawn.passes:
         return False
     wanted = [_side(side) for side, _ in _style.mesh_passes(obj.style, _style.drawn_side(obj))]
@@ -878,7 +879,7 @@ class SceneView:
             return
         parts = {"vertices": ("position",), "colors": ("uv", "color")}
         names = [n for part in sorted(changed) for n in parts.get(part, ()) if n in d.attrs]
-        if ("faces" in changed or _layout(obj) != d.layout or _sides_changed(d, obj)
+        if ("faces" in changed or _layout(obj) != d.layout
                 or any(buffers.shared(d.attrs[n]) for n in names)):
             # a new buffer layout (or a new index, whose wireframe three.js caches), or a
             # buffer another view shows too (copy on write: that view keeps it): redraw
@@ -893,6 +894,10 @@ class SceneView:
                 _compute_normals(d, obj)
                 if "bbox" in d.attrs:
                     d.attrs["bbox"].array = bbox_corners(obj.vertices)
+                # after the buffers are sent, so that their draw does not wait for the check
+                if _sides_changed(d, obj):
+                    self._draw(oid)
+                    self._sync_children()
         if "colors" in changed:
             self.refresh_colorbar()
 
