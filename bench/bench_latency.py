@@ -172,6 +172,34 @@ Where the time goes (``bench_render.py``, one frame, interleaved, ms):
   after a display (7 mesh draws at 220k), but it draws a step inside the
   message's task, so the same backlog lands in its "render" figure, not in
   "start".
+
+After ``side='auto'`` and RenderNow (2026-12-15, third session; quiet
+machine; the order rotating and each entry starting once the browser is
+quiet), ``--sizes 14k,220k,890k --runs 5 --drag 3``, igltut / K3D totals:
+
+* 14k: first 629 against 1241 (0.51); colour 31/17/65, 112 against
+  29/11/72, 112 (1.00); vertex 149 against 270 (0.55); drag 11.6 against
+  10.3 frames/s (0.89).
+* 220k: first 1328 against 2205 (0.60); colour 30/22/378, 422 against
+  49/13/372, 444 (0.95); vertex 597 against 757 (0.79); drag 3.7 against 2.9
+  (0.78).
+* 890k: first 3536 against 5792 (0.61); colour 54/24/1223, 1295 against
+  79/20/1273, 1363 (0.95); vertex 193/162/1302, 1654 against 152/384/1276,
+  1889 (0.88); drag 1.3 against 1.3 (1.00).
+* Two earlier full runs the same day (the same code but for where the
+  inside-out check of a vertex update ran) gave 14k colour 0.68 and 0.97,
+  220k colour 1.22 and 0.86, 890k drag 0.78 and 0.95: the 14k colour step,
+  the 220k colour step and the 890k drag are at parity within run-to-run
+  noise; every other figure is clearly below. With the inside-out check
+  before the send, the 890k vertex step's transport was 441 ms (1.04); after
+  it, 193 ms.
+* ``--sizes 14k,220k --runs 5 --drag 2 --variants raf`` (RenderNow's switch
+  off in the same runs): colour start of drawing 22 against 54 ms at 14k, 19
+  against 41 ms at 220k; colour totals 128 against 182 and 387 against 470.
+* ``--variants double`` (both sides, igltut's default before): 220k colour
+  583 against 386 ms, 890k vertex 2160 against 1488 ms (render 1866 against
+  1170): culling the back faces is the render gap to K3D that the tables
+  above closed.
 """
 
 from __future__ import annotations
