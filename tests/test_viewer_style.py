@@ -2,6 +2,7 @@
 
 import math
 import re
+import types
 
 import numpy as np
 import pytest
@@ -55,9 +56,11 @@ def test_lights_are_ambient_plus_headlight():
 
 
 def test_passes_and_opacity():
-    assert style.mesh_passes({"opacity": 1.0, "side": "double"}) == [("double", 1)]
-    assert style.mesh_passes({"opacity": 0.5, "side": "double"}) == [("back", 0), ("front", 1)]
-    assert style.mesh_passes({"opacity": 0.5, "side": "front"}) == [("front", 1)]
+    def mesh(**st):  # an explicit side: drawn_side reads only the style
+        return types.SimpleNamespace(kind="mesh", style=st)
+    assert style.mesh_passes(mesh(opacity=1.0, side="double")) == [("double", 1)]
+    assert style.mesh_passes(mesh(opacity=0.5, side="double")) == [("back", 0), ("front", 1)]
+    assert style.mesh_passes(mesh(opacity=0.5, side="front")) == [("front", 1)]
     assert style.opacity({"opacity": 0.5}) == {"opacity": 0.5, "transparent": True, "depthWrite": False}
     assert style.opacity({"opacity": 1}) == {"opacity": 1.0, "transparent": False, "depthWrite": True}
 

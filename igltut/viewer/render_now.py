@@ -24,6 +24,7 @@ import ipywidgets as widgets
 from ._esm import STATIC
 from .animation import _Base
 
+
 def _module_text():
     """static/igltut-render-now.js without its comment lines: every view stores a copy of
     the module in the notebook's widget state. It gets no message from the kernel after

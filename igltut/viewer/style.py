@@ -53,9 +53,8 @@ Sides (:func:`drawn_side`)
     when the faces are given (about 0.2 s for 1.8M faces), the side again
     after every vertex update (the volume's sign, about 0.13 s, computed
     once the new vertices have been sent), so a mesh turned inside out by
-    new vertices is redrawn with its other side. A
-    camera inside such a mesh sees nothing of it; ``side='double'`` keeps
-    both sides.
+    new vertices is redrawn with its other side. A camera inside such a
+    mesh sees nothing of it; ``side='double'`` keeps both sides.
 
 Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
     A surface has polygon offset POLYGON_OFFSET (factor, units) when
@@ -155,11 +154,11 @@ def drawn_side(obj):
     return {1: "front", -1: "back", 0: "double"}[obj.orientation()]
 
 
-def mesh_passes(style, side=None):
-    """[(side, render_order)] of a surface: one pass, or back then front faces when see-through
-    and two-sided. ``side``: the drawn side (:func:`drawn_side`); None: ``style['side']``."""
-    side = style["side"] if side is None else side
-    if float(style["opacity"]) < 1.0 and side == "double":
+def mesh_passes(obj):
+    """[(side, render_order)] of a mesh object's surface, its side as :func:`drawn_side` decides:
+    one pass, or back then front faces when see-through and two-sided."""
+    side = drawn_side(obj)
+    if float(obj.style["opacity"]) < 1.0 and side == "double":
         return [("back", 0), ("front", 1)]
     return [(side, 1)]
 
@@ -215,7 +214,7 @@ def object_draw(scene, obj, view_height):
         return {}
     out = {"per_face": per_face(obj.color), "opacity": opacity(st)}
     if obj.kind == "mesh":
-        out["passes"] = [list(p) for p in mesh_passes(st, drawn_side(obj))]
+        out["passes"] = [list(p) for p in mesh_passes(obj)]
         out["polygon_offset"] = surface_offset(scene.objects.values())
     elif obj.kind == "points":
         size, att = point_size_rule(scene.point_size(obj), scene.view_camera(), view_height)

@@ -418,7 +418,7 @@ def _mesh(obj, private=(), offset=True):
     # were made (the renderOrder it is sent does not reorder them: tests/browser/test_style_parity.py)
     nodes = [_3.Mesh(geometry=geometry, material=_3.MeshStandardMaterial(side=_side(side), **material),
                      frustumCulled=False, renderOrder=order)
-             for side, order in _style.mesh_passes(style, _style.drawn_side(obj))]
+             for side, order in _style.mesh_passes(obj)]
     surface, passes = nodes[-1], list(nodes)
     if style["wireframe"]:
         wire = _3.MeshBasicMaterial(color=_colors.hex_color(style["wire_color"]), wireframe=True,
@@ -445,7 +445,7 @@ def _sides_changed(drawn, obj):
     checked after the new vertices have been sent)."""
     if obj.kind != "mesh" or obj.style["side"] != "auto" or not drawn.passes:
         return False
-    wanted = [_side(side) for side, _ in _style.mesh_passes(obj.style, _style.drawn_side(obj))]
+    wanted = [_side(side) for side, _ in _style.mesh_passes(obj)]
     return [n.material.side for n in drawn.passes] != wanted
 
 
