@@ -18,6 +18,7 @@ __version__ = "0.1.0"
 # public name -> module that defines it
 _LAZY = {
     "read_mesh": "igltut.io",
+    "read_tet_mesh": "igltut.io",
     "read_dmat": "igltut.io",
     "write_dmat": "igltut.io",
     "write_mesh": "igltut.io",

@@ -1147,3 +1147,156 @@ def subdivision_levels(levels, faces, name="levels"):
     while faces * 4 ** (most + 1) * 36 <= 2**32:
         most += 1
     return integer(levels, name, 0, most, f" (the {faces} faces times 4**{name} would not fit in 4 GiB)")
+
+
+# --- meshes with insides (issue 22): Triangle, TetGen, winding numbers ------------------
+# Triangle and TetGen hang, abort or return garbage on inputs that these checks reject
+# (NaN coordinates hang both; crossing segments give Triangle a wrong triangulation; open,
+# non-manifold or self-intersecting surfaces and duplicated faces make TetGen fail).
+
+#: Triangle's quality refinement is proven to end for angle bounds up to about 20.7 degrees
+#: and in practice ends up to about 33.8 (Shewchuk 1996); larger bounds can run forever.
+MAX_MIN_ANGLE = 33.0
+#: the most elements that max_area / max_volume may ask for (about 1 GB of output)
+MAX_ELEMENTS = 10_000_000
+
+
+def duplicate_points(P, name):
+    """Check that no two rows of the (n, d) float array ``P`` are equal (the same position)."""
+    order = np.lexsort(P.T[::-1])
+    same = (np.diff(P[order], axis=0) == 0).all(axis=1)
+    if same.any():
+        k = int(np.flatnonzero(same)[0])
+        i, j = sorted((int(order[k]), int(order[k + 1])))
+        raise ValueError(f"{name}[{i}] and {name}[{j}] are the same point {P[i].tolist()}: "
+                         f"merge duplicate points first")
+
+
+def _orient2d(a, b, c):
+    return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
+
+
+def crossing_segments(P, E, name="segments"):
+    """Check that segments ``E`` ((s, 2) int64 into the (n, 2) points ``P``) meet only at shared
+    endpoints, and that no point lies inside a segment. O(s * (s + n)) in blocks."""
+    a, b = P[E[:, 0]], P[E[:, 1]]
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    scale = float(np.abs(P).max()) or 1.0
+    tol = 1e-14 * scale * scale
+    block = max(1, 2_000_000 // max(len(E), 1))
+    for start in range(0, len(E), block):
+        i = np.arange(start, min(start + block, len(E)))[:, None]
+        j = np.arange(len(E))[None, :]
+        boxes = (lo[i, 0] <= hi[j, 0]) & (lo[j, 0] <= hi[i, 0]) & (lo[i, 1] <= hi[j, 1]) & (lo[j, 1] <= hi[i, 1])
+        boxes &= j > i
+        ii, jj = np.nonzero(boxes)
+        ii = ii + start
+        shared = (E[ii][:, :, None] == E[jj][:, None, :]).any(axis=(1, 2))
+        ii, jj = ii[~shared], jj[~shared]
+        d1 = _orient2d(a[ii], b[ii], a[jj])
+        d2 = _orient2d(a[ii], b[ii], b[jj])
+        d3 = _orient2d(a[jj], b[jj], a[ii])
+        d4 = _orient2d(a[jj], b[jj], b[ii])
+        proper = (d1 * d2 < 0) & (d3 * d4 < 0)
+        touching = (np.abs(np.stack([d1, d2, d3, d4])) <= tol).any(axis=0)  # collinear or T-junction
+        bad = proper | touching
+        if bad.any():
+            k = int(np.flatnonzero(bad)[0])
+            s, t = int(ii[k]), int(jj[k])
+            raise ValueError(
+                f"{name}[{s}] = {E[s].tolist()} and {name}[{t}] = {E[t].tolist()} cross or touch away from "
+                f"a shared endpoint: Triangle needs segments that meet only at their endpoints "
+                f"(split them at the crossing point first)")
+    # a point that lies inside a segment without being one of its ends
+    for start in range(0, len(E), block):
+        s = np.arange(start, min(start + block, len(E)))
+        q = np.arange(len(P))
+        inside_box = ((lo[s, None, 0] <= P[None, :, 0]) & (P[None, :, 0] <= hi[s, None, 0])
+                      & (lo[s, None, 1] <= P[None, :, 1]) & (P[None, :, 1] <= hi[s, None, 1]))
+        ss, qq = np.nonzero(inside_box)
+        ss = ss + start
+        ends = (E[ss, 0] == q[qq]) | (E[ss, 1] == q[qq])
+        ss, qq = ss[~ends], qq[~ends]
+        on = np.abs(_orient2d(a[ss], b[ss], P[qq])) <= tol
+        if on.any():
+            k = int(np.flatnonzero(on)[0])
+            raise ValueError(f"points[{int(qq[k])}] = {P[qq[k]].tolist()} lies on {name}[{int(ss[k])}] = "
+                             f"{E[ss[k]].tolist()}: split the segment there first")
+
+
+def planar_graph(points, segments, holes):
+    """Check a planar straight-line graph for :func:`~igltut.operators.triangulate`.
+
+    Returns float64 (n, 2) points, int64 (s, 2) segments and float64 (h, 2) holes.
+    """
+    P = vertices(points, "points", dims=(2,))
+    if len(P) < 3:
+        raise ValueError(f"points must hold at least 3 points, got {len(P)}")
+    duplicate_points(P, "points")
+    E = faces(segments, len(P), "segments", columns=2)
+    zero = E[:, 0] == E[:, 1]
+    if zero.any():
+        i = int(np.flatnonzero(zero)[0])
+        raise ValueError(f"segments[{i}] = {E[i].tolist()} has zero length (both ends are one point)")
+    key = np.sort(E, axis=1)
+    if len(np.unique(key, axis=0)) < len(E):
+        raise ValueError("segments lists the same segment twice")
+    if np.linalg.matrix_rank(P - P.mean(axis=0)) < 2:
+        raise ValueError("points are all on one line: there is nothing to triangulate")
+    crossing_segments(P, E)
+    H = np.zeros((0, 2)) if holes is None else vertices(holes, "holes", dims=(2,))
+    return P, E, H
+
+
+def closed_surface(V, F, purpose="tetrahedralize"):
+    """Check a surface that TetGen can fill: a :func:`surface` whose faces have positive area, with
+    no duplicate or unused vertices, every edge in exactly two faces (closed, edge-manifold, no
+    duplicated faces) and no two faces intersecting (CGAL's exact test). Returns ``(V, F)``."""
+    V, F = surface(V, F)
+    positive_areas(V, F, purpose)
+    used = np.zeros(len(V), bool)
+    used[F.ravel()] = True
+    if not used.all():
+        i = int(np.flatnonzero(~used)[0])
+        raise ValueError(f"V[{i}] is in no face ({int((~used).sum())} such vertices): {purpose} would "
+                         f"put them in the volume; remove unreferenced vertices first")
+    duplicate_points(V, "V")
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    keys, counts = np.unique(E[:, 0] * len(V) + E[:, 1], return_counts=True)
+    if (counts != 2).any():
+        k = int(np.flatnonzero(counts != 2)[0])
+        edge = [int(keys[k] // len(V)), int(keys[k] % len(V))]
+        what = "open: it has a boundary" if counts[k] == 1 else "not edge-manifold (or has a duplicated face)"
+        raise ValueError(f"the surface (V, F) is {what}: edge {edge} is in {int(counts[k])} face(s), "
+                         f"and {purpose} needs every edge in exactly two faces")
+    import igl.copyleft.cgal
+
+    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True, first_only=True)[2]
+    if len(pairs):
+        i, j = (int(x) for x in pairs[0])
+        raise ValueError(f"the surface (V, F) intersects itself (faces F[{i}] and F[{j}], at least): "
+                         f"{purpose} needs a surface without self-intersections")
+    return V, F
+
+
+def element_bound(x, name, extent, e, dim, unit):
+    """Check ``max_area`` (``dim`` 2) / ``max_volume`` (3): None or a positive number asking for at most
+    :data:`MAX_ELEMENTS` elements in the bounding box, whose sides divided by ``2**e`` are ``extent``.
+
+    Returns the bound in those units (``x / 2**(dim e)``), or None."""
+    x = size(x, name, none_ok=True)
+    if x is None:
+        return None
+    with np.errstate(over="ignore", under="ignore"):
+        scaled = float(np.ldexp(x, -dim * e))
+    total = float(np.prod(extent))
+    if scaled == 0 or total / scaled > MAX_ELEMENTS:
+        raise ValueError(f"{name}={x:g} asks for about {total / scaled if scaled else math.inf:.2g} elements "
+                         f"in the bounding box; at most {MAX_ELEMENTS:.0e} are allowed: choose a larger {name} "
+                         f"(in {unit})")
+    return min(scaled, 2.0 * total)
+
+
+def query_points(P, name="points"):
+    """Check query points: (k, 3) finite, k >= 1; return float64."""
+    return vertices(P, name)

@@ -481,3 +481,110 @@ def read_tgf(path):
         raise ValueError(f"{path}: the file has no bones (expected lines 'a b' after a '#' line)")
     return (np.ascontiguousarray(np.array(C, dtype=np.float64).reshape(-1, 3)),
             np.ascontiguousarray(np.array(BE, dtype=np.int64).reshape(-1, 2)))
+
+
+# MEDIT .mesh sections: numbers per entry (the last one of each is a reference label)
+_MEDIT_SECTIONS = {
+    "vertices": 4, "triangles": 4, "tetrahedra": 5, "edges": 3, "quadrilaterals": 5,
+    "hexahedra": 9, "corners": 1, "ridges": 1, "requiredvertices": 1, "requirededges": 1,
+    "normals": 3, "tangents": 3, "normalatvertices": 2, "tangentatedges": 2,
+}
+
+
+def read_tet_mesh(path):
+    """Read a tetrahedral mesh from a MEDIT ``.mesh`` file (libigl's tet mesh format).
+
+    The file is a list of sections, each a keyword and a count: ``Vertices``
+    (``x y z ref`` per line), ``Triangles`` (``a b c ref``), ``Tetrahedra``
+    (``a b c d ref``), with 1-based indices, after a ``MeshVersionFormatted``
+    and a ``Dimension 3`` line and up to ``End``. Reference labels and the
+    other sections (``Edges``, ``Corners``, ...) are read past and ignored.
+    Parsed here: libigl's ``readMESH`` accepts index 0 and indices past the
+    last vertex, which then crash the functions that use them.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    V : (n, 3) float64
+        Vertex positions.
+    T : (t, 4) int64
+        Tetrahedra, 0-based, as the file lists them (orientation unchanged).
+    F : (f, 3) int64
+        The file's triangles, 0-based (usually the boundary; (0, 3) if the
+        file has no ``Triangles`` section).
+
+    Raises
+    ------
+    FileNotFoundError
+        The file does not exist.
+    ValueError
+        Not a MEDIT file, a dimension other than 3, an unknown or truncated
+        section, a non-number, a non-finite coordinate, an index outside
+        1..n, a tetrahedron with a repeated corner, no vertices or no
+        tetrahedra. The message names the file and the line.
+    """
+    path = _validate.path(path, "path")
+    lines = _text_lines(path)
+    if not lines or lines[0][1][0] != "MeshVersionFormatted":
+        raise ValueError(f"{path}: not a MEDIT .mesh file: it should start with 'MeshVersionFormatted'")
+    tokens = [(number, t) for number, words in lines for t in words]
+    blocks, k = {}, 2  # skip 'MeshVersionFormatted' and its version
+    while k < len(tokens):
+        number, word = tokens[k]
+        key = word.lower()
+        if key == "end":
+            break
+        if key == "dimension":
+            if k + 1 >= len(tokens) or tokens[k + 1][1] != "3":
+                raise ValueError(f"{path}: line {number}: only 'Dimension 3' is supported")
+            k += 2
+            continue
+        if key not in _MEDIT_SECTIONS:
+            raise ValueError(f"{path}: line {number}: unknown section {word!r}")
+        if k + 1 >= len(tokens):
+            raise ValueError(f"{path}: line {number}: section {word!r} has no count")
+        count = _numbers(path, tokens[k + 1][0], [tokens[k + 1][1]], int, f"the count of {word}")[0]
+        width = _MEDIT_SECTIONS[key]
+        start, stop = k + 2, k + 2 + count * width
+        if count < 0 or stop > len(tokens):
+            raise ValueError(f"{path}: line {number}: section {word!r} promises {count} entries, "
+                             f"but the file ends first")
+        blocks[key] = (number, count, [t for _, t in tokens[start:stop]])
+        k = stop
+    if "vertices" not in blocks:
+        raise ValueError(f"{path}: the file has no Vertices section")
+    if "tetrahedra" not in blocks:
+        raise ValueError(f"{path}: the file has no Tetrahedra section")
+
+    def table(key, kind, columns):
+        number, count, words = blocks[key]
+        try:
+            a = np.array(words, dtype=kind).reshape(count, _MEDIT_SECTIONS[key])[:, :columns]
+        except ValueError:
+            raise ValueError(f"{path}: section {key.capitalize()} (line {number}): entries must be numbers") from None
+        return number, a
+
+    number, V = table("vertices", np.float64, 3)
+    if len(V) == 0:
+        raise ValueError(f"{path}: line {number}: the file has no vertices")
+    if not np.isfinite(V).all():
+        raise ValueError(f"{path}: vertex {int(np.flatnonzero(~np.isfinite(V).all(axis=1))[0])} "
+                         f"has a non-finite coordinate")
+    out = [np.ascontiguousarray(V)]
+    for key, columns in (("tetrahedra", 4), ("triangles", 3)):
+        if key not in blocks:
+            out.append(np.zeros((0, columns), dtype=np.int64))
+            continue
+        number, I = table(key, np.int64, columns)
+        if len(I) and (I.min() < 1 or I.max() > len(V)):
+            row = int(np.flatnonzero(((I < 1) | (I > len(V))).any(axis=1))[0])
+            raise ValueError(f"{path}: section {key.capitalize()} (line {number}): entry {row} has index "
+                             f"{I[row].tolist()} outside 1..{len(V)} (MEDIT indices start at 1)")
+        out.append(np.ascontiguousarray(I - 1))
+    if len(out[1]) == 0:
+        raise ValueError(f"{path}: the file has no tetrahedra")
+    _validate.distinct_corners(out[1], "T", "tetrahedra", "tetrahedron")
+    return tuple(out)

@@ -37,6 +37,9 @@ SHA256 = {
     "fertility.off": "145fdfb007c8d5d09ba60943f14f4ddc9edd4327c7956fe379c624adeb59dc5b",
     "horse_quad.obj": "f266409b006dd339125dab91c3ca6aefe7289a03c7cf5848b985fcb19ae3de93",
     "inspired_mesh_quads_Conjugate.off": "1ef89805916a18b27d6e2df17fa5dded82927c74821071863cd118442b41b285",
+    "bunny.mesh": "3add2c28af88bb94ab759fb703514266903241477ca434123c4f23a16eea6d32",
+    "hand.mesh": "7178db13e578ce00983eef71674879463e5c9dc532d39dfabf84fbd809b983ea",
+    "octopus-low.mesh": "90da27283d1cb765cf383ff4c286b3bd8ad4c28c04af6087e499485beba4ff37",
 }
 
 

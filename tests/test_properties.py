@@ -298,6 +298,64 @@ def _marching_tets(V, F, g):
     return op.marching_tets(g.point(TV), TT, S * g.s, 0.1 * g.s)
 
 
+# -- chapter 8: meshes with insides. Triangle and TetGen decide with exact predicates, so on generic
+# inputs (no four cocircular / five cospherical points) a similarity changes none of their choices.
+def _plane(g):
+    """The 2-D similarity x -> s (R2 x + t2) that goes with g: a rotation by an angle from its seed."""
+    a = 0.7 * g.seed
+    R2 = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    return R2, g.t[:2]
+
+
+@functools.lru_cache(maxsize=None)
+def _pslg():
+    """A wobbly 12-gon with a triangular hole: generic positions (no ties)."""
+    k = np.arange(12)
+    r = 1 + 0.1 * np.sin(3.1 * k)
+    outer = np.column_stack([r * np.cos(k * np.pi / 6), r * np.sin(k * np.pi / 6)])
+    inner = 0.3 * np.array([[1.0, 0.1], [-0.45, 0.83], [-0.52, -0.9]])
+    ring = lambda n, o: np.column_stack([o + np.arange(n), o + (np.arange(n) + 1) % n])
+    return np.vstack([outer, inner]), np.vstack([ring(12, 0), ring(3, 12)]), np.array([[0.0, 0.0]])
+
+
+def _canonical(T):
+    """Triangles, each rolled to start at its smallest index (orientation kept), rows sorted."""
+    T = np.array([np.roll(t, -int(np.argmin(t))) for t in T])
+    return T[np.lexsort(T.T[::-1])]
+
+
+def _triangulate(V, F, g):
+    """Law: triangulating the moved graph gives the same triangles (in another order), and its points moved
+    back are the reference's. No refinement: where Ruppert's algorithm stops depends on rounding."""
+    P, E, H = _pslg()
+    R2, t2 = _plane(g)
+    move = lambda X: (X @ R2.T + t2) * g.s
+    W, T = op.triangulate(move(P), E, move(H))
+    return (W / g.s - t2) @ R2, _canonical(T)
+
+
+@functools.lru_cache(maxsize=None)
+def _closed():
+    V, F = _meshes.icosphere(1)
+    return V * (1 + 0.05 * np.sin(7 * V[:, :1] + 3 * V[:, 1:2])), F  # no five points on a sphere
+
+
+def _tetrahedralize(V, F, g):
+    """Law: the moved surface gives the moved points, the same (outward) boundary and as many tets.
+    The tets themselves may differ: TetGen's optimizing flips are not invariant."""
+    W, G = _closed()
+    TV, TT, TF = op.tetrahedralize(g.point(W), G, quality=False)
+    return TV, _canonical(TF), np.array([len(TT)])
+
+
+def _winding_number(V, F, g):
+    """Law: a similarity of the mesh and the query points leaves the winding numbers unchanged."""
+    B, c = op.face_barycenters(V, F), V.mean(axis=0)
+    out = np.where(np.arange(len(B)) % 2, 0.08, -0.08)[:, None]  # half a bit outwards, half inwards
+    Q = B + out * (B - c)  # affine combinations: they move with V
+    return op.winding_number(V, F, Q)
+
+
 QUADS = ("perturbed_grid",)
 DISK = ("perturbed_grid",)
 ONCE = ("perturbed_grid",)  # no mesh: the same problem on every mesh, so run it once
@@ -352,6 +410,10 @@ OPERATORS = {
     "isolines": Law(_isolines, 1, "mesh"),
     "tet_grid": Law(_tet_grid, 1, "box", ONCE),
     "marching_tets": Law(_marching_tets, 1, "mesh", ONCE),
+    # chapter 8
+    "triangulate": Law(_triangulate, 0, "mesh unmoved", ONCE),
+    "tetrahedralize": Law(_tetrahedralize, 1, "mesh", ONCE),
+    "winding_number": Law(_winding_number, 0, "same"),
     # chapter 7
     "rigid_skinning": Law(_skin("rigid_skinning"), 1, "position"),
     "linear_blend_skinning": Law(_skin("linear_blend_skinning"), 1, "position"),

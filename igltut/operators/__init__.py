@@ -59,9 +59,12 @@ from .quadratic_program import quadratic_program
 from .rigid_skinning import rigid_skinning
 from .smooth_function import smooth_function
 from .tet_grid import tet_grid
+from .tetrahedralize import tetrahedralize
+from .triangulate import triangulate
 from .upsample import upsample
 from .uv_distortion import uv_distortion
 from .vertex_normals import vertex_normals
+from .winding_number import winding_number
 
 __all__ = [
     "ARAP",
@@ -104,7 +107,10 @@ __all__ = [
     "rigid_skinning",
     "smooth_function",
     "tet_grid",
+    "tetrahedralize",
+    "triangulate",
     "upsample",
     "uv_distortion",
     "vertex_normals",
+    "winding_number",
 ]
