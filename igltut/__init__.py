@@ -28,6 +28,8 @@ _LAZY = {
     "subplot": "igltut.viewer",
     "interact": "igltut.viewer",
     "Viewer": "igltut.viewer",
+    "cut_away": "igltut.viewer",
+    "cut_away_frames": "igltut.viewer",
     "jupyter": "igltut.viewer",
     "offline": "igltut.viewer",
     "website": "igltut.viewer",

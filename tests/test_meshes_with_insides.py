@@ -365,3 +365,43 @@ def test_the_child_process_check_would_catch_a_crash():
     results, code, _ = run_cases([("fine", "pass"), ("crash", "import os; os.abort()"), ("after", "pass")])
     assert results["fine"]["error"] is None and "crash" not in results and "after" not in results
     assert code != 0
+
+
+# -- cut-away views (igltut.cut_away, igltut.cut_away_frames) ---------------------------------
+def test_cut_away_of_a_tet_grid_is_the_closed_surface_of_the_lower_half():
+    TV, TT = op.tet_grid(4)
+    V, F = igltut.cut_away(TV, TT, normal=(0, 0, 2), offset=0.0)  # any normal length
+    # the tets below z = 0 form the box [-1, 1]^2 x [-1, 0] exactly: volume 4, area 4 + 4 + 4 * 2 * 1
+    assert abs(signed_volume(V, F) - 4) < 1e-12
+    e = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    assert abs(np.linalg.norm(e, axis=1).sum() / 2 - 16) < 1e-12
+    assert V[np.unique(F), 2].max() == 0.0
+    _, none = igltut.cut_away(TV, TT, offset=-5.0)
+    assert none.shape == (0, 3)
+
+
+def test_cut_away_frames_show_each_cut_and_hide_the_rest():
+    TV, TT = op.tet_grid(3)
+    offsets = [-0.5, 0.2, 2.0]
+    frames, F, got = igltut.cut_away_frames(TV, TT, normal=(1, 0, 0), offsets=offsets)
+    assert len(frames) == 3 and got.tolist() == offsets
+    for frame, d in zip(frames, offsets):
+        corners = frame.reshape(-1, 3, 3).astype(float)
+        shown = np.ptp(corners, axis=1).max(axis=1) > 0
+        _, expected = igltut.cut_away(TV, TT, normal=(1, 0, 0), offset=d)
+        assert shown.sum() == len(expected)
+        assert abs(signed_volume(corners[shown].reshape(-1, 3), F[: shown.sum()]) -
+                   signed_volume(TV, expected)) < 1e-6  # float32 corners
+    assert abs(signed_volume(frames[-1].astype(float), F) - 8) < 1e-5  # the whole box, hidden triangles add 0
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda: igltut.cut_away(*op.tet_grid(2), normal=(0, 0, 0)), "normal"),
+    (lambda: igltut.cut_away(*op.tet_grid(2), offset=float("nan")), "offset"),
+    (lambda: igltut.cut_away(op.tet_grid(2)[0], op.tet_grid(2)[1] + 100), "TT"),
+    (lambda: igltut.cut_away_frames(*op.tet_grid(2), steps=1), "steps"),
+    (lambda: igltut.cut_away_frames(*op.tet_grid(2), offsets=np.zeros(65)), "offsets"),
+])
+def test_cut_away_checks_its_arguments(call, words):
+    with pytest.raises((ValueError, TypeError), match=words):
+        call()

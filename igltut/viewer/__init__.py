@@ -4,6 +4,7 @@
   meshplot-compatible calls (tutorial code ports by changing its import).
 - :mod:`.scene`, :mod:`.colors`, :mod:`.options`: the scene model (plain
   numpy, no widgets): objects, resolved colours, options, camera, summary.
+- :func:`cut_away`, :func:`cut_away_frames` (:mod:`.tets`): a tet mesh opened at a plane.
 - :mod:`.widget`: the pythreejs backend; :mod:`.html`: the offline HTML export.
 
 Display convention: see :mod:`igltut.viewer.viewer`. In short, ``plot()``
@@ -15,6 +16,7 @@ from .viewer import Viewer
 from .subplot import Subplot, interact, jupyter, offline, plot, subplot, website
 from .options import Options, describe as describe_options
 from .utils import gen_checkers, get_colors
+from .tets import cut_away, cut_away_frames
 
 __all__ = ["Viewer", "Subplot", "plot", "subplot", "interact", "jupyter", "offline", "website",
-           "Options", "describe_options", "gen_checkers", "get_colors"]
+           "Options", "describe_options", "gen_checkers", "get_colors", "cut_away", "cut_away_frames"]
