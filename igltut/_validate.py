@@ -1198,7 +1198,13 @@ def crossing_segments(P, E, name="segments"):
         d3 = _orient2d(a[jj], b[jj], a[ii])
         d4 = _orient2d(a[jj], b[jj], b[ii])
         proper = (d1 * d2 < 0) & (d3 * d4 < 0)
-        touching = (np.abs(np.stack([d1, d2, d3, d4])) <= tol).any(axis=0)  # collinear or T-junction
+
+        def within(p, s):  # p (rows) inside the box of segment rows s
+            return ((lo[s] <= p) & (p <= hi[s])).all(axis=1)
+
+        # an end on (or within rounding of) the other segment: a T-junction or an overlap
+        touching = ((np.abs(d1) <= tol) & within(a[jj], ii)) | ((np.abs(d2) <= tol) & within(b[jj], ii)) \
+            | ((np.abs(d3) <= tol) & within(a[ii], jj)) | ((np.abs(d4) <= tol) & within(b[ii], jj))
         bad = proper | touching
         if bad.any():
             k = int(np.flatnonzero(bad)[0])
