@@ -1277,11 +1277,13 @@ def closed_surface(V, F, purpose="tetrahedralize"):
                          f"and {purpose} needs every edge in exactly two faces")
     import igl.copyleft.cgal
 
-    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True, first_only=True)[2]
+    # all pairs (CGAL finds them in parallel, so the first one found varies): report the smallest
+    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True)[2]
     if len(pairs):
-        i, j = (int(x) for x in pairs[0])
-        raise ValueError(f"the surface (V, F) intersects itself (faces F[{i}] and F[{j}], at least): "
-                         f"{purpose} needs a surface without self-intersections")
+        pairs = np.sort(pairs, axis=1)
+        i, j = (int(x) for x in pairs[np.lexsort(pairs.T[::-1])[0]])
+        raise ValueError(f"the surface (V, F) intersects itself ({len(pairs)} pairs of faces, first "
+                         f"F[{i}] and F[{j}]): {purpose} needs a surface without self-intersections")
     return V, F
 
 
