@@ -483,6 +483,19 @@ def read_tgf(path):
             np.ascontiguousarray(np.array(BE, dtype=np.int64).reshape(-1, 2)))
 
 
+class _Tokens:
+    """``tokens[k]`` -> (line number, word), the line found only when asked (the fast path needs none)."""
+
+    def __init__(self, words, line_of):
+        self.words, self.line_of = words, line_of
+
+    def __len__(self):
+        return len(self.words)
+
+    def __getitem__(self, k):
+        return self.line_of(k), self.words[k]
+
+
 # MEDIT .mesh sections: numbers per entry (the last one of each is a reference label)
 _MEDIT_SECTIONS = {
     "vertices": 4, "triangles": 4, "tetrahedra": 5, "edges": 3, "quadrilaterals": 5,
@@ -527,10 +540,21 @@ def read_tet_mesh(path):
         tetrahedra. The message names the file and the line.
     """
     path = _validate.path(path, "path")
-    lines = _text_lines(path)
-    if not lines or lines[0][1][0] != "MeshVersionFormatted":
+    with open(path, "rb") as f:
+        raw = f.read()
+    if b"\0" in raw:
+        raise ValueError(f"{path}: not a text file (binary files are not supported)")
+    text = raw.decode("utf-8", errors="replace")
+    if "#" in text:
+        text = "\n".join(line.split("#", 1)[0] for line in text.splitlines())
+    lines = text.splitlines()
+    # the line of token k: the first line whose running token count exceeds k
+    ends = np.cumsum([len(line.split()) for line in lines])
+    words = text.split()
+    line_of = lambda k: int(np.searchsorted(ends, k, side="right")) + 1
+    if not words or words[0] != "MeshVersionFormatted":
         raise ValueError(f"{path}: not a MEDIT .mesh file: it should start with 'MeshVersionFormatted'")
-    tokens = [(number, t) for number, words in lines for t in words]
+    tokens = _Tokens(words, line_of)
     blocks, k = {}, 2  # skip 'MeshVersionFormatted' and its version
     while k < len(tokens):
         number, word = tokens[k]
@@ -552,7 +576,7 @@ def read_tet_mesh(path):
         if count < 0 or stop > len(tokens):
             raise ValueError(f"{path}: line {number}: section {word!r} promises {count} entries, "
                              f"but the file ends first")
-        blocks[key] = (number, count, [t for _, t in tokens[start:stop]])
+        blocks[key] = (number, count, words[start:stop])
         k = stop
     if "vertices" not in blocks:
         raise ValueError(f"{path}: the file has no Vertices section")
