@@ -17,8 +17,6 @@ import pytest
 import igltut
 from igltut import operators as op
 
-import _meshes
-
 
 def square_with_hole(a=1.0, b=0.4):
     """The square [0, a]^2 with the square hole of side b at its centre: area a**2 - b**2."""
