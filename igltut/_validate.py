@@ -1147,3 +1147,123 @@ def subdivision_levels(levels, faces, name="levels"):
     while faces * 4 ** (most + 1) * 36 <= 2**32:
         most += 1
     return integer(levels, name, 0, most, f" (the {faces} faces times 4**{name} would not fit in 4 GiB)")
+
+
+# -- meshes with insides, part 2: decimation, signed distance, marching cubes, booleans (issue 22) --
+
+
+def _directed_edges(F):
+    return np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+
+
+def oriented_manifold(F, name="F", closed=False):
+    """Check that the (m, 3) int64 faces ``F`` are edge-manifold and consistently oriented:
+    no directed edge appears twice (an edge shared by two faces is walked once each way).
+    ``closed=True``: also every edge is shared by exactly two faces (no boundary)."""
+    E = _directed_edges(F)
+    size = int(F.max()) + 1
+    keys, counts = np.unique(E[:, 0] * size + E[:, 1], return_counts=True)
+    if (counts > 1).any():
+        manifold_edges(F, name)  # an edge of three or more faces: say so first
+        k = int(keys[np.argmax(counts)])
+        raise ValueError(f"{name} is not consistently oriented: edge {[k // size, k % size]} is walked in "
+                         f"the same direction by two faces (flip the faces of one side so that "
+                         f"neighbours walk their shared edge in opposite directions)")
+    if closed:
+        reverse = E[:, 1] * size + E[:, 0]
+        open_ = ~np.isin(reverse, keys)
+        if open_.any():
+            i = int(np.flatnonzero(open_)[0])
+            raise ValueError(f"{name} is not closed: {int(open_.sum())} edge(s) belong to one face only, "
+                             f"first {E[i].tolist()} (fill the holes first)")
+
+
+def vertex_manifold(F, name="F"):
+    """Check that the faces around each vertex of the (m, 3) int64 faces ``F`` form one fan
+    (libigl's ``is_vertex_manifold``; unreferenced vertices are ignored)."""
+    import igl
+
+    good = igl.is_vertex_manifold(F)
+    used = np.unique(F)
+    bad = used[~good[used]]
+    if len(bad):
+        raise ValueError(f"{name} is not vertex-manifold: the faces around vertex {int(bad[0])} "
+                         f"({len(bad)} such vertices) form more than one fan (two sheets touch there)")
+
+
+def signed_volume(V, F):
+    """The volume enclosed by a closed, oriented surface: sum of det[a, b, c] / 6 over faces (float)."""
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+
+def decimation_inputs(V, F, max_faces):
+    """Check decimate's inputs: a :func:`surface` that is :func:`oriented_manifold` and
+    :func:`vertex_manifold` (libigl returns nothing for non-manifold input and never
+    returns for inconsistently oriented input), and ``max_faces`` an int >= 1."""
+    V, F = surface(V, F)
+    oriented_manifold(F)
+    vertex_manifold(F)
+    return V, F, integer(max_faces, "max_faces", 1)
+
+
+def query_points(P, name="points"):
+    """Check query points: (k, 3) real and finite, k >= 1; return float64 C-contiguous."""
+    return vertices(P, name)
+
+
+def solid(V, F, name="A"):
+    """Check a solid's boundary for CGAL's booleans: a :func:`surface` that is closed,
+    :func:`oriented_manifold`, outward (positive enclosed volume) and free of
+    self-intersections (checked with CGAL's exact ``remesh_self_intersections``, detection
+    only). Returns ``(V, F)`` float64 / int64."""
+    import igl.copyleft.cgal
+
+    V = vertices(V, f"V{name}")
+    F = faces(F, len(V), f"F{name}")
+    distinct_corners(F, f"F{name}", "face(s)", "triangle")
+    oriented_manifold(F, f"F{name}", closed=True)
+    for a, b in ((0, 1), (1, 2), (2, 0)):
+        same = (V[F[:, a]] == V[F[:, b]]).all(axis=1)
+        if same.any():
+            i = int(np.flatnonzero(same)[0])
+            raise ValueError(f"F{name}[{i}] = {F[i].tolist()} has two corners at the same position")
+    if signed_volume(V, F) <= 0:
+        raise ValueError(f"mesh {name} is inside out (its enclosed volume is negative or zero): "
+                         f"reverse its faces, F{name}[:, ::-1]")
+    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True, first_only=True)[2]
+    if len(pairs):
+        raise ValueError(f"mesh {name} intersects itself (faces {pairs[0].tolist()} cross): "
+                         f"a boolean needs the boundary of a solid")
+    return V, F
+
+
+def grid_inputs(values, grid_points, shape):
+    """Check a regular grid for marching cubes.
+
+    ``shape`` = (nx, ny, nz), each an int >= 2; ``values`` (nx*ny*nz,) finite;
+    ``grid_points`` (nx*ny*nz, 3) finite, in libigl's order: point
+    ``x + nx*y + nx*ny*z`` is corner (x, y, z), so x varies fastest, and the
+    x coordinate depends on x only (strictly increasing), likewise y and z.
+    Returns ``(values, grid_points, (nx, ny, nz))``.
+    """
+    if isinstance(shape, (str, bytes)) or np.ndim(shape) != 1 or len(shape) != 3:
+        raise ValueError(f"shape must be three grid sizes (nx, ny, nz), got {shape!r}")
+    nx, ny, nz = (integer(s, f"shape[{i}]", 2, 2**20) for i, s in enumerate(shape))
+    n = nx * ny * nz
+    values = vertex_field(values, n, "values")
+    G = vertices(grid_points, "grid_points")
+    if len(G) != n:
+        raise ValueError(f"grid_points must have nx*ny*nz = {n} rows, got {len(G)}")
+    lattice = G.reshape(nz, ny, nx, 3)
+    for axis, (label, size_) in enumerate((("x", nx), ("y", ny), ("z", nz))):
+        along = 2 - axis  # x varies along the last array axis (fastest), z along the first
+        c = lattice[..., axis]
+        first = np.moveaxis(c, along, -1).reshape(-1, size_)
+        if not (first == first[:1]).all():
+            raise ValueError(f"grid_points are not in libigl's order: the {label} coordinate must depend on "
+                             f"the {label} index only, with point x + nx*y + nx*ny*z at corner (x, y, z) "
+                             f"(x fastest: np.meshgrid(x, y, z, indexing='ij') stacked and transposed to (z, y, x))")
+        if not (np.diff(first[0]) > 0).all():
+            raise ValueError(f"grid_points' {label} coordinates must increase strictly with the {label} index")
+    return values, G, (nx, ny, nz)

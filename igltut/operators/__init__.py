@@ -29,6 +29,7 @@ from .average_edge_length import average_edge_length
 from .boundary_facets import boundary_facets
 from .boundary_loop import boundary_loop
 from .cotangent_laplacian import cotangent_laplacian
+from .decimate import decimate
 from .direct_delta_mush import DirectDeltaMush
 from .eigen_decomposition import eigen_decomposition
 from .exact_geodesic import exact_geodesic
@@ -46,17 +47,20 @@ from .laplacian_from_gradient import laplacian_from_gradient
 from .linear_blend_skinning import linear_blend_skinning
 from .loop_subdivision import loop_subdivision
 from .lscm import lscm
+from .marching_cubes import marching_cubes
 from .marching_tets import marching_tets
 from .mass_matrix import mass_matrix
 from .mean_curvature import mean_curvature
 from .mean_curvature_flow import mean_curvature_flow
 from .mean_curvature_normal import mean_curvature_normal
+from .mesh_boolean import mesh_boolean
 from .min_quad_with_fixed import min_quad_with_fixed
 from .planarize_quad_mesh import planarize_quad_mesh
 from .principal_curvature import PrincipalCurvature, principal_curvature
 from .quad_planarity import quad_planarity
 from .quadratic_program import quadratic_program
 from .rigid_skinning import rigid_skinning
+from .signed_distance import signed_distance
 from .smooth_function import smooth_function
 from .tet_grid import tet_grid
 from .upsample import upsample
@@ -74,6 +78,7 @@ __all__ = [
     "boundary_facets",
     "boundary_loop",
     "cotangent_laplacian",
+    "decimate",
     "eigen_decomposition",
     "exact_geodesic",
     "face_areas",
@@ -91,17 +96,20 @@ __all__ = [
     "linear_blend_skinning",
     "loop_subdivision",
     "lscm",
+    "marching_cubes",
     "marching_tets",
     "mass_matrix",
     "mean_curvature",
     "mean_curvature_flow",
     "mean_curvature_normal",
+    "mesh_boolean",
     "min_quad_with_fixed",
     "planarize_quad_mesh",
     "principal_curvature",
     "quad_planarity",
     "quadratic_program",
     "rigid_skinning",
+    "signed_distance",
     "smooth_function",
     "tet_grid",
     "upsample",

@@ -1,0 +1,56 @@
+import igl.copyleft.cgal
+import numpy as np
+
+from .. import _validate
+
+_OPERATIONS = ("union", "intersection", "difference", "xor")
+
+
+def mesh_boolean(VA, FA, VB, FB, operation="union"):
+    r"""Union, intersection, difference or symmetric difference of two solids given by their surfaces.
+
+    Both surfaces are cut along their intersection curve with exact
+    arithmetic, which splits space into cells; each cell gets the pair of
+    winding numbers :math:`(w_A, w_B)` (1 inside a solid, 0 outside), and the
+    output keeps the faces between a cell that is in the result and one that
+    is not (Zhou, Grinspun, Zorin & Jacobson 2016, "Mesh arrangements for
+    solid geometry"). A cell is in
+
+    - ``"union"`` :math:`A \cup B` when :math:`w_A > 0` or :math:`w_B > 0`;
+    - ``"intersection"`` :math:`A \cap B` when both are;
+    - ``"difference"`` :math:`A \setminus B` when :math:`w_A > 0` and :math:`w_B = 0`;
+    - ``"xor"`` :math:`(A \setminus B) \cup (B \setminus A)` when exactly one is.
+
+    Volumes therefore satisfy :math:`|A \cup B| + |A \cap B| = |A| + |B|`,
+    :math:`|A \setminus B| = |A| - |A \cap B|` and
+    :math:`|A \,\triangle\, B| = |A \cup B| - |A \cap B|`. libigl's
+    ``copyleft.cgal.mesh_boolean``. Each input is checked to be the boundary
+    of a solid first (closed, consistently and outward oriented, free of
+    self-intersections): CGAL gives meaningless results or fails otherwise,
+    and aborts the process on an infinite coordinate.
+
+    Parameters
+    ----------
+    VA : (na, 3) array_like of float
+    FA : (ma, 3) array_like of int
+    VB : (nb, 3) array_like of float
+    FB : (mb, 3) array_like of int
+    operation : {"union", "intersection", "difference", "xor"}
+
+    Returns
+    -------
+    V : (n, 3) float64
+    F : (m, 3) int64
+        Outward-oriented; empty (0, 3) arrays when the result is empty
+        (the intersection of disjoint solids).
+    """
+    operation = _validate.choice(operation, "operation", _OPERATIONS)
+    VA, FA = _validate.solid(VA, FA, "A")
+    VB, FB = _validate.solid(VB, FB, "B")
+    try:
+        V, F, _ = igl.copyleft.cgal.mesh_boolean(VA, FA, VB, FB, operation)
+    except RuntimeError as err:
+        raise ValueError(f"CGAL's mesh_boolean failed on these meshes: {err}") from None
+    if len(F) == 0:
+        return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)
+    return np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64)
