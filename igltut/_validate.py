@@ -1228,7 +1228,7 @@ def solid(V, F, name="A"):
         if same.any():
             i = int(np.flatnonzero(same)[0])
             raise ValueError(f"F{name}[{i}] = {F[i].tolist()} has two corners at the same position")
-    if signed_volume(V, F) <= 0:
+    if signed_volume(np.ldexp(V, -exponent(V)), F) <= 0:  # at size about 1: no underflow
         raise ValueError(f"mesh {name} is inside out (its enclosed volume is negative or zero): "
                          f"reverse its faces, F{name}[:, ::-1]")
     pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True, first_only=True)[2]

@@ -298,6 +298,60 @@ def _marching_tets(V, F, g):
     return op.marching_tets(g.point(TV), TT, S * g.s, 0.1 * g.s)
 
 
+
+# -- chapter 8b: decimation, signed distance, marching cubes, booleans (issue 22)
+CLOSED = ("bumpy.off",)  # the operators that need a solid's boundary
+
+
+def _decimate(method):
+    def f(V, F, g):
+        return op.decimate(V, F, len(F) // 3, method)
+    return f
+
+
+@functools.lru_cache(maxsize=None)
+def _query_points():
+    return np.random.default_rng(5).uniform(-1.2, 1.2, (300, 3))
+
+
+def _signed_distance(sign):
+    def f(V, F, g):
+        return op.signed_distance(g.point(_query_points()), V, F, sign)
+    return f
+
+
+@functools.lru_cache(maxsize=None)
+def _cube_grid():
+    x = np.linspace(-1, 1, 11)
+    G = np.stack(np.meshgrid(x, x, x, indexing="ij"), -1).transpose(2, 1, 0, 3).reshape(-1, 3)
+    return G, np.einsum("ij,ij->i", G, G * [1.0, 1.5, 2.0]) - 0.6  # an ellipsoid's function
+
+
+def _marching_cubes(V, F, g):
+    """Law: the grid moved by t and scaled by s, values and isovalue times s: the surface moves with it."""
+    G, S = _cube_grid()
+    return op.marching_cubes(S * g.s, (G + g.t) * g.s, (11, 11, 11), 0.1 * g.s)
+
+
+def _mesh_boolean(V, F, g):
+    return op.mesh_boolean(V, F, V + g.vector(np.array([0.3, 0.2, -0.1])), F, "union")
+
+
+def _surface(got, ref, power, g):
+    """(U, G) meshes: as many faces, and the Hausdorff distance to the moved reference, over the size."""
+    import igl
+
+    (U, G), (U0, G0) = got, ref
+    if len(G) != len(G0):
+        return np.inf
+    assert np.all(np.isfinite(U))
+    return igl.hausdorff(U0 @ g.R.T + g.t, G0, U / g.s, G) / np.abs(U0).max()
+
+
+def _distance(got, ref, power, g):
+    """(distances, closest points): the distances times s, the closest points moved."""
+    return max(_same(got[0], ref[0], 1, g), _position(got[1], ref[1], 1, g))
+
 QUADS = ("perturbed_grid",)
 DISK = ("perturbed_grid",)
 ONCE = ("perturbed_grid",)  # no mesh: the same problem on every mesh, so run it once
@@ -356,6 +410,15 @@ OPERATORS = {
     "rigid_skinning": Law(_skin("rigid_skinning"), 1, "position"),
     "linear_blend_skinning": Law(_skin("linear_blend_skinning"), 1, "position"),
     "DirectDeltaMush": Law(_skin("ddm"), 1, "position"),
+    # chapter 8b. Rotated, a mesh's edge-length and quadric ties break differently, so decimation's
+    # collapses may differ (exact under powers of two: tests/test_meshes_with_insides.py); its
+    # result is compared by Hausdorff distance over the size (a wrong law gives errors of order 1)
+    "decimate": Law(_decimate("shortest_edge"), 1, "surface", (), 0.1),
+    "decimate qslim": Law(_decimate("qslim"), 1, "surface", (), 0.1),
+    "signed_distance": Law(_signed_distance("winding"), 1, "distance"),
+    "signed_distance pseudonormal": Law(_signed_distance("pseudonormal"), 1, "distance", CLOSED),
+    "marching_cubes": Law(_marching_cubes, 1, "box", ONCE),
+    "mesh_boolean": Law(_mesh_boolean, 1, "surface", CLOSED, 1e-9),
 }
 
 # Largest relative error allowed. Measured worst case over these meshes, scales and operators:
@@ -458,6 +521,7 @@ def _box(got, ref, power, g):
 COMPARE = {"same": _same, "rotate": _rotate, "position": _position, "principal": _principal_error,
            "gradient": _gradient_error, "eigen": _eigen, "equal": _equal, "statistic": _statistic,
            "mesh": _mesh, "mesh unmoved": functools.partial(_mesh, move=False), "box": _box}
+COMPARE.update(surface=_surface, distance=_distance)
 
 
 @functools.lru_cache(maxsize=None)

@@ -27,7 +27,8 @@ def mesh_boolean(VA, FA, VB, FB, operation="union"):
     ``copyleft.cgal.mesh_boolean``. Each input is checked to be the boundary
     of a solid first (closed, consistently and outward oriented, free of
     self-intersections): CGAL gives meaningless results or fails otherwise,
-    and aborts the process on an infinite coordinate.
+    and aborts the process on an infinite coordinate. Computed on
+    coordinates divided by a power of two near their size (exact).
 
     Parameters
     ----------
@@ -47,10 +48,12 @@ def mesh_boolean(VA, FA, VB, FB, operation="union"):
     operation = _validate.choice(operation, "operation", _OPERATIONS)
     VA, FA = _validate.solid(VA, FA, "A")
     VB, FB = _validate.solid(VB, FB, "B")
+    e = _validate.exponent(np.concatenate([VA.reshape(-1), VB.reshape(-1)]))
     try:
-        V, F, _ = igl.copyleft.cgal.mesh_boolean(VA, FA, VB, FB, operation)
+        V, F, _ = igl.copyleft.cgal.mesh_boolean(np.ldexp(VA, -e), FA, np.ldexp(VB, -e), FB, operation)
     except RuntimeError as err:
         raise ValueError(f"CGAL's mesh_boolean failed on these meshes: {err}") from None
     if len(F) == 0:
         return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)
-    return np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64)
+    V = _validate.rescale(np.ascontiguousarray(V, dtype=np.float64), e, 1, "mesh_boolean")
+    return V, np.ascontiguousarray(F, dtype=np.int64)
