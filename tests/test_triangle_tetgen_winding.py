@@ -272,7 +272,7 @@ CHILD = textwrap.dedent("""
     import igltut
     from igltut import operators as op
     sys.path.insert(0, {tests!r})
-    import test_meshes_with_insides as t
+    import test_triangle_tetgen_winding as t
 
     P, E, H = t.square_with_hole()
     V, F = t.cube()
