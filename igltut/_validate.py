@@ -1147,3 +1147,33 @@ def subdivision_levels(levels, faces, name="levels"):
     while faces * 4 ** (most + 1) * 36 <= 2**32:
         most += 1
     return integer(levels, name, 0, most, f" (the {faces} faces times 4**{name} would not fit in 4 GiB)")
+
+
+# -- issue 21 (C++ tutorial 201 normals, 806 heat geodesics, 709 SLIM): uv maps that keep orientation
+def every_vertex_in_a_face(F, n, purpose):
+    """Check that each of the ``n`` vertices is a corner of some face of validated ``F``."""
+    used = np.bincount(F.ravel(), minlength=n) > 0
+    if not used.all():
+        i = int(np.flatnonzero(~used)[0])
+        raise ValueError(f"V has {int((~used).sum())} vertex(es) in no face, first {i}: {purpose} "
+                         f"moves every vertex, so each must be in a face (remove unreferenced vertices)")
+
+
+def orientation_kept(uv, F, name):
+    """Check that every triangle of validated ``F`` has a positive signed area in the (n, 2) map ``uv``.
+
+    A flipped (negative) or degenerate (zero) triangle makes an injectivity
+    barrier such as SLIM's energy infinite. A map with every triangle
+    negative is mirrored: the message says so.
+    """
+    a, b = uv[F[:, 1]] - uv[F[:, 0]], uv[F[:, 2]] - uv[F[:, 0]]
+    signed = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    bad = signed <= 0
+    if bad.all():
+        raise ValueError(f"{name} is mirrored: every triangle has a negative signed area; "
+                         f"flip one axis first ({name}[:, 1] *= -1)")
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name} turns {int(bad.sum())} of {len(F)} triangle(s) over or flat "
+                         f"(signed area <= 0), first F[{i}] = {F[i].tolist()}: start from a map "
+                         f"without flips, e.g. harmonic_parametrization")

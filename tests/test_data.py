@@ -34,6 +34,7 @@ SHA256 = {
     "elephant-weights.dmat": "0ce708c9ccf171f25b4714caea0aff4e86254ce5c6247a74e43daeaa3b2fe4e7",
     "elephant.obj": "f1038147fa61efd8b3213d119c682279ffea3cf06cc1713ae2a8ff81e68ba671",
     "elephant.tgf": "3196da8be2f597e616701d069c994fffecb393a9fb123cf16d21c51c07933994",
+    "fandisk.off": "05bd799a78e7feece372b5b19787b7bc56c5f5e46888f998db23eaf30be2e443",
     "fertility.off": "145fdfb007c8d5d09ba60943f14f4ddc9edd4327c7956fe379c624adeb59dc5b",
     "horse_quad.obj": "f266409b006dd339125dab91c3ca6aefe7289a03c7cf5848b985fcb19ae3de93",
     "inspired_mesh_quads_Conjugate.off": "1ef89805916a18b27d6e2df17fa5dded82927c74821071863cd118442b41b285",

@@ -182,6 +182,12 @@ def _distortion(kind):
     return f
 
 
+def _slim(V, F, g):
+    """SLIM from the grid's own uv positions (flip-free), in V's units: the map scales with V."""
+    uv = op.slim(V, F, _grid_uv(len(V)) * g.s, iterations=3)
+    return uv - uv[0]
+
+
 # -- chapters 0 and 2: the combinatorial operators (relabelled vertices) and the solvers (no V)
 def _relabel(F, g):
     """F with its vertices renumbered, its faces shuffled and their corners rotated; the new-to-old map."""
@@ -356,6 +362,17 @@ OPERATORS = {
     "rigid_skinning": Law(_skin("rigid_skinning"), 1, "position"),
     "linear_blend_skinning": Law(_skin("linear_blend_skinning"), 1, "position"),
     "DirectDeltaMush": Law(_skin("ddm"), 1, "position"),
+    # issue 21: C++ tutorial sections 201, 806 and 709
+    "corner_normals": Law(lambda V, F, g: op.corner_normals(V, F), 0, "rotate"),
+    "corner_normals 180": Law(lambda V, F, g: op.corner_normals(V, F, 180), 0, "rotate"),
+    # libigl cannot factor the perturbed grid's own cotangent Laplacian; its intrinsic Delaunay one
+    # flips nearly cocircular edges of bumpy.off differently on rotated copies (0.5%): one mesh each
+    "HeatGeodesic": Law(lambda V, F, g: op.HeatGeodesic(V, F).distance([0, 7]), 1, "same", ("bumpy.off",)),
+    "HeatGeodesic t": Law(lambda V, F, g: op.HeatGeodesic(V, F, t=0.01 * g.s**2).distance(3), 1, "same",
+                          ("bumpy.off",)),
+    "HeatGeodesic intrinsic_delaunay": Law(
+        lambda V, F, g: op.HeatGeodesic(V, F, intrinsic_delaunay=True).distance([0, 7]), 1, "same", DISK),
+    "slim": Law(_slim, 1, "same", DISK),
 }
 
 # Largest relative error allowed. Measured worst case over these meshes, scales and operators:

@@ -18,7 +18,7 @@ smooth_function's data) by their own. A weight with a unit of length**4
 (smooth_function's ``alpha``, which balances an energy in 1 / length**2
 against a data term in length**2) is converted to match, and raises when
 the conversion leaves float64's range. The classes (:class:`ARAP`,
-:class:`DirectDeltaMush`) do the same in their precomputation and in each
+:class:`DirectDeltaMush`, :class:`HeatGeodesic`) do the same in their precomputation and in each
 solve; :func:`tet_grid` takes no mesh (a box: its grid scales with it).
 """
 
@@ -28,6 +28,7 @@ from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
 from .boundary_facets import boundary_facets
 from .boundary_loop import boundary_loop
+from .corner_normals import corner_normals
 from .cotangent_laplacian import cotangent_laplacian
 from .direct_delta_mush import DirectDeltaMush
 from .eigen_decomposition import eigen_decomposition
@@ -39,6 +40,7 @@ from .gaussian_curvature import gaussian_curvature
 from .gradient import face_vectors, gradient
 from .harmonic import harmonic
 from .harmonic_parametrization import harmonic_parametrization
+from .heat_geodesic import HeatGeodesic
 from .internal_angles import internal_angles
 from .irregular_vertices import irregular_vertices
 from .isolines import Isolines, isolines
@@ -57,6 +59,7 @@ from .principal_curvature import PrincipalCurvature, principal_curvature
 from .quad_planarity import quad_planarity
 from .quadratic_program import quadratic_program
 from .rigid_skinning import rigid_skinning
+from .slim import slim
 from .smooth_function import smooth_function
 from .tet_grid import tet_grid
 from .upsample import upsample
@@ -66,6 +69,7 @@ from .vertex_normals import vertex_normals
 __all__ = [
     "ARAP",
     "DirectDeltaMush",
+    "HeatGeodesic",
     "Isolines",
     "PrincipalCurvature",
     "ambient_occlusion",
@@ -73,6 +77,7 @@ __all__ = [
     "average_edge_length",
     "boundary_facets",
     "boundary_loop",
+    "corner_normals",
     "cotangent_laplacian",
     "eigen_decomposition",
     "exact_geodesic",
@@ -102,6 +107,7 @@ __all__ = [
     "quad_planarity",
     "quadratic_program",
     "rigid_skinning",
+    "slim",
     "smooth_function",
     "tet_grid",
     "upsample",
