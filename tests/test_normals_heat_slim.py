@@ -250,3 +250,19 @@ def test_heat_geodesic_uses_the_intrinsic_delaunay_laplacian_where_libigl_fails_
     assert heat.intrinsic_delaunay
     D, exact = heat.distance(0), op.exact_geodesic(V, F, 0)
     assert D[0] == 0 and np.abs(D - exact).max() < 0.1 * exact.max()
+
+
+# --- the viewer takes per-corner normals ------------------------------------------------
+
+def test_the_scene_draws_per_corner_normals_with_the_corners_apart():
+    from igltut.viewer.scene import Scene
+    V, F = cube()
+    N = op.corner_normals(V, F)
+    scene = Scene()
+    obj = scene.objects[scene.add_mesh(V, F, c=V[:, 0], n=N, flat=False)]
+    assert obj.vertices.shape == (36, 3) and obj.faces.tolist() == np.arange(36).reshape(12, 3).tolist()
+    np.testing.assert_array_equal(obj.vertices, V[F.ravel()].astype(np.float32))
+    np.testing.assert_array_equal(obj.normals, N.reshape(-1, 3).astype(np.float32))
+    assert obj.color.location == "vertex" and len(obj.color.codes) == 36  # the colours followed the corners
+    with pytest.raises(ValueError, match=r"n with one normal per corner must have shape \(m, 3, 3\)"):
+        scene.add_mesh(V, F, n=N[:5])

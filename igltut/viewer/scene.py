@@ -378,6 +378,23 @@ def _interleave(beginning, ending):
     return V
 
 
+def _split_corners(V, F, c, uv, n):
+    """A mesh with per-corner normals ``n`` (m, 3, 3) as 3 m separate corners: (V, F, c, uv, n) again."""
+    N = _validate.finite_matrix(n, "n", ndim=(3,))
+    if N.shape != (len(F), 3, 3):
+        raise ValueError(f"n with one normal per corner must have shape (m, 3, 3) = ({len(F)}, 3, 3), "
+                         f"got {N.shape}")
+    corners = F.reshape(-1).astype(np.int64)
+    if c is not None and not isinstance(c, str) and np.ndim(c) >= 1 and len(c) == len(V) > 4:
+        c = np.asarray(c)[corners]  # per-vertex colours follow the corners
+    if uv is not None:
+        uv = _validate.vertices(uv, "uv", dims=(2,))
+        _check_same_count(uv, V, "uv")
+        uv = uv[corners]
+    faces = np.arange(len(corners), dtype=np.uint32).reshape(-1, 3)
+    return V[corners], faces, c, uv, N.reshape(-1, 3)
+
+
 def _check_same_count(new, old, name):
     if len(new) != len(old):
         raise ValueError(f"{name} has {len(new)} rows but the object has {len(old)}; "
@@ -469,12 +486,19 @@ class Scene:
     def add_mesh(self, v, f, c=None, uv=None, n=None, shading=None, texture_data=None, **options):
         """Add a triangle mesh; return its integer id. See :func:`colors.resolve` for ``c``.
 
+        ``n``: (n, 3) vertex normals, or (m, 3, 3) corner normals (``n[f, j]`` at
+        corner j of face f, e.g. ``corner_normals``): the mesh is then stored with
+        its 3 m corners as vertices (per-vertex ``c`` and ``uv`` follow them), so
+        a crease keeps two normals. Normals show with ``flat=False``.
+
         ``uv`` (n, 2) texture coordinates show ``texture_data`` (an image, see
         :func:`texture_image`), or a checkerboard without it, when ``c`` is None.
         """
         style = opts.resolve(opts.MESH, shading, options)
         V = _positions(v, "v")
         F = _validate.faces_uint32(f, len(V), "f")
+        if n is not None and np.ndim(n) == 3:  # per-corner normals: draw each face's corners apart
+            V, F, c, uv, n = _split_corners(V, F, c, uv, n)
         normals = None if n is None else _validate.vertices(n, "n").astype(np.float32)
         if normals is not None:
             _check_same_count(normals, V, "n")

@@ -256,7 +256,8 @@ class Viewer(_Displayed):
             When n == m, ``color_location`` says which ('auto' means per vertex).
         uv : (n, 2) float texture coordinates: they show ``texture_data``, or a
             checkerboard without it, when c is None
-        n : (n, 3) float vertex normals (shipped as given; else computed in the browser)
+        n : (n, 3) float vertex normals (shipped as given; else computed in the browser),
+            or (m, 3, 3) corner normals (the corners are then drawn apart; use ``flat=False``)
         shading : dict of options (meshplot's name), merged with ``**options``
         texture_data : an image for ``uv``: (h, w), (h, w, 3) or (h, w, 4), floats
             in 0..1 or integers in 0..255, row 0 at the top (as ``imread`` gives)
