@@ -23,15 +23,17 @@ class HeatGeodesic:
 
     Both matrices depend only on the mesh and ``t``, so they are factored
     here, once; :meth:`distance` then costs two back-substitutions and a
-    gradient, which is what makes a click-to-redraw interactive. The error
-    shrinks with ``t`` until the heat no longer spreads past the first ring
-    of triangles; the paper's choice, used when ``t`` is None, is
+    gradient, which is what makes a click-to-redraw interactive. As ``t``
+    goes to 0 the smooth method becomes exact, but on a mesh a ``t`` well
+    below the squared edge length keeps the heat in the first rings of
+    triangles and a larger one smooths the distance around corners (the
+    tests and ``notebooks/chapter1b.ipynb`` measure both); the paper's
+    choice, used when ``t`` is None, is
     :math:`t = h^2` with ``h`` the mean edge length
     (:func:`average_edge_length`). This wraps libigl's
     ``heat_geodesics_precompute`` / ``heat_geodesics_solve`` (the C++
-    tutorial's section 806), which was faster than factoring with SuperLU
-    or cholespy (``bench/bench_heat_geodesic.py``). Traps of libigl 2.6.3
-    that this class removes: ``heat_geodesics_solve`` crashes on a source
+    tutorial's section 806; timings in ``bench/bench_heat_geodesic.py``).
+    Traps of libigl 2.6.3 that this class removes: ``heat_geodesics_solve`` crashes on a source
     index out of range, negative or an empty list, and returns finite
     distances on components that no source reaches (here ``inf``).
 
