@@ -15,6 +15,17 @@ processes share) with wall-clock seconds beside them.
 - corner_normals (numpy) against ``igl.per_corner_normals`` on fandisk.off.
 - slim, 5 iterations on camelhead.off, against ``igl.slim_precompute`` +
   ``slim_solve`` directly.
+
+Measured (December 2026, 2 cores shared by 8 busy processes, so wall clock was
+about 6x CPU; repeats 3): one click 68.1 ms CPU (libigl's own solve 67.8,
+potpourri3d 93.3), the factorization 5.9 s CPU once (libigl 5.6, potpourri3d
+6.0): the 50 ms goal is NOT met on this machine; igltut adds nothing
+measurable to libigl's solve. On fandisk.off, one heat solve 2.0 ms against
+266 ms for one exact geodesic. corner_normals 35 ms CPU against libigl's
+3.9 ms (numpy, on 14,454 faces). slim, 5 iterations: 1.18 s CPU against
+libigl's 1.27 s. While choosing the solver, a factorization with cholespy
+(CHOLMOD) solved a click in 0.17-0.21 s wall against libigl's 0.08-0.12 s
+on the same machine, so HeatGeodesic wraps libigl.
 """
 
 import sys
