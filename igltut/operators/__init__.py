@@ -18,7 +18,7 @@ smooth_function's data) by their own. A weight with a unit of length**4
 (smooth_function's ``alpha``, which balances an energy in 1 / length**2
 against a data term in length**2) is converted to match, and raises when
 the conversion leaves float64's range. The classes (:class:`ARAP`,
-:class:`DirectDeltaMush`) do the same in their precomputation and in each
+:class:`DirectDeltaMush`, :class:`HeatGeodesic`) do the same in their precomputation and in each
 solve; :func:`tet_grid` takes no mesh (a box: its grid scales with it).
 """
 
@@ -28,6 +28,7 @@ from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
 from .boundary_facets import boundary_facets
 from .boundary_loop import boundary_loop
+from .corner_normals import corner_normals
 from .cotangent_laplacian import cotangent_laplacian
 from .decimate import decimate
 from .direct_delta_mush import DirectDeltaMush
@@ -40,6 +41,7 @@ from .gaussian_curvature import gaussian_curvature
 from .gradient import face_vectors, gradient
 from .harmonic import harmonic
 from .harmonic_parametrization import harmonic_parametrization
+from .heat_geodesic import HeatGeodesic
 from .internal_angles import internal_angles
 from .irregular_vertices import irregular_vertices
 from .isolines import Isolines, isolines
@@ -61,6 +63,7 @@ from .quad_planarity import quad_planarity
 from .quadratic_program import quadratic_program
 from .rigid_skinning import rigid_skinning
 from .signed_distance import signed_distance
+from .slim import slim
 from .smooth_function import smooth_function
 from .tet_grid import tet_grid
 from .tetrahedralize import tetrahedralize
@@ -73,6 +76,7 @@ from .winding_number import winding_number
 __all__ = [
     "ARAP",
     "DirectDeltaMush",
+    "HeatGeodesic",
     "Isolines",
     "PrincipalCurvature",
     "ambient_occlusion",
@@ -80,6 +84,7 @@ __all__ = [
     "average_edge_length",
     "boundary_facets",
     "boundary_loop",
+    "corner_normals",
     "cotangent_laplacian",
     "decimate",
     "eigen_decomposition",
@@ -113,6 +118,7 @@ __all__ = [
     "quadratic_program",
     "rigid_skinning",
     "signed_distance",
+    "slim",
     "smooth_function",
     "tet_grid",
     "tetrahedralize",
