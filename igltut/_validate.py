@@ -1147,3 +1147,105 @@ def subdivision_levels(levels, faces, name="levels"):
     while faces * 4 ** (most + 1) * 36 <= 2**32:
         most += 1
     return integer(levels, name, 0, most, f" (the {faces} faces times 4**{name} would not fit in 4 GiB)")
+
+
+# -- C++ tutorial sections 403, 404, 407 and 409: bounded biharmonic weights, dual-quaternion
+# skinning, biharmonic coordinates and Kelvinlets (issue 21)
+def simplices(V, elements, name="elements"):
+    """Check a triangle mesh (m, 3) or a tetrahedral mesh (m, 4) over ``V`` for the Laplacian solvers.
+
+    Every element has distinct corners and a size (area or volume) above
+    1e-12 times the cube (square) of the longest edge: libigl's cotangent
+    weights turn a flat element into NaN or inf. Every vertex is in some
+    element (else its row of the Laplacian is zero and the solve singular).
+    Returns ``(V, elements)`` as float64 (n, 3) and int64 (m, 3 or 4).
+    """
+    V = vertices(V, "V")
+    E = _as_array(elements, name)
+    if E.ndim != 2 or E.shape[1] not in (3, 4):
+        raise ValueError(f"{name} must have shape (m, 3) (triangles) or (m, 4) (tetrahedra), got {E.shape}")
+    E = faces(E, len(V), name, columns=E.shape[1])
+    kind = "triangle" if E.shape[1] == 3 else "tetrahedron"
+    distinct_corners(E, name, "element(s)", kind)
+    P = V[E]
+    edges = P[:, 1:] - P[:, :1]
+    longest = np.max([np.linalg.norm(P[:, i] - P[:, j], axis=1)
+                      for i in range(E.shape[1]) for j in range(i)], axis=0)
+    if E.shape[1] == 3:
+        size, power = np.linalg.norm(np.cross(edges[:, 0], edges[:, 1]), axis=1), 2
+    else:
+        size, power = np.abs(np.einsum("ij,ij->i", edges[:, 0], np.cross(edges[:, 1], edges[:, 2]))), 3
+    flat = size <= 1e-12 * longest ** power
+    if flat.any():
+        i = int(np.flatnonzero(flat)[0])
+        raise ValueError(f"{name}[{i}] = {E[i].tolist()} is flat (zero {'area' if power == 2 else 'volume'}): "
+                         f"{int(flat.sum())} such element(s); remove them or fix their vertices")
+    used = np.zeros(len(V), dtype=bool)
+    used[E.reshape(-1)] = True
+    if not used.all():
+        raise ValueError(f"V has {int((~used).sum())} vertex(es) in no element of {name}, first "
+                         f"{int(np.flatnonzero(~used)[0])}: remove unreferenced vertices first")
+    return V, E
+
+
+def handle_weights(values, n_handles, name="handle_values"):
+    """Check the prescribed weights of the handle vertices: (p, k), values in [0, 1], rows summing to 1.
+
+    Every column must be 1 at some handle vertex. Returns float64 C-contiguous.
+    """
+    W = finite_matrix(values, name, rows=n_handles)
+    if W.shape[1] == 0:
+        raise ValueError(f"{name} has no columns: give one column per weight function")
+    if (W < 0).any() or (W > 1).any():
+        raise ValueError(f"{name} must lie in [0, 1] (bounded weights), got values in {W.min():g}..{W.max():g}")
+    error = np.abs(W.sum(axis=1) - 1)
+    if (error > 1e-9).any():
+        raise ValueError(f"{name}: each handle vertex's weights must sum to 1 (partition of unity); "
+                         f"row {int(np.argmax(error))} sums to {W[int(np.argmax(error))].sum():.6g}")
+    for j in range(W.shape[1]):
+        if not (W[:, j] == 1).any():
+            raise ValueError(f"{name}: column {j} is 1 at no handle vertex: every weight needs a handle of its own")
+    return W
+
+
+def rotations(R, name="T", tolerance=1e-6):
+    """Check that every (3, 3) block of ``R`` (k, 3, 3) is a rotation: R^T R = I within ``tolerance``, det > 0."""
+    error = np.abs(np.einsum("kji,kjl->kil", R, R) - np.eye(3)).max(axis=(1, 2))
+    det = np.linalg.det(R)
+    bad = (error > tolerance) | (det <= 0)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name}[{i}] is not a rigid transform: its 3 x 3 part must be a rotation (orthonormal "
+                         f"within {tolerance:g}, determinant +1), got |R^T R - I| = {error[i]:.2g}, det = {det[i]:.4g}")
+
+
+def kelvinlet_force(force, brush):
+    """Check a Kelvinlet brush's load: (3,) for grab and twist, a number for scale, symmetric (3, 3) for pinch.
+
+    Returns the force vector (grab) or the force matrix ``F`` of the brush (twist: the cross-product
+    matrix of the axis; scale: ``s I``), float64.
+    """
+    if brush in ("grab", "twist"):
+        f = finite_matrix(force, "force", rows=3, ndim=(1,))
+        if brush == "grab":
+            return f
+        return np.array([[0.0, -f[2], f[1]], [f[2], 0.0, -f[0]], [-f[1], f[0], 0.0]])
+    if brush == "scale":
+        a = _as_array(force, "force")
+        if a.ndim != 0 or not _is_real(a.item()) or not math.isfinite(a.item()):
+            raise ValueError(f"force must be a finite number for the scale brush, got {force!r}")
+        return float(a) * np.eye(3)
+    F = finite_matrix(force, "force", rows=3, cols=3)
+    if np.abs(F - F.T).max() > 1e-12 * np.abs(F).max():
+        raise ValueError("force must be a symmetric (3, 3) matrix for the pinch brush (its skew part is a twist)")
+    return 0.5 * (F + F.T)
+
+
+def positively_oriented(V, T):
+    """Tetrahedra (m, 4) with two corners swapped where their signed volume is negative; return int64."""
+    e = V[T[:, 1:]] - V[T[:, :1]]
+    inverted = np.einsum("ij,ij->i", e[:, 0], np.cross(e[:, 1], e[:, 2])) < 0
+    if inverted.any():
+        T = T.copy()
+        T[inverted] = T[inverted][:, [0, 2, 1, 3]]
+    return T

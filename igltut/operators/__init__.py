@@ -27,9 +27,12 @@ from .arap import ARAP
 from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
 from .boundary_facets import boundary_facets
+from .biharmonic_coordinates import biharmonic_coordinates
 from .boundary_loop import boundary_loop
+from .bounded_biharmonic_weights import bounded_biharmonic_weights
 from .cotangent_laplacian import cotangent_laplacian
 from .direct_delta_mush import DirectDeltaMush
+from .dual_quaternion_skinning import dual_quaternion_skinning
 from .eigen_decomposition import eigen_decomposition
 from .exact_geodesic import exact_geodesic
 from .face_areas import face_areas
@@ -42,6 +45,7 @@ from .harmonic_parametrization import harmonic_parametrization
 from .internal_angles import internal_angles
 from .irregular_vertices import irregular_vertices
 from .isolines import Isolines, isolines
+from .kelvinlet import kelvinlet
 from .laplacian_from_gradient import laplacian_from_gradient
 from .linear_blend_skinning import linear_blend_skinning
 from .loop_subdivision import loop_subdivision
@@ -71,9 +75,12 @@ __all__ = [
     "ambient_occlusion",
     "arap_parametrization",
     "average_edge_length",
+    "biharmonic_coordinates",
     "boundary_facets",
     "boundary_loop",
+    "bounded_biharmonic_weights",
     "cotangent_laplacian",
+    "dual_quaternion_skinning",
     "eigen_decomposition",
     "exact_geodesic",
     "face_areas",
@@ -87,6 +94,7 @@ __all__ = [
     "internal_angles",
     "irregular_vertices",
     "isolines",
+    "kelvinlet",
     "laplacian_from_gradient",
     "linear_blend_skinning",
     "loop_subdivision",
