@@ -37,6 +37,13 @@ SHA256 = {
     "fertility.off": "145fdfb007c8d5d09ba60943f14f4ddc9edd4327c7956fe379c624adeb59dc5b",
     "horse_quad.obj": "f266409b006dd339125dab91c3ca6aefe7289a03c7cf5848b985fcb19ae3de93",
     "inspired_mesh_quads_Conjugate.off": "1ef89805916a18b27d6e2df17fa5dded82927c74821071863cd118442b41b285",
+    "arm-weights.dmat": "0980e8079f0910e4ddb80c594e9697d1410c96b8d18d5812b8928e56680b0ab1",  # issue 21 (403, 404, 407)
+    "arm.obj": "b7493c060434374a443501b2b5acb71288cbcaf6a3c42a52fcfc09f4dc5ef57c",  # issue 21 (403, 404, 407)
+    "arm.tgf": "6c00fba7858a35c688bd30b1ed39bc74cc6680ad2d5ac29657b5af934ad192bb",  # issue 21 (403, 404, 407)
+    "hand-pose.dmat": "a4c2e77a8235c5706881acd212303ddaa46397c2b4bf4483d7b50d516213c0b9",  # issue 21 (403, 404, 407)
+    "hand.mesh": "7178db13e578ce00983eef71674879463e5c9dc532d39dfabf84fbd809b983ea",  # issue 21 (403, 404, 407)
+    "hand.tgf": "188aaf6a8a3b371b35f1b0517321ad67fac9462a30065480ef135d32c69e5315",  # issue 21 (403, 404, 407)
+    "octopus-low.mesh": "90da27283d1cb765cf383ff4c286b3bd8ad4c28c04af6087e499485beba4ff37",  # issue 21 (403, 404, 407)
 }
 
 
