@@ -298,6 +298,36 @@ def _marching_tets(V, F, g):
     return op.marching_tets(g.point(TV), TT, S * g.s, 0.1 * g.s)
 
 
+# -- the C++ tutorial's 403, 404, 407 and 409 (issue 21)
+def _bbw(V, F, g):
+    """Weights have no unit: three one-hot handles (two corners and a middle vertex)."""
+    return op.bounded_biharmonic_weights(V, F, [0, len(V) // 2, len(V) - 1], np.eye(3))
+
+
+def _biharmonic_coordinates(V, F, g):
+    """On the tet grid of _tets, moved by g; the box's corners and its centre as controls: no unit."""
+    TV, TT, _ = _tets()
+    controls = np.flatnonzero((np.abs(TV) == 1).all(axis=1) | (np.abs(TV) < 1e-12).all(axis=1))
+    return op.biharmonic_coordinates(g.point(TV), TT, controls)
+
+
+_BRUSH = {"grab": (np.array([0.3, -0.2, 0.5]), 2), "twist": (np.array([0.1, 0.4, -0.3]), 3),
+          "scale": (0.2, 3), "pinch": (np.array([[0.3, 0.1, 0.0], [0.1, -0.2, 0.2], [0.0, 0.2, -0.1]]), 3)}
+MID = (1e-80, 1e-3, 1e3, 1e80)  # the matrix brushes' force follows s**3: beyond 1e+-100 it leaves float64
+
+
+def _kelvinlet(brush):
+    """Law: lengths times s, the grab's force times s**2, the matrix brushes' times s**3 (rotated along)."""
+    def f(V, F, g):
+        force, power = _BRUSH[brush]
+        if brush == "pinch":
+            force = g.R @ force @ g.R.T
+        elif brush != "scale":
+            force = force @ g.R.T
+        return op.kelvinlet(V, g.point(np.array([0.1, 0.2, -0.1])), force * g.s**power, 0.3 * g.s, brush)
+    return f
+
+
 QUADS = ("perturbed_grid",)
 DISK = ("perturbed_grid",)
 ONCE = ("perturbed_grid",)  # no mesh: the same problem on every mesh, so run it once
@@ -356,6 +386,14 @@ OPERATORS = {
     "rigid_skinning": Law(_skin("rigid_skinning"), 1, "position"),
     "linear_blend_skinning": Law(_skin("linear_blend_skinning"), 1, "position"),
     "DirectDeltaMush": Law(_skin("ddm"), 1, "position"),
+    # the C++ tutorial's 403, 404, 407, 409 (issue 21); measured worst: 2.2e-13 (biharmonic_coordinates)
+    "bounded_biharmonic_weights": Law(_bbw, 0, "same", DISK),
+    "dual_quaternion_skinning": Law(_skin("dual_quaternion_skinning"), 1, "position"),
+    "biharmonic_coordinates": Law(_biharmonic_coordinates, 0, "same", ONCE),
+    "kelvinlet grab": Law(_kelvinlet("grab"), 1, "position"),
+    "kelvinlet twist": Law(_kelvinlet("twist"), 1, "position", scales=MID),
+    "kelvinlet scale": Law(_kelvinlet("scale"), 1, "position", scales=MID),
+    "kelvinlet pinch": Law(_kelvinlet("pinch"), 1, "position", scales=MID),
 }
 
 # Largest relative error allowed. Measured worst case over these meshes, scales and operators:
