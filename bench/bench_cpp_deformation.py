@@ -9,7 +9,8 @@ Run: python bench/bench_cpp_deformation.py [repeats]
 - dual-quaternion skinning on arm.obj beside linear blend skinning and igl.lbs_matrix's product
   (libigl 2.6.3 binds no dqs);
 - biharmonic coordinates of the refined octopus beside the direct igl.biharmonic_coordinates call;
-- a Kelvinlet brush on bumpy.off beside igl.kelvinlets (falloff 2: its default 1 never returns).
+- a Kelvinlet brush on bumpy.off beside igl.kelvinlets (falloff 2, on ten vertices: it takes about
+  half a second per vertex; its default falloff 1 did not return in 100 s on six points).
 Times are the best of ``repeats`` runs (CPU time for the long BBW solves, wall time otherwise):
 on a shared machine compare the ratios printed on one line.
 """
@@ -75,9 +76,11 @@ def kelvinlets(repeats):
     V, F = igltut.read_mesh(igltut.data_path("bumpy.off"))
     c, f = V[np.argmax(V[:, 2])], np.array([0.0, 0.0, 30.0])
     ours = best_of(lambda: op.kelvinlet(V, c, f, 2.0), repeats)
-    theirs = best_of(lambda: igl.kelvinlets(V, c, f, np.zeros((3, 3)), 2.0, 2.0, igl.BrushType.GRAB), repeats)
-    print(f"Kelvinlet grab bumpy.off {len(V)} vertices: ours {ours * 1e3:6.3f} ms, igl.kelvinlets (falloff 2) "
-          f"{theirs * 1e3:6.3f} ms (ratio {ours / theirs:4.2f})")
+    few = V[:10]   # igl.kelvinlets takes seconds per ten points: timed on ten, once
+    theirs = best_of(lambda: igl.kelvinlets(few, c, f, np.zeros((3, 3)), 2.0, 2.0, igl.BrushType.GRAB), 1)
+    print(f"Kelvinlet grab bumpy.off: ours {ours / len(V) * 1e6:8.3f} us per vertex ({len(V)} vertices), "
+          f"igl.kelvinlets (falloff 2) {theirs / len(few) * 1e6:10.0f} us per vertex (10 vertices); "
+          f"its default falloff 1 did not return in 100 s on 6 points")
 
 
 if __name__ == "__main__":

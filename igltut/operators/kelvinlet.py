@@ -63,7 +63,9 @@ def kelvinlet(V, center, force, epsilon, brush="grab", poisson_ratio=0.4):
     A rigid motion of ``V`` and ``center`` with the force rotated along
     moves ``U`` rigidly. Scaling lengths by ``s`` scales ``U`` by ``s``
     when the force follows ``s**2`` (grab) or ``s**3`` (the matrix brushes:
-    their ``u`` is a force over a squared length).
+    their ``u`` is a force over a squared length). libigl's ``igl.kelvinlets``
+    (2.6.3) combines several radii and is slow (its default ``falloff=1``
+    did not return in 100 s on six points); this is the closed form, in numpy.
     """
     V = _validate.vertices(V, "V")
     center = _validate.finite_matrix(center, "center", rows=3, ndim=(1,))
