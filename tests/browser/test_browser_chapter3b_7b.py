@@ -82,8 +82,10 @@ def test_lab_chapter3b_one_slider_moves_all_four_brushes(ch3b_lab):
 
 def test_lab_chapter7b_weights_are_coloured_and_the_slider_goes_over_the_bones(ch7b_lab):
     ch7b_lab.assert_clean()
-    px.assert_coloured_view(chapter_views(ch7b_lab, "weights")[0].screenshot("ch7b-weights-colour"),
-                            what="bounded biharmonic weights")
+    # a bone's weight is 0 over most of the hand: its other colours cover less than 1 % each
+    stats = px.assert_pseudocolour(chapter_views(ch7b_lab, "weights")[0].screenshot("ch7b-weights-colour"),
+                                   min_hues=3, min_share=0.005, what="bounded biharmonic weights")
+    print(f"[browser] chapter 7b weights of bone 0: hues {stats['hues_deg']}")
     slider_changes(ch7b_lab, "weights", 6)
 
 
