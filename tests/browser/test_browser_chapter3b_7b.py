@@ -20,12 +20,12 @@ NOTEBOOKS = {"chapter3b": REPO_ROOT / "notebooks" / "chapter3b.ipynb",
              "chapter7b": REPO_ROOT / "notebooks" / "chapter7b.ipynb"}
 CELLS = {
     "chapter3b": {
-        "cage": ((r"add_animation\(vertices=surfaces",), 1),
+        "cage": ((r"add_animation\(frames=", r"surfaces"), 1),
         "brushes": ((r"grid\.add_animation\(", r"brushed"), 4),
     },
     "chapter7b": {
         "weights": ((r"add_animation\(colors=",), 1),
-        "posed": ((r"posed\.add_animation\(vertices=frames",), 1),
+        "posed": ((r"posed\.add_animation\(frames=",), 1),
         "twist": ((r"grid\.add_animation\(", r"dual-quaternion"), 2),
     },
 }
@@ -69,6 +69,7 @@ def one_slider(run, name):
 
 def test_lab_chapter3b_cage_slider_moves_the_octopus(ch3b_lab):
     ch3b_lab.assert_clean()
+    one_slider(ch3b_lab, "cage")
     readout, _ = slider_changes(ch3b_lab, "cage", 5)
     print(f"[browser] chapter 3b cage: slider readout {readout}")
 
@@ -90,6 +91,7 @@ def test_lab_chapter7b_weights_are_coloured_and_the_slider_goes_over_the_bones(c
 
 
 def test_lab_chapter7b_posed_hand_moves(ch7b_lab):
+    one_slider(ch7b_lab, "posed")
     slider_changes(ch7b_lab, "posed", 5)
 
 
