@@ -41,6 +41,11 @@ SHA256 = {
     "bunny.mesh": "3add2c28af88bb94ab759fb703514266903241477ca434123c4f23a16eea6d32",
     "hand.mesh": "7178db13e578ce00983eef71674879463e5c9dc532d39dfabf84fbd809b983ea",
     "octopus-low.mesh": "90da27283d1cb765cf383ff4c286b3bd8ad4c28c04af6087e499485beba4ff37",
+    "arm-weights.dmat": "0980e8079f0910e4ddb80c594e9697d1410c96b8d18d5812b8928e56680b0ab1",  # issue 21 (403, 404, 407)
+    "arm.obj": "b7493c060434374a443501b2b5acb71288cbcaf6a3c42a52fcfc09f4dc5ef57c",  # issue 21 (403, 404, 407)
+    "arm.tgf": "6c00fba7858a35c688bd30b1ed39bc74cc6680ad2d5ac29657b5af934ad192bb",  # issue 21 (403, 404, 407)
+    "hand-pose.dmat": "a4c2e77a8235c5706881acd212303ddaa46397c2b4bf4483d7b50d516213c0b9",  # issue 21 (403, 404, 407)
+    "hand.tgf": "188aaf6a8a3b371b35f1b0517321ad67fac9462a30065480ef135d32c69e5315",  # issue 21 (403, 404, 407)
 }
 
 

@@ -27,11 +27,14 @@ from .arap import ARAP
 from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
 from .boundary_facets import boundary_facets
+from .biharmonic_coordinates import biharmonic_coordinates
 from .boundary_loop import boundary_loop
 from .corner_normals import corner_normals
+from .bounded_biharmonic_weights import bounded_biharmonic_weights
 from .cotangent_laplacian import cotangent_laplacian
 from .decimate import decimate
 from .direct_delta_mush import DirectDeltaMush
+from .dual_quaternion_skinning import dual_quaternion_skinning
 from .eigen_decomposition import eigen_decomposition
 from .exact_geodesic import exact_geodesic
 from .face_areas import face_areas
@@ -45,6 +48,7 @@ from .heat_geodesic import HeatGeodesic
 from .internal_angles import internal_angles
 from .irregular_vertices import irregular_vertices
 from .isolines import Isolines, isolines
+from .kelvinlet import kelvinlet
 from .laplacian_from_gradient import laplacian_from_gradient
 from .linear_blend_skinning import linear_blend_skinning
 from .loop_subdivision import loop_subdivision
@@ -82,11 +86,14 @@ __all__ = [
     "ambient_occlusion",
     "arap_parametrization",
     "average_edge_length",
+    "biharmonic_coordinates",
     "boundary_facets",
     "boundary_loop",
+    "bounded_biharmonic_weights",
     "corner_normals",
     "cotangent_laplacian",
     "decimate",
+    "dual_quaternion_skinning",
     "eigen_decomposition",
     "exact_geodesic",
     "face_areas",
@@ -100,6 +107,7 @@ __all__ = [
     "internal_angles",
     "irregular_vertices",
     "isolines",
+    "kelvinlet",
     "laplacian_from_gradient",
     "linear_blend_skinning",
     "loop_subdivision",
