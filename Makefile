@@ -16,10 +16,11 @@ PYTEST  = IGLTUT_FALLBACK=none $(PY) -m pytest -p no:cacheprovider
 JOBS   ?= auto
 XDIST   = -n $(JOBS) --dist loadfile
 
-.PHONY: help lab check test unit notebooks browser execute binder-check bench html clean
+.PHONY: help lab notebook check test unit notebooks browser execute binder-check bench html clean
 
 help:
-	@echo "make lab       JupyterLab on notebooks/ (localhost, token; LAB_PORT=... to choose the port)"
+	@echo "make lab       JupyterLab on notebooks/, opened on chapter 0 (localhost, token; LAB_PORT=... to choose the port)"
+	@echo "make notebook  the same in Notebook 7"
 	@echo "make check     unit tests + strict nbval of every chapter, in parallel, no browser (< 2 min)"
 	@echo "make test      everything: unit (slow ones too) + nbval, then the browser suite, then Binder"
 	@echo "make unit | notebooks | browser   one part of make test"
@@ -35,13 +36,34 @@ $(STAMP): pyproject.toml
 # JupyterLab on localhost with token authentication (Jupyter's default). Jupyter
 # refuses to start as root without --allow-root; containers and CI runners often
 # are root, so it is passed then. LAB_PORT sets the port (default: Jupyter's,
-# 8888 or the next free one), LAB_ARGS adds options (tests/test_make_lab.py runs
-# this very recipe, read with make -n).
+# 8888 or the next free one), LAB_ARGS adds options (tests/test_make_lab.py and
+# tests/browser/test_browser_newcomer.py run this very recipe, read with make -n).
+# `make notebook` is the same server with Notebook 7's interface.
+#
+# Trust: JupyterLab and Notebook 7 show a notebook's stored widget views (the 3-D
+# views) only if the notebook is trusted, i.e. signed in this user's Jupyter data
+# directory; a file that came with a clone is not, and shows text summaries
+# instead. So both targets first sign the tutorial's own chapters (the ones git
+# tracks; any other notebook keeps whatever trust it had). The first screen is
+# chapter 0, and the JupyterLab settings defaults in binder/overrides.json (no
+# "get notified about Jupyter news?" prompt over the views) go into the venv.
 LAB_PORT ?=
 LAB_ARGS ?=
 ALLOW_ROOT = $(if $(filter 0,$(shell id -u)),--allow-root)
-lab: $(STAMP)
-	$(VENV)/bin/jupyter lab --ip=127.0.0.1 $(if $(LAB_PORT),--port=$(LAB_PORT)) --notebook-dir=notebooks $(ALLOW_ROOT) $(LAB_ARGS)
+TUTORIAL_NOTEBOOKS = $(or $(wildcard $(shell git ls-files 'notebooks/chapter*.ipynb' 2>/dev/null)),$(CHAPTERS))
+LAB_OVERRIDES = $(VENV)/share/jupyter/lab/settings/overrides.json
+SERVE = --ip=127.0.0.1 $(if $(LAB_PORT),--port=$(LAB_PORT)) --notebook-dir=notebooks $(ALLOW_ROOT)
+
+$(LAB_OVERRIDES): binder/overrides.json $(STAMP)
+	mkdir -p $(dir $@) && cp binder/overrides.json $@
+
+lab: $(STAMP) $(LAB_OVERRIDES)
+	$(VENV)/bin/jupyter trust $(TUTORIAL_NOTEBOOKS)
+	$(VENV)/bin/jupyter lab $(SERVE) --LabApp.default_url=/lab/tree/chapter0.ipynb $(LAB_ARGS)
+
+notebook: $(STAMP) $(LAB_OVERRIDES)
+	$(VENV)/bin/jupyter trust $(TUTORIAL_NOTEBOOKS)
+	$(VENV)/bin/jupyter notebook $(SERVE) --JupyterNotebookApp.default_url=/notebooks/chapter0.ipynb $(LAB_ARGS)
 
 # The inner loop: unit tests (neither slow nor browser) and every chapter under
 # strict nbval, on all cores.

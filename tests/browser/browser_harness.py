@@ -85,7 +85,54 @@ def _write_json(path: Path, data) -> None:
 # --------------------------------------------------------------------------- server
 
 
-class JupyterServer:
+class ServerAPI:
+    """The HTTP side of a Jupyter server running on 127.0.0.1: its ``port`` and
+    ``token``, URLs with the token, the REST API. :class:`JupyterServer` is one the
+    harness starts; test_browser_newcomer.py wraps one that ``make lab`` started."""
+
+    def __init__(self, port: int | None = None, token: str = ""):
+        self.port, self.token = port, token
+
+    # -- HTTP --------------------------------------------------------------------
+    @property
+    def base_url(self) -> str:
+        return f"http://127.0.0.1:{self.port}"
+
+    def url(self, path: str, **query) -> str:
+        query = {"token": self.token, **query}
+        q = "&".join(f"{k}={v}" if v is not None else k for k, v in query.items())
+        return f"{self.base_url}{path}?{q}"
+
+    def api(self, method: str, path: str, body=None):
+        data = None if body is None else json.dumps(body).encode()
+        req = urllib.request.Request(
+            f"{self.base_url}{path}", data=data, method=method,
+            headers={"Authorization": f"token {self.token}", "Content-Type": "application/json"},
+        )
+        with urllib.request.urlopen(req, timeout=10) as r:
+            text = r.read().decode() or "null"
+        return json.loads(text)
+
+    def shutdown_session(self, rel_path: str) -> None:
+        """Shut down the kernel of the notebook at ``rel_path`` (if any)."""
+        try:
+            for s in self.api("GET", "/api/sessions"):
+                if s.get("path") == rel_path:
+                    self.api("DELETE", f"/api/sessions/{s['id']}")
+        except Exception:
+            pass
+
+    def shutdown_kernels(self) -> None:
+        """Delete every session and kernel, so the next notebook starts clean."""
+        try:
+            for s in self.api("GET", "/api/sessions"):
+                self.api("DELETE", f"/api/sessions/{s['id']}")
+            for k in self.api("GET", "/api/kernels"):
+                self.api("DELETE", f"/api/kernels/{k['id']}")
+        except Exception:
+            pass
+
+class JupyterServer(ServerAPI):
     """One ``jupyter lab`` process serving JupyterLab and Notebook 7.
 
     ``home`` is a temporary directory that receives the isolated Jupyter
@@ -95,8 +142,7 @@ class JupyterServer:
     def __init__(self, home: Path):
         self.home = Path(home)
         self.root = self.home / "root"
-        self.token = secrets.token_hex(16)
-        self.port = None
+        super().__init__(port=None, token=secrets.token_hex(16))
         self.proc = None
         self.log_path = self.home / "server.log"
         self.env = self._make_env()
@@ -246,51 +292,14 @@ class JupyterServer:
         except OSError:
             return ""
 
-    # -- HTTP --------------------------------------------------------------------
-    @property
-    def base_url(self) -> str:
-        return f"http://127.0.0.1:{self.port}"
-
-    def url(self, path: str, **query) -> str:
-        query = {"token": self.token, **query}
-        q = "&".join(f"{k}={v}" if v is not None else k for k, v in query.items())
-        return f"{self.base_url}{path}?{q}"
-
-    def api(self, method: str, path: str, body=None):
-        data = None if body is None else json.dumps(body).encode()
-        req = urllib.request.Request(
-            f"{self.base_url}{path}", data=data, method=method,
-            headers={"Authorization": f"token {self.token}", "Content-Type": "application/json"},
-        )
-        with urllib.request.urlopen(req, timeout=10) as r:
-            text = r.read().decode() or "null"
-        return json.loads(text)
-
-    def shutdown_session(self, rel_path: str) -> None:
-        """Shut down the kernel of the notebook at ``rel_path`` (if any)."""
-        try:
-            for s in self.api("GET", "/api/sessions"):
-                if s.get("path") == rel_path:
-                    self.api("DELETE", f"/api/sessions/{s['id']}")
-        except Exception:
-            pass
-
-    def shutdown_kernels(self) -> None:
-        """Delete every session and kernel, so the next notebook starts clean."""
-        try:
-            for s in self.api("GET", "/api/sessions"):
-                self.api("DELETE", f"/api/sessions/{s['id']}")
-            for k in self.api("GET", "/api/kernels"):
-                self.api("DELETE", f"/api/kernels/{k['id']}")
-        except Exception:
-            pass
-
     # -- notebooks ---------------------------------------------------------------
     def add_notebook(self, path, subdir: str = "", name: str | None = None) -> str:
-        """Copy a notebook under the root and sign it; return its path relative to root.
+        """Copy a notebook under the root; return its path relative to root.
 
-        Signing (with the server's own notary) makes a notebook with stored
-        outputs trusted, so no output is sanitised and no trust prompt appears.
+        The copy is not signed: it opens with the trust a user's copy would have
+        (a notebook without stored outputs is trusted; one with stored outputs is
+        not, and shows text instead of its widget views). A test that needs stored
+        outputs rendered calls :meth:`sign` and says why.
         """
         path = Path(path)
         dest_dir = self.root / subdir
@@ -298,10 +307,10 @@ class JupyterServer:
         dest = dest_dir / (name or path.name)
         if dest.resolve() != path.resolve():
             shutil.copyfile(path, dest)
-        self.sign(dest)
         return dest.relative_to(self.root).as_posix()
 
-    def sign(self, path: Path) -> None:
+    def sign(self, path) -> None:
+        """Mark the notebook at ``path`` trusted for this server (its own notary)."""
         import nbformat
         from nbformat.sign import NotebookNotary
 
@@ -309,6 +318,82 @@ class JupyterServer:
         nb = nbformat.read(path, as_version=4)
         notary.sign(nb)
         notary.store.close()
+
+
+def make_recipe(target: str, cwd, venv, port: int, args: str = "") -> list:
+    """The shell commands ``make <target>`` runs in ``cwd`` (read with ``make -n``, the venv
+    stamp taken as up to date), for the venv ``venv``, LAB_PORT=``port``, LAB_ARGS=``args``:
+    what a user's ``make lab`` does, so a test and the Makefile cannot drift apart."""
+    out = subprocess.run(
+        ["make", "--no-print-directory", "-n", "-o", str(Path(venv) / ".igltut-installed"), target,
+         f"VENV={venv}", f"LAB_PORT={port}", f"LAB_ARGS={args}"],
+        cwd=cwd, capture_output=True, text=True, check=True).stdout.strip().splitlines()
+    return [line for line in out if line.strip()]
+
+
+#: Jupyter's per-user directories, pointed by tests at empty folders (a new user's home)
+JUPYTER_USER_DIRS = ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR",
+                     "JUPYTERLAB_SETTINGS_DIR", "JUPYTERLAB_WORKSPACES_DIR", "IPYTHONDIR",
+                     "MPLCONFIGDIR")
+
+
+class MakeServer(ServerAPI):
+    """The server ``make <target>`` (lab or notebook) starts in the checkout ``cwd``, run
+    exactly as its recipe says, for a user whose Jupyter directories are empty folders
+    under ``home``; ``args`` is passed as LAB_ARGS (--no-browser and whatever the test
+    needs to reach the page). Port and token are read from the server's info file."""
+
+    def __init__(self, target: str, cwd, venv, home, args: str = ""):
+        super().__init__()
+        self.home, self.cwd = Path(home), Path(cwd)
+        self.env = {k: v for k, v in os.environ.items()
+                    if k not in ("JUPYTER_PATH", "JUPYTER_CONFIG_PATH", "JUPYTER_TOKEN")}
+        for name in JUPYTER_USER_DIRS:
+            (self.home / name).mkdir(parents=True, exist_ok=True)
+            self.env[name] = str(self.home / name)
+        self.commands = make_recipe(target, cwd, venv, free_port(), args)
+        self.log_path = self.home / "make.log"
+        self.proc = None
+
+    def start(self, timeout: float = 120.0) -> "MakeServer":
+        with open(self.log_path, "wb") as log:
+            self.proc = subprocess.Popen(" && ".join(self.commands), shell=True, cwd=self.cwd,
+                                         env=self.env, stdout=log, stderr=subprocess.STDOUT,
+                                         start_new_session=True)
+        runtime = self.home / "JUPYTER_RUNTIME_DIR"
+        deadline = time.monotonic() + timeout
+        while True:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"{self.commands} exited with {self.proc.returncode}:\n"
+                                   + self.log_path.read_text(errors="replace")[-3000:])
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"no server after {timeout:.0f} s:\n"
+                                   + self.log_path.read_text(errors="replace")[-3000:])
+            try:
+                info = json.loads(next(runtime.glob("jpserver-*.json")).read_text())
+                self.port, self.token = info["port"], info["token"]
+                if "started" in self.api("GET", "/api/status"):
+                    return self
+            except (StopIteration, json.JSONDecodeError, KeyError, OSError, urllib.error.URLError):
+                pass  # not written yet, or not answering yet
+            time.sleep(0.3)
+
+    def open_url(self) -> str:
+        """The URL ``make lab`` opens in the user's browser (from the server's open file)."""
+        page = next((self.home / "JUPYTER_RUNTIME_DIR").glob("jpserver-*-open.html")).read_text()
+        return re.search(r'url=([^"]+)"', page)[1]
+
+    def stop(self) -> None:
+        if self.proc is None:
+            return
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait(timeout=10)
+        self.proc = None
 
 
 def without_outputs(path, out_dir) -> Path:

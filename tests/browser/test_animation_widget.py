@@ -315,6 +315,11 @@ def test_reopened_from_saved_widget_state(frontend, tmp_path, browser, jupyter_s
     print(f"[animation] saved notebook with widget state: {size} bytes")
 
     rel = jupyter_server.add_notebook(src)
+    # nbclient ran this notebook outside any Jupyter server, so nothing signed it; run in
+    # JupyterLab, it would have been signed on saving. Sign it as the server would: this
+    # test is about the player restored from saved state, not about trust (that is
+    # test_browser_newcomer.py's, with the chapters as a clone brings them).
+    jupyter_server.sign(jupyter_server.root / rel)
     run = open_notebook(browser, jupyter_server, rel, frontend=frontend, label=f"{frontend}-reopened")
     try:
         deadline = time.monotonic() + 60
