@@ -114,8 +114,10 @@ def newcomer(clone, tmp_path_factory):
 @pytest.mark.parametrize("frontend", ["lab", "notebook"])
 def test_first_screen_is_chapter0_without_news_prompt(frontend, newcomer, browser):
     server = newcomer(frontend)
+    # the defaults the front end gets (overrides.json applied to the schema); no user settings
     notification = server.api("GET", "/lab/api/settings/@jupyterlab/apputils-extension:notification")
-    assert notification["composite"]["fetchNews"] == "false", notification["composite"]
+    defaults = {k: v.get("default") for k, v in notification["schema"]["properties"].items()}
+    assert defaults["fetchNews"] == "false" and not notification["settings"], (defaults, notification["raw"])
     context = browser.new_context(viewport={"width": 1600, "height": 1000})
     context.route(re.compile(r"^(?!http://127\.0\.0\.1:%d/).*" % server.port), lambda r: r.abort())
     try:
