@@ -400,7 +400,7 @@ def without_outputs(path, out_dir) -> Path:
     """A copy of notebook ``path`` in ``out_dir`` with no stored outputs or widget
     state: what running it shows. (Opening the stored outputs first makes Notebook 7
     log "widget model not found" now and then, before its widget manager has
-    restored the saved state; reopening from saved state is test_browser_reopened.py.)"""
+    restored the saved state; reopening from saved state is test_browser_newcomer.py.)"""
     import nbformat
 
     nb = nbformat.read(path, as_version=4)

@@ -22,7 +22,7 @@ JupyterLab:
   camera turned before stays turned.
 
 The chapter gets ONE live browser pass, in JupyterLab. Notebook 7 draws it from
-the stored outputs and widget state in test_browser_reopened.py (every view
+the stored outputs and widget state in test_browser_newcomer.py (every view
 shows pixels); Notebook 7 running cells live is covered by
 test_browser_notebook7.py and test_animation_widget.py on small notebooks.
 """

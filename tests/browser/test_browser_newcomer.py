@@ -125,15 +125,18 @@ def test_first_screen_is_chapter0_without_news_prompt(frontend, newcomer, browse
         url = server.open_url()
         page.goto(url, wait_until="domcontentloaded")
         page.wait_for_function("() => window.jupyterapp !== undefined", timeout=60_000)
-        path = page.wait_for_function("""() => {
+        page.evaluate("async () => { await window.jupyterapp.restored; }")
+        path = page.evaluate("""() => {
             const w = window.jupyterapp.shell.currentWidget;
-            return w && w.context && w.context.path;
-        }""", timeout=60_000).json_value()
+            return w ? (w.context ? w.context.path : w.id) : null;
+        }""")
         assert path == "chapter0.ipynb", f"{url} opens {path!r}, not chapter 0"
-        # JupyterLab asks about the news a moment after it has started: give it time to
-        page.wait_for_timeout(4000)
-        toasts = page.locator(".Toastify__toast").all_inner_texts()
-        assert not [t for t in toasts if "news" in t.lower()], f"{frontend}: {toasts}"
+        # JupyterLab asks about the news as soon as it has restored its layout (its toast
+        # module loads on demand): look for the question for a few seconds
+        news = page.get_by_text("official Jupyter news")
+        for _ in range(20):
+            assert not news.count(), f"{frontend}: {news.all_inner_texts()} covers the first screen"
+            page.wait_for_timeout(250)
     finally:
         context.close()
 
