@@ -132,6 +132,7 @@ class ServerAPI:
         except Exception:
             pass
 
+
 class JupyterServer(ServerAPI):
     """One ``jupyter lab`` process serving JupyterLab and Notebook 7.
 
