@@ -130,7 +130,7 @@ def animation_sizes(V, F, W, A, ddm):
     poly.add_mesh(Vd, Fd, c=z[0])
     player = poly.add_animation(vertices=[np.column_stack([Vd[:, :2], zk]) for zk in z], colors=z)
     print(f"polyharmonic slider (positions + scalar colours): {player.frame_bytes / len(Vd):.2f} bytes per frame per vertex")
-    print("  (goal <= 13: float32 xyz = 12 bytes, + 1 byte per scalar colour code)")
+    print("  (goal <= 14: float32 xyz = 12 bytes, + 2 bytes per scalar colour code and its NaN flag)")
 
 
 def main(repeats=3):

@@ -8,8 +8,10 @@ serialised by ipywidgets itself (``get_state()`` then ``_remove_buffers``:
 compact JSON plus the binary buffers); for an update, every message the
 widgets send (``Widget._send``: JSON plus buffers). Floors (issue 3):
 
-- first display of a per-vertex scalar mesh: <= 1.05 x (12 n + 12 m + n)
-- a colour update: <= 1 byte per vertex; a vertex update: <= 12 bytes per vertex
+- first display of a per-vertex scalar mesh: <= 1.05 x (12 n + 12 m + 2 n)
+- a colour update: <= 2 bytes per vertex; a vertex update: <= 12 bytes per vertex
+  (issue 3 had 1 byte per scalar; issue 20 added the NaN flag byte, see
+  igltut/viewer/style.py "Colour codes")
 
 Build time: ``igltut.plot(V, F, c)`` versus the simplest raw pythreejs mesh
 of the same arrays (BufferGeometry with position + index,
@@ -137,7 +139,7 @@ def main():
         c = V[:, 1] + 0.1 * np.sin(7 * V[:, 0])
         viewer = igltut_view(V, F, c)
         first, js, buf, count = shipped_bytes(viewer.widget)
-        floor = 12 * n + 12 * m + n
+        floor = 12 * n + 12 * m + 2 * n
         colour = sent_bytes(lambda: viewer.update_object(colors=np.cos(3 * c)))
         vertex = sent_bytes(lambda: viewer.update_object(vertices=V * 1.01))
         _close(viewer)
@@ -149,12 +151,12 @@ def main():
               f"{colour / n:10.3f} {vertex / n:10.3f} | {1e3 * t_ours:9.1f} {1e3 * t_raw:7.1f} "
               f"{t_ours / t_raw:6.2f} | {median:12.2f}")
         print(f"{'':9} {'':9}   first display: {count} widgets, {js} B JSON + {buf} B buffers; "
-              f"fixed part of a colour update {colour - n} B, of a vertex update {vertex - 12 * n} B")
+              f"fixed part of a colour update {colour - 2 * n} B, of a vertex update {vertex - 12 * n} B")
     # An update is one buffer plus a message around it (JSON framing, the colorbar's
-    # tick labels): "at most 1 (12) bytes per vertex" is read as per-vertex cost plus
+    # tick labels): "at most 2 (12) bytes per vertex" is read as per-vertex cost plus
     # that fixed message, bounded here by MESSAGE_BYTES whatever the mesh size.
     checks = {"first display <= 1.05 x floor": lambda r: r[2] <= 1.05 * r[3],
-              f"colour update <= 1 B/vertex + {MESSAGE_BYTES} B": lambda r: r[4] <= r[0] + MESSAGE_BYTES,
+              f"colour update <= 2 B/vertex + {MESSAGE_BYTES} B": lambda r: r[4] <= 2 * r[0] + MESSAGE_BYTES,
               f"vertex update <= 12 B/vertex + {MESSAGE_BYTES} B":
                   lambda r: r[5] <= 12 * r[0] + MESSAGE_BYTES,
               "build time <= 1.5 x raw (best of 7)": lambda r: r[6] <= 1.5 * r[7]}

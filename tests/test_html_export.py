@@ -114,7 +114,7 @@ def test_payload_ships_bytes_not_number_lists(sphere):
     s.add_mesh(V, F, c=V[:, 0])
     [(meta, blob)] = decode_views(html.page([s]))
     n, m = len(V), len(F)
-    assert len(blob) == pytest.approx(12 * n + 12 * m + n + 1024, abs=8)
+    assert len(blob) == pytest.approx(12 * n + 12 * m + n + 1024 + 2048, abs=8)  # + the colour-code texture
     # the JSON part is small and holds no array of numbers longer than a camera vector
     text = json.dumps(meta)
     assert len(text) < 2500

@@ -115,7 +115,7 @@ def test_animation_player_sits_below_the_view_and_ships_bytes_per_frame(shell):
     p, player = shell.run_cell(cell)
     assert p.widget.children[1] is player
     assert player.player.count == 4
-    assert player.frame_bytes == len(V) * (6 + 1)       # uint16-quantised positions + one colour byte
+    assert player.frame_bytes == len(V) * (6 + 2)       # uint16-quantised positions + a colour code and its NaN flag
     assert "animated over 4 frames" in shell.shown[0]
     # frame 0 is what the view shows; the shared range covers every frame (-3..3)
     assert p.scene.objects[0].color.vmin == pytest.approx(-3.0, abs=1e-6)

@@ -37,7 +37,7 @@ def test_viewer_animates_mesh_and_lines_with_one_player(sphere):
                                      lines: {"vertices": [skeleton(k) for k in range(K)]}})
     fp = player.player
     assert fp.count == K and len(fp.targets) == 3           # mesh position, mesh colour codes, line positions
-    assert fp.frame_bytes == len(V) * 7 + 4 * 6             # uint16-quantised xyz + 1 byte per mesh vertex, xyz per line end
+    assert fp.frame_bytes == len(V) * 8 + 4 * 6             # uint16-quantised xyz + 2 bytes (code, NaN flag) per mesh vertex, xyz per line end
     assert fp.geometry is p._view.drawn[mesh].geometry and fp.others == [p._view.drawn[lines].geometry]
     assert p.widget.children[1] is player
     text = p.summary()
@@ -57,7 +57,7 @@ def test_viewer_old_call_still_animates_one_object(sphere):
     p = igltut.Viewer()
     p.add_mesh(V, F, c=V[:, 0])
     player = p.add_animation(colors=[V[:, 1] * k for k in range(K)])
-    assert player.player.count == K and player.player.frame_bytes == len(V)
+    assert player.player.count == K and player.player.frame_bytes == 2 * len(V)
 
 
 def test_bad_multi_object_frames_change_nothing(sphere):

@@ -38,9 +38,9 @@ def test_two_views_of_one_mesh_share_positions_and_index_in_the_widget_state():
     assert len(shared) == 3           # not 5: position and index are stored once
     assert attrs(a)["position"] is attrs(b)["position"] and attrs(a)["index"] is attrs(b)["index"]
     assert widget.buffers.uses(attrs(a)["position"]) == 2
-    # the saved bytes are those of one buffer each: 642 x 3 float32, 3840 uint16, 642 uint8
+    # the saved bytes are those of one buffer each: 642 x 3 float32, 3840 uint16, 642 x 2 uint8
     saved = sum(len(base64.b64decode(b["data"])) for s in shared.values() for b in s["buffers"])
-    assert saved == 642 * 12 + 1280 * 3 * 2 + 642
+    assert saved == 642 * 12 + 1280 * 3 * 2 + 642 * 2
 
 
 def test_other_bytes_are_not_shared():

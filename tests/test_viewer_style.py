@@ -7,7 +7,7 @@ import types
 import numpy as np
 import pytest
 
-from igltut.viewer import html, style
+from igltut.viewer import colors, html, style
 from igltut.viewer.colors import ColorSpec
 from igltut.viewer.scene import Camera, Scene
 
@@ -38,12 +38,42 @@ def test_orthographic_point_is_fixed_pixels():
     assert att is False and size == pytest.approx(0.1 * 300 / 4.0)
 
 
-def test_code_u_samples_texel_c():
+def _sample(texture, uv):
+    """What nearest filtering with clamp-to-edge reads from ``texture`` (h, w, 4) at float uv (k, 2)."""
+    h, w = texture.shape[:2]
+    i = np.clip(np.floor(uv[:, 0] * w), 0, w - 1).astype(int)
+    j = np.clip(np.floor(uv[:, 1] * h), 0, h - 1).astype(int)
+    return texture[j, i]
+
+
+def test_code_uv_reads_level_c_and_nan_from_its_own_row():
     c = np.arange(256, dtype=np.uint8)
-    u = style.code_u(c)
-    texel = np.minimum(np.floor(u.astype(np.float64) * 256), 255).astype(int)
-    np.testing.assert_array_equal(texel, c)
-    assert u[255] == 1.0
+    uv = style.code_uv(c)
+    assert uv.dtype == np.uint8 and uv.shape == (256, 2)
+    assert uv[:, 0].tolist() == c.tolist() and uv[:255, 1].tolist() == [0] * 255 and uv[255, 1] == 255
+    table = colors.lut("viridis", "#ff00ff")
+    tex = style.code_texture(table)
+    assert tex.shape == (2, 256, 4) and tex.dtype == np.uint8
+    np.testing.assert_array_equal(_sample(tex, uv.astype(np.float64) / 255), table)
+
+
+def test_no_finite_corner_values_reach_the_nan_colour():
+    # three finite corners: v = 0 everywhere on the face, whatever u does: interpolated,
+    # rounded, or extrapolated past the last level (what multisampling does at an edge)
+    table = colors.lut("viridis", "#ff00ff")
+    tex = style.code_texture(table)
+    u = np.concatenate([np.linspace(-0.5, 1.5, 20001), 254 / 255 + np.linspace(-1e-4, 1e-2, 1001)])
+    got = _sample(tex, np.stack([u, np.zeros_like(u)], -1))
+    nan = table[colors.NAN_CODE]
+    assert not (got == nan).all(axis=1).any()
+    # every value a sample reads is a colormap level; past the ends, the end levels
+    assert {tuple(r) for r in got} <= {tuple(r) for r in table[:colors.LEVELS]}
+    np.testing.assert_array_equal(_sample(tex, np.array([[1.5, 0.0]]))[0], table[254])
+    np.testing.assert_array_equal(_sample(tex, np.array([[-0.5, 0.0]]))[0], table[0])
+    # NaN from v >= 1/2 on: half way along an edge to a NaN corner
+    v = np.array([0.0, 0.499, 0.5, 1.0, 1.2])
+    got = _sample(tex, np.stack([np.full(5, 0.3), v], -1))
+    assert (got == nan).all(axis=1).tolist() == [False, False, True, True, True]
 
 
 def test_lights_are_ambient_plus_headlight():

@@ -42,7 +42,7 @@ def test_plot_returns_a_viewer_whose_text_is_the_summary():
     assert interact is ipywidgets.interact
 
 
-def test_scalar_mesh_ships_positions_index_and_one_byte_codes_no_normals():
+def test_scalar_mesh_ships_positions_index_and_two_byte_codes_no_normals():
     p = plot(V, F, V[:, 0])
     d = drawn(p)
     attrs = d.geometry.attributes
@@ -51,13 +51,15 @@ def test_scalar_mesh_ships_positions_index_and_one_byte_codes_no_normals():
     assert d.geometry.index.array.dtype == np.uint16 and d.geometry.index.array.shape == (960,)
     assert d.geometry.index.array.tolist() == F.reshape(-1).tolist()
     uv = attrs["uv"]
-    assert uv.array.dtype == np.uint8 and uv.array.shape == (162,) and uv.normalized is True
-    assert uv.array.tolist() == p.scene.get(0).color.codes.tolist()
+    assert uv.array.dtype == np.uint8 and uv.array.shape == (162, 2) and uv.normalized is True
+    assert uv.array[:, 0].tolist() == p.scene.get(0).color.codes.tolist()
+    assert not uv.array[:, 1].any()  # no NaN
     material = d.nodes[0].material
     assert isinstance(material, three.MeshStandardMaterial) and material.flatShading is True
     tex = material.map
     assert isinstance(tex, three.DataTexture)
-    assert tex.data.shape == (1, 256, 4) and np.array_equal(tex.data[0], colors.lut("viridis"))
+    assert tex.data.shape == (2, 256, 4) and np.array_equal(tex.data[0, :255], colors.lut("viridis")[:255])
+    assert np.array_equal(tex.data[1], np.tile(colors.lut("viridis")[255], (256, 1)))
     assert (tex.magFilter, tex.minFilter) == ("NearestFilter", "NearestFilter")
     assert material.color == "#ffffff"
 
@@ -69,7 +71,7 @@ def test_per_face_scalars_are_unindexed():
     assert d.geometry.attributes["position"].array.shape == (960, 3)
     assert np.array_equal(d.geometry.attributes["position"].array[3:6], V[F[1]].astype(np.float32))
     codes = d.geometry.attributes["uv"].array
-    assert codes.shape == (960,) and codes[:3].tolist() == [0, 0, 0] and codes[-1] == 254
+    assert codes.shape == (960, 2) and codes[:3, 0].tolist() == [0, 0, 0] and codes[-1, 0] == 254
 
 
 def test_rgb_and_uniform_colours():
@@ -138,21 +140,21 @@ def test_add_methods_return_ids_and_lines_take_colour_and_width():
     assert drawn(p, 2).nodes[0].material.color == "#0000ff"
 
 
-def test_colour_update_ships_one_byte_per_vertex_and_the_colorbar_follows():
+def test_colour_update_ships_two_bytes_per_vertex_and_the_colorbar_follows():
     V6, F6 = icosphere(5)  # 10242 vertices
     n = len(V6)
     p = plot(V6, F6, V6[:, 0])
     assert ">-1</i>" in p._view.colorbar_ticks.value
     with bench.recorded_messages() as log:
         p.update_object(colors=V6[:, 1] ** 2 * 5)
-    assert sum(entry[2] for entry in log) == n  # one byte per vertex
-    assert sum(entry[0] for entry in log) <= 1.04 * n  # with the JSON and the colorbar's ticks
+    assert sum(entry[2] for entry in log) == 2 * n  # the code and its NaN flag, per vertex
+    assert sum(entry[0] for entry in log) <= 1.02 * 2 * n  # with the JSON and the colorbar's ticks
     assert ">4.5</i>" in p._view.colorbar_ticks.value  # new range in the tick labels
     assert p.scene.get(0).color.vmax == pytest.approx(5.0)
     with bench.recorded_messages() as log:  # the same codes again: nothing travels
         p.update_object(colors=V6[:, 1] ** 2 * 5)
     assert log == []
-    assert drawn(p).geometry.attributes["uv"].array.tolist() == p.scene.get(0).color.codes.tolist()
+    assert drawn(p).geometry.attributes["uv"].array[:, 0].tolist() == p.scene.get(0).color.codes.tolist()
 
 
 def test_vertex_update_ships_float32_positions_and_leaves_the_camera():
@@ -176,9 +178,9 @@ def test_first_display_bytes_within_five_percent_of_the_floor():
     n, m = len(V7), len(F7)
     p = plot(V7, F7, V7[:, 1])
     total, js, buf, count = bench.shipped_bytes(p.widget)
-    # positions, index (uint16: n < 65536), codes, the LUT texture
-    assert buf == 12 * n + 6 * m + n + 1024
-    assert total <= 1.05 * (12 * n + 6 * m + n)
+    # positions, index (uint16: n < 65536), codes with their NaN flags, the code texture
+    assert buf == 12 * n + 6 * m + 2 * n + 2048
+    assert total <= 1.05 * (12 * n + 6 * m + 2 * n)
 
 
 def test_smooth_vertex_update_recomputes_normals_in_the_browser():

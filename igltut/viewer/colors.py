@@ -7,8 +7,9 @@ A colour argument is resolved once, here, into a :class:`ColorSpec`:
 - k scalars: pseudocolour through a matplotlib colormap. Scalars are
   quantised to one byte each (:data:`LEVELS` colormap levels, byte
   :data:`NAN_CODE` for NaN and inf); the byte indexes a 256-entry lookup table
-  (:meth:`ColorSpec.lut`), so the browser receives 1 byte per element and
-  looks the colour up on the GPU.
+  (:meth:`ColorSpec.lut`), so the browser receives the byte (and a NaN flag
+  byte, igltut.viewer.style "Colour codes") per element and looks the colour
+  up on the GPU.
 - (k, 3) numbers: RGB per element, floats in [0, 1] (clipped) or integers in
   0..255, shipped as bytes.
 

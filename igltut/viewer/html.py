@@ -9,11 +9,13 @@ The page carries everything it needs:
 - per view, a JSON description (:func:`payload`) and ONE binary blob, base64
   encoded (optionally deflated first), holding every array as it is shipped
   to the browser: float32 positions, uint32 indices, uint8 colour codes, the
-  256 x 4 uint8 colormap tables, animation frames.
+  256 x 4 uint8 colormap tables and their 256 x 2 colour-code textures,
+  animation frames.
 
 Pseudocolour works as in the widget: a scalar is one byte (0..254 the
-colormap level, 255 NaN), drawn through the 256-entry table as a texture of
-the standard lit material (meshes), or looked up in JavaScript (lines,
+colormap level, 255 NaN), drawn through the colour-code texture of
+igltut.viewer.style (row 0 the colormap, row 1 NaN) by the standard lit
+material (meshes), or looked up in the 256-entry table in JavaScript (lines,
 points). Normals are computed in the browser.
 
 Functions
@@ -127,16 +129,20 @@ def _hex(rgb):
 
 
 class _Luts:
-    """Colormap tables shared by every object of a page that uses the same colormap and NaN colour."""
+    """Colormap tables shared by every object of a page that uses the same colormap and NaN
+    colour: the (256, 4) table (lines, points, colorbar) and its colour-code texture (meshes,
+    style.code_texture), at the same index."""
 
     def __init__(self, blob):
-        self.blob, self.keys, self.refs = blob, {}, []
+        self.blob, self.keys, self.refs, self.textures = blob, {}, [], []
 
     def index(self, spec):
         key = (spec.colormap, _hex(spec.nan_color))
         if key not in self.keys:
             self.keys[key] = len(self.refs)
-            self.refs.append(self.blob.add(spec.lut(), np.uint8))
+            table = spec.lut()
+            self.refs.append(self.blob.add(table, np.uint8))
+            self.textures.append(self.blob.add(_style.code_texture(table), np.uint8))
         return self.keys[key]
 
 
@@ -233,7 +239,8 @@ def payload(scenes, grid=None, link_cameras=False, quantize=False):
     meta: ``format``, ``grid`` [rows, cols], ``grid_frames`` (frames of the
     one slider below the grid that drives the animations marked ``grid``;
     0: none), ``link_cameras``, ``luts`` (refs of
-    (256, 4) uint8 tables), ``columns``/``rows`` (pixel sizes of the grid
+    (256, 4) uint8 tables), ``code_textures`` (refs of their (2, 256, 4) colour-code
+    textures, style.code_texture), ``columns``/``rows`` (pixel sizes of the grid
     tracks), ``size`` [width, height] of the whole view in pixels, and
     ``views``: one entry per cell (None when empty) with ``width``,
     ``height``, ``box``, ``title``, ``background``, ``camera``, ``colorbar``,
@@ -256,7 +263,7 @@ def payload(scenes, grid=None, link_cameras=False, quantize=False):
     antialias = any(s is not None and s.options["antialias"] for s in cells)
     meta = {"format": FORMAT, "grid": [rows, cols], "link_cameras": bool(link_cameras), "style": _style.page_contract(),
             "antialias": antialias,
-            "luts": luts.refs, "columns": col_w, "rows": row_h, "size": size, "views": views,
+            "luts": luts.refs, "code_textures": luts.textures, "columns": col_w, "rows": row_h, "size": size, "views": views,
             "grid_frames": max(shared) if shared else 0}
     return meta, blob.bytes()
 

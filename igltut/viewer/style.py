@@ -28,14 +28,23 @@ Point size (:func:`point_size_rule`)
     The saved page draws every view into one shared canvas; it rescales an
     attenuated size by view height / canvas height (the rule's H is the view's).
 
-Colour codes (:func:`code_u`)
-    A scalar code c (0..254, 255 NaN) samples the 256 x 1 colormap texture
-    (nearest filtering) at u = c / CODE_DIVISOR, v = 0: texel i covers
-    [i / 256, (i + 1) / 256), and c / 255 lies in texel c for every c
-    (255 -> u = 1, clamped to the last texel). The live view ships the codes
-    as a normalized uint8 ``uv`` of item size 1 (WebGL divides by 255); the
-    page computes the same float.
-
+Colour codes (:func:`code_uv`, :func:`code_texture`)
+    A scalar code c (0..254 the colormap level, 255 NaN) draws through a
+    256 x 2 RGBA texture with nearest filtering, read at (u, v) =
+    (c / 255, n) with n = 1 for NaN and 0 otherwise: both backends ship the
+    pair as a normalized uint8 ``uv`` (item size 2; WebGL divides by 255).
+    Row 0 (v < 1/2) holds the colormap only: texel i < 255 is level i (c / 255
+    lies in texel c: [c / 256, (c + 1) / 256)), texel 255 repeats level 254,
+    so any u, even past 1 (clamped), gives a colormap colour. Row 1 (v >= 1/2)
+    is the NaN colour throughout. The NaN colour thus shows exactly where v,
+    interpolated across a face, reaches 1/2: nowhere on a face whose corners
+    are all finite (v = 0 at all three, so v = 0 at every sample, also at the
+    samples an antialiased edge takes outside the triangle), on the quarter
+    of a face nearest one NaN corner, on three quarters with two, everywhere
+    with three. The former 256 x 1 table put the NaN colour in the texel next
+    to level 254, 1/65280 away in u from c = 254: rounding in the rasteriser
+    and extrapolation at edges sampled it on finite faces (magenta speckles
+    in a noisy field clipped at its top, and along silhouettes).
 Per-face layout (:func:`per_face`)
     Per-face colours (scalar or RGB) need the three corners of each face
     apart: the geometry is un-indexed, FACE_CORNERS corners per face, each
@@ -84,6 +93,8 @@ import math
 
 import numpy as np
 
+from .colors import LEVELS, NAN_CODE, fmt
+
 # -- lights
 AMBIENT = 0.55
 HEADLIGHT = 0.5
@@ -93,7 +104,7 @@ HEMI_GROUND = "#{0:02x}{0:02x}{0:02x}".format(round(255 * (AMBIENT - HEADLIGHT) 
 HEAD_DISTANCE = 1e12
 
 # -- colour codes and layouts
-CODE_DIVISOR = 255
+NAN_FLAG = 255            # v byte of a NaN code (v = 1); 0 for every finite code
 FACE_CORNERS = 3
 SEGMENT_CORNERS = 2
 
@@ -111,9 +122,23 @@ def lights():
             "distance": float(HEAD_DISTANCE)}
 
 
-def code_u(codes):
-    """(k,) float32 texture coordinate u of uint8 colour codes: c / 255."""
-    return np.asarray(codes, dtype=np.float32) / CODE_DIVISOR
+def code_uv(codes):
+    """(k, 2) uint8 ``uv`` of (k,) uint8 colour codes: (c, NAN_FLAG if c is the NaN code else 0)."""
+    codes = np.asarray(codes, dtype=np.uint8).reshape(-1)
+    out = np.empty((len(codes), 2), dtype=np.uint8)
+    out[:, 0] = codes
+    np.multiply(codes == NAN_CODE, NAN_FLAG, out=out[:, 1], casting="unsafe")
+    return out
+
+
+def code_texture(table):
+    """(2, 256, 4) uint8 texture of a (256, 4) colour table (``ColorSpec.lut()``): row 0 the
+    colormap (levels 0..254, then level 254 again), row 1 the NaN colour (table row 255)."""
+    out = np.empty((2, 256, 4), dtype=np.uint8)
+    out[0, :LEVELS] = table[:LEVELS]
+    out[0, LEVELS:] = table[LEVELS - 1]
+    out[1] = table[NAN_CODE]
+    return out
 
 
 def per_face(spec):
@@ -186,7 +211,6 @@ def polygon_offset(on):
 
 def colorbar_ticks(spec, bar_height):
     """[[fraction of the bar from the bottom, label, is_end]] of a scalar ColorSpec, the two ends first; ``bar_height``: the bar's pixels."""
-    from .colors import fmt
     lo, hi = spec.vmin, spec.vmax
     if not hi > lo:
         return [[0.5, fmt(lo), True]]
@@ -202,7 +226,7 @@ def colorbar_ticks(spec, bar_height):
 
 def page_contract():
     """The constants the page's JavaScript reads (``meta.style``)."""
-    return {"lights": lights(), "code_divisor": CODE_DIVISOR, "face_corners": FACE_CORNERS,
+    return {"lights": lights(), "nan_code": NAN_CODE, "nan_flag": NAN_FLAG, "face_corners": FACE_CORNERS,
             "segment_corners": SEGMENT_CORNERS, "polygon_offset": list(POLYGON_OFFSET),
             "wire_render_order": WIRE_RENDER_ORDER}
 

@@ -363,7 +363,7 @@ class Viewer(_Displayed):
 
         All frames travel to the browser once, as raw bytes (positions as
         uint16 steps of their range, decoded to float32 there, within
-        1/131070 of the extent; one byte per scalar); moving the slider then needs no
+        1/131070 of the extent; two bytes per scalar: its code and NaN flag); moving the slider then needs no
         kernel, so it also works in a notebook reopened later and in the
         exported HTML. The objects show frame 0. Returns the player widget
         (``.slider``, ``.play``); shown below the view, or in the current

@@ -10,12 +10,12 @@ the scene already decided, in the smallest form WebGL reads directly:
   space derivatives in the shader; smooth shading asks three.js to run
   ``BufferGeometry.computeVertexNormals`` in the browser (normals the caller
   passes with ``n=`` are shipped as given).
-- a per-vertex or per-face scalar: ONE byte per element, the colour code
-  of :mod:`igltut.viewer.colors`, shipped as a normalized uint8 ``uv``
-  attribute (item size 1, so v = 0), which samples a 256 x 1 RGBA
-  ``DataTexture`` of the colormap (nearest filtering) used as the ``map``
-  of the lit ``MeshStandardMaterial``. Texel i covers u in [i/256,
-  (i+1)/256) and code c arrives as u = c/255, inside texel c.
+- a per-vertex or per-face scalar: the colour code of
+  :mod:`igltut.viewer.colors` and its NaN flag, two bytes per element,
+  shipped as a normalized uint8 ``uv`` attribute which samples a 256 x 2
+  RGBA ``DataTexture`` (nearest filtering) used as the ``map`` of the lit
+  ``MeshStandardMaterial``: row 0 the colormap, row 1 the NaN colour
+  (igltut.viewer.style, "Colour codes").
 - RGB colours: uint8 (k, 3), normalized.
 - per-face colours need the corners of each face apart: the geometry is
   then un-indexed (3 corners per face).
@@ -265,9 +265,9 @@ def _index(flat, n_vertices):
 
 
 def lut_texture(spec):
-    """The 256 x 1 RGBA colormap texture of a scalar ColorSpec (1 KiB)."""
+    """The 256 x 2 RGBA colour-code texture of a scalar ColorSpec (style.code_texture, 2 KiB)."""
     return _3.DataTexture(
-        data=spec.lut().reshape(1, 256, 4), format="RGBAFormat", type="UnsignedByteType",
+        data=_style.code_texture(spec.lut()), format="RGBAFormat", type="UnsignedByteType",
         magFilter="NearestFilter", minFilter="NearestFilter",
         wrapS="ClampToEdgeWrapping", wrapT="ClampToEdgeWrapping")
 
@@ -360,14 +360,14 @@ def _mesh_arrays(obj):
         corners = obj.faces.reshape(-1)
         out["position"] = obj.vertices[corners]
         if spec.kind == "scalar":
-            out["uv"] = np.repeat(spec.codes, 3)
+            out["uv"] = np.repeat(_style.code_uv(spec.codes), 3, axis=0)
         else:
             out["color"] = np.repeat(spec.rgb, 3, axis=0)
     else:
         out["position"] = obj.vertices
         out["index"] = _index(obj.faces.reshape(-1), len(obj.vertices))
         if spec.kind == "scalar":
-            out["uv"] = spec.codes
+            out["uv"] = _style.code_uv(spec.codes)
         elif spec.kind == "rgb":
             out["color"] = spec.rgb
         elif obj.texture is not None:

@@ -69,8 +69,9 @@
   function hexColor(s) { return new THREE.Color(s); }
 
   // --------------------------------------------------------------- helpers
-  function lutTexture(lut) {
-    var tex = new THREE.DataTexture(new Uint8Array(lut), 256, 1, THREE.RGBAFormat);
+  // style.code_texture: 256 x 2 RGBA, row 0 the colormap, row 1 the NaN colour
+  function codeTexture(bytes) {
+    var tex = new THREE.DataTexture(new Uint8Array(bytes), 256, 2, THREE.RGBAFormat);
     tex.magFilter = THREE.NearestFilter;
     tex.minFilter = THREE.NearestFilter;
     tex.generateMipmaps = false;
@@ -121,10 +122,13 @@
     return out;
   }
 
-  // u = c / code_divisor (style.code_u), item size 1 (v = 0), as the live view's normalized uint8 uv
+  // style.code_uv: (c, nan_flag if c is the NaN code else 0), a normalized uint8 uv of item size 2
   function codesToUV(codes, out) {
-    out = out || new Float32Array(codes.length);
-    for (var i = 0; i < codes.length; i++) out[i] = codes[i] / STYLE.code_divisor;
+    out = out || new Uint8Array(2 * codes.length);
+    var nan = STYLE.nan_code, flag = STYLE.nan_flag;
+    for (var i = 0; i < codes.length; i++) {
+      out[2 * i] = codes[i]; out[2 * i + 1] = codes[i] === nan ? flag : 0;
+    }
     return out;
   }
 
@@ -229,10 +233,10 @@
       if (c.kind === "uniform") { setMaterials(function (m) { m.color = hexColor(c.rgb); m.needsUpdate = true; }); return; }
       if (c.kind === "scalar") {
         var uv = codesToUV(c.codes);
-        if (perFace) uv = repeat(uv, 1, corners);
-        if (!uvAttr) { uvAttr = new THREE.BufferAttribute(uv, 1); geom.addAttribute("uv", uvAttr); }
+        if (perFace) uv = repeat(uv, 2, corners);
+        if (!uvAttr) { uvAttr = new THREE.BufferAttribute(uv, 2, true); geom.addAttribute("uv", uvAttr); }
         else { uvAttr.array.set(uv); uvAttr.needsUpdate = true; }
-        if (!mat.map) { var tex = lutTexture(luts[c.lut]); setMaterials(function (m) { m.map = tex; m.needsUpdate = true; }); }
+        if (!mat.map) { var tex = codeTexture(luts.textures[c.lut]); setMaterials(function (m) { m.map = tex; m.needsUpdate = true; }); }
       } else { // rgb
         var rgb = perFace ? repeat(c.rgb, 3, corners) : new Uint8Array(c.rgb);
         if (!colAttr) {
@@ -662,7 +666,9 @@
   function mount(root, meta, blob) {
     THREE = three();
     STYLE = meta.style;
+    // luts[i]: the (256, 4) table; luts.textures[i]: its colour-code texture (style.code_texture)
     var luts = meta.luts.map(function (ref) { return arr(blob, ref); });
+    luts.textures = meta.code_textures.map(function (ref) { return arr(blob, ref); });
     var grid = el("div", "igltut-grid", root);
     grid.style.gridTemplateColumns = meta.columns.map(function (c) { return c + "px"; }).join(" ");
     grid.style.gridTemplateRows = meta.rows.map(function (c) { return c + "px"; }).join(" ");
