@@ -16,11 +16,12 @@ PYTEST  = IGLTUT_FALLBACK=none $(PY) -m pytest -p no:cacheprovider
 JOBS   ?= auto
 XDIST   = -n $(JOBS) --dist loadfile
 
-.PHONY: help lab check test unit notebooks browser execute binder-check bench html clean
+.PHONY: help lab check lint test unit notebooks browser execute binder-check bench html clean
 
 help:
 	@echo "make lab       JupyterLab on notebooks/ (localhost, token; LAB_PORT=... to choose the port)"
-	@echo "make check     unit tests + strict nbval of every chapter, in parallel, no browser (< 2 min)"
+	@echo "make check     lint + unit tests + strict nbval of every chapter, in parallel, no browser (< 2 min)"
+	@echo "make lint      ruff and mypy on igltut/"
 	@echo "make test      everything: unit (slow ones too) + nbval, then the browser suite, then Binder"
 	@echo "make unit | notebooks | browser   one part of make test"
 	@echo "make execute   re-run the chapters in place (byte for byte reproducible), then commit them"
@@ -43,20 +44,25 @@ ALLOW_ROOT = $(if $(filter 0,$(shell id -u)),--allow-root)
 lab: $(STAMP)
 	$(VENV)/bin/jupyter lab --ip=127.0.0.1 $(if $(LAB_PORT),--port=$(LAB_PORT)) --notebook-dir=notebooks $(ALLOW_ROOT) $(LAB_ARGS)
 
-# The inner loop: unit tests (neither slow nor browser) and every chapter under
-# strict nbval, on all cores.
-check: $(STAMP)
+# The inner loop: the linters, unit tests (neither slow nor browser) and every
+# chapter under strict nbval, on all cores.
+check: lint
 	$(PYTEST) $(XDIST) -m "not slow and not browser" tests --ignore=tests/browser $(CHAPTERS) $(NBVAL)
 
-# The whole suite: unit tests (slow ones too) and the chapters under strict
+# The whole suite: the linters, unit tests (slow ones too) and the chapters under strict
 # nbval in parallel; then the browser tests in ONE session (one Jupyter server,
 # one Chromium; they run whenever /usr/bin/chromium exists, and must under
 # CI=true); then the Binder environment check. Any non-zero pytest exit fails,
 # 5 (nothing collected) included.
-test: $(STAMP)
+test: lint
 	$(PYTEST) $(XDIST) tests --ignore=tests/browser $(CHAPTERS) $(NBVAL)
 	$(PYTEST) tests/browser
 	$(MAKE) binder-check
+
+# ruff (rules in pyproject.toml [tool.ruff]) and mypy ([tool.mypy]) on igltut/
+lint: $(STAMP)
+	$(VENV)/bin/ruff check igltut
+	$(VENV)/bin/mypy
 
 unit: $(STAMP)
 	$(PYTEST) $(XDIST) tests --ignore=tests/browser

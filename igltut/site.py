@@ -203,6 +203,7 @@ def render(nb, nav="", views=True, mathjax=True):
     """
     import jinja2
     from nbconvert import HTMLExporter
+
     from .viewer import html as view_html
     exporter = HTMLExporter(extra_loaders=[jinja2.DictLoader({"igltut_site.html.j2": TEMPLATE})],
                             template_file="igltut_site.html.j2")

@@ -233,7 +233,7 @@ def test_live_view_switches_the_polygon_offset_with_the_overlays():
 
 # -- sides: side='auto' culls the faces turned away from an opaque, closed, oriented mesh
 from _meshes import grid, icosphere, torus  # noqa: E402
-from igltut.viewer.scene import VOLUME_EPS, closed_oriented, signed_volume  # noqa: E402
+from igltut.viewer.mesh import VOLUME_EPS, closed_oriented, signed_volume  # noqa: E402
 
 
 def _mesh(V, F, **options):
@@ -327,3 +327,51 @@ def test_orientation_is_computed_once_per_pair_of_arrays(monkeypatch):
     assert [obj.orientation() for _ in range(3)] == [1, 1, 1] and len(calls) == 1
     s.update_object(0, vertices=-V)  # a point reflection turns the faces inward
     assert obj.orientation() == -1 and len(calls) == 2
+
+
+# -- issue 20: one rule for both backends ------------------------------------------
+def test_vertex_normals_of_a_sphere_point_outward():
+    from igltut.viewer.mesh import vertex_normals
+    V, F = icosphere(3)
+    N = vertex_normals(V, F)
+    assert N.dtype == np.float32 and N.shape == V.shape
+    np.testing.assert_allclose(np.linalg.norm(N, axis=1), 1.0, rtol=1e-6)
+    # on a unit sphere the smooth normal is the position, to within the mesh's faceting
+    assert np.min(np.sum(N * V / np.linalg.norm(V, axis=1, keepdims=True), axis=1)) > 0.99
+    np.testing.assert_allclose(vertex_normals(V, F[:, ::-1]), -N, atol=1e-6)
+
+
+def test_per_face_colours_keep_smooth_normals_and_given_normals():
+    s = Scene()
+    V, F = icosphere(2)
+    s.add_mesh(V, F, c=np.arange(len(F), dtype=float), flat=False)
+    s.add_mesh(V, F, c=np.arange(len(F), dtype=float), n=np.tile([0.0, 0.0, 1.0], (len(V), 1)))
+    s.add_mesh(V, F, c=np.arange(len(F), dtype=float))
+    smooth, given, flat = (s.objects[k] for k in sorted(s.objects))
+    from igltut.viewer.mesh import vertex_normals
+    np.testing.assert_allclose(style.shading_normals(smooth), vertex_normals(V, F), atol=1e-6)
+    assert np.array_equal(style.shading_normals(given)[:, 2], np.ones(len(V)))
+    assert style.shading_normals(flat) is None
+
+
+@pytest.mark.parametrize("height", [40, 57, 120, 240, 600])
+def test_colorbar_layout_is_one_rule(height):
+    bar, pad = style.colorbar_layout(height)
+    assert bar == max(int(0.7 * height), 40) and pad == (height - bar) // 2
+    s = Scene()
+    V, F = icosphere(1)
+    s.add_mesh(V, F, c=V[:, 0])
+    s.options["height"] = height
+    meta, _ = html.payload([s])
+    cb = meta["views"][0]["colorbar"]
+    assert (cb["bar"], cb["pad"], cb["width"]) == (bar, pad, style.COLORBAR_WIDTH)
+    assert cb["ticks"] == style.colorbar_ticks(s.colorbar(), bar)
+    from igltut.viewer import widget
+    assert widget.COLORBAR_WIDTH == html._LAYOUT["colorbar"] == style.COLORBAR_WIDTH
+    assert f"height:{bar}px" in widget.colorbar_html(s.colorbar(), height)
+
+
+def test_texture_filter_is_one_rule():
+    assert style.texture_smooth(np.zeros((16, 16, 4))) is False
+    assert style.texture_smooth(np.zeros((32, 16, 4))) is False
+    assert style.texture_smooth(np.zeros((32, 32, 4))) is True

@@ -518,3 +518,18 @@ def test_front_end_version_reports_are_stored_not_echoed():
     with bench.recorded_messages() as log:
         d.surface.set_state({"visible": False})
     assert [msg["state"] for _, msg, _ in log if msg.get("method") == "echo_update"] == [{"visible": False}]
+
+
+def test_per_face_colours_ship_corner_normals_when_smooth_or_given():
+    # issue 20: live, computeVertexNormals on the un-indexed copy made flat=False flat, and
+    # n= was dropped; the page expands the indexed mesh's normals to the corners
+    from igltut.viewer.mesh import vertex_normals
+    c = np.arange(len(F), dtype=float)
+    d = drawn(plot(V, F, c, flat=False))
+    normal = d.geometry.attributes["normal"].array
+    assert normal.shape == (3 * len(F), 3)
+    np.testing.assert_allclose(normal, vertex_normals(V, F)[F.reshape(-1)], atol=1e-6)
+    NZ = np.tile([0.0, 0.0, 1.0], (len(V), 1))
+    d = drawn(plot(V, F, c, n=NZ))
+    np.testing.assert_array_equal(d.geometry.attributes["normal"].array[:, 2], np.ones(3 * len(F)))
+    assert "normal" not in drawn(plot(V, F, c)).geometry.attributes  # flat: the shader's derivatives

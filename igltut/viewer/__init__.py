@@ -11,10 +11,11 @@ shows the view once (widget plus a deterministic text summary) and returns
 the Viewer; the Viewer shown again in the same cell shows nothing more.
 """
 
-from .viewer import Viewer
+from .options import Options
+from .options import describe as describe_options
 from .subplot import Subplot, interact, jupyter, offline, plot, subplot, website
-from .options import Options, describe as describe_options
 from .utils import gen_checkers, get_colors
+from .viewer import Viewer
 
 __all__ = ["Viewer", "Subplot", "plot", "subplot", "interact", "jupyter", "offline", "website",
            "Options", "describe_options", "gen_checkers", "get_colors"]

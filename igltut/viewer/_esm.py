@@ -1,8 +1,10 @@
 """The JavaScript of igltut's anywidgets: one ES module per widget, read from ``static/``.
 
-Each module is ``static/igltut-late-init.js`` (what keeps a widget hearing the
-kernel when anywidget's two-second initialisation window was missed) followed by
-the widget's own file.
+Each module is ``static/igltut-models.js`` (finding another widget's model, and
+waiting for it), then, for widgets the kernel talks to later,
+``static/igltut-late-init.js`` (what keeps a widget hearing the kernel when
+anywidget's two-second initialisation window was missed), then the widget's own
+file.
 """
 
 from pathlib import Path
@@ -10,7 +12,7 @@ from pathlib import Path
 STATIC = Path(__file__).parent / "static"
 
 
-def module_text(name: str) -> str:
-    """The ES module text of ``static/<name>``, with the shared late-init code first."""
-    shared = (STATIC / "igltut-late-init.js").read_text(encoding="utf-8")
-    return shared + "\n" + (STATIC / name).read_text(encoding="utf-8")
+def module_text(name: str, late_init: bool = True) -> str:
+    """The ES module text of ``static/<name>``, with the shared code first (see above)."""
+    parts = ["igltut-models.js"] + (["igltut-late-init.js"] if late_init else []) + [name]
+    return "\n".join((STATIC / p).read_text(encoding="utf-8") for p in parts)

@@ -40,6 +40,7 @@ with upstream's ``Widget.get_state``).
 
 import os
 import warnings
+from typing import TYPE_CHECKING, Any
 
 import ipywidgets as widgets
 import pythreejs as three
@@ -121,7 +122,7 @@ def _state_plan(widget, state, untouched):
     return to_json_of, defaults
 
 
-_FAST_CLASSES = {}
+_FAST_CLASSES: dict = {}
 
 
 def _fast(cls):
@@ -133,6 +134,12 @@ def _fast(cls):
 
 
 class _Namespace:
+    """The widget classes ``names`` of ``module`` (with the serialisation shortcut), as attributes."""
+
+    if TYPE_CHECKING:  # the type checker's view of the attributes __init__ sets
+        def __getattr__(self, name: str) -> Any: ...
+        def __setattr__(self, name: str, value: Any) -> None: ...
+
     def __init__(self, module, names):
         for name in names:
             setattr(self, name, _fast(getattr(module, name)))
@@ -172,10 +179,10 @@ def live_widgets():
 
 
 if not ENABLED:  # the switch back to upstream's classes
-    class _FastState:  # noqa: F811 - an empty mixin
+    class _FastState:  # type: ignore[no-redef]
         """Switched off (IGLTUT_PLAIN_WIDGETS=1): upstream's get_state."""
 
-    _ArrayTrait = three.traits.WebGLDataUnion  # noqa: F811
+    _ArrayTrait = three.traits.WebGLDataUnion  # type: ignore[misc]
 
-    def _fast(cls):  # noqa: F811
+    def _fast(cls):
         return cls

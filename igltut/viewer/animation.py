@@ -29,8 +29,8 @@ The kernel still learns the slider's value while it is alive (``jslink``
 saves the linked values), so Python can read ``player.frame``.
 """
 
-import numpy as np
 import ipywidgets as widgets
+import numpy as np
 import traitlets
 
 from ._esm import module_text
@@ -39,8 +39,8 @@ try:  # optional at import time: only frame_player needs it
     import anywidget
     _Base = anywidget.AnyWidget
 except ImportError:  # pragma: no cover - exercised only without anywidget
-    anywidget = None
-    _Base = widgets.DOMWidget
+    anywidget = None  # type: ignore[assignment]
+    _Base = widgets.DOMWidget  # type: ignore[misc]
 
 #: numpy dtype name -> JavaScript typed array; little-endian, as WebGL reads them.
 TYPED_ARRAYS = {
@@ -286,7 +286,7 @@ def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame"
     player = FramePlayer(targets=targets, geometry=geoms[0] if geoms else None, geometries=geoms[1:],
                          others=others, data=data, dtypes=dtypes, decode=decode, count=count, frame=0)
     play = widgets.Play(value=0, min=0, max=count - 1, step=1,
-                        interval=max(1, int(round(1000 / float(fps)))),
+                        interval=max(1, round(1000 / float(fps))),
                         description="play", show_repeat=True)
     slider = widgets.IntSlider(value=0, min=0, max=count - 1, step=1,
                                description=str(description), continuous_update=True)

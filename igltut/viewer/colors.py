@@ -20,6 +20,7 @@ equal the caller's ``location`` decides, and ``"auto"`` means per vertex.
 
 import functools
 from dataclasses import dataclass, field
+from typing import Optional
 
 import matplotlib
 import matplotlib.colors as mcolors
@@ -45,7 +46,7 @@ def hex_color(color):
 
 
 # hex -> CSS name; where two names share a colour (gray / grey) the first in sorted order wins
-_NAMES = {}
+_NAMES: dict = {}
 for _k, _v in sorted(mcolors.CSS4_COLORS.items()):
     _NAMES.setdefault(mcolors.to_hex(_v), _k)
 _NAMES.update({mcolors.to_hex(mcolors.BASE_COLORS[k]): n for k, n in
@@ -85,13 +86,13 @@ class ColorSpec:
     """
 
     kind: str
-    location: str = None
-    color: np.ndarray = None
-    values: np.ndarray = None
-    codes: np.ndarray = None
-    rgb: np.ndarray = None
-    vmin: float = None
-    vmax: float = None
+    location: Optional[str] = None
+    color: Optional[np.ndarray] = None
+    values: Optional[np.ndarray] = None
+    codes: Optional[np.ndarray] = None
+    rgb: Optional[np.ndarray] = None
+    vmin: Optional[float] = None
+    vmax: Optional[float] = None
     colormap: str = "viridis"
     nan_color: np.ndarray = field(default_factory=lambda: rgb("#ff00ff"))
 

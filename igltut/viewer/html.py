@@ -40,14 +40,16 @@ from pathlib import Path
 
 import numpy as np
 
-from . import colors as _colors, options as opts, style as _style
+from . import colors as _colors
+from . import options as opts
+from . import style as _style
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
 FORMAT = "igltut-view 1"
 STATIC = Path(__file__).parent / "static"
 
 # Mirrors igltut-view.css: pixel sizes of the parts of a cell.
-_LAYOUT = {"title": 22, "colorbar": 76, "controls": 30, "gap": 8, "pad": 4}
+_LAYOUT = {"title": 22, "colorbar": _style.COLORBAR_WIDTH, "controls": 30, "gap": 8, "pad": 4}
 
 
 from .._browser import ScreenshotUnavailable, render_in_browser  # noqa: E402,F401  (re-exported)
@@ -158,9 +160,10 @@ def _color(spec, blob, luts):
 def _colorbar(spec, luts, height):
     if spec is None:
         return None
+    bar, pad = _style.colorbar_layout(height)
     return {"lut": luts.index(spec), "vmin": spec.vmin, "vmax": spec.vmax,
-            "ticks": _style.colorbar_ticks(spec, height - 2 * _style.COLORBAR_PAD), "label": spec.colormap,
-            "pad": _style.COLORBAR_PAD}
+            "ticks": _style.colorbar_ticks(spec, bar), "label": spec.colormap,
+            "pad": pad, "bar": bar, "width": _style.COLORBAR_WIDTH}
 
 
 def _object(scene, oid, obj, blob, luts):
@@ -177,7 +180,7 @@ def _object(scene, oid, obj, blob, luts):
             h, w = obj.texture.shape[:2]
             o.update(uv=blob.add(obj.texture_coordinates(), np.float32),
                      texture={"data": blob.add(obj.texture, np.uint8), "width": int(w), "height": int(h),
-                              "smooth": bool(min(h, w) > 16)})
+                              "smooth": _style.texture_smooth(obj.texture)})
         if st["bbox"]:
             o["bbox"] = {"corners": [float(x) for x in bbox_corners(obj.vertices).reshape(-1)],
                          "edges": [int(i) for i in BBOX_EDGES.reshape(-1)]}
@@ -299,7 +302,7 @@ def three_js_path():
     return path
 
 
-_CACHE = {}
+_CACHE: dict = {}
 
 
 def _read(key, loader):

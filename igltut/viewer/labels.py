@@ -14,8 +14,8 @@ page (``static/igltut-view.js``) draws the same labels with the same style
 (:meth:`igltut.viewer.scene.TextObject.css`).
 """
 
-import traitlets
 import ipywidgets as widgets
+import traitlets
 
 from ._esm import module_text
 from .animation import _Base

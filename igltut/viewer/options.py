@@ -52,7 +52,7 @@ from dataclasses import dataclass, field
 from typing import Annotated, Any, Optional, Sequence, Tuple, TypedDict, Union
 
 try:  # keyword types: ``**options: Unpack[Options]`` (Python 3.11; typing_extensions before)
-    from typing import Unpack
+    from typing import Unpack  # type: ignore[attr-defined]
 except ImportError:  # pragma: no cover - Python 3.10
     from typing_extensions import Unpack  # noqa: F401
 
@@ -77,14 +77,14 @@ class Option:
     default: Any
     scopes: Union[str, tuple]
     doc: str
-    low: float = None
-    high: float = None
+    low: Optional[float] = None
+    high: Optional[float] = None
     unit: str = ""
     choices: tuple = ()
     aliases: dict = field(default_factory=dict)
     none_ok: bool = False
-    drawn_max: float = None   # the largest value browsers draw; above it: a warning
-    no_effect: str = None     # accepted for meshplot's code, draws nothing: this warning says why
+    drawn_max: Optional[float] = None   # the largest value browsers draw; above it: a warning
+    no_effect: Optional[str] = None     # accepted for meshplot's code, draws nothing: this warning says why
 
     def __post_init__(self):
         if isinstance(self.scopes, str):

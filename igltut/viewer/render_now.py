@@ -18,18 +18,18 @@ of the page made after it (igltut's or not) gets the same treatment; if the
 class does not look as expected (another pythreejs version), nothing changes.
 """
 
-import traitlets
 import ipywidgets as widgets
+import traitlets
 
-from ._esm import STATIC
+from ._esm import module_text
 from .animation import _Base
 
 
 def _module_text():
-    """static/igltut-render-now.js without its comment lines: every view stores a copy of
-    the module in the notebook's widget state. It gets no message from the kernel after
-    its creation, so it does without igltut-late-init.js."""
-    text = (STATIC / "igltut-render-now.js").read_text(encoding="utf-8")
+    """static/igltut-render-now.js after igltut-models.js, without their comment lines: every
+    view stores a copy of the module in the notebook's widget state. It gets no message from
+    the kernel after its creation, so it does without igltut-late-init.js."""
+    text = module_text("igltut-render-now.js", late_init=False)
     return "\n".join(line for line in text.splitlines() if not line.lstrip().startswith("//")) + "\n"
 
 

@@ -12,64 +12,19 @@ Arrays are stored as they are shipped to the browser: positions float32
 
 import weakref
 from dataclasses import dataclass, field
+from typing import Optional
 
 import numpy as np
 
 from .. import _validate
-from . import colors, options as opts
-
+from . import colors
+from . import options as opts
+from .mesh import VOLUME_EPS, barycentric, closed_oriented, signed_volume
 
 #: squares along each side of the checkerboard texture (one repeat of it), and the grey
 #: levels (0..255) of its light and dark squares: both backends draw this texture
 CHECKER_SQUARES = 8
 CHECKER_LIGHT, CHECKER_DARK = 230, 90
-
-
-#: a closed mesh whose |signed volume| is at most this times its bounding-box diagonal cubed
-#: (a doubly covered flat sheet, say) has no inside: MeshObject.orientation() gives 0
-VOLUME_EPS = 1e-9
-
-
-def closed_oriented(faces, n_vertices):
-    """True when the (m, 3) triangles ``faces`` (indices below ``n_vertices``) form closed,
-    consistently oriented surfaces: every directed edge (a, b) appears exactly once and its
-    twin (b, a) exactly once (so every edge has two faces, which traverse it in opposite
-    directions). One sort of 3m int64 keys (about 0.2 s for 1.8M faces).
-
-    Each edge is one key ``(min * n + max) * 2 + (a < b)``: after the sort the keys of a
-    closed, oriented mesh come in pairs (same edge, direction bits 0 then 1), and no edge
-    has a second pair.
-    """
-    F = np.asarray(faces)
-    if F.size == 0:
-        return False
-    a = F.reshape(-1).astype(np.int64)
-    b = F[:, [1, 2, 0]].reshape(-1).astype(np.int64)
-    keys = (np.minimum(a, b) * int(n_vertices) + np.maximum(a, b)) * 2 + (a < b)
-    keys.sort()
-    if len(keys) % 2:
-        return False
-    first, second = keys[0::2], keys[1::2]
-    if not np.array_equal(first >> 1, second >> 1) or (first & 1).any() or not (second & 1).all():
-        return False
-    return not np.any((second[:-1] >> 1) == (first[1:] >> 1))
-
-
-def signed_volume(vertices, faces):
-    """(volume, bounding-box diagonal) of the (m, 3) triangles ``faces`` over the (n, 3)
-    ``vertices``: V = sum over faces of (z0 + z1 + z2) / 3 times the signed area of the face's
-    xy projection (divergence theorem, float64, taken about the box centre so that a far
-    translation cancels nothing). V > 0 when a closed surface's faces turn counter-clockwise
-    seen from outside (outward normals)."""
-    P = np.array(vertices, dtype=np.float64)
-    lo, hi = P.min(axis=0), P.max(axis=0)
-    P -= (lo + hi) / 2
-    # contiguous columns and intp indices: np.take then gathers ~1.4x faster than P[F[:, 0], 0]
-    x, y, z = (np.ascontiguousarray(P[:, c]) for c in range(3))
-    i, j, k = (np.ascontiguousarray(faces[:, c], dtype=np.intp) for c in range(3))
-    xi, yi = x.take(i), y.take(i)
-    twice_area = (x.take(j) - xi) * (y.take(k) - yi) - (y.take(j) - yi) * (x.take(k) - xi)
-    return float(np.dot(z.take(i) + z.take(j) + z.take(k), twice_area)) / 6, float(np.linalg.norm(hi - lo))
 
 
 @dataclass
@@ -80,12 +35,12 @@ class MeshObject:
     faces: np.ndarray
     color: colors.ColorSpec
     style: dict
-    normals: np.ndarray = None
-    uv: np.ndarray = None
-    texture: np.ndarray = None   # (h, w, 4) uint8, power-of-two sides, row 0 at v = 0 (with uv)
+    normals: Optional[np.ndarray] = None
+    uv: Optional[np.ndarray] = None
+    texture: Optional[np.ndarray] = None   # (h, w, 4) uint8, power-of-two sides, row 0 at v = 0 (with uv)
     checker: bool = False        # the texture is the uv checkerboard (uv=, no c=, no texture_data=)
-    _closed: tuple = field(default=None, init=False, repr=False, compare=False)  # (faces, is_closed)
-    _sign: tuple = field(default=None, init=False, repr=False, compare=False)    # (vertices, faces, sign)
+    _closed: Optional[tuple] = field(default=None, init=False, repr=False, compare=False)  # (faces, is_closed)
+    _sign: Optional[tuple] = field(default=None, init=False, repr=False, compare=False)    # (vertices, faces, sign)
     kind = "mesh"
 
     def orientation(self):
@@ -93,7 +48,7 @@ class MeshObject:
         oriented inward, 0 otherwise (open, inconsistently oriented, non-manifold, or of
         no volume). The closedness is cached for the faces array (a vertex update keeps
         it), the volume's sign for the pair of arrays (the live view and the saved page
-        of one scene compute it once). See :func:`closed_oriented`, :func:`signed_volume`."""
+        of one scene compute it once). See :func:`~igltut.viewer.mesh.closed_oriented`, :func:`~igltut.viewer.mesh.signed_volume`."""
         if self._closed is None or self._closed[0] is not self.faces:
             self._closed = (self.faces, closed_oriented(self.faces, len(self.vertices)))
         if not self._closed[1]:
@@ -211,8 +166,8 @@ class Animation:
     """
 
     oid: int
-    vertices: list = None
-    colors: list = None
+    vertices: Optional[list] = None
+    colors: Optional[list] = None
     grid: bool = False   # driven by the slider of the whole grid (Subplot.add_animation), not the view's
 
     @property
@@ -229,21 +184,7 @@ class Pick:
     vertex: int
     face: int
     point: np.ndarray
-    value: float = None
-
-
-def _barycentric(P, x):
-    """Weights (3,) of ``x`` in triangle P (3, 3), projected onto its plane and clamped inside."""
-    e1, e2, d = P[1] - P[0], P[2] - P[0], x - P[0]
-    g = np.array([[e1 @ e1, e1 @ e2], [e1 @ e2, e2 @ e2]])
-    try:
-        b, c = np.linalg.solve(g, [d @ e1, d @ e2])
-    except np.linalg.LinAlgError:  # a degenerate triangle: the nearest corner alone
-        w = np.zeros(3)
-        w[np.argmin(np.linalg.norm(P - x, axis=1))] = 1.0
-        return w
-    w = np.clip([1.0 - b - c, b, c], 0.0, None)
-    return w / w.sum()
+    value: Optional[float] = None
 
 
 @dataclass
@@ -327,7 +268,7 @@ def _positions(V, name):
     return out
 
 
-_BOX_CACHE = {}  # id(array) -> (weak reference to the array, lo, hi)
+_BOX_CACHE: dict = {}  # id(array) -> (weak reference to the array, lo, hi)
 
 
 def _remember_box(V, lo, hi):
@@ -752,7 +693,7 @@ class Scene:
         point = np.asarray(point, dtype=float).reshape(3)
         corners = obj.faces[face].astype(np.int64)
         P = obj.vertices[corners].astype(float)
-        w = _barycentric(P, point)
+        w = barycentric(P, point)
         vertex = int(corners[np.argmin(np.linalg.norm(P - point, axis=1))])
         value = None
         spec = obj.color

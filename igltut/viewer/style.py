@@ -84,15 +84,17 @@ Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
 Colorbar (:func:`colorbar_ticks`)
     End labels at vmin and vmax, inner ticks (matplotlib's round values)
     kept clear of them by COLORBAR_TICK_ROOM pixels; a constant field shows
-    one label in the middle. Both backends place these labels; the bar's
-    own layout is each backend's (the page's bar spans the view less
-    COLORBAR_PAD at each end, the widget's 70 % of it).
+    one label in the middle. Both backends place these labels on the same
+    bar (:func:`colorbar_layout`: COLORBAR_WIDTH pixels wide beside the view,
+    the bar COLORBAR_SHARE of the view's height, centred), so a small cell
+    shows the same ticks live and saved.
 """
 
 import math
 
 import numpy as np
 
+from . import mesh
 from .colors import LEVELS, NAN_CODE, fmt
 
 # -- lights
@@ -112,7 +114,9 @@ SEGMENT_CORNERS = 2
 POLYGON_OFFSET = (1.0, 1.0)  # (factor, units) of the surface
 
 # -- colorbar
-COLORBAR_PAD = 8          # pixels above and below the bar
+COLORBAR_WIDTH = 76       # pixels beside the view: the bar and its tick labels
+COLORBAR_MIN_BAR = 40     # pixels: the shortest bar
+COLORBAR_SHARE = 0.7      # of the view's height: the bar (the rest: the colormap's name, NaN)
 COLORBAR_TICK_ROOM = 14   # pixels an inner tick keeps from an end label
 
 
@@ -144,6 +148,24 @@ def code_texture(table):
 def per_face(spec):
     """True when a ColorSpec colours faces (or segments) one by one: the un-indexed layout."""
     return spec.kind != "uniform" and spec.location == "face"
+
+
+def texture_smooth(img):
+    """True when an (h, w, ...) texture image is sampled with linear filtering, False for nearest
+    texels: small images (the 8 x 8 checkerboard, sides <= 16) keep their sharp squares."""
+    return bool(min(img.shape[:2]) > 16)
+
+
+def shading_normals(obj):
+    """(n, 3) normals a mesh object is shaded with, or None for flat shading without ``n=``:
+    the given normals, else, smooth, :func:`igltut.viewer.mesh.vertex_normals` of its indexed faces. A backend
+    that draws per-face colours un-indexed takes them at each face's corners, so that
+    ``flat=False`` stays smooth there (and ``n=`` is kept)."""
+    if obj.normals is not None:
+        return obj.normals
+    if obj.style["flat"]:
+        return None
+    return mesh.vertex_normals(obj.vertices, obj.faces)
 
 
 def point_size_rule(size, camera, view_height):
@@ -207,6 +229,13 @@ def polygon_offset(on):
     """The three.js material keys of a surface's polygon offset (on or off; POLYGON_OFFSET)."""
     factor, units = POLYGON_OFFSET
     return {"polygonOffset": bool(on), "polygonOffsetFactor": factor, "polygonOffsetUnits": units}
+
+
+def colorbar_layout(height):
+    """``(bar_height, pad)`` in pixels of the colorbar beside a view ``height`` pixels high:
+    the bar is COLORBAR_SHARE of it (at least COLORBAR_MIN_BAR), ``pad`` above it."""
+    bar = max(int(height * COLORBAR_SHARE), COLORBAR_MIN_BAR)
+    return bar, (height - bar) // 2
 
 
 def colorbar_ticks(spec, bar_height):

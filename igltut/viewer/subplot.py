@@ -9,11 +9,12 @@ creates and shows the grid, later calls pass it back as ``data=``), and
 from pathlib import Path
 from typing import Optional
 
-import numpy as np
 import ipywidgets as widgets
-from ipywidgets import interact  # noqa: F401  (re-exported, as meshplot does)
+import numpy as np
+from ipywidgets import interact
 
-from . import config, options as opts
+from . import config
+from . import options as opts
 from .options import Options, Unpack
 from .viewer import Viewer, _Displayed, _merge
 from .widget import COLORBAR_WIDTH, Owned, SceneView, SharedCamera

@@ -70,8 +70,8 @@ def _html_path(filename):
 
 
 _cell = [0]          # serial number of the cell being run (IPython's pre_execute)
-_pending = []        # views to show when the current cell ends, in creation order
-_hooked = []         # the shells whose events call _cell_started / _cell_finished
+_pending: list = []  # views to show when the current cell ends, in creation order
+_hooked: list = []   # the shells whose events call _cell_started / _cell_finished
 
 
 def _cell_started():
@@ -178,10 +178,10 @@ class Viewer(_Displayed):
         self.scene = Scene(**{k: v for k, v in merged.items() if opts.VIEW in opts.OPTIONS[k].scopes})
         self._built = None          # the SceneView, built on first use of .widget
         self._camera_fixed = False  # set_camera() called: adding objects keeps the camera
-        self._on_structure = []     # callbacks after add/remove/reset (the subplot grid listens)
-        self._players = []          # frame players shown below the view (add_animation)
+        self._on_structure: list = []  # callbacks after add/remove/reset (the subplot grid listens)
+        self._players: list = []       # frame players shown below the view (add_animation)
         self._box = None
-        self._clicks = []           # on_click callbacks
+        self._clicks: list = []        # on_click callbacks
         self._click_event = None    # their DOM event, once set
         self._readout = False       # hover_readout() asked for
         self.last_pick = None       # the scene.Pick of the last click (its .oid says which mesh)
@@ -562,6 +562,7 @@ def _add_animations(scene, frames, grid):
 def _player_frames(viewer, anims):
     """(attribute -> frames, mesh geometries, other geometries) of a Viewer's drawn objects."""
     from dataclasses import replace
+
     from .widget import object_arrays
 
     view = viewer._view

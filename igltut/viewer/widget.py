@@ -36,13 +36,14 @@ import html as _html
 from contextlib import contextmanager
 from itertools import islice
 
-import numpy as np
 import ipywidgets as widgets
+import numpy as np
 import pythreejs as three
 from traitlets import CInt
 
-from . import colors as _colors, style as _style
-from ._fast_widgets import _HTMLStyle, _ArrayTrait, _FastState, _Namespace, _fast, live_widgets
+from . import colors as _colors
+from . import style as _style
+from ._fast_widgets import _ArrayTrait, _fast, _FastState, _HTMLStyle, _Namespace, live_widgets
 from .render_now import RenderNow
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
@@ -50,7 +51,7 @@ from .scene import BBOX_EDGES, bbox_corners, disc_texture
 AMBIENT, HEADLIGHT = _style.AMBIENT, _style.HEADLIGHT
 HEMI_INTENSITY, HEMI_SKY, HEMI_GROUND = _style.HEMI_INTENSITY, _style.HEMI_SKY, _style.HEMI_GROUND
 HEAD_DISTANCE = _style.HEAD_DISTANCE
-COLORBAR_WIDTH = 78
+COLORBAR_WIDTH = _style.COLORBAR_WIDTH
 
 
 def head_light():
@@ -274,8 +275,8 @@ def lut_texture(spec):
 
 def image_texture(img):
     """A DataTexture of an (h, w, 4) uint8 image with power-of-two sides (see scene.texture_image),
-    repeated; nearest-pixel sampling for small images (the 8 x 8 checkerboard), linear otherwise."""
-    filt = "LinearFilter" if min(img.shape[:2]) > 16 else "NearestFilter"
+    repeated; filtered as style.texture_smooth decides."""
+    filt = "LinearFilter" if _style.texture_smooth(img) else "NearestFilter"
     return _3.DataTexture(data=img, format="RGBAFormat", type="UnsignedByteType", magFilter=filt,
                           minFilter=filt, wrapS="RepeatWrapping", wrapT="RepeatWrapping")
 
@@ -354,15 +355,17 @@ def _layout(obj):
 def _mesh_arrays(obj):
     """name -> array of the mesh's buffers (index under 'index')."""
     spec = obj.color
-    per_face = spec.kind != "uniform" and spec.location == "face"
     out = {}
-    if per_face:  # three corners per face, un-indexed
+    if _style.per_face(spec):  # FACE_CORNERS corners per face, un-indexed
         corners = obj.faces.reshape(-1)
         out["position"] = obj.vertices[corners]
         if spec.kind == "scalar":
-            out["uv"] = np.repeat(_style.code_uv(spec.codes), 3, axis=0)
+            out["uv"] = np.repeat(_style.code_uv(spec.codes), _style.FACE_CORNERS, axis=0)
         else:
-            out["color"] = np.repeat(spec.rgb, 3, axis=0)
+            out["color"] = np.repeat(spec.rgb, _style.FACE_CORNERS, axis=0)
+        normals = _style.shading_normals(obj)
+        if normals is not None:  # n=, or smooth shading: the indexed mesh's normals at each corner
+            out["normal"] = normals[corners]
     else:
         out["position"] = obj.vertices
         out["index"] = _index(obj.faces.reshape(-1), len(obj.vertices))
@@ -450,8 +453,10 @@ def _sides_changed(drawn, obj):
 
 
 def _compute_normals(drawn, obj):
-    """Smooth shading without given normals: have three.js compute them in the browser."""
-    if obj.kind == "mesh" and not obj.style["flat"] and obj.normals is None:
+    """Smooth shading without given normals, indexed: have three.js compute them in the browser
+    (un-indexed, per-face colours, the normals are shipped: style.shading_normals)."""
+    if (obj.kind == "mesh" and not obj.style["flat"] and obj.normals is None
+            and "normal" not in drawn.attrs):
         drawn.geometry.exec_three_obj_method("computeVertexNormals")
 
 
@@ -461,7 +466,7 @@ def _line_arrays(obj):
     if spec.kind == "uniform":
         return {"position": obj.vertices, "index": _index(obj.segments.reshape(-1), len(obj.vertices))}
     return {"position": obj.vertices[obj.segments.reshape(-1)],
-            "color": np.repeat(element_rgb(spec), 2, axis=0)}
+            "color": np.repeat(element_rgb(spec), _style.SEGMENT_CORNERS, axis=0)}
 
 
 def _point_arrays(obj):
@@ -511,7 +516,7 @@ BAR_WIDTH = 22  # the gradient column (with a 4 px gap before it); the tick labe
 
 
 def _bar_height(height):
-    return max(int(height * 0.7), 40)
+    return _style.colorbar_layout(height)[0]
 
 
 def colorbar_html(spec, height):
@@ -527,8 +532,7 @@ def colorbar_html(spec, height):
     stops = ", ".join(
         f"#{r:02x}{g:02x}{b:02x} {100 * i / 16:.4g}%"
         for i, (r, g, b, _a) in enumerate(table[np.linspace(0, _colors.LEVELS - 1, 17).round().astype(int)]))
-    bar = _bar_height(height)
-    pad = (height - bar) // 2
+    bar, pad = _style.colorbar_layout(height)
     nan = ""
     if np.any(spec.codes == _colors.NAN_CODE):
         r, g, b = table[_colors.NAN_CODE, :3]
@@ -877,7 +881,7 @@ class SceneView:
         if obj.kind == "text":
             self._sync_labels()
             return
-        parts = {"vertices": ("position",), "colors": ("uv", "color")}
+        parts = {"vertices": ("position", "normal"), "colors": ("uv", "color")}
         names = [n for part in sorted(changed) for n in parts.get(part, ()) if n in d.attrs]
         if ("faces" in changed or _layout(obj) != d.layout
                 or any(buffers.shared(d.attrs[n]) for n in names)):

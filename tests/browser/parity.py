@@ -51,19 +51,36 @@ KINDS = {
              'subplot(V, F, c=np.arange(len(F)) % 7, s=[2, 2, 1], data=view, **W)\n'
              'subplot(V[::3], None, c="green", point_size=0.15, s=[2, 2, 2], data=view, **W)\n'
              'subplot(V, F, c="white", wireframe=True, s=[2, 2, 3], data=view, **W)'),
+    # issue 20: per-face colours with flat=False were flat live (normals of the un-indexed copy)
+    "smooth_face": 'view = plot(V, F, c=np.sin(3 * V[F].mean(axis=1)[:, 0]), flat=False, **W)',
+    # n= with per-face colours was dropped live: normals that point along +z everywhere
+    "normals_face": ('NZ = np.tile([0.0, 0.0, 1.0], (len(V), 1))\n'
+                     'view = plot(V, F, c=np.arange(len(F)) % 5, n=NZ, flat=False, **W)'),
+    "texture": ('UV = np.stack([np.arctan2(V[:, 1], V[:, 0]) / np.pi, V[:, 2]], -1)\n'
+                'view = plot(V, F, uv=UV, **W)'),
+    "bbox": 'view = plot(V, F, c=V[:, 1], bbox=True, **W)',
+    "grid_small": ('view = subplot(V, F, c=V[:, 2], s=[2, 3, 0], width=150, height=120)\n'
+                   'for _i in range(1, 6):\n'
+                   '    subplot(V, F, c=V[:, _i % 3] * _i, s=[2, 3, _i], data=view, width=150, height=120)'),
 }
 
+# kind -> camera of every cell (EYE unless named here)
+CAMERAS = {"zoomed": dict(position=(0.3, -1.1, 1.2), target=(0.6, 0, 0), up=(0, 0, 1))}
+KINDS["zoomed"] = 'view = plot(V, F, c=V[:, 0] + V[:, 2], **W)'
+
+
 SAVE = r'''
-_cells = [view[i] for i in range(4)] if hasattr(view, "shape") else [view]
+_cells = [view[i] for i in range(view.shape[0] * view.shape[1])] if hasattr(view, "shape") else [view]
 for _c in _cells:
-    _c.set_camera(**EYE)
+    _c.set_camera(**{camera})
 view.save({path!r})
 '''
 
 
 def cells(out_dir, kinds=None) -> list[tuple[str, str]]:
     """(kind, source) of every scene cell (or of ``kinds``), saving into ``out_dir``."""
-    return [(kind, src + "\n" + SAVE.format(path=str(out_dir / f"parity_{kind}.html")))
+    return [(kind, src + "\n" + SAVE.format(path=str(out_dir / f"parity_{kind}.html"),
+                                             camera=repr(CAMERAS.get(kind, "EYE")).strip("'")))
             for kind, src in KINDS.items() if kinds is None or kind in kinds]
 
 

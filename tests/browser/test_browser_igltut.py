@@ -12,7 +12,7 @@ import browser_pixels as px
 import nbcode
 from browser_harness import drag, make_notebook
 
-viewer = pytest.importorskip("igltut.viewer", reason="igltut.viewer is not importable yet")
+import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
 SETUP = nbcode.SETUP + r'''
 import igltut

@@ -7,7 +7,6 @@ first non-blank frame is printed and written to build/browser/timings.txt; it
 is not asserted.
 """
 
-import pytest
 
 import browser_pixels as px
 import nbcode
@@ -36,7 +35,6 @@ def test_million_faces_pythreejs(run_notebook, tmp_path, record_timing):
 
 
 def test_million_faces_igltut_plot(run_notebook, tmp_path, record_timing):
-    pytest.importorskip("igltut.viewer", reason="igltut.viewer is not importable yet")
     code = nbcode.SETUP + r'''
 import igltut
 BV, BF, BN, BZ = big_grid(%d)

@@ -10,11 +10,10 @@ widgets afterwards (new label texts appear; a frame set from Python is shown).
 Without igltut-late-init.js these two kernel messages are lost.
 """
 
-import pytest
 
 from browser_harness import make_notebook
 
-pytest.importorskip("igltut.viewer", reason="igltut.viewer is not importable yet")
+import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
 # anywidget creates the timer with AbortSignal.timeout(2000); only that call is shortened.
 MISS_THE_WINDOW = """

@@ -10,7 +10,7 @@ import pytest
 import nbcode
 from browser_harness import make_notebook
 
-viewer = pytest.importorskip("igltut.viewer", reason="igltut.viewer is not importable yet")
+import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
 CELL = r'''
 import numpy as np

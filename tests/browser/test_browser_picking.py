@@ -14,7 +14,7 @@ import pytest
 import nbcode
 from browser_harness import make_notebook
 
-pytest.importorskip("igltut.viewer", reason="igltut.viewer is not importable yet")
+import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
 SETUP = nbcode.SETUP + r'''
 import igltut

@@ -11,11 +11,10 @@ a drag still draws in animation frames while the button is held (the
 orbit controls are left on pythreejs's own path); and the step changes the picture.
 """
 
-import pytest
 
 from browser_harness import make_notebook
 
-pytest.importorskip("igltut.viewer", reason="igltut.viewer is not importable yet")
+import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
 # every WebGL draw call logged as [time, inside an animation-frame callback, count]
 MARK_DRAWS = """

@@ -12,7 +12,7 @@ import pytest
 import browser_pixels as px
 from browser_harness import drag, make_notebook
 
-pytest.importorskip("igltut.viewer", reason="igltut.viewer is not importable")
+import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
 SETUP = r'''
 import sys; sys.path.insert(0, %r)

@@ -12,7 +12,7 @@ import pytest
 
 from parity import run_parity
 
-viewer = pytest.importorskip("igltut.viewer", reason="igltut.viewer is not importable yet")
+import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
 MIN_IOU = 0.95
 MAX_DIFF = 8 / 255

@@ -4,29 +4,9 @@ const TYPED = {
   uint16: Uint16Array, int16: Int16Array, uint32: Uint32Array, int32: Int32Array,
 };
 
-function modelId(ref) {
-  return typeof ref === "string" && ref.startsWith("IPY_MODEL_") ? ref.slice(10) : ref;
-}
-
-// The referenced pythreejs model, with its three.js object built. While a
-// notebook's saved state is being restored a model may be registered a little
-// later than ours, so a missing one is retried for a while.
-async function threeModel(manager, ref) {
-  const id = modelId(ref);
-  let lastError = null;
-  for (let attempt = 0; attempt < 200; attempt++) {
-    try {
-      const m = await manager.get_model(id);
-      if (m) {
-        if (m.initPromise) await m.initPromise;
-        if (m.obj) return m;
-      }
-    } catch (e) {
-      lastError = e;
-    }
-    await new Promise((r) => setTimeout(r, 50));
-  }
-  throw new Error(`igltut frame player: model ${id} not found (${lastError})`);
+// The referenced pythreejs model, with its three.js object built (igltut-models.js).
+function threeModel(manager, ref) {
+  return waitForModel(manager, ref, (m) => m.obj && m, "igltut frame player");
 }
 
 // One binary buffer (DataView, ArrayBuffer or typed array) -> frames as typed

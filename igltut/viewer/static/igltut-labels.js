@@ -1,20 +1,7 @@
 
-function modelId(ref) {
-  return typeof ref === "string" && ref.startsWith("IPY_MODEL_") ? ref.slice(10) : ref;
-}
-
-async function cameraObject(manager, ref) {
-  for (let attempt = 0; attempt < 200; attempt++) {
-    try {
-      const m = await manager.get_model(modelId(ref));
-      if (m) {
-        if (m.initPromise) await m.initPromise;
-        if (m.obj) return m.obj;
-      }
-    } catch (e) { /* not registered yet: a restored notebook registers models one by one */ }
-    await new Promise((r) => setTimeout(r, 50));
-  }
-  throw new Error("igltut labels: camera model not found");
+// The camera's three.js object (igltut-models.js).
+function cameraObject(manager, ref) {
+  return waitForModel(manager, ref, (m) => m.obj, "igltut labels");
 }
 
 function render({ model, el }) {

@@ -9,14 +9,26 @@
 // (a label text changed from Python, a frame set from Python). Once this module runs,
 // the wait has no purpose left, so the model's messages are handed straight to the
 // ipywidgets handler that anywidget's own wraps. If the page's widget classes do not
-// look as expected, nothing is changed.
+// look as expected, nothing is changed, and the page's console says so once. The
+// private names touched: static/README.md.
+
+let lateInitWarned = false;
+function lateInitWarnOnce(why) {
+  if (lateInitWarned) return;
+  lateInitWarned = true;
+  console.warn(`igltut late-init: ${why}; anywidget's own message handler is kept`);
+}
 
 // The model object behind anywidget's proxy: the manager's model whose events reach
 // the proxy's listeners.
 function realModel(model, timeoutMs = 30000) {
   return new Promise((resolve) => {
     const manager = model.widget_manager;
-    if (!manager || !manager._models) { resolve(null); return; }
+    if (!manager || !manager._models) {
+      lateInitWarnOnce("the widget manager has no _models");
+      resolve(null);
+      return;
+    }
     const id = model.get("_anywidget_id");
     let done = false;
     const finish = (m) => {
@@ -41,12 +53,25 @@ function realModel(model, timeoutMs = 30000) {
 // Resolves to true when the handler was replaced.
 function keepHearingKernel(model) {
   return realModel(model).then((m) => {
-    if (!m || !m.comm || typeof m.comm.on_msg !== "function") return false;
+    if (!m) {
+      lateInitWarnOnce("the model behind anywidget's proxy was not found in 30 s");
+      return false;
+    }
+    if (!m.comm || typeof m.comm.on_msg !== "function") {
+      lateInitWarnOnce("the model has no comm.on_msg()");
+      return false;
+    }
     const own = Object.getPrototypeOf(m);        // anywidget's model class
     const base = Object.getPrototypeOf(own);     // the ipywidgets class it extends
     if (!Object.prototype.hasOwnProperty.call(own, "_handle_comm_msg") ||
-        typeof base._handle_comm_msg !== "function") return false;
+        typeof base._handle_comm_msg !== "function") {
+      lateInitWarnOnce("anywidget's model class does not define _handle_comm_msg over ipywidgets'");
+      return false;
+    }
     m.comm.on_msg((msg) => base._handle_comm_msg.call(m, msg));
     return true;
-  }).catch(() => false);
+  }).catch((e) => {
+    lateInitWarnOnce(`the handler could not be replaced (${e})`);
+    return false;
+  });
 }

@@ -11,12 +11,16 @@
 // The patch goes on the prototype that defines tick (pythreejs's RenderableView, shared
 // by every renderer view of the page), once; the renderer view of this widget's
 // Renderer is re-subscribed, because pythreejs bound the original tick to "rerender"
-// when it set the view up. If the classes do not look as expected, nothing is changed.
+// when it set the view up. If the classes do not look as expected, nothing is changed,
+// and the page's console says so once. The private names touched: static/README.md.
 
 const IDLE_MS = 50;
 
-function modelId(ref) {
-  return typeof ref === "string" && ref.startsWith("IPY_MODEL_") ? ref.slice(10) : ref;
+let warned = false;
+function warnOnce(why) {
+  if (warned) return;
+  warned = true;
+  console.warn(`igltut render-now: ${why}; changes are drawn on the next animation frame, as pythreejs does`);
 }
 
 function owner(obj, name) {
@@ -65,29 +69,30 @@ function adopt(view) {
   return true;
 }
 
-async function rendererViews(manager, ref) {
-  for (let attempt = 0; attempt < 200; attempt++) {
-    try {
-      const m = await manager.get_model(modelId(ref));
-      const views = m && m.views ? await Promise.all(Object.values(m.views)) : [];
-      const ready = views.filter((v) => v && v.model === m && typeof v.tick === "function");
-      if (ready.length) return ready;
-    } catch (e) { /* not registered yet: a restored notebook registers models one by one */ }
-    await new Promise((r) => setTimeout(r, 50));
-  }
-  return [];
+// The renderer's views once it has one (igltut-models.js); [] after the wait.
+function rendererViews(manager, ref) {
+  return waitForModel(manager, ref, async (m) => {
+    const views = m.views ? await Promise.all(Object.values(m.views)) : [];
+    const ready = views.filter((v) => v && v.model === m && typeof v.tick === "function");
+    return ready.length ? ready : null;
+  }, "igltut render-now").catch(() => []);
 }
 
 function render({ model, el }) {
   el.classList.add("igltut-render-now");
   el.style.cssText = "width:0;height:0;flex:none;overflow:hidden";
   const manager = model.widget_manager;
-  if (!manager || typeof manager.get_model !== "function") return undefined;
+  if (!manager || typeof manager.get_model !== "function") {
+    warnOnce("the widget manager has no get_model()");
+    return undefined;
+  }
   rendererViews(manager, model.get("renderer")).then((views) => {
     let adopted = 0;
     for (const v of views) if (adopt(v) || v.__igltutAdopted) adopted += 1;
     el.dataset.adopted = String(adopted);
-  }, () => {});
+    if (!views.length) warnOnce("the renderer has no view after the wait");
+    else if (!adopted) warnOnce("pythreejs's renderer view has no tick() and tock() on one prototype");
+  });
   return undefined;
 }
 

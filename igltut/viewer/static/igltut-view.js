@@ -440,7 +440,7 @@
 
   function drawColorbar(box, cb, lut, height) {
     var bar = el("canvas", "igltut-colorbar-bar", box);
-    var barH = height - 2 * cb.pad;
+    var barH = cb.bar;  // style.colorbar_layout, as the live view's
     bar.width = 1; bar.height = 256;
     bar.style.height = barH + "px";
     bar.style.top = cb.pad + "px";
@@ -476,7 +476,7 @@
     this.ctx2d = canvas.getContext("2d");
     if (view.colorbar) {
       var cbBox = el("div", "igltut-colorbar", body);
-      cbBox.style.height = h + "px";
+      cbBox.style.height = h + "px"; cbBox.style.width = view.colorbar.width + "px";
       drawColorbar(cbBox, view.colorbar, luts[view.colorbar.lut], h);
     }
     this.camState = camState;
