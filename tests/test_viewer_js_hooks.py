@@ -1,0 +1,80 @@
+"""The JavaScript hooks warn once when they fall back (static/README.md), run in Node.js.
+
+igltut-render-now.js and igltut-late-init.js reach into pythreejs's, ipywidgets'
+and anywidget's private front-end names; when those are not there they change
+nothing, and say so once in the console. Each module is loaded as igltut ships
+it (``render_now.ESM``, ``labels.ESM``) with a widget manager that lacks what the
+hook needs, twice: one warning, naming the hook.
+"""
+
+import json
+import shutil
+import subprocess
+
+import pytest
+
+from igltut.viewer import labels, render_now
+
+NODE = shutil.which("node")
+pytestmark = pytest.mark.skipif(NODE is None, reason="no Node.js to run the modules in")
+
+
+def _run(tmp_path, module_text, script):
+    (tmp_path / "module.mjs").write_text(module_text, encoding="utf-8")
+    (tmp_path / "main.mjs").write_text(
+        "globalThis.window = {}; const warnings = [];\n"
+        "console.warn = (...a) => warnings.push(a.join(' '));\n"
+        "const mod = (await import('./module.mjs')).default;\n" + script +
+        "\nawait new Promise((r) => setTimeout(r, 300));\nconsole.log(JSON.stringify(warnings));\n",
+        encoding="utf-8")
+    out = subprocess.run([NODE, str(tmp_path / "main.mjs")], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def _el():
+    return "{ classList: { add() {} }, style: {}, dataset: {} }"
+
+
+def test_render_now_warns_once_when_the_renderer_view_has_no_tick_and_tock(tmp_path):
+    # a renderer view whose class defines tick() but no tock(): not pythreejs 2.4's shape
+    script = f"""
+    class View {{ tick() {{}} }}
+    const renderer = {{}};
+    const view = new View(); view.model = renderer;
+    renderer.views = {{ a: Promise.resolve(view) }};
+    const manager = {{ get_model: async () => renderer }};
+    const model = {{ widget_manager: manager, get: () => "IPY_MODEL_r" }};
+    mod.render({{ model, el: {_el()} }});
+    mod.render({{ model, el: {_el()} }});
+    """
+    warnings = _run(tmp_path, render_now.ESM, script)
+    assert len(warnings) == 1 and warnings[0].startswith("igltut render-now:"), warnings
+    assert "tick() and tock()" in warnings[0]
+
+
+def test_late_init_warns_once_when_the_manager_has_no_models(tmp_path):
+    script = """
+    const model = { widget_manager: {}, get: () => "x", on() {}, off() {} };
+    mod.initialize({ model });
+    mod.initialize({ model });
+    """
+    warnings = _run(tmp_path, labels.ESM, script)
+    assert len(warnings) == 1 and warnings[0].startswith("igltut late-init:"), warnings
+    assert "_models" in warnings[0]
+
+
+def test_hooks_stay_silent_when_the_shapes_are_there(tmp_path):
+    # pythreejs's shape: tick and tock on one prototype; the view is adopted, nothing is said
+    script = f"""
+    class View {{ tick() {{}} tock() {{}} stopListening() {{}} listenTo() {{}} }}
+    const renderer = {{}};
+    const view = new View(); view.model = renderer;
+    renderer.views = {{ a: Promise.resolve(view) }};
+    const manager = {{ get_model: async () => renderer }};
+    const el = {_el()};
+    mod.render({{ model: {{ widget_manager: manager, get: () => "IPY_MODEL_r" }}, el }});
+    await new Promise((r) => setTimeout(r, 200));
+    if (el.dataset.adopted !== "1") throw new Error("not adopted: " + el.dataset.adopted);
+    """
+    assert _run(tmp_path, render_now.ESM, script) == []
