@@ -165,13 +165,14 @@ def _re(text):
 
 
 def test_both_anywidget_modules_keep_hearing_the_kernel_after_a_late_init():
-    """Each module is static/igltut-late-init.js, then its own file; each initialize()
-    re-routes the model's kernel messages (tests/browser/test_browser_late_init.py
-    shows that they are lost without it)."""
+    """Each module is static/igltut-models.js and static/igltut-late-init.js, then its own
+    file; each initialize() re-routes the model's kernel messages
+    (tests/browser/test_browser_late_init.py shows that they are lost without it)."""
     from igltut.viewer import labels
     from igltut.viewer._esm import STATIC
 
-    shared = (STATIC / "igltut-late-init.js").read_text(encoding="utf-8")
+    shared = "\n".join((STATIC / f).read_text(encoding="utf-8")
+                       for f in ("igltut-models.js", "igltut-late-init.js"))
     for esm, own in ((ESM, "igltut-frame-player.js"), (labels.ESM, "igltut-labels.js")):
         assert esm == shared + "\n" + (STATIC / own).read_text(encoding="utf-8")
         assert esm.count("export default { initialize, render };") == 1
