@@ -31,233 +31,34 @@ another view shares is not changed: the updated object is drawn again with
 a buffer of its own (copy on write).
 """
 
-import hashlib
 import html as _html
-from contextlib import contextmanager
-from itertools import islice
 
 import ipywidgets as widgets
 import numpy as np
 import pythreejs as three
-from traitlets import CInt
 
 from . import colors as _colors
 from . import style as _style
-from ._fast_widgets import _ArrayTrait, _fast, _FastState, _HTMLStyle, _Namespace, live_widgets
+from ._fast_widgets import live_widgets
+from ._nodes import _3, _w
+from .bufferstore import BufferAttribute, BufferStore, DataTexture, _attr, buffers
+from .cameras import SharedCamera, head_light, look_at_quaternion, make_camera, ortho_frustum
+from .colorbar import COLORBAR_WIDTH, _Colorbar, colorbar_html, colorbar_ticks_html, readout_html
+from .owned import Owned
+from .picker import Picker, front_end_pick
 from .render_now import RenderNow
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
+
+#: re-exported: the names tests, bench/ and the other viewer modules take from here
+__all__ = ["HEAD_DISTANCE", "COLORBAR_WIDTH", "BufferAttribute", "BufferStore", "DataTexture", "Owned",
+           "Picker", "SceneView", "SharedCamera", "buffers", "colorbar_html", "colorbar_ticks_html",
+           "front_end_pick", "head_light", "live_widgets", "look_at_quaternion", "make_camera",
+           "object_arrays", "ortho_frustum", "readout_html"]
 
 #: the lights (see igltut.viewer.style: one HemisphereLight is the ambient and the head light)
 AMBIENT, HEADLIGHT = _style.AMBIENT, _style.HEADLIGHT
 HEMI_INTENSITY, HEMI_SKY, HEMI_GROUND = _style.HEMI_INTENSITY, _style.HEMI_SKY, _style.HEMI_GROUND
 HEAD_DISTANCE = _style.HEAD_DISTANCE
-COLORBAR_WIDTH = _style.COLORBAR_WIDTH
-
-
-def head_light():
-    """The head light: a camera child (or rig child) on the view axis, behind the camera."""
-    return _3.HemisphereLight(color=HEMI_SKY, groundColor=HEMI_GROUND,
-                                 intensity=HEMI_INTENSITY, position=(0.0, 0.0, HEAD_DISTANCE))
-
-
-def look_at_quaternion(position, target, up):
-    """(x, y, z, w) rotation turning a three.js camera (looking down -z) towards ``target``."""
-    p, t, u = (np.asarray(a, float) for a in (position, target, up))
-    z = p - t
-    z /= np.linalg.norm(z) or 1.0
-    x = np.cross(u, z)
-    if np.linalg.norm(x) < 1e-12:  # up parallel to the view direction
-        x = np.cross([1.0, 0.0, 0.0] if abs(z[0]) < 0.9 else [0.0, 1.0, 0.0], z)
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    m = np.column_stack([x, y, z])
-    tr = m.trace()
-    if tr > 0:
-        s = 2.0 * np.sqrt(tr + 1.0)
-        q = ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, s / 4)
-    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-        s = 2.0 * np.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        q = (s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s)
-    elif m[1, 1] > m[2, 2]:
-        s = 2.0 * np.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        q = ((m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s)
-    else:
-        s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        q = ((m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4, (m[1, 0] - m[0, 1]) / s)
-    return tuple(float(c) for c in q)
-
-
-#: the widget classes SceneView builds (with the serialisation shortcut of _fast_widgets, unless switched off)
-_3 = _Namespace(three, ("PerspectiveCamera", "OrthographicCamera", "OrbitControls", "HemisphereLight",
-                        "Object3D", "Scene", "Renderer", "Mesh", "LineSegments", "Points", "BufferGeometry",
-                        "MeshStandardMaterial", "MeshBasicMaterial", "LineBasicMaterial",
-                        "PointsMaterial"))
-_w = _Namespace(widgets, ("HTML", "HBox", "VBox", "Layout"))
-_w.HTMLStyle = _fast(_HTMLStyle)
-
-
-class Picker(three.Picker):
-    """``pythreejs.Picker`` (same model) that calls ``self.handler(self)`` after every pick.
-
-    The front end sends each pick as one state update (point, faceIndex,
-    object, ...). A handler observing a trait would miss a second pick of the
-    same spot (no change, no notification), so the hook runs on every update
-    that carries a point.
-    """
-
-    handler = None
-
-    def set_state(self, sync_data):
-        super().set_state(sync_data)
-        if self.handler is not None and "point" in sync_data:
-            self.handler(self)
-
-
-def front_end_pick(picker, node, face, point):
-    """Deliver to ``picker`` the message the browser sends when ``face`` of ``node`` is hit at
-    ``point`` (tests and bench/ use it: the kernel's side of a click, without a browser)."""
-    picker.set_state({"point": [float(x) for x in point], "faceIndex": int(face),
-                      "object": f"IPY_MODEL_{node.model_id}", "distance": 1.0,
-                      "modifiers": [False, False, False, False]})
-
-
-def _unechoed_version(default):
-    """pythreejs's ``version`` trait, not echoed back to the front end.
-
-    The front end reports a new ``version`` each time it maps an array into
-    three.js (a buffer's, a texture's). ipywidgets 8 echoes every report back,
-    and the front end applies the echoes of its first reports after a display:
-    pythreejs then maps every array again and uploads every buffer and texture
-    of the view whole a second time (33 MB at 890k vertices). Unechoed, each
-    is mapped once (bench/bench_latency.py, findings). The kernel still stores
-    the version.
-    """
-    return CInt(default, allow_none=False).tag(sync=True, echo_update=False)
-
-
-class BufferAttribute(_FastState, three.BufferAttribute):
-    """``pythreejs.BufferAttribute`` (same model) with :class:`_ArrayTrait`, :class:`_FastState`
-    and an unechoed ``version`` (:func:`_unechoed_version`)."""
-
-    array = _ArrayTrait().tag(sync=True)
-    version = _unechoed_version(-1)
-
-
-class DataTexture(three.DataTexture):
-    """``pythreejs.DataTexture`` (same model) with an unechoed ``version`` (:func:`_unechoed_version`)."""
-
-    version = _unechoed_version(0)
-
-
-_3.DataTexture = _fast(DataTexture)
-
-
-def _attr(array, normalized=False):
-    return BufferAttribute(array=array, normalized=normalized)
-
-
-class BufferStore:
-    """Byte-identical buffers stored once: one BufferAttribute widget per content, shared.
-
-    Two views (or two objects, or a mesh and its points) of one kernel that
-    ship the same array (same dtype, shape, ``normalized`` flag and bytes:
-    the same positions, the same faces) get the SAME ``BufferAttribute``
-    model; pythreejs geometries may share attribute models, and three.js
-    r97 draws one ``THREE.BufferAttribute`` from several geometries (each
-    renderer uploads it once). Its bytes then travel, and are saved in a
-    notebook's widget state, once. Buffers are grouped by dtype, shape and
-    ``normalized``; the bytes are compared by their BLAKE2b digest (16
-    bytes), computed only when another buffer of that group exists (about
-    5 ms a MB here), so a lone mesh, however big, is never hashed, and
-    updates are never hashed.
-
-    Each view holds a reference per use (:meth:`get`), given back by
-    :meth:`release` when the object is redrawn or removed; a buffer whose
-    content is about to change in place (an update of an unshared buffer,
-    a frame player's target) is first taken out of the store (:meth:`detach`),
-    so that no later view is handed bytes that are no longer there. A shared
-    buffer is never changed in place: the view that updates it draws its
-    object again with a buffer of its own (copy on write, ``SceneView.update``).
-    """
-
-    def __init__(self):
-        self._groups = {}    # (dtype, shape, normalized) -> [entry]: the buffers others may get
-        self._uses = {}      # id(attr) -> entry
-
-    class _Entry:
-        __slots__ = ("attr", "uses", "group", "digest")
-
-        def __init__(self, attr, group, digest):
-            self.attr, self.uses, self.group, self.digest = attr, 0, group, digest
-
-    @staticmethod
-    def digest(array):
-        return hashlib.blake2b(memoryview(np.ascontiguousarray(array)).cast("B"), digest_size=16).digest()
-
-    def get(self, array, normalized=False):
-        """The BufferAttribute holding ``array`` (one use more), made when new."""
-        a = np.ascontiguousarray(array)
-        group = (a.dtype.str, a.shape, bool(normalized))
-        for e in [e for e in self._groups.get(group, ()) if getattr(e.attr, "comm", None) is None]:
-            self._forget(e.attr)   # closed by someone else (Widget.close_all, ...)
-        entries = self._groups.get(group, [])
-        digest = None
-        if entries:
-            digest = self.digest(a)
-            for e in entries:
-                if e.digest is None:
-                    e.digest = self.digest(e.attr.array)
-                if e.digest == digest:
-                    e.uses += 1
-                    return e.attr
-        attr = _attr(a, normalized=normalized)
-        entry = self._uses[id(attr)] = self._Entry(attr, group, digest)
-        self._groups.setdefault(group, []).append(entry)
-        entry.uses = 1
-        return attr
-
-    def _entry(self, attr):
-        e = self._uses.get(id(attr))
-        return e if e is not None and e.attr is attr else None
-
-    def uses(self, attr):
-        """How many uses hold ``attr`` (0: not from this store, or given back)."""
-        e = self._entry(attr)
-        return e.uses if e is not None else 0
-
-    def shared(self, attr):
-        return self.uses(attr) > 1
-
-    def detach(self, attr):
-        """Take ``attr`` out of the groups others get from (its bytes will change); uses stay counted."""
-        e = self._entry(attr)
-        if e is not None and e.group is not None:
-            self._groups[e.group].remove(e)
-            if not self._groups[e.group]:
-                del self._groups[e.group]
-            e.group = None
-
-    def release(self, attr):
-        """Give one use of ``attr`` back; True when that was the last (close it: nothing draws it)."""
-        e = self._entry(attr)
-        if e is None:
-            return False  # not the store's (a buffer of the view's own): its view closes it
-        e.uses -= 1
-        if e.uses > 0:
-            return False
-        self._forget(attr)
-        return True
-
-    def _forget(self, attr):
-        self.detach(attr)
-        self._uses.pop(id(attr), None)
-
-    def __len__(self):
-        return len(self._uses)
-
-
-#: the kernel's one store: every view's buffers (see BufferStore)
-buffers = BufferStore()
 
 
 def _index(flat, n_vertices):
@@ -294,38 +95,6 @@ def element_rgb(spec):
     if spec.kind == "rgb":
         return spec.rgb
     return spec.lut()[spec.codes, :3]
-
-
-# -- lifecycle ----------------------------------------------------------------------
-class Owned:
-    """The widgets created inside :meth:`collect` blocks, closed together by :meth:`close`.
-
-    Every widget a view builds (pythreejs nodes, buffers, textures, layouts,
-    links, frame players) opens a comm and sits in ipywidgets' registry until
-    ``Widget.close()``; a view that only drops its references keeps them all
-    alive. The set is taken as the registry's new entries, so nothing needs
-    to know which widgets a builder made: the registry is a dict, in the order
-    widgets opened, so the entries past its length at the start are the new
-    ones (a widget closed meanwhile only shifts them left, so an old widget is
-    never taken for a new one).
-    """
-
-    def __init__(self):
-        self.widgets = []
-
-    @contextmanager
-    def collect(self):
-        registry = live_widgets()
-        start = len(registry)
-        try:
-            yield self
-        finally:
-            self.widgets.extend(islice(registry.values(), start, None))
-
-    def close(self):
-        for w in self.widgets:
-            w.close()
-        self.widgets.clear()
 
 
 class _Drawn:
@@ -510,113 +279,7 @@ def _points(obj, size, camera, view_height, private=()):
     return _Drawn([node], geometry, _layout(obj), attrs)
 
 
-# -- colorbar ---------------------------------------------------------------------
-_TICK_CLASS = "igltut-cbt"
-BAR_WIDTH = 22  # the gradient column (with a 4 px gap before it); the tick labels take the rest
-
-
-def _bar_height(height):
-    return _style.colorbar_layout(height)[0]
-
-
-def colorbar_html(spec, height):
-    """The static part of the colorbar: a CSS gradient of the LUT, the colormap name, a NaN swatch.
-
-    It changes only with the colormap (or when NaN appears), so a colour
-    update ships only :func:`colorbar_ticks_html`. Its ``<style>`` also
-    places the tick labels (rules per view height), so they stay short.
-    """
-    if spec is None:
-        return ""
-    table = spec.lut()
-    stops = ", ".join(
-        f"#{r:02x}{g:02x}{b:02x} {100 * i / 16:.4g}%"
-        for i, (r, g, b, _a) in enumerate(table[np.linspace(0, _colors.LEVELS - 1, 17).round().astype(int)]))
-    bar, pad = _style.colorbar_layout(height)
-    nan = ""
-    if np.any(spec.codes == _colors.NAN_CODE):
-        r, g, b = table[_colors.NAN_CODE, :3]
-        nan = (f'<div style="margin-top:6px"><span style="display:inline-block;width:14px;'
-               f'height:10px;background:#{r:02x}{g:02x}{b:02x}"></span> NaN</div>')
-    return (
-        f'<style>.{_TICK_CLASS}{{position:relative;font:11px sans-serif}}'
-        f'.{_TICK_CLASS} i{{position:absolute;left:0;transform:translateY(50%);'
-        f'white-space:nowrap;font-style:normal}}.{_TICK_CLASS} i:before{{content:"\\2013  "}}'
-        f'.{_TICK_CLASS}{height}{{height:{bar}px;margin-top:{pad}px}}</style>'
-        f'<div class="igltut-colorbar" style="font:11px sans-serif;padding-top:{pad}px;'
-        f'width:{BAR_WIDTH}px;margin-left:4px">'
-        f'<div style="width:14px;height:{bar}px;background:linear-gradient(to top, {stops})"></div>'
-        f'<div style="margin-top:4px">{_html.escape(spec.colormap)}</div>{nan}</div>')
-
-
-def colorbar_ticks_html(spec, height):
-    """The tick labels beside the bar: what a change of range updates (about 25 bytes a tick)."""
-    if spec is None:
-        return ""
-    ticks = "".join(f'<i style=bottom:{100 * frac:.3g}%>{label}</i>'
-                    for frac, label, _end in sorted(_style.colorbar_ticks(spec, _bar_height(height))))
-    return (f'<div class="{_TICK_CLASS} {_TICK_CLASS}{height}" '
-            f'style=width:{COLORBAR_WIDTH - BAR_WIDTH - 4}px>{ticks}</div>')
-
-
-def readout_html(pick):
-    """The hover readout: the scalar value under the pointer (empty off the mesh or without scalars)."""
-    if pick is None or pick.value is None:
-        return ""
-    return (f'<div class="igltut-readout" style="font:11px sans-serif;margin-top:6px;white-space:nowrap">'
-            f'{_colors.fmt(pick.value) if np.isfinite(pick.value) else "NaN"}</div>')
-
-
-def ortho_frustum(cam, aspect):
-    """(left, right, top, bottom) of an orthographic camera showing ``cam.height`` units high."""
-    h = cam.height / 2
-    return -h * aspect, h * aspect, h, -h
-
-
-def make_camera(cam, aspect, children=()):
-    """The pythreejs camera of a scene Camera: perspective, or orthographic (``cam.projection``)."""
-    common = dict(position=cam.position, up=cam.up, near=cam.near, far=cam.far,
-                  quaternion=look_at_quaternion(cam.position, cam.target, cam.up), children=children)
-    if cam.projection == "orthographic":
-        left, right, top, bottom = ortho_frustum(cam, aspect)
-        return _3.OrthographicCamera(left=left, right=right, top=top, bottom=bottom, **common)
-    return _3.PerspectiveCamera(fov=cam.fov, aspect=aspect, **common)
-
-
-class SharedCamera:
-    """One camera and one set of orbit controls for every cell of a linked grid.
-
-    Every cell's Renderer uses these same two models, so the browser moves one
-    three.js camera and every renderer view redraws on the controls' change
-    events: turning one cell turns all, while the mouse moves, with no link
-    and no kernel. The camera is in no three.js scene (the renderer then
-    updates its matrices itself); each cell has its own head light in its
-    scene, on a rig placed like the camera by ``jsdlink`` of its position and quaternion.
-    One camera has one aspect ratio: linked cells share a width:height ratio
-    (:class:`igltut.viewer.subplot.Subplot` checks it).
-    """
-
-    def __init__(self, cam, width, height):
-        self.size = (int(width), int(height))
-        self.camera = make_camera(cam, width / height)
-        self.controls = _3.OrbitControls(controlling=self.camera, target=cam.target)
-        self.lights = []  # the cells' head-light rigs (Object3D following the camera)
-        # re-aim once the target has arrived (see SceneView)
-        self.controls.exec_three_obj_method("update")
-
-    @property
-    def aspect(self):
-        return self.size[0] / self.size[1]
-
-
 # -- one view -----------------------------------------------------------------------
-class _Colorbar:
-    """The colorbar's two HTML widgets and their shared Layout (``display`` hides both)."""
-
-    def __init__(self, layout, children):
-        self.layout, self.children = layout, children
-
-
 class SceneView:
     """The widgets drawing one Scene: a Renderer (with camera, head light and orbit
     controls) and a colorbar (the static gradient and the tick labels, two HTML
