@@ -526,32 +526,47 @@
     this.installControls(canvas, redrawAll);
   }
 
-  Cell.prototype.buildControls = function (box) {
-    var self = this;
-    var bar = el("div", "igltut-controls", box);
+  /** A play button, a slider over `frames` frames and an "i/n" label in a new bar of class
+   * `cls` under `parent`; `show(i)` shows frame i. The bar's set(i) moves the slider and the
+   * label and calls show; the button plays at `fps` frames per second. */
+  function playerBar(parent, cls, frames, width, fps, show) {
+    var bar = el("div", cls, parent), frame = 0, timer = null;
     var play = el("button", "igltut-play", bar);
     play.type = "button"; play.textContent = "\u25B6"; play.title = "play / pause";
     var slider = el("input", "igltut-slider", bar);
-    slider.type = "range"; slider.min = "0"; slider.max = String(this.frames - 1); slider.step = "1"; slider.value = "0";
-    slider.style.width = Math.max(60, this.view.width - 110) + "px";
+    slider.type = "range"; slider.min = "0"; slider.max = String(frames - 1); slider.step = "1"; slider.value = "0";
+    slider.style.width = width + "px";
     var label = el("span", "igltut-frame", bar);
-    label.textContent = "1/" + this.frames;
-    this.slider = slider; this.label = label;
-    slider.addEventListener("input", function () { self.setFrame(parseInt(slider.value, 10)); });
-    var timer = null;
+    label.textContent = "1/" + frames;
+    function set(i) {
+      frame = Math.max(0, Math.min(frames - 1, i | 0));
+      slider.value = String(frame); label.textContent = (frame + 1) + "/" + frames;
+      show(frame);
+    }
+    slider.addEventListener("input", function () { set(parseInt(slider.value, 10)); });
     play.addEventListener("click", function () {
       if (timer) { global.clearInterval(timer); timer = null; play.textContent = "\u25B6"; return; }
       play.textContent = "\u275A\u275A";
-      timer = global.setInterval(function () { self.setFrame((self.frame + 1) % self.frames); }, 1000 / (self.view.fps || 10));
+      timer = global.setInterval(function () { set((frame + 1) % frames); }, 1000 / fps);
     });
+    return { bar: bar, set: set, slider: slider, frames: frames };
+  }
+
+  Cell.prototype.buildControls = function (box) {
+    var self = this;
+    this.player = playerBar(box, "igltut-controls", this.frames, Math.max(60, this.view.width - 110),
+                            this.view.fps || 10, function (i) { self.showFrame(i); });
+  };
+
+  Cell.prototype.showFrame = function (i) {
+    this.frame = i;
+    showFrames(this.anims, i);
+    this.render();
   };
 
   Cell.prototype.setFrame = function (i) {
-    i = Math.max(0, Math.min(this.frames - 1, i | 0));
-    this.frame = i;
-    showFrames(this.anims, i);
-    if (this.slider) { this.slider.value = String(i); this.label.textContent = (i + 1) + "/" + this.frames; }
-    this.render();
+    if (this.player) this.player.set(i);
+    else this.showFrame(Math.max(0, Math.min(this.frames - 1, i | 0)));
   };
 
   /** Frame i of the animations driven by the grid's slider (clamped to each one's length). */
@@ -636,30 +651,14 @@
 
   /** One slider and play button below the grid, driving every cell's "grid" animations. */
   function buildGridControls(root, meta, cells) {
-    var frames = meta.grid_frames, frame = 0;
-    var bar = el("div", "igltut-controls igltut-grid-controls", root);
-    bar.style.paddingLeft = "4px";
-    var play = el("button", "igltut-play", bar);
-    play.type = "button"; play.textContent = "\u25B6"; play.title = "play / pause";
-    var slider = el("input", "igltut-slider", bar);
-    slider.type = "range"; slider.min = "0"; slider.max = String(frames - 1); slider.step = "1"; slider.value = "0";
-    slider.style.width = Math.max(60, meta.size[0] - 120) + "px";
-    var label = el("span", "igltut-frame", bar);
-    function set(i) {
-      frame = Math.max(0, Math.min(frames - 1, i | 0));
+    var player = playerBar(root, "igltut-controls igltut-grid-controls", meta.grid_frames,
+                           Math.max(60, meta.size[0] - 120), 10, function (frame) {
       cells.forEach(function (c) { if (c) c.setGridFrame(frame); });
-      slider.value = String(frame); label.textContent = (frame + 1) + "/" + frames;
       root.dataset.gridFrame = String(frame);
-    }
-    slider.addEventListener("input", function () { set(parseInt(slider.value, 10)); });
-    var timer = null;
-    play.addEventListener("click", function () {
-      if (timer) { global.clearInterval(timer); timer = null; play.textContent = "\u25B6"; return; }
-      play.textContent = "\u275A\u275A";
-      timer = global.setInterval(function () { set((frame + 1) % frames); }, 1000 / 10);
     });
-    set(0);
-    return { set: set, slider: slider, frames: frames };
+    player.bar.style.paddingLeft = "4px";
+    player.set(0);
+    return player;
   }
 
   /** Mount one view: `root` is the element to fill, `meta` the parsed JSON, `blob` its bytes. */
