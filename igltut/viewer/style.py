@@ -49,7 +49,13 @@ Per-face layout (:func:`per_face`)
     Per-face colours (scalar or RGB) need the three corners of each face
     apart: the geometry is un-indexed, FACE_CORNERS corners per face, each
     carrying its face's colour. Segments coloured per segment likewise take
-    SEGMENT_CORNERS corners each.
+    SEGMENT_CORNERS corners each. Normals (:func:`shading_normals`) are
+    those of the indexed mesh (``n=``, or for ``flat=False`` the area-weighted
+    vertex normals), taken at each corner: the un-indexed copy stays smooth.
+
+Texture filtering (:func:`texture_smooth`)
+    An image texture is sampled with linear filtering, except small ones
+    (sides <= 16: the 8 x 8 checkerboard), which keep sharp texels.
 
 Sides (:func:`drawn_side`)
     ``side='auto'`` (the default) draws one side of an opaque mesh that is
