@@ -7,7 +7,7 @@ import types
 import numpy as np
 import pytest
 
-from igltut.viewer import html, style
+from igltut.viewer import colors, html, style
 from igltut.viewer.colors import ColorSpec
 from igltut.viewer.scene import Camera, Scene
 
@@ -38,12 +38,42 @@ def test_orthographic_point_is_fixed_pixels():
     assert att is False and size == pytest.approx(0.1 * 300 / 4.0)
 
 
-def test_code_u_samples_texel_c():
+def _sample(texture, uv):
+    """What nearest filtering with clamp-to-edge reads from ``texture`` (h, w, 4) at float uv (k, 2)."""
+    h, w = texture.shape[:2]
+    i = np.clip(np.floor(uv[:, 0] * w), 0, w - 1).astype(int)
+    j = np.clip(np.floor(uv[:, 1] * h), 0, h - 1).astype(int)
+    return texture[j, i]
+
+
+def test_code_uv_reads_level_c_and_nan_from_its_own_row():
     c = np.arange(256, dtype=np.uint8)
-    u = style.code_u(c)
-    texel = np.minimum(np.floor(u.astype(np.float64) * 256), 255).astype(int)
-    np.testing.assert_array_equal(texel, c)
-    assert u[255] == 1.0
+    uv = style.code_uv(c)
+    assert uv.dtype == np.uint8 and uv.shape == (256, 2)
+    assert uv[:, 0].tolist() == c.tolist() and uv[:255, 1].tolist() == [0] * 255 and uv[255, 1] == 255
+    table = colors.lut("viridis", "#ff00ff")
+    tex = style.code_texture(table)
+    assert tex.shape == (2, 256, 4) and tex.dtype == np.uint8
+    np.testing.assert_array_equal(_sample(tex, uv.astype(np.float64) / 255), table)
+
+
+def test_no_finite_corner_values_reach_the_nan_colour():
+    # three finite corners: v = 0 everywhere on the face, whatever u does: interpolated,
+    # rounded, or extrapolated past the last level (what multisampling does at an edge)
+    table = colors.lut("viridis", "#ff00ff")
+    tex = style.code_texture(table)
+    u = np.concatenate([np.linspace(-0.5, 1.5, 20001), 254 / 255 + np.linspace(-1e-4, 1e-2, 1001)])
+    got = _sample(tex, np.stack([u, np.zeros_like(u)], -1))
+    nan = table[colors.NAN_CODE]
+    assert not (got == nan).all(axis=1).any()
+    # every value a sample reads is a colormap level; past the ends, the end levels
+    assert {tuple(r) for r in got} <= {tuple(r) for r in table[:colors.LEVELS]}
+    np.testing.assert_array_equal(_sample(tex, np.array([[1.5, 0.0]]))[0], table[254])
+    np.testing.assert_array_equal(_sample(tex, np.array([[-0.5, 0.0]]))[0], table[0])
+    # NaN from v >= 1/2 on: half way along an edge to a NaN corner
+    v = np.array([0.0, 0.499, 0.5, 1.0, 1.2])
+    got = _sample(tex, np.stack([np.full(5, 0.3), v], -1))
+    assert (got == nan).all(axis=1).tolist() == [False, False, True, True, True]
 
 
 def test_lights_are_ambient_plus_headlight():
@@ -203,7 +233,7 @@ def test_live_view_switches_the_polygon_offset_with_the_overlays():
 
 # -- sides: side='auto' culls the faces turned away from an opaque, closed, oriented mesh
 from _meshes import grid, icosphere, torus  # noqa: E402
-from igltut.viewer.scene import VOLUME_EPS, closed_oriented, signed_volume  # noqa: E402
+from igltut.viewer.mesh import VOLUME_EPS, closed_oriented, signed_volume  # noqa: E402
 
 
 def _mesh(V, F, **options):
@@ -297,3 +327,51 @@ def test_orientation_is_computed_once_per_pair_of_arrays(monkeypatch):
     assert [obj.orientation() for _ in range(3)] == [1, 1, 1] and len(calls) == 1
     s.update_object(0, vertices=-V)  # a point reflection turns the faces inward
     assert obj.orientation() == -1 and len(calls) == 2
+
+
+# -- issue 20: one rule for both backends ------------------------------------------
+def test_vertex_normals_of_a_sphere_point_outward():
+    from igltut.viewer.mesh import vertex_normals
+    V, F = icosphere(3)
+    N = vertex_normals(V, F)
+    assert N.dtype == np.float32 and N.shape == V.shape
+    np.testing.assert_allclose(np.linalg.norm(N, axis=1), 1.0, rtol=1e-6)
+    # on a unit sphere the smooth normal is the position, to within the mesh's faceting
+    assert np.min(np.sum(N * V / np.linalg.norm(V, axis=1, keepdims=True), axis=1)) > 0.99
+    np.testing.assert_allclose(vertex_normals(V, F[:, ::-1]), -N, atol=1e-6)
+
+
+def test_per_face_colours_keep_smooth_normals_and_given_normals():
+    s = Scene()
+    V, F = icosphere(2)
+    s.add_mesh(V, F, c=np.arange(len(F), dtype=float), flat=False)
+    s.add_mesh(V, F, c=np.arange(len(F), dtype=float), n=np.tile([0.0, 0.0, 1.0], (len(V), 1)))
+    s.add_mesh(V, F, c=np.arange(len(F), dtype=float))
+    smooth, given, flat = (s.objects[k] for k in sorted(s.objects))
+    from igltut.viewer.mesh import vertex_normals
+    np.testing.assert_allclose(style.shading_normals(smooth), vertex_normals(V, F), atol=1e-6)
+    assert np.array_equal(style.shading_normals(given)[:, 2], np.ones(len(V)))
+    assert style.shading_normals(flat) is None
+
+
+@pytest.mark.parametrize("height", [40, 57, 120, 240, 600])
+def test_colorbar_layout_is_one_rule(height):
+    bar, pad = style.colorbar_layout(height)
+    assert bar == max(int(0.7 * height), 40) and pad == (height - bar) // 2
+    s = Scene()
+    V, F = icosphere(1)
+    s.add_mesh(V, F, c=V[:, 0])
+    s.options["height"] = height
+    meta, _ = html.payload([s])
+    cb = meta["views"][0]["colorbar"]
+    assert (cb["bar"], cb["pad"], cb["width"]) == (bar, pad, style.COLORBAR_WIDTH)
+    assert cb["ticks"] == style.colorbar_ticks(s.colorbar(), bar)
+    from igltut.viewer import widget
+    assert widget.COLORBAR_WIDTH == html._LAYOUT["colorbar"] == style.COLORBAR_WIDTH
+    assert f"height:{bar}px" in widget.colorbar_html(s.colorbar(), height)
+
+
+def test_texture_filter_is_one_rule():
+    assert style.texture_smooth(np.zeros((16, 16, 4))) is False
+    assert style.texture_smooth(np.zeros((32, 16, 4))) is False
+    assert style.texture_smooth(np.zeros((32, 32, 4))) is True

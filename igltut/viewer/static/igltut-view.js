@@ -69,8 +69,9 @@
   function hexColor(s) { return new THREE.Color(s); }
 
   // --------------------------------------------------------------- helpers
-  function lutTexture(lut) {
-    var tex = new THREE.DataTexture(new Uint8Array(lut), 256, 1, THREE.RGBAFormat);
+  // style.code_texture: 256 x 2 RGBA, row 0 the colormap, row 1 the NaN colour
+  function codeTexture(bytes) {
+    var tex = new THREE.DataTexture(new Uint8Array(bytes), 256, 2, THREE.RGBAFormat);
     tex.magFilter = THREE.NearestFilter;
     tex.minFilter = THREE.NearestFilter;
     tex.generateMipmaps = false;
@@ -121,10 +122,13 @@
     return out;
   }
 
-  // u = c / code_divisor (style.code_u), item size 1 (v = 0), as the live view's normalized uint8 uv
+  // style.code_uv: (c, nan_flag if c is the NaN code else 0), a normalized uint8 uv of item size 2
   function codesToUV(codes, out) {
-    out = out || new Float32Array(codes.length);
-    for (var i = 0; i < codes.length; i++) out[i] = codes[i] / STYLE.code_divisor;
+    out = out || new Uint8Array(2 * codes.length);
+    var nan = STYLE.nan_code, flag = STYLE.nan_flag;
+    for (var i = 0; i < codes.length; i++) {
+      out[2 * i] = codes[i]; out[2 * i + 1] = codes[i] === nan ? flag : 0;
+    }
     return out;
   }
 
@@ -229,10 +233,10 @@
       if (c.kind === "uniform") { setMaterials(function (m) { m.color = hexColor(c.rgb); m.needsUpdate = true; }); return; }
       if (c.kind === "scalar") {
         var uv = codesToUV(c.codes);
-        if (perFace) uv = repeat(uv, 1, corners);
-        if (!uvAttr) { uvAttr = new THREE.BufferAttribute(uv, 1); geom.addAttribute("uv", uvAttr); }
+        if (perFace) uv = repeat(uv, 2, corners);
+        if (!uvAttr) { uvAttr = new THREE.BufferAttribute(uv, 2, true); geom.addAttribute("uv", uvAttr); }
         else { uvAttr.array.set(uv); uvAttr.needsUpdate = true; }
-        if (!mat.map) { var tex = lutTexture(luts[c.lut]); setMaterials(function (m) { m.map = tex; m.needsUpdate = true; }); }
+        if (!mat.map) { var tex = codeTexture(luts.textures[c.lut]); setMaterials(function (m) { m.map = tex; m.needsUpdate = true; }); }
       } else { // rgb
         var rgb = perFace ? repeat(c.rgb, 3, corners) : new Uint8Array(c.rgb);
         if (!colAttr) {
@@ -436,7 +440,7 @@
 
   function drawColorbar(box, cb, lut, height) {
     var bar = el("canvas", "igltut-colorbar-bar", box);
-    var barH = height - 2 * cb.pad;
+    var barH = cb.bar;  // style.colorbar_layout, as the live view's
     bar.width = 1; bar.height = 256;
     bar.style.height = barH + "px";
     bar.style.top = cb.pad + "px";
@@ -472,7 +476,7 @@
     this.ctx2d = canvas.getContext("2d");
     if (view.colorbar) {
       var cbBox = el("div", "igltut-colorbar", body);
-      cbBox.style.height = h + "px";
+      cbBox.style.height = h + "px"; cbBox.style.width = view.colorbar.width + "px";
       drawColorbar(cbBox, view.colorbar, luts[view.colorbar.lut], h);
     }
     this.camState = camState;
@@ -522,32 +526,47 @@
     this.installControls(canvas, redrawAll);
   }
 
-  Cell.prototype.buildControls = function (box) {
-    var self = this;
-    var bar = el("div", "igltut-controls", box);
+  /** A play button, a slider over `frames` frames and an "i/n" label in a new bar of class
+   * `cls` under `parent`; `show(i)` shows frame i. The bar's set(i) moves the slider and the
+   * label and calls show; the button plays at `fps` frames per second. */
+  function playerBar(parent, cls, frames, width, fps, show) {
+    var bar = el("div", cls, parent), frame = 0, timer = null;
     var play = el("button", "igltut-play", bar);
     play.type = "button"; play.textContent = "\u25B6"; play.title = "play / pause";
     var slider = el("input", "igltut-slider", bar);
-    slider.type = "range"; slider.min = "0"; slider.max = String(this.frames - 1); slider.step = "1"; slider.value = "0";
-    slider.style.width = Math.max(60, this.view.width - 110) + "px";
+    slider.type = "range"; slider.min = "0"; slider.max = String(frames - 1); slider.step = "1"; slider.value = "0";
+    slider.style.width = width + "px";
     var label = el("span", "igltut-frame", bar);
-    label.textContent = "1/" + this.frames;
-    this.slider = slider; this.label = label;
-    slider.addEventListener("input", function () { self.setFrame(parseInt(slider.value, 10)); });
-    var timer = null;
+    label.textContent = "1/" + frames;
+    function set(i) {
+      frame = Math.max(0, Math.min(frames - 1, i | 0));
+      slider.value = String(frame); label.textContent = (frame + 1) + "/" + frames;
+      show(frame);
+    }
+    slider.addEventListener("input", function () { set(parseInt(slider.value, 10)); });
     play.addEventListener("click", function () {
       if (timer) { global.clearInterval(timer); timer = null; play.textContent = "\u25B6"; return; }
       play.textContent = "\u275A\u275A";
-      timer = global.setInterval(function () { self.setFrame((self.frame + 1) % self.frames); }, 1000 / (self.view.fps || 10));
+      timer = global.setInterval(function () { set((frame + 1) % frames); }, 1000 / fps);
     });
+    return { bar: bar, set: set, slider: slider, frames: frames };
+  }
+
+  Cell.prototype.buildControls = function (box) {
+    var self = this;
+    this.player = playerBar(box, "igltut-controls", this.frames, Math.max(60, this.view.width - 110),
+                            this.view.fps || 10, function (i) { self.showFrame(i); });
+  };
+
+  Cell.prototype.showFrame = function (i) {
+    this.frame = i;
+    showFrames(this.anims, i);
+    this.render();
   };
 
   Cell.prototype.setFrame = function (i) {
-    i = Math.max(0, Math.min(this.frames - 1, i | 0));
-    this.frame = i;
-    showFrames(this.anims, i);
-    if (this.slider) { this.slider.value = String(i); this.label.textContent = (i + 1) + "/" + this.frames; }
-    this.render();
+    if (this.player) this.player.set(i);
+    else this.showFrame(Math.max(0, Math.min(this.frames - 1, i | 0)));
   };
 
   /** Frame i of the animations driven by the grid's slider (clamped to each one's length). */
@@ -632,37 +651,23 @@
 
   /** One slider and play button below the grid, driving every cell's "grid" animations. */
   function buildGridControls(root, meta, cells) {
-    var frames = meta.grid_frames, frame = 0;
-    var bar = el("div", "igltut-controls igltut-grid-controls", root);
-    bar.style.paddingLeft = "4px";
-    var play = el("button", "igltut-play", bar);
-    play.type = "button"; play.textContent = "\u25B6"; play.title = "play / pause";
-    var slider = el("input", "igltut-slider", bar);
-    slider.type = "range"; slider.min = "0"; slider.max = String(frames - 1); slider.step = "1"; slider.value = "0";
-    slider.style.width = Math.max(60, meta.size[0] - 120) + "px";
-    var label = el("span", "igltut-frame", bar);
-    function set(i) {
-      frame = Math.max(0, Math.min(frames - 1, i | 0));
+    var player = playerBar(root, "igltut-controls igltut-grid-controls", meta.grid_frames,
+                           Math.max(60, meta.size[0] - 120), 10, function (frame) {
       cells.forEach(function (c) { if (c) c.setGridFrame(frame); });
-      slider.value = String(frame); label.textContent = (frame + 1) + "/" + frames;
       root.dataset.gridFrame = String(frame);
-    }
-    slider.addEventListener("input", function () { set(parseInt(slider.value, 10)); });
-    var timer = null;
-    play.addEventListener("click", function () {
-      if (timer) { global.clearInterval(timer); timer = null; play.textContent = "\u25B6"; return; }
-      play.textContent = "\u275A\u275A";
-      timer = global.setInterval(function () { set((frame + 1) % frames); }, 1000 / 10);
     });
-    set(0);
-    return { set: set, slider: slider, frames: frames };
+    player.bar.style.paddingLeft = "4px";
+    player.set(0);
+    return player;
   }
 
   /** Mount one view: `root` is the element to fill, `meta` the parsed JSON, `blob` its bytes. */
   function mount(root, meta, blob) {
     THREE = three();
     STYLE = meta.style;
+    // luts[i]: the (256, 4) table; luts.textures[i]: its colour-code texture (style.code_texture)
     var luts = meta.luts.map(function (ref) { return arr(blob, ref); });
+    luts.textures = meta.code_textures.map(function (ref) { return arr(blob, ref); });
     var grid = el("div", "igltut-grid", root);
     grid.style.gridTemplateColumns = meta.columns.map(function (c) { return c + "px"; }).join(" ");
     grid.style.gridTemplateRows = meta.rows.map(function (c) { return c + "px"; }).join(" ");
