@@ -551,7 +551,8 @@ def read_tet_mesh(path):
     # the line of token k: the first line whose running token count exceeds k
     ends = np.cumsum([len(line.split()) for line in lines])
     words = text.split()
-    line_of = lambda k: int(np.searchsorted(ends, k, side="right")) + 1
+    def line_of(k):
+        return int(np.searchsorted(ends, k, side="right")) + 1
     if not words or words[0] != "MeshVersionFormatted":
         raise ValueError(f"{path}: not a MEDIT .mesh file: it should start with 'MeshVersionFormatted'")
     tokens = _Tokens(words, line_of)

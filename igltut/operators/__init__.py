@@ -26,11 +26,11 @@ from .ambient_occlusion import ambient_occlusion
 from .arap import ARAP
 from .arap_parametrization import arap_parametrization
 from .average_edge_length import average_edge_length
-from .boundary_facets import boundary_facets
 from .biharmonic_coordinates import biharmonic_coordinates
+from .boundary_facets import boundary_facets
 from .boundary_loop import boundary_loop
-from .corner_normals import corner_normals
 from .bounded_biharmonic_weights import bounded_biharmonic_weights
+from .corner_normals import corner_normals
 from .cotangent_laplacian import cotangent_laplacian
 from .decimate import decimate
 from .direct_delta_mush import DirectDeltaMush
