@@ -126,10 +126,11 @@ def test_first_screen_is_chapter0_without_news_prompt(frontend, newcomer, browse
         page.goto(url, wait_until="domcontentloaded")
         page.wait_for_function("() => window.jupyterapp !== undefined", timeout=60_000)
         page.evaluate("async () => { await window.jupyterapp.restored; }")
-        path = page.evaluate("""() => {
+        # JupyterLab opens the URL's document after restoring its layout
+        path = page.wait_for_function("""() => {
             const w = window.jupyterapp.shell.currentWidget;
-            return w ? (w.context ? w.context.path : w.id) : null;
-        }""")
+            return w && w.context && w.context.path;
+        }""", timeout=60_000).json_value()
         assert path == "chapter0.ipynb", f"{url} opens {path!r}, not chapter 0"
         # JupyterLab asks about the news as soon as it has restored its layout (its toast
         # module loads on demand): look for the question for a few seconds
