@@ -264,10 +264,35 @@ def test_planarization_meets_its_tolerance_on_a_noisy_grid(tolerance):
 
 def test_planarization_of_the_shipped_quad_mesh_lowers_max_nonplanarity(quads):
     V, Q = quads
-    W = op.planarize_quad_mesh(V, Q, 100, 0.0075)
+    W = op.planarize_quad_mesh(V, Q, 100, 0.005)   # libigl's default tolerance (chapter 4)
     before, after = op.quad_planarity(V, Q), op.quad_planarity(W, Q)
-    assert after.max() <= 0.0075 < before.max()
+    assert after.max() <= 0.005 < before.max()
     assert after.mean() < before.mean()
+
+
+@pytest.mark.parametrize("iterations", [1, 4, 15])
+def test_planarization_takes_libigls_rounds(quads, iterations):
+    # the same Shape-Up rounds as igl.planarize_quad_mesh (which rebuilds its matrices every
+    # round and is about 20 times slower), to rounding
+    V, Q = quads
+    ours = op.planarize_quad_mesh(V, Q, iterations, 1e-9)
+    theirs = igl.planarize_quad_mesh(V, Q.astype(np.int64), iterations, 1e-9)
+    assert np.abs(ours - theirs).max() < 1e-10 * np.ptp(V)
+    assert op.quad_planarity(ours, Q).max() < op.quad_planarity(V, Q).max()
+
+
+def test_planarization_of_two_pieces_and_a_loose_vertex_keeps_each_in_place():
+    V1, Q1 = random_quad_grid(4, 3, seed=1)
+    V2, Q2 = random_quad_grid(3, 3, seed=2)
+    V = np.vstack([V1, V2 + [20.0, 0, 0], [[5.0, 5.0, 5.0]]])
+    Q = np.vstack([Q1, Q2 + len(V1)])
+    W = op.planarize_quad_mesh(V, Q, 300, 1e-6)
+    assert op.quad_planarity(W, Q).max() < 1e-6
+    # each piece stays near where it was (its translation is not free to drift)
+    assert np.abs(W[: len(V1)].mean(0) - V1.mean(0)).max() < 0.5
+    assert np.abs(W[len(V1):-1].mean(0) - (V2 + [20.0, 0, 0]).mean(0)).max() < 0.5
+    # the mean of all vertices is kept, as libigl does
+    assert np.allclose(W.mean(0), V.mean(0), atol=1e-12)
 
 
 # -- validation ------------------------------------------------------------------------

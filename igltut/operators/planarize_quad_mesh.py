@@ -1,7 +1,48 @@
 import igl
 import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+from scipy.sparse.linalg import splu
 
 from .. import _validate
+
+
+def _shape_up(V, Q, iterations, tolerance):
+    """libigl's planarize_quad_mesh iteration, vectorised, with the global matrix factorised once.
+
+    Local step: centre each quad's corners and project them onto their best-fit plane (the
+    two largest principal directions). Global step: the positions whose centred quads are
+    closest to those projections, K x = sum_q N^T p_q with K = sum_q N^T N and N = I - 11^T/4
+    on the quad's corners; K is the same for every round (factorised once here; libigl
+    rebuilds a selection matrix of all vertices per quad and round, which makes it slow).
+    K is singular only by translations (one per connected piece), which the projections do
+    not see: one vertex per piece is held, and the mean is put back at the end, as libigl does.
+    """
+    n, m = len(V), len(Q)
+    N = np.eye(4) - 0.25
+    rows = np.repeat(Q, 4, axis=1).ravel()
+    cols = np.tile(Q, (1, 4)).ravel()
+    K = sp.csr_matrix((np.tile(N.ravel(), m), (rows, cols)), shape=(n, n))
+    used = np.zeros(n, bool)
+    used[Q.ravel()] = True
+    _, piece = connected_components(K, directed=False)
+    held = np.zeros(n, bool)
+    held[~used] = True                                   # vertices of no quad stay where they are
+    first = np.unique(piece[used], return_index=True)[1]
+    held[np.flatnonzero(used)[first]] = True             # one vertex per piece fixes its translation
+    free = np.flatnonzero(~held)
+    solve = splu(K[free][:, free].tocsc()).solve
+    X = V.copy()
+    gather = sp.csr_matrix((np.ones(4 * m), (Q.ravel(), np.arange(4 * m))), shape=(n, 4 * m))[free]
+    held_part = K[free][:, held] @ X[held]               # the held vertices never move
+    for _ in range(iterations):
+        if np.abs(igl.quad_planarity(X, Q)).max() < tolerance:
+            break
+        C = X[Q] - X[Q].mean(axis=1, keepdims=True)      # (m, 4, 3) centred corners
+        normal = np.linalg.eigh(np.einsum("qci,qcj->qij", C, C))[1][:, :, 0]
+        P = C - np.einsum("qc,qi->qci", np.einsum("qci,qi->qc", C, normal), normal)
+        X[free] = solve(gather @ (P - P.mean(axis=1, keepdims=True)).reshape(-1, 3) - held_part)
+    return X + (V.mean(axis=0) - X.mean(axis=0))
 
 
 @_validate.scale_normalized(1)  # positions (the tolerance is a ratio of lengths: no unit)
@@ -10,13 +51,14 @@ def planarize_quad_mesh(V, Q, iterations=100, tolerance=0.005):
 
     Each round fits, for every quad, the closest planar quad to its current
     corners (a local projection), then solves one sparse least-squares
-    system for vertex positions that agree with those planar quads while
-    staying close to the current positions (a global step); it stops when
-    the largest :func:`quad_planarity` falls below ``tolerance`` or after
-    ``iterations`` rounds (Bouaziz, Deuss, Schwartzburg, Weise and Pauly
-    2012, "Shape-Up: shaping discrete geometry with projections"; libigl's
-    ``planarize_quad_mesh``). Planar quads matter in architecture: a flat
-    glass panel can only fill a planar quad.
+    system for vertex positions that agree with those planar quads
+    (a global step); it stops when the largest :func:`quad_planarity` falls
+    below ``tolerance`` or after ``iterations`` rounds (Bouaziz, Deuss,
+    Schwartzburg, Weise and Pauly 2012, "Shape-Up: shaping discrete geometry
+    with projections"). It is libigl's ``planarize_quad_mesh`` (the same
+    rounds, the same result to rounding), with the global system's matrix,
+    which does not change between rounds, factorised once. Planar quads
+    matter in architecture: a flat glass panel can only fill a planar quad.
 
     Parameters
     ----------
@@ -31,9 +73,10 @@ def planarize_quad_mesh(V, Q, iterations=100, tolerance=0.005):
     -------
     V_planar : (n, 3) float64
         Check the result with ``quad_planarity(V_planar, Q).max()``: when
-        ``iterations`` run out first, it may stay above ``tolerance``.
+        ``iterations`` run out first, it may stay above ``tolerance``. The
+        mean of the vertices is that of ``V``.
     """
     V, Q = _validate.quads(V, Q)
     iterations = _validate.integer(iterations, "iterations", 1, 2**31 - 1, " (libigl keeps it in a C int)")
     tolerance = _validate.positive_float(tolerance, "tolerance")
-    return np.ascontiguousarray(igl.planarize_quad_mesh(V, Q, iterations, tolerance))
+    return np.ascontiguousarray(_shape_up(np.asarray(V, np.float64), np.asarray(Q, np.int64), iterations, tolerance))
