@@ -49,6 +49,10 @@ TEMPLATE = r"""{%- extends 'lab/index.html.j2' -%}
 {% block extra_css %}<style type="text/css">{{ resources.igltut.css }}
 .igltut-view { margin: 4px 0; }
 .igltut-site-nav { font: 14px system-ui, sans-serif; padding: 8px 0; }
+/* MathJax's hidden MathML copy for screen readers (AssistiveMML) is styled by its
+   NativeMML rules, which name the TeX web fonts (MathJax_Script-WEB for \mathcal, ...)
+   that the wheel does not ship: the browser would ask for them. It is never seen. */
+.MJX_Assistive_MathML, .MJX_Assistive_MathML * { font-family: serif !important; }
 </style>{% endblock extra_css %}
 {%- block body_header -%}
 {{ super() }}

@@ -189,7 +189,8 @@ def test_site_typesets_tex_offline_in_chromium(tmp_path, playwright_instance):
     nbdir.mkdir()
     make_notebook(nbdir / "math.ipynb", [(
         "markdown", "# Gauss\n\nThe Gaussian curvature $K = \\kappa_1 \\kappa_2$ integrates to\n\n"
-                    "$$\\int_S K \\, dA = 2\\pi \\chi(S).$$\n")])
+                    "$$\\int_S K \\, dA = 2\\pi \\chi(S).$$\n\n"
+                    "A calligraphic letter, as chapters 3 and 4 write them: $\\mathcal A$.\n")])
     out = tmp_path / "site"
     site.build(nbdir, out, timeout=120, log=lambda m: None)
     with contextlib.nullcontext(playwright_instance) as p:
@@ -202,7 +203,7 @@ def test_site_typesets_tex_offline_in_chromium(tmp_path, playwright_instance):
             page.on("pageerror", lambda e: errors.append(str(e)))
             page.goto((out / "math.html").as_uri())
             page.wait_for_function("document.documentElement.dataset.mathjax === 'done'", timeout=20_000)
-            assert page.locator(".MathJax").count() == 2          # inline and displayed
+            assert page.locator(".MathJax").count() == 3          # two inline and one displayed
             assert page.locator(".MathJax_Display .MathJax").count() == 1
             assert page.locator(".MathJax .merror").count() == 0
             box = page.locator(".MathJax_Display").bounding_box()
@@ -219,6 +220,11 @@ def test_site_typesets_tex_offline_in_chromium(tmp_path, playwright_instance):
             assert any(u.startswith(mj + "/MathJax.js") for u in requests)
             assert any(u.startswith(mj + "/fonts/HTML-CSS/STIX-Web/woff/") for u in requests)
             assert all(u.startswith(LOCAL) for u in requests), requests
+            # every file the page asks for is there (\mathcal once asked for MathJax_Script-Regular.otf)
+            from pathlib import Path
+            from urllib.parse import unquote, urlparse
+            wanted = {Path(unquote(urlparse(u).path)) for u in requests if u.startswith("file:")}
+            assert [str(w) for w in wanted if not w.is_file()] == []
             assert errors == []
         finally:
             browser.close()
