@@ -24,9 +24,14 @@ def ambient_occlusion(V, F, samples=500, points=None, normals=None):
     fully open to the sky, 1 fully hidden; multiply a colour by ``1 - A`` to
     darken creases.
 
-    The directions are random (libigl seeds its own generator), so two calls
-    differ: the error of one value is at most ``0.5 / sqrt(samples)`` (one
-    standard deviation). Embree skips hits closer than a fixed distance, so
+    The directions are random: libigl draws one stratified set of
+    ``samples`` directions per call with C's unseeded ``rand()`` and uses it
+    for every point (flipped into each point's hemisphere). So a fresh
+    process repeats the same values, two calls in one process differ, and
+    other C libraries give other values. The error of one value is at most
+    ``0.5 / sqrt(samples)`` (one standard deviation); the errors of
+    different points are correlated (they share the directions), so a mean
+    over many points is much noisier than independent rays would make it. Embree skips hits closer than a fixed distance, so
     the mesh is moved and scaled to a unit bounding-box diagonal before the
     rays are cast (occlusion does not depend on the scale); without that a
     mesh measured in thousands of units occludes itself (and before that
