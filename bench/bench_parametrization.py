@@ -99,7 +99,7 @@ def main(repeats=3):
     t_ours, p = best_with_result(lambda: op.quad_planarity(VQ, Q), repeats)
     t_igl, _ = best_with_result(lambda: igl.quad_planarity(VQ, Q), repeats)
     row("quad_planarity", t_ours, t_igl, None, f"max {p.max():.5f}")
-    for tol in (0.0075, 0.005):  # the chapter's tolerance, then libigl's default (run once: slow)
+    for tol in (0.0075, 0.005):  # a looser tolerance, then libigl's default (chapter 4 uses it; igl run once: slow)
         t_ours, W = best_with_result(lambda: op.planarize_quad_mesh(VQ, Q, 100, tol), 1)
         t_igl, _ = best_with_result(lambda: igl.planarize_quad_mesh(VQ, Q, 100, tol), 1)
         after = op.quad_planarity(W, Q).max()

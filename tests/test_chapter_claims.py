@@ -219,3 +219,17 @@ def test_ch7_direct_delta_mush_shrinks_less_than_lbs_but_does_shrink(elephant):
     ddm = np.percentile(_areas(op.DirectDeltaMush(V, F, W).deform(T), F) / _areas(V, F), 1)
     assert lbs == pytest.approx(0.29, abs=0.005)
     assert ddm == pytest.approx(0.43, abs=0.005)
+
+
+def test_ch2_igl_min_quad_with_fixed_with_nothing_fixed_fails_or_returns_garbage(cheburashka):
+    V, F, L, Q = cheburashka
+    n = len(V)
+    empty = (np.zeros(0, np.int64), np.zeros((0, 1)), sp.csc_matrix((0, n)), np.zeros((0, 1)), True)
+    with pytest.raises(RuntimeError, match="Optimization failed"):
+        igl.min_quad_with_fixed(Q, np.zeros((n, 1)), *empty)
+    Vs, Fs = _read("2triangles.off")
+    Ls = igl.cotmatrix(Vs, Fs)
+    z = igl.min_quad_with_fixed((-Ls).tocsc(), np.ones((4, 1)), *empty[:2], sp.csc_matrix((0, 4)), *empty[3:])
+    assert np.abs(z).max() > 1e10      # no error, no NaN: garbage
+    with pytest.raises(ValueError, match="not positive definite"):
+        op.min_quad_with_fixed(Q, None, [], [])
