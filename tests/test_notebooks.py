@@ -91,7 +91,7 @@ def test_nbval_fails_on_an_altered_value_and_an_altered_view(tmp_path):
 
 @pytest.mark.parametrize("name, views, needles", [
     ("chapter0.ipynb", 3, ["text 1 (4 labels, black 20px); text 2 (2 labels, blue 18px)"]),
-    ("chapter2.ipynb", 5, ["animated over 9 frames", "Subplot 1x2", "per-vertex scalar 0..1, viridis"]),
+    ("chapter2.ipynb", 5, ["animated over 9 frames", "Subplot 1x3", "per-vertex scalar 0..1, viridis"]),
 ])
 def test_chapters_0_and_2_have_stored_outputs_for_every_view(name, views, needles):
     nb = json.loads((ROOT / "notebooks" / name).read_text())
