@@ -10,8 +10,10 @@ their source text. Checked on pixels:
 * chapter 6: the statistics' histograms are images in the output; the
   subdivision grid is 2 x 3 with the levels drawn differently (more faces,
   more wireframe: level 2 differs from level 0 in both rows); the smoothing
-  grid draws black isolines over the pseudocolour in its two smoothed cells
-  (not in the noisy one, which has none); the marching-tets torus is drawn.
+  grid (exact and noisy above; Laplacian, Hessian, curved Hessian below)
+  draws black isolines over the pseudocolour in every cell but the noisy one,
+  and the car fills its cells; the marching-tets torus is drawn, and the
+  family of four levels differs from cell to cell.
 """
 
 from __future__ import annotations
@@ -26,8 +28,9 @@ CELLS = {
         "grey": ((r"colormap.*gray",), 1)},
     6: {"histograms": ((r"\.hist\(",), 0),
         "subdivision": ((r"loop_subdivision\(", r"\bsubplot\("), 6),
-        "isolines": ((r"\bisolines\(", r"add_edges\("), 3),
-        "torus": ((r"marching_tets\(", r"\bplot\("), 1)},
+        "isolines": ((r"\bisolines\(", r"add_edges\("), 5),
+        "torus": ((r"marching_tets\(", r"\bplot\("), 1),
+        "family": ((r"family = subplot",), 4)},
 }
 TIMEOUT, FRAME_TIMEOUT = 300, 60
 
@@ -92,12 +95,29 @@ def check_subdivision(run, tag):
 
 
 def check_isolines(run, tag):
-    noisy, lap, hess = views(run, "isolines")
-    counts = [black_line_pixels(v.screenshot(f"{tag}-iso{i}")) for i, v in enumerate((noisy, lap, hess))]
-    print(f"[browser] {tag} isolines: black pixels noisy {counts[0]}, laplacian {counts[1]}, hessian {counts[2]}")
-    for name, n in zip(("laplacian", "hessian"), counts[1:]):
-        assert n >= 100 and n > 3 * max(counts[0], 10), f"{name}: isolines not visible ({n} vs {counts[0]})"
-    px.assert_coloured_view(lap.screenshot(f"{tag}-iso-lap"), min_hues=3, what="isolines over pseudocolour")
+    cells = views(run, "isolines")
+    assert px.grid_shape(run.boxes(cells)) == [2, 3], "smoothing grid: 2 views above, 3 below"
+    names = ("exact", "noisy", "laplacian", "hessian", "curved hessian")
+    shots = [v.screenshot(f"{tag}-iso{i}") for i, v in enumerate(cells)]
+    counts = [black_line_pixels(img) for img in shots]
+    print(f"[browser] {tag} isolines: black pixels {dict(zip(names, counts))}")
+    for name, n in zip(names, counts):
+        if name != "noisy":
+            assert n >= 100 and n > 3 * max(counts[1], 10), f"{name}: isolines not visible ({n} vs {counts[1]})"
+    for name, img in zip(names, shots):
+        frac = px.foreground_fraction(img)
+        assert frac > 0.15, f"{name}: the car fills only {frac:.0%} of its cell"
+    px.assert_coloured_view(shots[2], min_hues=3, what="isolines over pseudocolour")
+
+
+def check_family(run, tag):
+    cells = views(run, "family")
+    px.assert_grid(run.boxes(cells), rows=1, cols=4, what="marching-tets family")
+    shots = [v.screenshot(f"{tag}-family{i}") for i, v in enumerate(cells)]
+    for i, img in enumerate(shots):
+        px.assert_not_blank(img, what=f"level {i}")
+    for i in range(3):
+        assert px.changed_fraction(shots[i], shots[i + 1]) > 0.01, f"levels {i} and {i + 1} look the same"
 
 
 # --------------------------------------------------------------------------- JupyterLab
@@ -124,6 +144,10 @@ def test_lab_chapter6_subdivision_grid_shows_the_levels(lab6):
 
 def test_lab_chapter6_isolines_over_the_colours(lab6):
     check_isolines(lab6, "lab")
+
+
+def test_lab_chapter6_family_of_levels(lab6):
+    check_family(lab6, "lab")
 
 
 def test_lab_chapter6_torus_drawn(lab6):
