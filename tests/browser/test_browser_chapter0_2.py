@@ -10,7 +10,9 @@ source text. Checked:
   follow the camera when the view is dragged; the view and its colorbar
   (with numeric ticks) are drawn;
 * chapter 2: every scalar view is pseudocoloured with a colorbar and numeric
-  ticks; the eigenmode slider changes the picture, in the browser;
+  ticks; the biharmonic views' colour range holds the data's (about -1.6 .. 1.6,
+  not the fixed values' -1 .. 1); the equality grid is 1 x 3 (fixed values,
+  z_c = z_d, equal integrals); the eigenmode slider changes the picture;
 * the saved page (``Viewer.save``) shows the same labels as text, escaped (a
   ``<script>`` label is shown, not run), following its own mouse controls.
 """
@@ -35,7 +37,7 @@ CELLS = {
     "chapter2": {
         "laplace": ((r"camelhead",), 1),
         "biharmonic": ((r"z_free = op\.min_quad_with_fixed",), 1),
-        "equality": ((r"\bsubplot\(",), 2),
+        "equality": ((r"\bsubplot\(", r"Aeq_pair"), 3),
         "qp": ((r"plot\(V, F, z_qp",), 1),
         "eigen": ((r"add_animation\(",), 1),
     },
@@ -141,6 +143,11 @@ def test_lab_chapter0_runs_clean_with_readable_labels(lab0):
 def test_lab_chapter2_runs_clean_and_draws(lab2):
     lab2.assert_clean()
     check_scalar_views(lab2, ["laplace", "biharmonic", "equality", "qp", "eigen"])
+    px.assert_grid(lab2.boxes(views(lab2, "equality")), rows=1, cols=3, what="equality constraints")
+    for name in ("biharmonic", "equality"):
+        ticks = colorbar_ticks(lab2, name)
+        print(f"[browser] chapter 2 {name} colorbar ticks {ticks}")
+        assert ticks[0] <= -1.5 and ticks[-1] >= 1.5, f"{name}: the colour range {ticks} hides the overshoot"
 
 
 def test_lab_chapter2_eigenmode_slider_changes_the_picture(lab2):

@@ -3,10 +3,13 @@
 Each notebook runs ONCE per front end (module-scoped fixtures); cells are
 found by their source text, never by index. In file order:
 
-* chapter 3 in JupyterLab runs clean; the polyharmonic slider over k, the
+* chapter 3 in JupyterLab runs clean; Max is seen from the front (the nose's
+  yellow and the chin's blue handle points both show); the polyharmonic
+  1 x 4 grid shows four different bumps; the polyharmonic slider over k, the
   ARAP animation slider and the live ARAP ``interact`` slider change the picture;
-* chapter 7 in JupyterLab runs clean; in the skinning grid ONE slider moves
-  all three cells, and the red skeleton stays on the (transparent) mesh;
+* chapter 7 in JupyterLab runs clean; the rigid and the LBS view each change
+  with their slider over the 457 frames (kernel); in the skinning grid ONE
+  slider moves all three cells, and the red skeleton stays on the (transparent) mesh;
 * the same notebooks in Notebook 7 run clean and their sliders work;
 * with every kernel shut down, the kernel-free sliders of both chapters still
   change the pictures (JupyterLab);
@@ -27,12 +30,16 @@ NOTEBOOKS = {"chapter3": REPO_ROOT / "notebooks" / "chapter3.ipynb",
 # chapter -> name -> (regular expressions the cell's source must all match, number of views)
 CELLS = {
     "chapter3": {
+        "max": ((r"p\.set_camera\(\*\*front\)",), 1),
         "poly": ((r"add_animation\(vertices=bumps",), 1),
+        "polygrid": ((r"poly_grid = subplot",), 4),
         "knight": ((r"knight_frames", r"add_animation\("), 1),
         "live": ((r"\blive\s*=\s*plot\(",), 1),
         "interact": ((r"@interact\b", r"arap\.solve"), 0),
     },
     "chapter7": {
+        "rigid": ((r"rigid_view = plot",), 1),
+        "lbs": ((r"lbs_view = plot",), 1),
         "grid": ((r"grid\.add_animation\(",), 3),
     },
 }
@@ -113,8 +120,24 @@ def slider_changes(run, name, presses, key="ArrowRight", tag="", kernel=True):
 # ----------------------------------------------------------------------- JupyterLab
 
 
+def colour_pixels(img, rgb, tol=60):
+    a = px.to_array(img).astype(int)[..., :3]
+    return int((np.abs(a - np.array(rgb)).max(axis=2) < tol).sum())
+
+
 def test_lab_chapter3_runs_clean(ch3_lab):
     ch3_lab.assert_clean()
+    (face,) = views(ch3_lab, "max")
+    img = face.screenshot("ch3-max")
+    nose, chin = colour_pixels(img, (242, 178, 26)), colour_pixels(img, (51, 115, 230))
+    print(f"[browser] chapter 3 Max: {nose} nose (yellow) and {chin} chin (blue) handle pixels")
+    assert nose >= 40 and chin >= 40, "Max is not seen from the front: nose or chin handles hidden"
+    cells = views(ch3_lab, "polygrid")
+    px.assert_grid(ch3_lab.boxes(cells), rows=1, cols=4, what="polyharmonic grid")
+    shots = [v.screenshot(f"ch3-polygrid-{i}") for i, v in enumerate(cells)]
+    for i, img in enumerate(shots):
+        px.assert_coloured_view(img, min_hues=3, what=f"polyharmonic k = {i + 1}")
+    assert px.changed_fraction(shots[0], shots[3]) > 0.02, "k = 1 and k = 4 look the same"
     for name in ("poly", "knight", "live"):
         for v in views(ch3_lab, name):
             px.assert_not_blank(v.screenshot(f"ch3-{name}"), what=f"chapter 3 {name} view")
@@ -125,6 +148,17 @@ def test_lab_chapter3_runs_clean(ch3_lab):
 def test_lab_chapter3_sliders_change_the_picture(ch3_lab, name, presses):
     readout, _ = slider_changes(ch3_lab, name, presses)
     print(f"[browser] chapter 3 {name}: slider readout {readout}")
+
+
+@pytest.mark.parametrize("name", ["rigid", "lbs"])
+def test_lab_chapter7_method_sliders_run_over_the_frames(ch7_lab, name):
+    ch7_lab.assert_clean()
+    out = ch7_lab.cell(cell(ch7_lab, name))
+    handle = out.locator(".widget-slider .noUi-handle").first
+    assert handle.get_attribute("aria-valuemax") in ("456", "456.0"), "the slider must cover all 457 frames"
+    readout, after = slider_changes(ch7_lab, name, 60)
+    assert_skeleton_on_mesh(after[0], f"{name} at frame {readout}")
+    print(f"[browser] chapter 7 {name}: slider readout {readout}")
 
 
 def test_lab_chapter7_grid_one_slider_moves_all_cells_with_the_skeleton(ch7_lab):
