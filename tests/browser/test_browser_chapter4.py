@@ -10,7 +10,7 @@ by their source text, never by index. Checked, on pixels:
   square edges); on the right the uv domain, flat and seen from straight above
   (the harmonic map's disk is drawn as a round disk, not an ellipse) and filling
   its view (its outline spans the canvas up to the orthographic margin), coloured
-  by the magma colormap;
+  by the magma colormap, with its triangles' edges drawn (the wireframe's grey);
 * the quad pair shows black quad edges and is linked (dragging one view turns both).
 
 Notebook 7: the notebook runs clean, the checkerboard and the flat disk as above.
@@ -101,6 +101,14 @@ def assert_domain_fills(img, what, disk=False):
     return s
 
 
+def wire_fraction(img) -> float:
+    """Share of the domain's pixels in the wireframe's mid grey (#606060, unsaturated)."""
+    a = px.to_array(img).astype(int)[..., :3]
+    mask = px.foreground_mask(a)
+    lum, spread = a.mean(axis=2), a.max(axis=2) - a.min(axis=2)
+    return float(((spread < 20) & (lum > 70) & (lum < 140) & mask).sum() / max(mask.sum(), 1))
+
+
 def dark_grey_pixels(img) -> int:
     a = px.to_array(img).astype(int)
     return int(((a.max(axis=2) < 60) & (a.max(axis=2) - a.min(axis=2) < 25)).sum())
@@ -123,8 +131,10 @@ def test_lab_checkerboard_beside_flat_domain(lab, name):
     img = domain.screenshot(f"{name}-domain")
     assert_domain_fills(img, f"{name} uv domain", disk=name.startswith("harmonic"))
     cmap = "coolwarm" if name == "harmonic_fine" else "magma"
-    frac = px.assert_colormap(img, cmap, min_fraction=0.6, what=f"{name} uv domain")
-    print(f"[browser] {name} uv domain: {frac:.0%} of pixels on {cmap}")
+    frac = px.assert_colormap(img, cmap, min_fraction=0.3, what=f"{name} uv domain")
+    wire = wire_fraction(img)
+    print(f"[browser] {name} uv domain: {frac:.0%} of pixels on {cmap}, {wire:.0%} wireframe grey")
+    assert wire > 0.02, f"{name}: the uv domain's triangle edges are not drawn ({wire:.1%} grey)"
     out = lab.cell(chapter_cell(lab, name))
     assert out.locator(".igltut-colorbar").count() == 1, f"{name}: one colorbar expected (the domain's)"
 
