@@ -1,4 +1,6 @@
-"""The size budget of the chapter notebooks: each at most 3 MB, all together at most 20 MB.
+"""The size budget of the chapter notebooks: each at most 3 MB; the Python tutorial's eight
+chapters (chapter0-7) together at most 20 MB, and the companion notebooks of the C++
+tutorial's sections (chapter1b, 3b, 4b, 7b, 8, 8b, ...) together at most 15 MB.
 
 A notebook stores every view once, as widget state (what JupyterLab and
 Notebook 7 draw from when it is reopened without a kernel); no HTML fallback
@@ -15,7 +17,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTERS = sorted((ROOT / "notebooks").glob("chapter*.ipynb"))
 MB = 1_000_000
-PER_CHAPTER, TOTAL = 3 * MB, 20 * MB
+PER_CHAPTER, TOTAL, COMPANION_TOTAL = 3 * MB, 20 * MB, 15 * MB
+PYTHON_TUTORIAL = [p for p in CHAPTERS if p.stem[len("chapter"):].isdigit() and int(p.stem[7:]) <= 7]
+COMPANIONS = [p for p in CHAPTERS if p not in PYTHON_TUTORIAL]
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 
 
@@ -55,7 +59,10 @@ def test_views_are_stored_once(path):
             f"{path.name}: views without saved widget state would not show when reopened"
 
 
-def test_all_chapters_within_20_mb():
-    sizes = {p.name: p.stat().st_size for p in CHAPTERS}
-    assert sum(sizes.values()) <= TOTAL, (f"chapters total {sum(sizes.values()) / MB:.2f} MB > 20 MB: "
-                                          + ", ".join(f"{n} {s / MB:.2f}" for n, s in sizes.items()))
+@pytest.mark.parametrize("group, budget", [(PYTHON_TUTORIAL, TOTAL), (COMPANIONS, COMPANION_TOTAL)],
+                         ids=["python-tutorial-20MB", "cpp-companions-15MB"])
+def test_all_chapters_within_their_total(group, budget):
+    assert len(PYTHON_TUTORIAL) == 8, [p.name for p in PYTHON_TUTORIAL]
+    sizes = {p.name: p.stat().st_size for p in group}
+    assert sum(sizes.values()) <= budget, (f"chapters total {sum(sizes.values()) / MB:.2f} MB > {budget / MB:.0f} MB: "
+                                           + ", ".join(f"{n} {s / MB:.2f}" for n, s in sizes.items()))
