@@ -23,7 +23,7 @@ import numpy as np
 
 import igltut
 from igltut import operators as op
-from igltut._medit import read_medit
+from igltut import read_tet_mesh
 from _timing import best_of
 
 
@@ -34,7 +34,7 @@ def cpu(fn):
 
 
 def bbw():
-    V, T, _ = read_medit(igltut.data_path("hand.mesh"))
+    V, T, _ = read_tet_mesh(igltut.data_path("hand.mesh"))
     C, BE = igltut.read_tgf(igltut.data_path("hand.tgf"))
     b, bc = igl.boundary_conditions(V, T, C, np.zeros(0, np.int64), BE)
     for tol in (1e-3, 1e-6):
@@ -64,7 +64,7 @@ def dqs(repeats):
 
 
 def coordinates(repeats):
-    V, T, _ = read_medit(igltut.data_path("octopus-low.mesh"))
+    V, T, _ = read_tet_mesh(igltut.data_path("octopus-low.mesh"))
     controls = np.arange(0, len(V), 3)
     ours = best_of(lambda: op.biharmonic_coordinates(V, T, controls), repeats)
     theirs = best_of(lambda: igl.biharmonic_coordinates(V, T, [[int(i)] for i in controls], 2), repeats)
