@@ -3,6 +3,9 @@ import numpy as np
 from .. import _validate
 from .min_quad_with_fixed import solve
 
+#: largest ``max_iterations`` (a problem with n bounded variables converges in far fewer)
+MAX_ITERATIONS = 100_000
+
 
 def quadratic_program(Q, B, known, known_values, lower, upper, Aeq=None, Beq=None, max_iterations=200):
     r"""Minimise a quadratic energy with fixed values, linear equalities and bounds.
@@ -48,8 +51,9 @@ def quadratic_program(Q, B, known, known_values, lower, upper, Aeq=None, Beq=Non
         (a positive definite ``Q``, or one such as the bi-Laplacian that is
         positive definite once the known values are fixed).
     lower, upper : float or (n,) array_like of float
-        Bounds; ``-inf`` / ``inf`` for none. ``lower <= upper``.
-    max_iterations : int, default 200
+        Bounds; ``-inf`` / ``inf`` for none. ``lower <= upper``; where
+        ``lower == upper`` (finite) the variable is fixed there, as a known value.
+    max_iterations : int, 1 <= max_iterations <= 100000, default 200
         Each iteration is one sparse factorisation.
 
     Returns
@@ -72,12 +76,22 @@ def quadratic_program(Q, B, known, known_values, lower, upper, Aeq=None, Beq=Non
                          f"must be 1-D, got {columns} columns")
     n = Q.shape[0]
     lower, upper = _validate.bounds(lower, upper, n)
-    max_iterations = _validate.integer(max_iterations, "max_iterations", 1)
+    max_iterations = _validate.integer(max_iterations, "max_iterations", 1, MAX_ITERATIONS,
+                                       " (each iteration is one sparse factorisation)")
     outside = (Y[:, 0] < lower[known]) | (Y[:, 0] > upper[known])
     if outside.any():
         i = int(np.flatnonzero(outside)[0])
         raise ValueError(f"known_values[{i}] = {Y[i, 0]} is outside its bounds "
                          f"[{lower[known[i]]}, {upper[known[i]]}] (variable {known[i]})")
+    # lower == upper fixes a variable: it is a known value, not a bound to activate and release
+    # (a multiplier of exactly 0 would release it and the free solve could land 1e-16 past it)
+    pinned = (lower == upper) & ~np.isin(np.arange(n), known)
+    if np.isinf(lower[pinned]).any():
+        i = int(np.flatnonzero(pinned & np.isinf(lower))[0])
+        raise ValueError(f"lower[{i}] == upper[{i}] == {lower[i]}: a variable cannot be fixed at infinity")
+    if pinned.any():
+        known = np.concatenate([known, np.flatnonzero(pinned)])
+        Y = np.concatenate([Y, lower[pinned][:, None]])
     is_known = np.zeros(n, dtype=bool)
     is_known[known] = True
     at_lower = np.zeros(n, dtype=bool)
@@ -90,8 +104,9 @@ def quadratic_program(Q, B, known, known_values, lower, upper, Aeq=None, Beq=Non
         z = Z[:, 0]
         g = Q @ z + B[:, 0] + Aeq.T @ mu[:, 0]
         free = ~(is_known | at_lower | at_upper)
-        new_lower = (at_lower & (g > 0)) | (free & (z < lower))
-        new_upper = (at_upper & (g < 0)) | (free & (z > upper))
+        # a multiplier of exactly 0 keeps its bound (releasing it changes nothing but the active set)
+        new_lower = (at_lower & (g >= 0)) | (free & (z < lower))
+        new_upper = (at_upper & (g <= 0)) | (free & (z > upper))
         if np.array_equal(new_lower, at_lower) and np.array_equal(new_upper, at_upper):
             return z
         changing = int((new_lower != at_lower).sum() + (new_upper != at_upper).sum())
