@@ -793,7 +793,7 @@ def triangles(F, name="F"):
     return a, n
 
 
-def boundary_edges(F, name="F", simple_loops=False):
+def boundary_edges(F, name="F", simple_loops=False, ids=None):
     """Check edge-manifoldness of the (m, 3) int64 faces ``F``; return its boundary edges.
 
     Every edge may be in at most two faces (a non-manifold edge, or a
@@ -803,7 +803,10 @@ def boundary_edges(F, name="F", simple_loops=False):
     exactly two boundary edges (two loops touching at a vertex, a "bowtie",
     make the loops ambiguous). Edges are compared as one int64 key each (a
     1-D sort, about 100 times faster than ``np.unique(..., axis=0)``).
+    ``ids`` (optional, from :func:`compact_faces`): the original index of
+    each vertex of ``F``, used in the messages.
     """
+    ids = np.arange(int(F.max()) + 1) if ids is None else ids
     n = int(F.max()) + 1
     D = np.stack([F, np.roll(F, -1, axis=1)], axis=2).reshape(-1, 2)  # directed edges, face by face
     keys = np.minimum(D[:, 0], D[:, 1]) * n + np.maximum(D[:, 0], D[:, 1])
@@ -815,7 +818,7 @@ def boundary_edges(F, name="F", simple_loops=False):
         i = int(np.argmax(counts))
         k = int(sorted_keys[starts[i]])
         raise ValueError(
-            f"{name} is not edge-manifold: edge {[k // n, k % n]} is shared by {int(counts[i])} "
+            f"{name} is not edge-manifold: edge {[int(ids[k // n]), int(ids[k % n])]} is shared by {int(counts[i])} "
             f"faces (at most 2 allowed; duplicated faces cause this too)"
         )
     once = np.sort(order[starts[counts == 1]])  # rows of D, back in face order
@@ -826,7 +829,7 @@ def boundary_edges(F, name="F", simple_loops=False):
         if len(bad):
             v = int(bad[0])
             raise ValueError(
-                f"{name} is not manifold at vertex {v}: it has {int(degree[v])} boundary edges "
+                f"{name} is not manifold at vertex {int(ids[v])}: it has {int(degree[v])} boundary edges "
                 f"(a vertex on a boundary loop has 2; several loops or fans meet there)"
             )
     return E
@@ -1147,3 +1150,78 @@ def subdivision_levels(levels, faces, name="levels"):
     while faces * 4 ** (most + 1) * 36 <= 2**32:
         most += 1
     return integer(levels, name, 0, most, f" (the {faces} faces times 4**{name} would not fit in 4 GiB)")
+
+
+# -- issue 19: counts bounded above, memory refused before it is asked for, face-only inputs, points
+def memory_budget():
+    """Bytes a single call may allocate: 80 % of the memory the system reports as available.
+
+    Read from ``/proc/meminfo`` (``MemAvailable``); where that is missing,
+    ``os.sysconf`` (available pages); 8 GiB when neither is known.
+    """
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(0.8 * int(line.split()[1]) * 1024)
+    except OSError:
+        pass
+    try:
+        return int(0.8 * os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE"))
+    except (ValueError, OSError, AttributeError):
+        return 8 << 30
+
+
+def _bytes(n):
+    for unit in ("B", "kB", "MB", "GB", "TB", "PB"):
+        if n < 1000 or unit == "PB":
+            return f"{n:.3g} {unit}"
+        n /= 1000
+    return f"{n:.3g} PB"
+
+
+def allocation(nbytes, name, what):
+    """Refuse, before it is attempted, a call whose peak memory ``nbytes`` exceeds :func:`memory_budget`.
+
+    ``nbytes`` is the caller's estimate of its real peak (measured, see
+    ``bench/bench_memory.py``); ``name`` is the argument that sets the size
+    and ``what`` says how. Raises ValueError (never a bare MemoryError).
+    """
+    budget = memory_budget()
+    if nbytes > budget:
+        raise ValueError(f"{name}: {what} would need about {_bytes(nbytes)} of memory at its peak, "
+                         f"more than the {_bytes(budget)} available; make it smaller")
+
+
+def compact_faces(F):
+    """Renumber the vertices of validated faces ``F`` 0..k-1 in increasing order of their index.
+
+    Returns ``(G, used)``: ``G`` the faces with new indices (same shape) and
+    ``used`` (k,) int64 the original index of each new one (``used[G] == F``).
+    Lets operators that take only faces work in memory proportional to the
+    faces, whatever their largest index (2**40 asks for nothing).
+    """
+    used, inverse = np.unique(F, return_inverse=True)
+    return inverse.reshape(F.shape).astype(np.int64), used.astype(np.int64)
+
+
+def point(x, name, dim=3):
+    """Check one finite point: ``dim`` real numbers (a list, a (dim,) or (1, dim) array); return (dim,) float64."""
+    a = _as_array(x, name)
+    if a.size != dim or a.ndim > 2 or (a.ndim == 2 and a.shape[0] != 1):
+        raise ValueError(f"{name} must be {dim} numbers (shape ({dim},)), got shape {a.shape}")
+    return vertices(a.reshape(1, dim), name, dims=(dim,))[0]
+
+
+def unreferenced(F, n):
+    """(n,) bool: the vertices of ``range(n)`` that no face of validated ``F`` uses."""
+    return np.bincount(F.reshape(-1), minlength=n) == 0
+
+
+def every_vertex_in_a_face(F, n, purpose):
+    """Refuse a vertex in no face, for operators that need every vertex in one (see ``UNREFERENCED``)."""
+    loose = unreferenced(F, n)
+    if loose.any():
+        i = int(np.flatnonzero(loose)[0])
+        raise ValueError(f"V has {int(loose.sum())} vertex(es) in no face of F, first vertex {i}: "
+                         f"{purpose} needs every vertex in a face (remove unreferenced vertices)")

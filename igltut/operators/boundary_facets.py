@@ -27,4 +27,5 @@ def boundary_facets(F):
     edge is in three or more faces (:func:`igltut._validate.boundary_edges`).
     """
     F, _ = _validate.triangles(F, "F")
-    return _validate.boundary_edges(F, "F")
+    G, used = _validate.compact_faces(F)  # memory in proportion to F, whatever its largest index
+    return used[_validate.boundary_edges(G, "F", ids=used)]

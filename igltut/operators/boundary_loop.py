@@ -32,10 +32,11 @@ def boundary_loop(F):
     traced along the boundary edges.
     """
     F, _ = _validate.triangles(F, "F")
-    E = _validate.boundary_edges(F, "F", simple_loops=True)
+    F, used = _validate.compact_faces(F)  # memory in proportion to F, whatever its largest index
+    E = _validate.boundary_edges(F, "F", simple_loops=True, ids=used)
     if len(E) == 0:
         return np.zeros(0, dtype=np.int64)
-    n = int(F.max()) + 1
+    n = len(used)
     # each boundary vertex has exactly two boundary neighbours: nb[v] holds them
     nb = np.full((n, 2), -1, dtype=np.int64)
     outgoing = np.full(n, -1, dtype=np.int64)
@@ -57,6 +58,6 @@ def boundary_loop(F):
             seen[v] = True
             a, b = nb[v]
             prev, v = v, int(b if a == prev else a)
-        loops.append(np.array(loop, dtype=np.int64))
+        loops.append(used[np.array(loop, dtype=np.int64)])
     loops.sort(key=len, reverse=True)  # stable: equal lengths stay by smallest vertex
     return loops[0] if len(loops) == 1 else loops

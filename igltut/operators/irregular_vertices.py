@@ -27,4 +27,9 @@ def irregular_vertices(F):
         ``n = F.max() + 1``; True at irregular interior vertices.
     """
     F = _validate.triangles_or_quads(F)
-    return np.asarray(igl.is_irregular_vertex(F), dtype=bool)
+    n = int(F.max()) + 1
+    _validate.allocation(n, "F", f"its largest index {n - 1} (a result of {n} flags)")
+    G, used = _validate.compact_faces(F)  # libigl sees only the vertices the faces use
+    out = np.zeros(n, dtype=bool)
+    out[used] = np.asarray(igl.is_irregular_vertex(G), dtype=bool)
+    return out
