@@ -216,7 +216,7 @@ def _fast_off(rest, nv):
     try:
         V = np.array(vertex_tokens, dtype=np.float64).reshape(-1, 3)
         F = np.array(face_tokens, dtype=np.int64).reshape(-1, 4)[:, 1:]
-    except ValueError:
+    except (ValueError, OverflowError):  # an index beyond int64: the careful parser names its line
         return None
     if not np.isfinite(V).all() or (len(F) and (F.min() < 0 or F.max() >= nv)):
         return None
@@ -263,6 +263,8 @@ def read_dmat(path):
     Returns
     -------
     A : (rows,) float64 if the file has one column, else (rows, cols) float64
+        A file holding only the header ``0 0`` is the empty (0, 0) matrix
+        (what :func:`write_dmat` writes for it).
 
     Raises
     ------
@@ -274,8 +276,10 @@ def read_dmat(path):
     """
     path = _validate.path(path, "path")
     with open(path, "rb") as f:
-        if f.read(4) == b"0 0\n":
-            return _read_binary_dmat(path)
+        start = f.read(5)
+    # binary: "0 0" then a second header line; a text file of just "0 0" is the empty (0, 0) matrix
+    if start.startswith(b"0 0\n") and start[4:].strip():
+        return _read_binary_dmat(path)
     lines = _text_lines(path)
     if not lines:
         raise ValueError(f"{path}: empty file, expected a 'cols rows' header")
