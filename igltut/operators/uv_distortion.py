@@ -94,5 +94,7 @@ def uv_distortion(V, F, uv, kind="angle"):
             A3 = 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1)
             Auv = s[:, 0] * s[:, 1] * A3
             scale = Auv.sum() / A3.sum()
-            return np.log2(Auv / (A3 * scale))
+            # a face mapped to a segment or a point (Auv == 0) is -inf, as documented, also when
+            # every face is collapsed and the overall scale is 0 (0 / 0 would give NaN)
+            return np.where(Auv > 0, np.log2(Auv / (A3 * scale)), -np.inf)
     return (s[:, 0] - 1) ** 2 + (s[:, 1] - 1) ** 2
