@@ -195,6 +195,14 @@ def _frames_of(attr, frames, where):
     return out
 
 
+def check_fps(fps):
+    """Check the play button's frames per second: a finite number > 0 (not a bool); return it."""
+    if isinstance(fps, bool) or not isinstance(fps, (int, float, np.integer, np.floating)) \
+            or not np.isfinite(fps) or fps <= 0:
+        raise ValueError(f"fps must be a positive number, got {fps!r}")
+    return fps
+
+
 def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame", quantized=True):
     """A play button and a slider that switch precomputed frames in the browser.
 
@@ -249,9 +257,7 @@ def frame_player(frames, *, geometry=None, others=(), fps=5, description="frame"
     if not isinstance(frames, dict) or not frames:
         raise ValueError("frames must be a non-empty dict mapping a pythreejs BufferAttribute "
                          "to its list of frames")
-    if isinstance(fps, bool) or not isinstance(fps, (int, float, np.integer, np.floating)) \
-            or not np.isfinite(fps) or fps <= 0:
-        raise ValueError(f"fps must be a positive number, got {fps!r}")
+    check_fps(fps)
     geoms = [] if geometry is None else list(geometry) if isinstance(geometry, (list, tuple)) else [geometry]
     for g in geoms:
         if not isinstance(g, three.BufferGeometry):

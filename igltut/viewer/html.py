@@ -38,6 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import _validate
 from . import colors as _colors, options as opts, style as _style
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
@@ -407,8 +408,10 @@ def fragment(scenes, grid=None, link_cameras=False, imports=True, html_frame=Tru
     ``html_frame``: a whole :func:`page`. Otherwise a :func:`snippet` followed
     by a script that mounts it; ``imports`` puts the runtime and the CSS
     before that script (once per page is enough: later fragments of the same
-    page may leave it out).
+    page may leave it out). Both are switches: True or False, nothing else.
     """
+    imports = _validate.flag(imports, "imports")
+    html_frame = _validate.flag(html_frame, "html_frame")
     if html_frame:
         if not imports:
             raise ValueError("to_html(imports=False) leaves the viewer's code out, which only makes "

@@ -475,11 +475,11 @@ class Scene:
         style = opts.resolve(opts.MESH, shading, options)
         V = _positions(v, "v")
         F = _validate.faces_uint32(f, len(V), "f")
-        normals = None if n is None else _validate.vertices(n, "n").astype(np.float32)
+        normals = None if n is None else _validate.vertices_float32(n, "n")
         if normals is not None:
             _check_same_count(normals, V, "n")
         if uv is not None:
-            uv = _validate.vertices(uv, "uv", dims=(2,)).astype(np.float32)
+            uv = _validate.vertices_float32(uv, "uv", dims=(2,))
             _check_same_count(uv, V, "uv")
         texture, checker = None, False
         if texture_data is not None:

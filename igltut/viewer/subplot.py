@@ -197,9 +197,10 @@ class Subplot(_Displayed):
         in the page (no kernel), also in the saved HTML, where the grid gets
         one slider below it. Returns the player widget (``.slider``, ``.play``).
         """
-        from .animation import frame_player
+        from .animation import check_fps, frame_player
         from .viewer import _add_animations, _frames_argument, _player_frames
 
+        check_fps(fps)  # before anything changes
         if not isinstance(frames, dict) or not frames:
             raise ValueError('frames must be a non-empty dict {(cell, oid): {"vertices": [...], "colors": [...]}}')
         by_cell = {}
@@ -210,30 +211,42 @@ class Subplot(_Displayed):
             if self.cells[key[0]] is None:
                 raise ValueError(f"cell {key[0]} of the grid is empty")
             by_cell.setdefault(key[0], {})[key[1]] = frames[key]
+        # all or nothing: what every touched object shows and plays now, restored on any failure
+        saved = {}
+        for index, sub in by_cell.items():
+            scene = self.cells[index].scene
+            for oid in sub:
+                obj = scene.get(oid)
+                saved[index, int(oid)] = (obj.vertices, obj.color, scene.animations.get(int(oid)))
         added, targets, meshes, others = [], {}, [], []
         try:
             for index, sub in by_cell.items():
                 cell = self.cells[index]
                 anims = _add_animations(cell.scene, _frames_argument(None, None, None, sub), grid=True)
                 added.append((cell, anims))
+            counts = {a.frames for _, anims in added for _, a in anims}
+            if len(counts) != 1:
+                raise ValueError(f"every cell's animation needs the same number of frames, got {sorted(counts)}")
+            for cell, anims in added:
+                t, m, o = _player_frames(cell, anims)
+                targets.update(t)
+                meshes += m
+                others += o
+            with self._owned.collect():
+                player = frame_player(targets, geometry=meshes, others=others, fps=fps, description="frame")
         except Exception:
-            for cell, anims in added:
-                for oid, _ in anims:
+            for (index, oid), (V, color, old) in saved.items():
+                cell = self.cells[index]
+                obj = cell.scene.objects[oid]
+                changed = obj.vertices is not V or obj.color is not color
+                obj.vertices, obj.color = V, color
+                if old is None:
                     cell.scene.animations.pop(oid, None)
+                else:
+                    cell.scene.animations[oid] = old
+                if changed and cell._built is not None and oid in cell._built.drawn:
+                    cell._built.update(oid, {"vertices", "colors"})
             raise
-        counts = {a.frames for _, anims in added for _, a in anims}
-        if len(counts) != 1:
-            for cell, anims in added:
-                for oid, _ in anims:
-                    cell.scene.animations.pop(oid, None)
-            raise ValueError(f"every cell's animation needs the same number of frames, got {sorted(counts)}")
-        for cell, anims in added:
-            t, m, o = _player_frames(cell, anims)
-            targets.update(t)
-            meshes += m
-            others += o
-        with self._owned.collect():
-            player = frame_player(targets, geometry=meshes, others=others, fps=fps, description="frame")
         if self._shown_in is not None and not self._fresh():
             from .viewer import _show_widget
             _show_widget(player)
