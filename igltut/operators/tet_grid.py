@@ -32,8 +32,8 @@ def tet_grid(n, lower=(-1.0, -1.0, -1.0), upper=(1.0, 1.0, 1.0)):
         Tetrahedra, positively oriented.
     """
     n = _validate.integer(n, "n", 1, 250, " (the 6 n**3 tetrahedra would not fit in 4 GiB)")
-    lo = _validate.vertices(np.reshape(np.asarray(lower, dtype=float), (1, 3)), "lower")[0]
-    hi = _validate.vertices(np.reshape(np.asarray(upper, dtype=float), (1, 3)), "upper")[0]
+    lo = _validate.point(lower, "lower")  # checked before any conversion or reshape
+    hi = _validate.point(upper, "upper")
     if not (lo < hi).all():
         raise ValueError(f"lower must be below upper on every axis, got lower={lo.tolist()}, upper={hi.tolist()}")
     with np.errstate(over="ignore"):
