@@ -1026,7 +1026,7 @@ def skinning_inputs(V, W, T):
     return V, W, bone_transforms(T, W.shape[1])
 
 
-def anchored_components(F, n_vertices, fixed, purpose):
+def anchored_components(F, n_vertices, fixed, purpose, name="the fixed vertices"):
     """Check that every connected piece of the mesh (and every vertex in no face) has a vertex in ``fixed``.
 
     Without one, the linear systems of harmonic interpolation and ARAP are
@@ -1044,7 +1044,7 @@ def anchored_components(F, n_vertices, fixed, purpose):
         raise ValueError(
             f"{purpose}: vertex {int(loose[0])} is in a piece of the mesh with no fixed vertex "
             f"({len(loose)} such vertices; a vertex in no face counts as its own piece): "
-            "give every connected piece at least one fixed vertex")
+            f"give every connected piece at least one vertex in {name}")
 
 
 # -- chapters 5 and 6: per-vertex data, tetrahedral meshes, parameters in an interval

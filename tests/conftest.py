@@ -7,7 +7,13 @@ the browser tests under tests/browser, the export tests and the site tests
 all launch their Chromium through it.
 """
 
+import os
+
 import pytest
+
+# No progress display (igltut/_progress.py) in the tests, nor in the kernels nbval starts (they
+# inherit this environment): a call slowed down by a loaded machine must not add outputs.
+os.environ.setdefault("IGLTUT_PROGRESS", "0")
 
 
 @pytest.fixture(scope="session")

@@ -104,6 +104,7 @@ def execute(path, timeout=600):
     start = time.perf_counter()
     saved = os.environ.get("IGLTUT_FALLBACK")
     os.environ["IGLTUT_FALLBACK"] = "none"  # inherited by the kernel
+    os.environ["IGLTUT_PROGRESS"] = "0"  # no progress bar of a slow call in the stored outputs
     try:
         client.execute()
     finally:

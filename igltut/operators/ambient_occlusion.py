@@ -2,11 +2,17 @@ import igl
 import igl.embree
 import numpy as np
 
-from .. import _validate
+from .. import _progress, _validate
 from .vertex_normals import vertex_normals
 
 #: how far above the surface (along the normal, in bounding-box diagonals) rays start
 OFFSET = 1e-5
+#: most rays per point: the Monte Carlo error 0.5 / sqrt(samples) is 5e-4 there
+MAX_SAMPLES = 2**20
+#: rays per libigl call (about 0.05 to 0.1 s on one idle core): the interrupt's delay
+RAYS_PER_CHUNK = 1 << 16
+#: libigl's peak memory per sample of one call (measured: 138 MB for 4e6 samples)
+BYTES_PER_SAMPLE = 40
 
 
 def ambient_occlusion(V, F, samples=500, points=None, normals=None):
@@ -40,13 +46,16 @@ def ambient_occlusion(V, F, samples=500, points=None, normals=None):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
-    samples : int, 1 <= samples < 2**31
-        Rays per sample point.
+    samples : int, 1 <= samples <= 2**20
+        Rays per sample point. The rays are cast in chunks (about 1e5 rays
+        each): the kernel's interrupt stops the call within a chunk, and a
+        call that runs longer than 1.5 s shows its progress.
     points : (k, 3) array_like of float, optional
         Where to measure; default: the vertices ``V``.
     normals : (k, 3) array_like of float, optional
         The side to look at from each point (need not be unit length);
-        default: the angle-weighted vertex normals (only with ``points=None``).
+        default: the angle-weighted vertex normals (only with ``points=None``;
+        a vertex in no face has none, and gets NaN).
 
     Returns
     -------
@@ -55,12 +64,19 @@ def ambient_occlusion(V, F, samples=500, points=None, normals=None):
     """
     V, e = _validate.normalize(V)  # divided by a power of two first, so the normals and the diagonal fit
     V, F = _validate.surface(V, F)
-    samples = _validate.integer(samples, "samples", 1, 2**31 - 1, " (libigl keeps it in a C int)")
+    samples = _validate.integer(samples, "samples", 1, MAX_SAMPLES,
+                                f" (the error 0.5 / sqrt(samples) is already {0.5 / MAX_SAMPLES**0.5:.1g} there)")
+    loose = None
     if points is None:
         points = V  # already in V's new unit
         if normals is None:
             _validate.vertex_normals_defined(V, F, "ambient_occlusion with default normals")
             normals = vertex_normals(V, F)
+            # a vertex in no face has no normal (NaN): its occlusion is NaN, the others are measured
+            loose = _validate.unreferenced(F, len(V))
+            if loose.all():
+                raise ValueError("F uses no vertex")  # unreachable: faces have corners
+            normals = np.where(loose[:, None], 1.0, normals)
     elif normals is None:
         raise ValueError("normals is required when points is given (one normal per point)")
     else:
@@ -71,5 +87,38 @@ def ambient_occlusion(V, F, samples=500, points=None, normals=None):
     if scale == 0:
         raise ValueError("V: all vertices coincide; there is nothing to occlude")
     origins = (P - center) / scale + OFFSET * N
-    A = igl.embree.ambient_occlusion((V - center) / scale, F, origins, N, samples)
-    return np.asarray(A, dtype=np.float64)
+    A = _cast(((V - center) / scale), F, origins, N, samples)
+    if loose is not None:
+        A[loose] = np.nan
+    return A
+
+
+def _cast(V, F, origins, N, samples):
+    """Occlusion by rays cast in chunks of about RAYS_PER_CHUNK: libigl's call, a part at a time.
+
+    Points are split into groups and a point's samples into parts of at most
+    RAYS_PER_CHUNK; the occlusion of a point is its hits over all parts
+    divided by ``samples`` (a multiple of ``1 / samples``, as in one call).
+    Between chunks the kernel's interrupt is heard and progress is shown;
+    libigl's peak memory, measured at about 36 bytes per sample of one call
+    (``bench/bench_long_work.py``), is checked before the first chunk.
+    """
+    part = min(samples, RAYS_PER_CHUNK)
+    _validate.allocation(BYTES_PER_SAMPLE * part + 64 * len(origins), "samples",
+                         f"casting {part} rays per point")
+    per_chunk = max(1, RAYS_PER_CHUNK // part)   # points per chunk
+    hits = np.zeros(len(origins))
+    total = len(origins) * samples
+    done = 0
+    with _progress.Progress("ambient_occlusion", total, "rays") as bar:
+        for a in range(0, len(origins), per_chunk):
+            b = min(a + per_chunk, len(origins))
+            left = samples
+            while left:
+                s = min(part, left)
+                A = np.asarray(igl.embree.ambient_occlusion(V, F, origins[a:b], N[a:b], s), dtype=np.float64)
+                hits[a:b] += np.rint(A * s)
+                left -= s
+                done += (b - a) * s
+                bar.update(done)
+    return hits / samples

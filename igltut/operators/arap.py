@@ -3,8 +3,13 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .. import _validate
+from .. import _progress, _validate
 from ._rotations import closest_rotations
+
+#: an iteration that moves no vertex by more than this (in units of the mesh's size) is a fixed point
+FIXED_POINT = 1e-13
+#: most iterations of one solve (each is one sparse back-substitution and n small SVDs)
+MAX_ITERATIONS = 10**6
 
 #: energy name -> how many rotation groups each face-edge term belongs to
 ENERGIES = {"spokes_and_rims": 3, "spokes": 2, "elements": 1}
@@ -63,6 +68,9 @@ class ARAP:
     handles : (p,) int64
     energies : list of float
         After :meth:`solve`: the energy of the starting guess, then after each iteration.
+    stopped : str
+        After :meth:`solve`: how it stopped ("converged after k iterations: ...",
+        "ran all k iterations", or "interrupted").
 
     Notes
     -----
@@ -84,7 +92,7 @@ class ARAP:
         self.handles = _validate.distinct_vertex_ids(handles, n, "handles")
         self.energy_type = _validate.choice(energy, "energy", tuple(ENERGIES))
         _validate.cotangents_defined(V, self.F, "ARAP")  # libigl's cotangent Laplacian
-        _validate.anchored_components(self.F, n, self.handles, "ARAP")
+        _validate.anchored_components(self.F, n, self.handles, "ARAP", "handles")
         F = self.F
         # term k of a face: the edge from corner a to corner b, opposite corner k
         self._ends = [((k + 1) % 3, (k + 2) % 3) for k in range(3)]
@@ -118,6 +126,7 @@ class ARAP:
         self._K_fb = K[free][:, self.handles]
         self._solve = spla.factorized(K[free][:, free].tocsc()) if len(free) else None
         self.energies = []
+        self.stopped = "not solved yet"
 
     def _edges(self, U):
         """(3m, 3) edge vectors of the terms, term index k * m + f."""
@@ -159,8 +168,13 @@ class ARAP:
             Starting guess (a previous solution: warm start, as a slider
             does). None: the rest positions. Its handle rows are replaced by
             ``handle_positions``.
-        iterations : int, >= 1
-            Local-global iterations.
+        iterations : int, 1 <= iterations <= 10**6
+            At most this many local-global iterations; the solve stops early
+            at a fixed point (an iteration that moves no vertex by more than
+            1e-13 of the mesh's size), and ``self.stopped`` says how it
+            stopped. The kernel's interrupt stops it within one iteration and
+            leaves the object usable; a solve that runs longer than 1.5 s
+            shows its progress.
 
         Returns
         -------
@@ -175,22 +189,36 @@ class ARAP:
             raise ValueError(f"initial must have shape {self.V.shape}, got {U.shape}")
         if initial is not None:
             U = self._to_units(U, "initial").copy()
-        iterations = _validate.integer(iterations, "iterations", 1)
+        iterations = _validate.integer(iterations, "iterations", 1, MAX_ITERATIONS)
         U[self.handles] = bc
         fixed = self._K_fb @ bc
         c = self._c.T.ravel()
-        self.energies = []
-        for _ in range(iterations):
-            A, S = self._local(U)
-            R = closest_rotations(S)
-            E = float(A.sum() - 2 * np.einsum("rxy,ryx->", R, S))
-            self.energies.append(_validate.rescale(E, self._exponent, 2, "ARAP energy", underflow=True))
-            if self._solve is None:
-                break
-            Rsum = (self._groups_t @ R.reshape(-1, 9)).reshape(-1, 3, 3)   # per term: sum of its groups' rotations
-            rhs = self._signed @ (c[:, None] * np.einsum("txy,ty->tx", Rsum, self._e))
-            U[self._free] = self._solve(rhs[self._free] - fixed)
-        self.energies.append(self._energy_in_units(U))
+        energies = []
+        self.energies, self.stopped = energies, "interrupted"  # until the loop ends
+        # one iteration is a few numpy calls: the kernel's interrupt is heard between them; U is a
+        # copy, so an interrupted solve leaves the object as it was (energies: the iterations run)
+        with _progress.Progress("ARAP.solve", iterations) as bar:
+            for k in range(iterations):
+                A, S = self._local(U)
+                R = closest_rotations(S)
+                E = float(A.sum() - 2 * np.einsum("rxy,ryx->", R, S))
+                energies.append(_validate.rescale(E, self._exponent, 2, "ARAP energy", underflow=True))
+                if self._solve is None:
+                    self.stopped = "every vertex is a handle: nothing to solve"
+                    break
+                Rsum = (self._groups_t @ R.reshape(-1, 9)).reshape(-1, 3, 3)   # per term: sum of its groups' rotations
+                rhs = self._signed @ (c[:, None] * np.einsum("txy,ty->tx", Rsum, self._e))
+                new = self._solve(rhs[self._free] - fixed)
+                moved = float(np.abs(new - U[self._free]).max())
+                U[self._free] = new
+                bar.update(k + 1, f"energy {energies[-1]:.6g}")
+                if moved <= FIXED_POINT:
+                    self.stopped = (f"converged after {k + 1} iterations: no vertex moved by more than "
+                                    f"{FIXED_POINT:g} of the mesh's size")
+                    break
+            else:
+                self.stopped = f"ran all {iterations} iterations"
+        energies.append(self._energy_in_units(U))
         _validate.finite_result(U, "ARAP.solve")
         return _validate.rescale(U, self._exponent, 1, "ARAP.solve")
 

@@ -1,7 +1,12 @@
+import time
+
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _progress, _validate
+
+#: a round that moves no uv by more than this (in units of the mesh's size) is a fixed point
+FIXED_POINT = 1e-13
 
 
 def arap_parametrization(V, F, initial_uv, iterations=20):
@@ -48,7 +53,11 @@ def arap_parametrization(V, F, initial_uv, iterations=20):
     initial_uv : (n, 2) array_like of float
         The starting map; its triangles should not be flipped.
     iterations : int, 1 <= iterations < 2**31
-        Local/global rounds (no early stop).
+        At most this many local/global rounds; the work stops early at a
+        fixed point (a round that moves no uv by more than 1e-13 of the
+        mesh's size). The rounds run in chunks of libigl calls: the
+        kernel's interrupt stops the call within a chunk (about 0.2 s), and
+        a call that runs longer than 1.5 s shows its progress.
 
     Returns
     -------
@@ -72,9 +81,22 @@ def arap_parametrization(V, F, initial_uv, iterations=20):
     iterations = _validate.integer(iterations, "iterations", 1, 2**31 - 1, " (libigl keeps it in a C int)")
     data = igl.ARAPData()
     data.with_dynamics = False
-    data.max_iter = iterations
     igl.arap_precomputation(V, F, 2, np.zeros(1, dtype=np.int32), data)
-    uv = np.ascontiguousarray(igl.arap_solve(start[:1], data, start))
+    # Without dynamics a round of arap_solve depends only on the current uv, so the rounds run in
+    # chunks of libigl calls (the same result as one call): the kernel's interrupt is heard between
+    # them, progress is shown, and a fixed point ends the work early.
+    uv, done, step = start, 0, 1
+    with _progress.Progress("arap_parametrization", iterations) as bar:
+        while done < iterations:
+            data.max_iter = take = min(step, iterations - done)
+            t0 = time.monotonic()
+            new = np.ascontiguousarray(igl.arap_solve(start[:1], data, uv))
+            moved = float(np.abs(new - uv).max()) if np.isfinite(new).all() else np.inf
+            uv, done = new, done + take
+            if moved <= FIXED_POINT or not np.isfinite(moved):
+                break
+            step = _progress.chunk_size((time.monotonic() - t0) / take, hi=1 << 16)
+            bar.update(done, f"largest move {moved:.2g}")
     if not np.isfinite(uv).all():
         raise ValueError("arap_parametrization: the solve produced non-finite uv (degenerate mesh?)")
     return _validate.rescale(uv, e, 1, "arap_parametrization")

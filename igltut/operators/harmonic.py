@@ -64,7 +64,7 @@ def harmonic(V, F, b, bc, k=1):
     k = _validate.integer(k, "k", 1, MAX_K, " (each power of the Laplacian multiplies the condition "
                           "number of the system by that of L: beyond k = 5 the solve loses its digits)")
     _validate.cotangents_defined(V, F, "harmonic")  # cotangent Laplacian; the mass matrix is inverted
-    _validate.anchored_components(F, len(V), b, "harmonic")
+    _validate.anchored_components(F, len(V), b, "harmonic", "b")
     one = bc.ndim == 1
     u = igl.harmonic(V, F, b, bc[:, None] if one else bc, k)
     u = np.ascontiguousarray(u)

@@ -1,6 +1,10 @@
 import igl
 
 from .. import _validate
+from ._unreferenced import by_levels, subdivide_used
+
+#: libigl's peak memory per output face (measured, bench/bench_long_work.py)
+PEAK_BYTES_PER_FACE = 240
 
 
 @_validate.scale_normalized((1, None))  # positions (averages of vertices); faces
@@ -27,9 +31,15 @@ def loop_subdivision(V, F, levels=1):
     Returns
     -------
     U : (n', 3) float64
+        Row ``i < n`` is vertex ``i`` moved; a vertex in no face keeps its
+        position. New vertices follow.
     G : (m * 4**levels, 3) int64
     """
     V, F, levels = _validate.subdivision_inputs(V, F, levels)
     if levels == 0:
         return V.copy(), F.copy()
-    return igl.loop(V, F, levels)
+    _validate.allocation(PEAK_BYTES_PER_FACE * len(F) * 4**levels, "levels",
+                         f"{len(F)} faces subdivided {levels} times")
+    # vertices in no face keep their place and position (libigl's loop reads past them); one
+    # level per libigl call, so that the kernel's interrupt is heard between levels
+    return subdivide_used(V, F, lambda V, F: by_levels(V, F, levels, igl.loop, "loop_subdivision"))

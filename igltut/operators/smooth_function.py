@@ -51,6 +51,7 @@ def smooth_function(V, F, f, alpha, energy="laplacian"):
     ----------
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
+        Every vertex in a face (a vertex in no face has no mass: refused).
     f : (n,) array_like of float
         The noisy function, one value per vertex.
     alpha : float in (0, 1)
@@ -75,6 +76,7 @@ def smooth_function(V, F, f, alpha, energy="laplacian"):
     V, e = _validate.normalize(V)  # lengths in units of s = 2**e (exact)
     V, F = _validate.surface(V, F)
     _validate.positive_areas(V, F, "smooth_function")
+    _validate.every_vertex_in_a_face(F, len(V), "smooth_function")  # its mass would be 0: u undefined there
     f = _validate.vertex_field(f, V.shape[0], "f")
     f, ef = _validate.normalize_values(f, "f")  # u is linear in f: solve for f / 2**ef, multiply back
     alpha = _validate.open_unit_interval(alpha, "alpha")

@@ -540,7 +540,7 @@ class Scene:
     def get(self, oid):
         """The object with id ``oid``; KeyError-free: a ValueError naming the ids that exist."""
         if isinstance(oid, bool) or not isinstance(oid, (int, np.integer)) or int(oid) not in self.objects:
-            raise ValueError(f"no object with id {oid!r}; ids in this view: {sorted(self.objects)}")
+            raise ValueError(f"oid: no object with id {oid!r}; ids in this view: {sorted(self.objects)}")
         return self.objects[int(oid)]
 
     def update_object(self, oid=0, vertices=None, colors=None, faces=None):

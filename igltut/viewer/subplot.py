@@ -222,7 +222,10 @@ class Subplot(_Displayed):
         try:
             for index, sub in by_cell.items():
                 cell = self.cells[index]
-                anims = _add_animations(cell.scene, _frames_argument(None, None, None, sub), grid=True)
+                try:
+                    anims = _add_animations(cell.scene, _frames_argument(None, None, None, sub), grid=True)
+                except (ValueError, TypeError) as e:  # say which entry of frames
+                    raise type(e)(f"frames[({index}, ...)]: {e}") from None
                 added.append((cell, anims))
             counts = {a.frames for _, anims in added for _, a in anims}
             if len(counts) != 1:
