@@ -694,7 +694,7 @@ RANGES = {
         lambda: op.quadratic_program(np.eye(2), None, [], [], 0.0, 1.0, max_iterations=0), "max_iterations", ">= 1"),
     "ARAP handles beyond float64 at the mesh's scale": (
         lambda: op.ARAP(V1 * 1e-200, F1, [0]).solve([[1e200, 0.0, 0.0]]), "handle_positions", "float64"),
-    "ambient_occlusion samples 2**31": (lambda: op.ambient_occlusion(V1, F1, samples=2**31), "samples", "C int"),
+    "ambient_occlusion samples 2**31": (lambda: op.ambient_occlusion(V1, F1, samples=2**31), "samples", "<= 1048576"),
     "upsample levels beyond memory": (lambda: op.upsample(V1, F1, levels=12), "levels", "4 GiB"),
     "loop_subdivision levels beyond memory": (lambda: op.loop_subdivision(V1, F1, levels=12), "levels", "4 GiB"),
     "loop_subdivision levels negative": (lambda: op.loop_subdivision(V1, F1, levels=-1), "levels", ">= 0"),
