@@ -4,10 +4,13 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.sparse.linalg import splu
 
-from .. import _validate
+from .. import _progress, _validate
+
+#: a round that moves no vertex by more than this (in units of the mesh's size) is a fixed point
+FIXED_POINT = 1e-13
 
 
-def _shape_up(V, Q, iterations, tolerance):
+def _shape_up(V, Q, iterations, tolerance, report=lambda done, text: None):
     """libigl's planarize_quad_mesh iteration, vectorised, with the global matrix factorised once.
 
     Local step: centre each quad's corners and project them onto their best-fit plane (the
@@ -35,13 +38,19 @@ def _shape_up(V, Q, iterations, tolerance):
     X = V.copy()
     gather = sp.csr_matrix((np.ones(4 * m), (Q.ravel(), np.arange(4 * m))), shape=(n, 4 * m))[free]
     held_part = K[free][:, held] @ X[held]               # the held vertices never move
-    for _ in range(iterations):
+    size = float(np.abs(V).max()) or 1.0
+    for done in range(iterations):
         if np.abs(igl.quad_planarity(X, Q)).max() < tolerance:
             break
         C = X[Q] - X[Q].mean(axis=1, keepdims=True)      # (m, 4, 3) centred corners
         normal = np.linalg.eigh(np.einsum("qci,qcj->qij", C, C))[1][:, :, 0]
         P = C - np.einsum("qc,qi->qci", np.einsum("qci,qi->qc", C, normal), normal)
-        X[free] = solve(gather @ (P - P.mean(axis=1, keepdims=True)).reshape(-1, 3) - held_part)
+        new = solve(gather @ (P - P.mean(axis=1, keepdims=True)).reshape(-1, 3) - held_part)
+        moved = float(np.abs(new - X[free]).max()) if len(free) else 0.0
+        X[free] = new
+        report(done + 1, f"largest move {moved:.2g}")
+        if moved <= FIXED_POINT * size:                  # a fixed point: further rounds change nothing
+            break
     return X + (V.mean(axis=0) - X.mean(axis=0))
 
 
@@ -65,6 +74,12 @@ def planarize_quad_mesh(V, Q, iterations=100, tolerance=0.005):
     V : (n, 3) array_like of float
     Q : (m, 4) array_like of int
     iterations : int, 1 <= iterations < 2**31
+        At most this many rounds. The work stops early once the largest
+        planarity is below ``tolerance``, or once a round moves no vertex by
+        more than 1e-13 of the mesh's size (a fixed point: ``tolerance`` is
+        then out of reach). It runs in chunks of rounds: the kernel's
+        interrupt stops it within a chunk (about 0.2 s), and a call that runs
+        longer than 1.5 s shows its progress.
     tolerance : float, > 0
         Target for the largest planarity (distance between diagonals over
         their mean length).
@@ -79,4 +94,8 @@ def planarize_quad_mesh(V, Q, iterations=100, tolerance=0.005):
     V, Q = _validate.quads(V, Q)
     iterations = _validate.integer(iterations, "iterations", 1, 2**31 - 1, " (libigl keeps it in a C int)")
     tolerance = _validate.positive_float(tolerance, "tolerance")
-    return np.ascontiguousarray(_shape_up(np.asarray(V, np.float64), np.asarray(Q, np.int64), iterations, tolerance))
+    # each round is a few numpy calls, so the kernel's interrupt is heard between rounds, progress
+    # is shown for long runs, and a fixed point (no vertex moving) ends the work early
+    with _progress.Progress("planarize_quad_mesh", iterations) as bar:
+        X = _shape_up(np.asarray(V, np.float64), np.asarray(Q, np.int64), iterations, tolerance, bar.update)
+    return np.ascontiguousarray(X)

@@ -440,11 +440,11 @@ class Scene:
         F = _validate.faces_uint32(f, len(V), "f")
         if n is not None and np.ndim(n) == 3:  # per-corner normals: draw each face's corners apart
             V, F, c, uv, n = _split_corners(V, F, c, uv, n)
-        normals = None if n is None else _validate.vertices(n, "n").astype(np.float32)
+        normals = None if n is None else _validate.vertices_float32(n, "n")
         if normals is not None:
             _check_same_count(normals, V, "n")
         if uv is not None:
-            uv = _validate.vertices(uv, "uv", dims=(2,)).astype(np.float32)
+            uv = _validate.vertices_float32(uv, "uv", dims=(2,))
             _check_same_count(uv, V, "uv")
         texture, checker = None, False
         if texture_data is not None:
@@ -505,7 +505,7 @@ class Scene:
     def get(self, oid):
         """The object with id ``oid``; KeyError-free: a ValueError naming the ids that exist."""
         if isinstance(oid, bool) or not isinstance(oid, (int, np.integer)) or int(oid) not in self.objects:
-            raise ValueError(f"no object with id {oid!r}; ids in this view: {sorted(self.objects)}")
+            raise ValueError(f"oid: no object with id {oid!r}; ids in this view: {sorted(self.objects)}")
         return self.objects[int(oid)]
 
     def update_object(self, oid=0, vertices=None, colors=None, faces=None):
