@@ -82,7 +82,7 @@ class Progress:
                 self._bar = widgets.HBox([bar, widgets.Label()])
                 display(self._bar)
                 return
-            except Exception:  # noqa: BLE001 - no widgets: plain text
+            except Exception:
                 self._bar = None
         self._text = True
 

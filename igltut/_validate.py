@@ -1428,6 +1428,8 @@ def grid_inputs(values, grid_points, shape):
         if not (np.diff(first[0]) > 0).all():
             raise ValueError(f"grid_points' {label} coordinates must increase strictly with the {label} index")
     return values, G, (nx, ny, nz)
+
+
 # -- issue 21 (C++ tutorial 201 normals, 806 heat geodesics, 709 SLIM): uv maps that keep orientation
 def orientation_kept(uv, F, name):
     """Check that every triangle of validated ``F`` has a positive signed area in the (n, 2) map ``uv``.

@@ -205,6 +205,27 @@ def _grid(m):
     return s
 
 
+def heat_distance(V, F, intrinsic_delaunay=False):
+    """HeatGeodesic's constructor, checked through what it is for: the distance from vertex 0."""
+    return op.HeatGeodesic(V, F, intrinsic_delaunay=intrinsic_delaunay).distance([0])
+
+
+def _heat(m, d):
+    V, F = m.base
+    return op.HeatGeodesic(V, F)
+
+
+SQUARE = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.4, 0.4], [0.6, 0.4], [0.6, 0.6], [0.4, 0.6]], float)
+SQUARE_SEGMENTS = np.array([[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 7], [7, 4]])
+
+
+def _sphere_grid(k=6):
+    """A (k^3,) field of |x| - 0.6 on the lattice of [-1, 1]^3, x fastest (marching_cubes' order)."""
+    x = np.linspace(-1, 1, k)
+    G = np.stack(np.meshgrid(x, x, x, indexing="ij"), axis=-1).transpose(2, 1, 0, 3).reshape(-1, 3)
+    return np.linalg.norm(G, axis=1) - 0.6, G, (k, k, k)
+
+
 Q5 = (sp.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(5, 5)) + sp.eye(5) * 0.1).tocsc()
 ok = "(n,)f"
 
@@ -305,6 +326,25 @@ TABLE = {
     "describe_options": E(describe_options, lambda m, d: (), None),
     "Subplot.add_animation": E(Subplot.add_animation, lambda m, d: (_grid(m), {(0, 0): {"vertices": [m.Vf, m.Vf * 2]}}, d.real("fps", 0, np.inf, 5, open_=True)), None),
     "Subplot.to_html": E(Subplot.to_html, lambda m, d: (_grid(m), True, d.choice("html_frame", [True, False], True)), None),
+    # -- sections of the C++ tutorial (issues 21 and 22)
+    "corner_normals": E(op.corner_normals, lambda m, d: (m.V, m.F, d.real("crease_angle", 0, 180, 20.0)), "(m,3,3)f"),
+    "HeatGeodesic": E(heat_distance, lambda m, d: kw((m.V, m.F), {"intrinsic_delaunay": d.choice("intrinsic_delaunay", [False, True], False)}), ok, loose=np.inf, nonfinite=True),
+    "HeatGeodesic.distance": E(op.HeatGeodesic.distance, lambda m, d: (_heat(m, d), [d.count("sources", 0, 5, 0)]), "(*,)f"),
+    "slim": E(op.slim, lambda m, d: (m.V, m.F, m.uv, d.count("iterations", 1, 2**31 - 1, 2, run_hi=5), d.choice("energy", ["symmetric_dirichlet", "arap", "conformal"], "symmetric_dirichlet")), "(n,2)f", mesh="disk", loose="refuse"),
+    "bounded_biharmonic_weights": E(op.bounded_biharmonic_weights, lambda m, d: kw((m.V, m.F, [0, 8], [[1.0, 0.0], [0.0, 1.0]]), {"tolerance": d.real("tolerance", 1e-12, 1e-2, 1e-6)}), "(n,2)f", mesh="disk"),
+    "dual_quaternion_skinning": E(op.dual_quaternion_skinning, lambda m, d: (m.V, m.W, m.T), "(n,3)f"),
+    "biharmonic_coordinates": E(op.biharmonic_coordinates, lambda m, d: (m.V, m.F, [0, 1, 2, 4]), "(n,4)f", mesh="tets"),
+    "kelvinlet": E(op.kelvinlet, lambda m, d: kw((m.V, [0.0, 0.0, 0.0], [0.0, 0.0, 1.0], d.real("epsilon", 0, np.inf, 0.5, open_=True)), {"poisson_ratio": d.real("poisson_ratio", 0, 0.5, 0.4)}), "(n,3)f"),
+    "triangulate": E(op.triangulate, lambda m, d: kw((SQUARE, SQUARE_SEGMENTS, [[0.5, 0.5]]), {"max_area": d.real("max_area", 0, np.inf, 0.05, open_=True), "min_angle": d.real("min_angle", 0, 33, 20.0, open_=True)}), ("(*,2)f", "(*,3)i")),
+    "tetrahedralize": E(op.tetrahedralize, lambda m, d: kw((m.V, m.F), {"max_volume": d.real("max_volume", 0, np.inf, 0.5, open_=True)}), ("(*,3)f", "(*,4)i", "(*,3)i"), loose="refuse"),
+    "winding_number": E(op.winding_number, lambda m, d: (m.V, m.F, [[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]]), "(2,)f"),
+    "read_tet_mesh": E(igltut.read_tet_mesh, lambda m, d: (igltut.data_path(d.choice("name", ["octopus-low.mesh", "x.mesh"], "octopus-low.mesh")),), ("(*,3)f", "(*,4)i", "(*,3)i")),
+    "cut_away": E(igltut.cut_away, lambda m, d: (m.V, m.F, [1.0, 0.0, 0.0], d.real("offset", -np.inf, np.inf, 0.5)), None, mesh="tets"),
+    "cut_away_frames": E(igltut.cut_away_frames, lambda m, d: kw((m.V, m.F), {"steps": d.count("steps", 2, 64, 4)}), None, mesh="tets"),
+    "decimate": E(op.decimate, lambda m, d: (m.V, m.F, d.count("max_faces", 1, 2**31 - 1, 4), d.choice("method", ["shortest_edge", "qslim"], "shortest_edge")), ("(*,3)f", "(*,3)i")),
+    "signed_distance": E(op.signed_distance, lambda m, d: ([[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]], m.V, m.F, d.choice("sign", ["winding", "pseudonormal"], "winding")), ("(2,)f", "(2,3)f")),
+    "marching_cubes": E(op.marching_cubes, lambda m, d: (*_sphere_grid(), d.real("isovalue", -np.inf, np.inf, 0.0)), ("(*,3)f", "(*,3)i")),
+    "mesh_boolean": E(op.mesh_boolean, lambda m, d: (m.V, m.F, m.Vf + 0.3, m.F, d.choice("operation", ["union", "intersection", "difference", "xor"], "union")), ("(*,3)f", "(*,3)i"), slow=True),
 }
 
 
