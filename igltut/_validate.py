@@ -21,6 +21,7 @@ and inf by :func:`finite_result` instead of being returned silently.
 """
 
 import functools
+import inspect
 import math
 import numbers
 import os
@@ -447,7 +448,7 @@ def normalize_values(a, name):
     return (np.ldexp(a, -e) if e else a), e
 
 
-def rescale(x, e, power, what, underflow=False):
+def rescale(x, e, power, what, underflow=False, coordinates="V"):
     """Convert a result computed on ``V / 2**e`` back to the units of ``V``: multiply by ``2**(e * power)``.
 
     ``power`` is the result's dimension in units of length: 0 for angles,
@@ -468,17 +469,17 @@ def rescale(x, e, power, what, underflow=False):
     if k == 0:
         return x
     if isinstance(x, list):
-        return [rescale(a, e, power, what, underflow) for a in x]
+        return [rescale(a, e, power, what, underflow, coordinates) for a in x]
     if sp.issparse(x):
         y = x.copy()
-        y.data = _ldexp(y.data, k, what, e, underflow)
+        y.data = _ldexp(y.data, k, what, e, underflow, coordinates)
         return y
     if isinstance(x, np.ndarray):
-        return _ldexp(x, k, what, e, underflow)
-    return float(_ldexp(np.float64(x), k, what, e, underflow))
+        return _ldexp(x, k, what, e, underflow, coordinates)
+    return float(_ldexp(np.float64(x), k, what, e, underflow, coordinates))
 
 
-def _ldexp(a, k, what, e, underflow=False):
+def _ldexp(a, k, what, e, underflow=False, coordinates="V"):
     a = np.asarray(a, dtype=np.float64)
     with np.errstate(over="ignore", under="ignore"):
         out = np.ldexp(a, k)
@@ -490,9 +491,9 @@ def _ldexp(a, k, what, e, underflow=False):
         worst = np.abs(a[lost]).max() if k > 0 else np.abs(a[lost]).min()
         reach = math.log10(worst) + k * math.log10(2)
         raise ValueError(
-            f"{what} does not fit in float64 at this scale: V's coordinates reach about "
+            f"{what} does not fit in float64 at this scale: {coordinates}'s coordinates reach about "
             f"1e{e * math.log10(2):.0f}, where {what} would reach 1e{reach:.0f}, outside 2.2e-308..1.8e308; "
-            f"scale V to a size nearer 1"
+            f"scale {coordinates} to a size nearer 1"
         )
     return out
 
@@ -529,22 +530,25 @@ def scale_normalized(power, *, finite=True):
     """
     def decorate(operator):
         name = operator.__name__
+        # the arguments an error names: the positions (the first parameter) and the elements
+        arguments = list(inspect.signature(operator).parameters)[:2]
+        first, purpose = arguments[0], f"{name} (of {', '.join(arguments)})"
 
         @functools.wraps(operator)
         def scaled(V, *args, **kwargs):
             U, e = normalize(V)
             out = operator(U, *args, **kwargs)
             if isinstance(power, tuple):
-                parts = [part if p is None else rescale(part, e, p, f"{name}(...)[{i}]")
+                parts = [part if p is None else rescale(part, e, p, f"{name}(...)[{i}]", coordinates=first)
                          for i, (part, p) in enumerate(zip(out, power))]
                 if finite:
                     for part, p in zip(parts, power):
                         if p is not None:
-                            finite_result(part, name)
+                            finite_result(part, purpose)
                 return type(out)(*parts) if hasattr(out, "_fields") else tuple(parts)
             if finite:
-                finite_result(out, name)
-            return rescale(out, e, power, name)
+                finite_result(out, purpose)
+            return rescale(out, e, power, name, coordinates=first)
         return scaled
     return decorate
 def image(img, name="texture_data", max_side=4096):
@@ -1097,14 +1101,14 @@ def point_normals(P, N, name_points="points", name_normals="normals"):
     return P, N / length[:, None]
 
 
-def tet_mesh(TV, TT):
+def tet_mesh(TV, TT, names=("TV", "TT")):
     """Check a tetrahedral mesh: (n, 3) vertices and (m, 4) int indices with four distinct corners.
 
-    Returns ``(TV, TT)`` as float64 (n, 3) and int64 (m, 4).
+    Returns ``(TV, TT)`` as float64 (n, 3) and int64 (m, 4); ``names``: the arguments' names.
     """
-    TV = vertices(TV, "TV")
-    TT = faces(TT, TV.shape[0], "TT", columns=4)
-    distinct_corners(TT, "TT", "tetrahedra", "tetrahedron")
+    TV = vertices(TV, names[0])
+    TT = faces(TT, TV.shape[0], names[1], columns=4)
+    distinct_corners(TT, names[1], "tetrahedra", "tetrahedron")
     return TV, TT
 
 

@@ -289,7 +289,8 @@ TABLE = {
     # -- the viewer
     "plot": E(igltut.plot, lambda m, d: kw((m.V, m.F), {"c": m.values, "return_plot": True}), None),
     "subplot": E(igltut.subplot, lambda m, d: kw((m.V, m.F), {"c": m.values, "s": [1, 1, 0]}), None),
-    "interact": E(igltut.interact, lambda m, d: (lambda x=d.count("x", 0, 10, 1): x,), None),
+    # ipywidgets' own interact, re-exported as meshplot does: its keyword defaults are its to check
+    "interact": E(igltut.interact, lambda m, d: (lambda x=1: x,), None),
     "jupyter": E(igltut.jupyter, lambda m, d: (), None),
     "offline": E(igltut.offline, lambda m, d: (), None),
     "website": E(igltut.website, lambda m, d: (), None),
@@ -338,7 +339,7 @@ TABLE = {
     "triangulate": E(op.triangulate, lambda m, d: kw((SQUARE, SQUARE_SEGMENTS, [[0.5, 0.5]]), {"max_area": d.real("max_area", 0, np.inf, 0.05, open_=True), "min_angle": d.real("min_angle", 0, 33, 20.0, open_=True)}), ("(*,2)f", "(*,3)i")),
     "tetrahedralize": E(op.tetrahedralize, lambda m, d: kw((m.V, m.F), {"max_volume": d.real("max_volume", 0, np.inf, 0.5, open_=True)}), ("(*,3)f", "(*,4)i", "(*,3)i"), loose="refuse"),
     "winding_number": E(op.winding_number, lambda m, d: (m.V, m.F, [[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]]), "(2,)f"),
-    "read_tet_mesh": E(igltut.read_tet_mesh, lambda m, d: (igltut.data_path(d.choice("name", ["octopus-low.mesh", "x.mesh"], "octopus-low.mesh")),), ("(*,3)f", "(*,4)i", "(*,3)i")),
+    "read_tet_mesh": E(igltut.read_tet_mesh, lambda m, d: (d.choice("path", [str(igltut.data_path("octopus-low.mesh")), m.extra["off"]], str(igltut.data_path("octopus-low.mesh"))),), ("(*,3)f", "(*,4)i", "(*,3)i")),
     "cut_away": E(igltut.cut_away, lambda m, d: (m.V, m.F, [1.0, 0.0, 0.0], d.real("offset", -np.inf, np.inf, 0.5)), None, mesh="tets"),
     "cut_away_frames": E(igltut.cut_away_frames, lambda m, d: kw((m.V, m.F), {"steps": d.count("steps", 2, 64, 4)}), None, mesh="tets"),
     "decimate": E(op.decimate, lambda m, d: (m.V, m.F, d.count("max_faces", 1, 2**31 - 1, 4), d.choice("method", ["shortest_edge", "qslim"], "shortest_edge")), ("(*,3)f", "(*,3)i")),

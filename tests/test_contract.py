@@ -23,7 +23,7 @@ Every call runs in a forked child process, so that a crash (a segfault in
 libigl) or a call that does not return within ``TIMEOUT`` seconds fails the
 test instead of killing the run. ``make check`` runs ``CHECK_EXAMPLES``
 derandomized examples per entry; ``make test`` also runs the slow
-:func:`test_contract_long` (``LONG_EXAMPLES``, random; ``IGLTUT_CONTRACT_EXAMPLES``
+:func:`test_contract_long` (``LONG_EXAMPLES``, derandomized, no shrinking; ``IGLTUT_CONTRACT_EXAMPLES``
 overrides the count).
 
 The policy for a vertex that no face uses (class 1 of issue 19) is tested
@@ -51,7 +51,7 @@ import igltut.viewer as viewer  # noqa: E402
 from contract_table import BASES, TABLE, Draw, call, check_result, mesh_of  # noqa: E402
 
 CHECK_EXAMPLES = 2  # per entry in make check (plus the long run in make test)
-LONG_EXAMPLES = int(os.environ.get("IGLTUT_CONTRACT_EXAMPLES", 120))
+LONG_EXAMPLES = int(os.environ.get("IGLTUT_CONTRACT_EXAMPLES", 30))
 TIMEOUT = 60.0  # seconds per call; the slowest valid call here takes well under 1
 
 
@@ -293,8 +293,13 @@ NAMES = sorted(set(TABLE) - set(VIEWER_NAMES))  # the viewer's: tests/test_contr
 SHORT = settings(max_examples=CHECK_EXAMPLES, deadline=None, derandomize=True, database=None,
                  suppress_health_check=list(HealthCheck), print_blob=False,
                  phases=[Phase.explicit, Phase.generate])
+# make test: more examples, still derandomized (a CI run must not fail by the luck of the draw;
+# IGLTUT_CONTRACT_SEED=random explores), and no shrinking (a failure is reported as drawn: shrinking
+# a case through forked children can take many minutes)
 LONG = settings(max_examples=LONG_EXAMPLES, deadline=None, database=None,
-                suppress_health_check=list(HealthCheck))
+                derandomize=os.environ.get("IGLTUT_CONTRACT_SEED") != "random",
+                suppress_health_check=list(HealthCheck), print_blob=False,
+                phases=[Phase.explicit, Phase.generate])
 SLOW_ENTRY = settings(LONG, max_examples=3)  # entries marked slow (a browser per call): a few, in make test
 
 

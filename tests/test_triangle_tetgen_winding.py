@@ -396,7 +396,7 @@ def test_cut_away_frames_show_each_cut_and_hide_the_rest():
 @pytest.mark.parametrize("call, words", [
     (lambda: igltut.cut_away(*op.tet_grid(2), normal=(0, 0, 0)), "normal"),
     (lambda: igltut.cut_away(*op.tet_grid(2), offset=float("nan")), "offset"),
-    (lambda: igltut.cut_away(op.tet_grid(2)[0], op.tet_grid(2)[1] + 100), "TT"),
+    (lambda: igltut.cut_away(op.tet_grid(2)[0], op.tet_grid(2)[1] + 100), r"\bT\b"),
     (lambda: igltut.cut_away_frames(*op.tet_grid(2), steps=1), "steps"),
     (lambda: igltut.cut_away_frames(*op.tet_grid(2), offsets=np.zeros(65)), "offsets"),
 ])

@@ -135,4 +135,4 @@ def marching_tets(TV, TT, S, isovalue=0.0):
     F[flip] = F[flip][:, ::-1]
     keep = (F[:, 0] != F[:, 1]) & (F[:, 1] != F[:, 2]) & (F[:, 2] != F[:, 0])  # collapsed at a corner
     F = F[keep]
-    return _validate.rescale(V, e, 1, "marching_tets"), np.ascontiguousarray(F, dtype=np.int64)
+    return _validate.rescale(V, e, 1, "marching_tets", coordinates="TV"), np.ascontiguousarray(F, dtype=np.int64)

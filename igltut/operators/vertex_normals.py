@@ -32,7 +32,7 @@ def vertex_normals(V, F, weighting="angle"):
     V, F = _validate.surface(V, F)
     _validate.choice(weighting, "weighting", tuple(_WEIGHTING))
     N = igl.per_vertex_normals(V, F, _WEIGHTING[weighting])
-    _validate.finite_result(N, "vertex_normals", rows=np.bincount(F.ravel(), minlength=len(V)) > 0,
+    _validate.finite_result(N, "vertex_normals (of V, F)", rows=np.bincount(F.ravel(), minlength=len(V)) > 0,
                             why="the faces around that vertex have normals that cancel out "
                                 "(inconsistently oriented or folded faces)")
     return N

@@ -13,6 +13,7 @@ import ipywidgets as widgets
 import numpy as np
 from ipywidgets import interact
 
+from .. import _validate
 from . import config
 from . import options as opts
 from .options import Options, Unpack
@@ -148,8 +149,10 @@ class Subplot(_Displayed):
     """
 
     def __init__(self, rows, cols, link=False):
-        _check_grid(int(rows), int(cols), "Subplot(rows, cols)")
-        self.shape = (int(rows), int(cols))
+        rows = _validate.integer(rows, "rows", 1, MAX_CELLS)
+        cols = _validate.integer(cols, "cols", 1, MAX_CELLS)
+        _check_grid(rows, cols, "Subplot(rows, cols)")
+        self.shape = (rows, cols)
         self.link = bool(link)
         self.cells = [None] * (self.shape[0] * self.shape[1])
         self._shared = None  # the SharedCamera of a linked grid, made with its first view

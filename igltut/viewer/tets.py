@@ -29,7 +29,7 @@ def _plane(normal, offset):
 
 
 def _oriented(V, T):
-    V, T = _validate.tet_mesh(V, T)
+    V, T = _validate.tet_mesh(V, T, names=("V", "T"))
     if len(V) > 2_000_000:
         raise ValueError(f"V has {len(V)} vertices; cut-away views take at most 2 million")
     a, b, c, d = (V[T[:, i]] for i in range(4))

@@ -6,6 +6,7 @@
 
 import numpy as np
 
+from .. import _validate
 from . import colors as _colors
 
 
@@ -33,6 +34,10 @@ def get_colors(inp, colormap="viridis", normalize=True, vmin=None, vmax=None):
 def gen_checkers(n_checkers_x, n_checkers_y, width=256, height=256):
     """A (width, height, 3) float32 image of n_checkers_x by n_checkers_y squares, yellow
     (1, 0.874, 0) and black, the first yellow: meshplot's default texture."""
+    width = _validate.integer(width, "width", 1, 4096)
+    height = _validate.integer(height, "height", 1, 4096)
+    n_checkers_x = _validate.integer(n_checkers_x, "n_checkers_x", 1, width)
+    n_checkers_y = _validate.integer(n_checkers_y, "n_checkers_y", 1, height)
     x = (np.arange(width) * n_checkers_x // width)[:, None]
     y = (np.arange(height) * n_checkers_y // height)[None, :]
     yellow = ((x + y) % 2 == 0)[..., None]
