@@ -1282,16 +1282,26 @@ def closed_surface(V, F, purpose="tetrahedralize"):
         what = "open: it has a boundary" if counts[k] == 1 else "not edge-manifold (or has a duplicated face)"
         raise ValueError(f"the surface (V, F) is {what}: edge {edge} is in {int(counts[k])} face(s), "
                          f"and {purpose} needs every edge in exactly two faces")
-    import igl.copyleft.cgal
-
-    # all pairs (CGAL finds them in parallel, so the first one found varies): report the smallest
-    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True)[2]
-    if len(pairs):
-        pairs = np.sort(pairs, axis=1)
-        i, j = (int(x) for x in pairs[np.lexsort(pairs.T[::-1])[0]])
-        raise ValueError(f"the surface (V, F) intersects itself ({len(pairs)} pairs of faces, first "
+    count, pair = self_intersections(V, F)
+    if count:
+        i, j = pair
+        raise ValueError(f"the surface (V, F) intersects itself ({count} pairs of faces, first "
                          f"F[{i}] and F[{j}]): {purpose} needs a surface without self-intersections")
     return V, F
+
+
+def self_intersections(V, F):
+    """Pairs of faces of the float64 (n, 3) ``V``, int64 (m, 3) ``F`` that intersect (CGAL's exact
+    test, detection only): ``(count, (i, j))``, the smallest pair, or ``(0, None)``. CGAL finds the
+    pairs in parallel, so the first one found varies between runs: the smallest one does not."""
+    import igl.copyleft.cgal
+
+    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True)[2]
+    if not len(pairs):
+        return 0, None
+    pairs = np.sort(pairs, axis=1)
+    i, j = (int(x) for x in pairs[np.lexsort(pairs.T[::-1])[0]])
+    return len(pairs), (i, j)
 
 
 def element_bound(x, name, extent, e, dim, unit):
@@ -1380,10 +1390,7 @@ def query_points(P, name="points"):
 def solid(V, F, name="A"):
     """Check a solid's boundary for CGAL's booleans: a :func:`surface` that is closed,
     :func:`oriented_manifold`, outward (positive enclosed volume) and free of
-    self-intersections (checked with CGAL's exact ``remesh_self_intersections``, detection
-    only). Returns ``(V, F)`` float64 / int64."""
-    import igl.copyleft.cgal
-
+    self-intersections (:func:`self_intersections`). Returns ``(V, F)`` float64 / int64."""
     V = vertices(V, f"V{name}")
     F = faces(F, len(V), f"F{name}")
     distinct_corners(F, f"F{name}", "face(s)", "triangle")
@@ -1396,9 +1403,9 @@ def solid(V, F, name="A"):
     if signed_volume(np.ldexp(V, -exponent(V)), F) <= 0:  # at size about 1: no underflow
         raise ValueError(f"mesh {name} is inside out (its enclosed volume is negative or zero): "
                          f"reverse its faces, F{name}[:, ::-1]")
-    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True, first_only=True)[2]
-    if len(pairs):
-        raise ValueError(f"mesh {name} intersects itself (faces {pairs[0].tolist()} cross): "
+    count, pair = self_intersections(V, F)
+    if count:
+        raise ValueError(f"mesh {name} intersects itself (faces {list(pair)} cross): "
                          f"a boolean needs the boundary of a solid")
     return V, F
 
