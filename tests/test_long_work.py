@@ -156,7 +156,10 @@ V, F = icosphere(3)
 """
 LONG_CALLS = {
     "ambient_occlusion": "op.ambient_occlusion(V, F, samples=2**20)",
-    "ARAP.solve": "arap = op.ARAP(V, F, [0, 1]); arap.solve(V[[0, 1]] + [[0, 0, 3], [0, 0, -3]], iterations=10**6)",
+    # 10242 vertices: tens of ms an iteration, far from its fixed point after 2 s on any machine
+    # (on 642 vertices a fast machine reached the fixed point before the interrupt was sent)
+    "ARAP.solve": "W, G = icosphere(5); arap = op.ARAP(W, G, [0, 1]); "
+                  "arap.solve(W[[0, 1]] + [[0, 0, 3], [0, 0, -3]], iterations=10**6)",
 }
 # Not here: a subdivision hears the interrupt between levels only; its last level is one libigl
 # call (3.4 s for 1.3 million faces out, bench/bench_long_work.py).
@@ -180,6 +183,7 @@ def test_sigint_stops_a_long_call_within_a_second(name):
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
     out, _ = p.communicate(timeout=60)
+    assert out.split()[:1] == ["interrupted"], f"the call ended before the interrupt: {out!r}"
     word, at = out.split()
     assert word == "interrupted" and float(at) - sent < 1.0, out
 
