@@ -315,7 +315,7 @@ def test_contract(name, tmp_path):
 
 
 # Found by the long run at issue 19's deadline, not yet diagnosed (see the issue's closing note).
-OPEN = {"boundary_loop": "a generated face set breaks boundary_loop's contract (undiagnosed)"}
+OPEN: dict[str, str] = {}  # entry -> why its long run is xfail (none open)
 
 
 @pytest.mark.slow

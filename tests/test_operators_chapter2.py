@@ -88,6 +88,16 @@ def test_boundary_operators_reject_bad_faces(fn):
     assert fn(np.array([[0, 1, 2]], dtype=np.int32)).size == (3 if fn is op.boundary_loop else 6)
 
 
+def test_boundary_loop_of_a_face_flipped_against_its_neighbours():
+    # a fan of 6 triangles around vertex 0 (a hexagon); the first face flipped gives vertex 2 two
+    # outgoing boundary edges. This hung: the neighbour table assumed one outgoing edge a vertex
+    F = np.array([[0, i, i % 6 + 1] for i in range(1, 7)])
+    F[0] = F[0, ::-1]
+    loop = op.boundary_loop(F)
+    assert sorted(loop.tolist()) == [1, 2, 3, 4, 5, 6]
+    assert edge_set(np.column_stack([loop, np.roll(loop, -1)])) == edge_set(op.boundary_facets(F))
+
+
 def test_boundary_loop_rejects_a_bowtie():
     with pytest.raises(ValueError, match="vertex 0"):
         op.boundary_loop([[0, 1, 2], [0, 3, 4]])

@@ -37,14 +37,15 @@ def boundary_loop(F):
     if len(E) == 0:
         return np.zeros(0, dtype=np.int64)
     n = len(used)
-    # each boundary vertex has exactly two boundary neighbours: nb[v] holds them
+    # each boundary vertex has exactly two boundary neighbours: nb[v] holds them. Sorting the
+    # half-edges by their first vertex puts a vertex's two side by side (a face flipped against
+    # its neighbours gives a vertex two outgoing boundary edges: no direction is assumed here)
+    src, dst = np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]]
+    order = np.argsort(src, kind="stable")
     nb = np.full((n, 2), -1, dtype=np.int64)
+    nb[src[order][::2]] = dst[order].reshape(-1, 2)
     outgoing = np.full(n, -1, dtype=np.int64)
     outgoing[E[:, 0]] = E[:, 1]
-    for a, b in ((E[:, 0], E[:, 1]), (E[:, 1], E[:, 0])):
-        first = nb[a, 0] == -1
-        nb[a[first], 0] = b[first]
-        nb[a[~first], 1] = b[~first]
     seen = np.zeros(n, dtype=bool)
     loops = []
     for start in np.unique(E):
