@@ -341,7 +341,7 @@ def libigl_geodesic(V, F, sources, targets):
     return igl.exact_geodesic(V, F, VS=np.asarray(sources, np.int64), VT=np.asarray(targets, np.int64))
 
 
-@pytest.mark.parametrize("name", ["bunny_small.off", "cheburashka.off", "cow.off"])
+@pytest.mark.parametrize("name", ["bunny_small.off", pytest.param("cheburashka.off", marks=pytest.mark.slow), "cow.off"])
 def test_pygeodesic_backend_equals_libigl_on_shipped_meshes(name):
     """The default backend (pygeodesic) and libigl run the same exact algorithm: equal to 1e-12.
 

@@ -270,7 +270,7 @@ def test_planarization_of_the_shipped_quad_mesh_lowers_max_nonplanarity(quads):
     assert after.mean() < before.mean()
 
 
-@pytest.mark.parametrize("iterations", [1, 4, 15])
+@pytest.mark.parametrize("iterations", [1, 4, pytest.param(15, marks=pytest.mark.slow)])
 def test_planarization_takes_libigls_rounds(quads, iterations):
     # the same Shape-Up rounds as igl.planarize_quad_mesh (which rebuilds its matrices every
     # round and is about 20 times slower), to rounding

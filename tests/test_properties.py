@@ -657,7 +657,12 @@ def _case(mesh):
     return V, F, reference, copies
 
 
-@pytest.mark.parametrize("mesh, name", [(mesh, name) for mesh in sorted(MESHES) for name, law in OPERATORS.items()
+# laws whose every-scale check takes many seconds (CGAL on every copy): make test only
+SLOW_LAWS = {"mesh_boolean"}
+
+
+@pytest.mark.parametrize("mesh, name", [pytest.param(mesh, name, marks=[pytest.mark.slow] if name in SLOW_LAWS else [])
+                                        for mesh in sorted(MESHES) for name, law in OPERATORS.items()
                                         if mesh in (law.meshes or MESHES)])
 def test_operator_obeys_its_invariance_at_every_scale(mesh, name):
     V, F, reference, copies = _case(mesh)

@@ -93,7 +93,7 @@ def test_a_global_rigid_transform_moves_the_mesh_rigidly(method, small):
     np.testing.assert_allclose(skin(method, V, F, W, T, ddm), V @ R.T + T[0, :, 3], atol=1e-10)
 
 
-@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("method", [pytest.param(m, marks=pytest.mark.slow) if m == "ddm" else m for m in METHODS])
 def test_elephant_rest_and_rigid(method, elephant):
     V, F, W, A = elephant
     ddm = op.DirectDeltaMush(V, F, W) if method == "ddm" else None
@@ -152,6 +152,7 @@ def test_direct_delta_mush_equals_a_slow_loop_per_vertex_implementation(small):
                                    atol=1e-10)
 
 
+@pytest.mark.slow
 def test_direct_delta_mush_differs_from_lbs_where_bones_bend(elephant):
     """On a bent pose DDM keeps the volume LBS loses: regression values of the mean displacement."""
     V, F, W, A = elephant

@@ -215,6 +215,7 @@ def test_unusual_but_valid_input_works(name, tmp_path):
     assert p.stdout.strip().splitlines()[-1] == expected
 
 
+@pytest.mark.slow
 def test_the_runner_attributes_a_crash_or_a_hang_to_its_case(tmp_path):
     crash = "import os, signal; os.kill(os.getpid(), signal.SIGSEGV)"
     hang = "import time; time.sleep(60)"

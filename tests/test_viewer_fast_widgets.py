@@ -5,6 +5,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 # builds one view of every object kind and prints, per widget class, the states of its widgets
 # (model ids replaced by the class of the referenced widget, so the two runs compare)
 SCRIPT = r'''
@@ -39,6 +41,7 @@ def _run(plain):
     return json.loads(r.stdout.strip().splitlines()[-1])
 
 
+@pytest.mark.slow
 def test_plain_classes_give_the_same_states():
     fast, plain = _run(False), _run(True)
     assert fast["enabled"] is True and fast["fast"] is True

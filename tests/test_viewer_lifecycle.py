@@ -84,6 +84,7 @@ print(widgets0, widgets1, mem1 - mem0)
 """
 
 
+@pytest.mark.slow
 def test_200_plot_close_cycles_keep_widgets_and_memory_flat():
     """Measured in a fresh interpreter, so that what other tests left in this process (a
     test worker's registries and caches keep growing) is not counted as igltut's."""
