@@ -30,50 +30,110 @@ def polar_rotations(A):
     (Higham, "Computing the polar decomposition with applications", SIAM J.
     Sci. Stat. Comput. 7(4), 1986); it converges quadratically, and X^-T is
     the cofactor matrix over the determinant, so each step is a few
-    elementwise operations on (k,) arrays. Matrices with det A <= 0 or
-    nearly singular ones (det A / |A|_F^3 <= 1e-12: the polar factor is
-    improper or ill-defined) and any not converged after 30 steps get the
-    SVD formula.
+    elementwise operations on (k,) arrays. Any g > 0 leaves the limit as it
+    is: after 3 scaled steps the iteration goes on with g = 1, which is
+    cheaper. Matrices with det A <= 0 or nearly singular ones (det A /
+    |A|_F^3 <= 1e-12: the polar factor is improper or ill-defined) and any
+    not converged after 30 steps get the SVD formula. The matrices go
+    through in blocks of 8192, whose scratch rows stay in the processor's
+    cache, with every operation in place.
     """
     A = np.asarray(A, dtype=np.float64)
     k = A.shape[2]
-    norm = np.sqrt(np.einsum("ijk,ijk->k", A, A))
-    det = np.einsum("jk,jk->k", A[0], _cofactors(A)[0])
-    newton = np.flatnonzero(det > _SINGULAR * norm ** 3)
-    R = np.empty((3, 3, k))
-    if newton.size:
-        X = A[:, :, newton] / norm[newton]   # |X|_F = 1: the polar factor is unchanged
-        done = np.zeros(newton.size, dtype=bool)
-        for _ in range(_ITERATIONS):
-            cof = _cofactors(X)
-            inverse_t = cof / np.einsum("jk,jk->k", X[0], cof[0])
-            g = np.sqrt(np.sqrt(np.einsum("ijk,ijk->k", inverse_t, inverse_t) / np.einsum("ijk,ijk->k", X, X)))
-            X_next = 0.5 * (g * X + inverse_t / g)
-            difference = X_next - X
-            X = X_next
-            if done.all():
-                break
-            done = np.einsum("ijk,ijk->k", difference, difference) <= _CONVERGED ** 2  # one more step, then stop
-        R[:, :, newton] = X
-        failed = np.ones(k, dtype=bool)
-        failed[newton[done]] = False
-        rest = np.flatnonzero(failed)
-    else:
-        rest = np.arange(k)
+    flat = A.reshape(9, k)
+    R = np.empty((9, k))
+    scratch = _Scratch(min(k, _BLOCK))
+    svd = []
+    for s in range(0, k, _BLOCK):
+        X = R[:, s:s + _BLOCK]            # the block is iterated in place, in R
+        w = scratch.view(X.shape[1])
+        X[...] = flat[:, s:s + _BLOCK]
+        norm = np.sqrt(_dot(X, X, w, 1))
+        _cofactors(X, w)
+        det = _dot(X[:3], w.cof[:3], w, 2)
+        newton = det > _SINGULAR * norm ** 3
+        norm[~newton] = 1.0
+        X /= norm                          # |X|_F = 1: the polar factor is unchanged
+        X[:, ~newton] = _IDENTITY          # placeholders, for the SVD below
+        done = _newton(X, w)
+        svd.append(s + np.flatnonzero(~(newton & done)))
+    R = R.reshape(3, 3, k)
+    rest = np.concatenate(svd) if svd else np.zeros(0, dtype=np.int64)
     if rest.size:
         R[:, :, rest] = _svd_rotations(A[:, :, rest].transpose(2, 0, 1)).transpose(1, 2, 0)
     return R
 
 
-def _cofactors(X):
-    """Cofactor matrices of a (3, 3, k) stack: X^-T = cof / det (entry by entry, each a (k,) array)."""
-    cof = np.empty_like(X)
-    for i in range(3):
-        i1, i2 = _NEXT[i], _AFTER[i]
-        for j in range(3):
-            j1, j2 = _NEXT[j], _AFTER[j]
-            np.subtract(X[i1, j1] * X[i2, j2], X[i1, j2] * X[i2, j1], out=cof[i, j])
-    return cof
+_BLOCK = 8192
+_SCALED = 3          # scaled Newton steps; the unscaled ones after them are cheaper
+_CHECK_FROM = 4      # convergence is checked from this step on (ARAP's covariances need 5 or 6)
+_IDENTITY = np.eye(3).reshape(9, 1)
+# entry 3 i + j of the cofactor matrix: X[i1, j1] X[i2, j2] - X[i1, j2] X[i2, j1]
+_PAIRS = [(3 * _NEXT[i] + _NEXT[j], 3 * _AFTER[i] + _AFTER[j], 3 * _NEXT[i] + _AFTER[j], 3 * _AFTER[i] + _NEXT[j])
+          for i in range(3) for j in range(3)]
+
+
+class _Scratch:
+    """Scratch arrays for a block of up to k matrices: ``cof`` (9, k) and ``rows`` (4, k)."""
+
+    def __init__(self, k):
+        self.cof, self.rows = np.empty((9, k)), np.empty((4, k))
+
+    def view(self, k):
+        """The same arrays cut to k columns (the last block may be shorter)."""
+        w = _Scratch(0)
+        w.cof, w.rows = self.cof[:, :k], self.rows[:, :k]
+        return w
+
+
+def _cofactors(X, w):
+    """The cofactor matrices of a (9, k) block, into ``w.cof``: X^-T = cof / det."""
+    t = w.rows[0]
+    for out, (p, q, r, s) in zip(w.cof, _PAIRS):
+        np.multiply(X[p], X[q], out=out)
+        np.multiply(X[r], X[s], out=t)
+        out -= t
+    return w.cof
+
+
+def _dot(X, Y, w, row):
+    """sum_i X[i] * Y[i] over the rows of two (j, k) blocks, into ``w.rows[row]`` (row 1, 2 or 3)."""
+    out, t = w.rows[row], w.rows[0]
+    np.multiply(X[0], Y[0], out=out)
+    for x, y in zip(X[1:], Y[1:]):
+        np.multiply(x, y, out=t)
+        out += t
+    return out
+
+
+def _newton(X, w):
+    """Iterate a (9, k) block (|X|_F = 1, det > 0) in place to its polar factors; which converged, (k,) bool."""
+    cof = w.cof
+    norm2 = np.ones(X.shape[1])                 # |X|_F^2
+    done = np.zeros(X.shape[1], dtype=bool)
+    for step in range(_ITERATIONS):
+        _cofactors(X, w)
+        det = _dot(X[:3], cof[:3], w, 1)
+        if step < _SCALED:
+            c2 = _dot(cof, cof, w, 2)
+            g = np.sqrt(np.sqrt(c2 / norm2) / det)
+            a, b = 0.5 * g, 0.5 / (g * det)
+            norm2 = a * a * norm2 + 6 * a * b * det + b * b * c2   # <X, cof> = 3 det
+            X *= a
+            cof *= b
+            X += cof
+            continue
+        np.divide(0.5, det, out=w.rows[3])
+        cof *= w.rows[3]
+        X *= 0.5
+        cof -= X                                 # the step X_next - X = (X^-T - X) / 2
+        X *= 2
+        X += cof
+        if step >= _CHECK_FROM:
+            if done.all():                       # this was the one more step after the last converged
+                break
+            np.less_equal(_dot(cof, cof, w, 2), _CONVERGED ** 2, out=done)
+    return done
 
 
 def _svd_rotations(A):

@@ -1,10 +1,10 @@
-import igl
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from cholespy import CholeskySolverD, MatrixType
 
 from .. import _progress, _validate
-from ._rotations import closest_rotations
+from ._rotations import polar_rotations
 
 #: an iteration that moves no vertex by more than this (in units of the mesh's size) is a fixed point
 FIXED_POINT = 1e-13
@@ -91,54 +91,77 @@ class ARAP:
         n, m = len(self.V), len(self.F)
         self.handles = _validate.distinct_vertex_ids(handles, n, "handles")
         self.energy_type = _validate.choice(energy, "energy", tuple(ENERGIES))
-        _validate.cotangents_defined(V, self.F, "ARAP")  # libigl's cotangent Laplacian
+        _validate.cotangents_defined(V, self.F, "ARAP")
         _validate.anchored_components(self.F, n, self.handles, "ARAP", "handles")
         F = self.F
-        # term k of a face: the edge from corner a to corner b, opposite corner k
-        self._ends = [((k + 1) % 3, (k + 2) % 3) for k in range(3)]
+        # term t = k * m + f of face f: the edge from corner a to corner b, opposite corner k
+        ends = [((k + 1) % 3, (k + 2) % 3) for k in range(3)]
         cot = np.empty((m, 3))
-        for k, (a, b) in enumerate(self._ends):
+        for k, (a, b) in enumerate(ends):
             x, y = V[F[:, a]] - V[F[:, k]], V[F[:, b]] - V[F[:, k]]
             cot[:, k] = np.einsum("ij,ij->i", x, y) / np.linalg.norm(np.cross(x, y), axis=1)
-        self._c = 0.5 * cot
-        self._e = self._edges(V)
-        start = np.concatenate([F[:, a] for a, _ in self._ends])   # term index k * m + f
-        end = np.concatenate([F[:, b] for _, b in self._ends])
-        terms = np.arange(3 * m)
-        # signed incidence: the global step's right-hand side gathers +w at b and -w at a
-        self._signed = sp.csr_matrix((np.r_[np.ones(3 * m), -np.ones(3 * m)],
-                                      (np.r_[end, start], np.r_[terms, terms])), shape=(n, 3 * m))
-        if energy == "spokes_and_rims":   # group of vertex v: all terms of the faces around v
-            faces = np.tile(np.arange(m), 3)
-            self._groups = sp.csr_matrix((np.ones(3 * m), (F.T.ravel(), faces)), shape=(n, m)) @ \
-                sp.csr_matrix((np.ones(3 * m), (faces, terms)), shape=(m, 3 * m))
-        elif energy == "spokes":          # group of vertex v: the terms that end at v
-            self._groups = abs(self._signed)
-        else:                             # group of face f: its three terms
-            self._groups = sp.csr_matrix((np.ones(3 * m), (np.tile(np.arange(m), 3), terms)),
-                                         shape=(m, 3 * m))
-        self._groups = self._groups.tocsr()
-        self._groups_t = self._groups.T.tocsr()
-        L = igl.cotmatrix(V, F)
-        K = (-ENERGIES[energy] * L).tocsr()
+        c = 0.5 * cot.T.ravel()
+        start = np.concatenate([F[:, a] for a, _ in ends])
+        end = np.concatenate([F[:, b] for _, b in ends])
+        e = V[end] - V[start]             # rest edge vectors
+        ce = c[:, None] * e
+        # the covariance of group r, S_r = sum c_t e_t d_t^T over its terms (d = U[end] - U[start]), is
+        # linear in U: S_r[x, :] is row x * groups + r of C @ U, C = [C_0; C_1; C_2]
+        if energy == "spokes":            # group of vertex v: the terms with an end at v
+            terms = np.arange(3 * m)
+            D = sp.csr_matrix((np.r_[np.ones(3 * m), -np.ones(3 * m)], (np.r_[terms, terms], np.r_[end, start])),
+                              shape=(3 * m, n))   # D @ U: the edge vectors
+            C = [abs(D).T @ sp.diags(ce[:, x]) @ D for x in range(3)]
+        else:
+            # face f's covariance is sum_l W[f, l] u_{F[f, l]}^T: corner l ends term (l + 1) % 3 and
+            # starts term (l + 2) % 3
+            ce = ce.reshape(3, m, 3)
+            W = np.stack([ce[(l + 1) % 3] - ce[(l + 2) % 3] for l in range(3)], axis=1)   # (m, 3, 3)
+            rows = np.arange(0, 3 * m + 1, 3)
+            C = [sp.csr_matrix((W[:, :, x].ravel(), F.ravel(), rows), shape=(m, n)) for x in range(3)]
+            if energy == "spokes_and_rims":   # group of vertex v: all terms of the faces around v
+                faces_of = sp.csr_matrix((np.ones(3 * m), (F.T.ravel(), np.tile(np.arange(m), 3))), shape=(n, m))
+                C = [faces_of @ Cx for Cx in C]
+            # "elements": the group of face f is its three terms
+        C = self._scatter = sp.vstack(C).tocsr()
+        g = ENERGIES[energy]              # the number of groups holding each term
+        # g sum_t c_t |u_end - u_start|^2 = tr(U^T K U): K is -g times the cotangent Laplacian
+        K = sp.csr_matrix((g * np.r_[c, c, -c, -c], (np.r_[start, end, start, end], np.r_[start, end, end, start])),
+                          shape=(n, n))
         free = np.setdiff1d(np.arange(n), self.handles)
         self._free = free
+        # the global step's right-hand side, b_i = sum_t c_t (sum of its groups' R) (v_i - v_j), is C^T
+        # applied to the stacked rotations: the same matrix gathers what it scattered
+        self._gather = C[:, free].T.tocsr()
+        self._K = K
         self._K_fb = K[free][:, self.handles]
-        self._solve = spla.factorized(K[free][:, free].tocsc()) if len(free) else None
-        self.energies = []
+        self._rest_energy = g * float(np.dot(c, np.einsum("tx,tx->t", e, e)))   # tr(V^T K V)
+        self._solve = _factor(K[free][:, free]) if len(free) else None
+        self._energies, self._pending = [], None
         self.stopped = "not solved yet"
 
-    def _edges(self, U):
-        """(3m, 3) edge vectors of the terms, term index k * m + f."""
-        return np.concatenate([U[self.F[:, b]] - U[self.F[:, a]] for a, b in self._ends])
+    @property
+    def energies(self):
+        """After :meth:`solve`: the energy of the starting guess, then after each iteration (list of float).
 
-    def _local(self, U):
-        """(size per group, covariance per group, edge vectors) for positions U."""
-        e, d = self._e, self._edges(U)
-        c = self._c.T.ravel()
-        size = c * (np.einsum("tx,tx->t", d, d) + np.einsum("tx,tx->t", e, e))
-        cov = (c[:, None, None] * e[:, :, None] * d[:, None, :]).reshape(-1, 9)
-        return self._groups @ size, (self._groups @ cov).reshape(-1, 3, 3)
+        The energy after the last iteration costs one more local step; it is
+        computed when first read.
+        """
+        if self._pending is not None:
+            U, self._pending = self._pending, None
+            self._energies.append(self._energy_in_units(U))
+        return self._energies
+
+    def _rotations(self, U):
+        """(A, R): the transposed covariances A[:, :, r] = S_r^T and the best rotations, both (3, 3, groups)."""
+        A = np.ascontiguousarray((self._scatter @ U).T).reshape(3, 3, -1)
+        return A, polar_rotations(A)      # R[:, :, r] maximises trace(R S_r)
+
+    def _energy_from(self, U, A, R):
+        """E(U) in solver units, from the covariances and rotations of U: sum g c (|d|^2 + |e|^2) - 2 sum tr(R S)."""
+        E = float(np.vdot(U, self._K @ U)) + self._rest_energy - 2 * float(np.vdot(R, A))
+        # the energy at a minimum is 0 up to rounding, which may underflow at the smallest sizes
+        return _validate.rescale(E, self._exponent, 2, "ARAP energy", underflow=True)
 
     def energy(self, U):
         """The ARAP energy E(U) of positions ``U`` ((n, 3) float), each group at its best rotation."""
@@ -151,11 +174,7 @@ class ARAP:
         return _validate.rescale(X, self._exponent, -1, f"{what} / size")
 
     def _energy_in_units(self, U):
-        A, S = self._local(U)
-        R = closest_rotations(S)
-        E = float(A.sum() - 2 * np.einsum("rxy,ryx->", R, S))
-        # the energy at a minimum is 0 up to rounding, which may underflow at the smallest sizes
-        return _validate.rescale(E, self._exponent, 2, "ARAP energy", underflow=True)
+        return self._energy_from(U, *self._rotations(U))
 
     def solve(self, handle_positions, initial=None, iterations=10):
         """Deformed positions for the handles at ``handle_positions``.
@@ -192,23 +211,18 @@ class ARAP:
         iterations = _validate.integer(iterations, "iterations", 1, MAX_ITERATIONS)
         U[self.handles] = bc
         fixed = self._K_fb @ bc
-        c = self._c.T.ravel()
         energies = []
-        self.energies, self.stopped = energies, "interrupted"  # until the loop ends
+        self._energies, self._pending, self.stopped = energies, None, "interrupted"  # until the loop ends
         # one iteration is a few numpy calls: the kernel's interrupt is heard between them; U is a
         # copy, so an interrupted solve leaves the object as it was (energies: the iterations run)
         with _progress.Progress("ARAP.solve", iterations) as bar:
             for k in range(iterations):
-                A, S = self._local(U)
-                R = closest_rotations(S)
-                E = float(A.sum() - 2 * np.einsum("rxy,ryx->", R, S))
-                energies.append(_validate.rescale(E, self._exponent, 2, "ARAP energy", underflow=True))
+                A, R = self._rotations(U)                                   # local step
+                energies.append(self._energy_from(U, A, R))
                 if self._solve is None:
                     self.stopped = "every vertex is a handle: nothing to solve"
                     break
-                Rsum = (self._groups_t @ R.reshape(-1, 9)).reshape(-1, 3, 3)   # per term: sum of its groups' rotations
-                rhs = self._signed @ (c[:, None] * np.einsum("txy,ty->tx", Rsum, self._e))
-                new = self._solve(rhs[self._free] - fixed)
+                new = self._solve(self._gather @ R.reshape(3, -1).T - fixed)   # global step
                 moved = float(np.abs(new - U[self._free]).max())
                 U[self._free] = new
                 bar.update(k + 1, f"energy {energies[-1]:.6g}")
@@ -218,10 +232,34 @@ class ARAP:
                     break
             else:
                 self.stopped = f"ran all {iterations} iterations"
-        energies.append(self._energy_in_units(U))
+        self._pending = U             # the energy after the last iteration: computed when read
         _validate.finite_result(U, "ARAP.solve")
         return _validate.rescale(U, self._exponent, 1, "ARAP.solve")
 
     def __repr__(self):
         return (f"ARAP({len(self.V)} vertices, {len(self.F)} faces, {len(self.handles)} handles, "
                 f"energy={self.energy_type!r})")
+
+
+def _factor(A):
+    """A solver for the symmetric positive definite system A x = b (scipy sparse A, b (k,) or (k, 3)).
+
+    CHOLMOD's Cholesky through cholespy: on a 72k-vertex ARAP system it
+    factors as fast as SuperLU and back-substitutes three right-hand sides
+    about 3 times faster (``bench/bench_arap.py``). SuperLU if the
+    factorization finds the matrix not positive definite (rounding on a
+    nearly singular system).
+    """
+    A = sp.csc_matrix(A)
+    try:
+        cholesky = CholeskySolverD(A.shape[0], A.indptr.astype(np.int32), A.indices.astype(np.int32),
+                                   np.ascontiguousarray(A.data, dtype=np.float64), MatrixType.CSC)
+    except ValueError:
+        return spla.splu(A).solve
+
+    def solve(b):
+        b = np.ascontiguousarray(b, dtype=np.float64)
+        x = np.empty_like(b)
+        cholesky.solve(b, x)
+        return x
+    return solve
