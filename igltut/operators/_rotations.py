@@ -48,10 +48,11 @@ def polar_rotations(A):
         X = R[:, s:s + _BLOCK]            # the block is iterated in place, in R
         w = scratch.view(X.shape[1])
         X[...] = flat[:, s:s + _BLOCK]
-        norm = np.sqrt(_dot(X, X, w, 1))
-        _cofactors(X, w)
-        det = _dot(X[:3], w.cof[:3], w, 2)
-        newton = det > _SINGULAR * norm ** 3
+        with np.errstate(over="ignore", invalid="ignore"):   # entries beyond 1e102: inf, left to the SVD
+            norm = np.sqrt(_dot(X, X, w, 1))
+            _cofactors(X, w)
+            det = _dot(X[:3], w.cof[:3], w, 2)
+            newton = det > _SINGULAR * norm ** 3
         norm[~newton] = 1.0
         X /= norm                          # |X|_F = 1: the polar factor is unchanged
         X[:, ~newton] = _IDENTITY          # placeholders, for the SVD below

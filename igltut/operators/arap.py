@@ -79,8 +79,8 @@ class ARAP:
     the energies by ``s**2``). Internally the solver works on positions
     divided by a power of two near the rest mesh's size
     (:func:`igltut._validate.normalize`), so any size from 1e-150 to 1e150
-    works; an energy that is zero up to rounding may come back as a
-    subnormal number or 0.
+    works; an energy or a coordinate that is zero up to rounding may come
+    back as a subnormal number or 0.
     """
 
     def __init__(self, V, F, handles, energy="spokes_and_rims"):
@@ -234,7 +234,8 @@ class ARAP:
                 self.stopped = f"ran all {iterations} iterations"
         self._pending = U             # the energy after the last iteration: computed when read
         _validate.finite_result(U, "ARAP.solve")
-        return _validate.rescale(U, self._exponent, 1, "ARAP.solve")
+        # a coordinate below 1e-157 of the mesh's size is zero up to rounding: it may underflow
+        return _validate.rescale(U, self._exponent, 1, "ARAP.solve", underflow=True)
 
     def __repr__(self):
         return (f"ARAP({len(self.V)} vertices, {len(self.F)} faces, {len(self.handles)} handles, "
