@@ -169,6 +169,106 @@ def test_arap_warm_start_continues_the_iterations():
     np.testing.assert_array_equal(once[b], bc)
 
 
+def _reference_arap_step(V, F, b, U, energy):
+    """One local-global ARAP iteration from U, written term by term (the paper's formulation).
+
+    Terms: the three edges of each face, weight half the cotangent of the opposite angle; each
+    group's rotation from an SVD of its covariance; the global step solved with SciPy's spsolve on
+    -g times libigl's cotangent Laplacian. Returns (new U, E(U)).
+    """
+    import scipy.sparse.linalg as spla
+    n = len(V)
+    terms = []                                     # (start, end, weight, groups)
+    for f, (i, j, k) in enumerate(F):
+        for o, a, c in ((i, j, k), (j, k, i), (k, i, j)):     # corner o, edge a -> c
+            x, y = V[a] - V[o], V[c] - V[o]
+            w = 0.5 * np.dot(x, y) / np.linalg.norm(np.cross(x, y))
+            groups = {"spokes_and_rims": [i, j, k], "spokes": [a, c], "elements": [n + f]}[energy]
+            terms.append((a, c, w, groups))
+    S = {}
+    for a, c, w, groups in terms:
+        for r in groups:
+            S[r] = S.get(r, np.zeros((3, 3))) + w * np.outer(V[c] - V[a], U[c] - U[a])
+    R = {}
+    for r, Sr in S.items():
+        P, _, Qt = np.linalg.svd(Sr)
+        d = np.sign(np.linalg.det(Qt.T @ P.T))
+        R[r] = Qt.T @ np.diag([1, 1, d]) @ P.T     # maximises trace(R S_r)
+    E = sum(w * np.sum(((U[c] - U[a]) - R[r] @ (V[c] - V[a])) ** 2) for a, c, w, groups in terms for r in groups)
+    rhs = np.zeros((n, 3))
+    for a, c, w, groups in terms:
+        v = w * sum(R[r] for r in groups) @ (V[c] - V[a])
+        rhs[c] += v
+        rhs[a] -= v
+    K = (-len(terms[0][3]) * igl.cotmatrix(V, F)).tocsr()
+    free = np.setdiff1d(np.arange(n), b)
+    out = U.copy()
+    out[free] = spla.spsolve(K[free][:, free].tocsc(), rhs[free] - K[free][:, b] @ U[b])
+    return out, E
+
+
+@pytest.mark.parametrize("energy", ["spokes_and_rims", "spokes", "elements"])
+def test_arap_iterations_equal_the_term_by_term_formulation(energy):
+    """The sparse-matrix local step and the Cholesky global step give the paper's iteration to 1e-10."""
+    V, F = _meshes.icosphere(1)
+    V = V * [1.0, 0.8, 1.3]                        # some obtuse angles, so negative weights too
+    b = np.array([0, 3, 7, 20])
+    bc = V[b] + [[0.0, 0.0, 0.3], [0.1, 0.0, 0.0], [0.0, -0.2, 0.0], [0.0, 0.0, 0.0]]
+    arap = op.ARAP(V, F, b, energy=energy)
+    U = V.copy()
+    U[b] = bc
+    for k in range(1, 4):
+        ours = arap.solve(bc, iterations=k)
+        U, E = _reference_arap_step(V, F, b, U, energy)
+        assert np.abs(ours - U).max() <= 1e-10 * size(V)
+        assert arap.energies[k - 1] == pytest.approx(E, rel=1e-10, abs=1e-12)
+    _, E = _reference_arap_step(V, F, b, U, energy)
+    assert arap.energies[-1] == pytest.approx(E, rel=1e-10, abs=1e-12)   # the last one, computed when read
+
+
+def test_arap_last_energy_is_the_energy_of_the_result():
+    V, F, S = knight()
+    b = np.flatnonzero(S >= 0)
+    bc = V[b] + [0.0, 0.05, 0.0] * (S[b] == 0)[:, None]
+    arap = op.ARAP(V, F, b)
+    U = arap.solve(bc, iterations=4)
+    E = arap.energies
+    assert len(E) == 5 and arap.energies is E and len(arap.energies) == 5   # read twice: not appended twice
+    assert E[-1] == pytest.approx(arap.energy(U), rel=1e-12)
+    assert E[-1] < E[0]
+
+
+def test_arap_rest_pose_of_a_larger_mesh_is_a_fixed_point():
+    """11381 vertices, thin faces included: the rotations at rest are the identity to rounding."""
+    V, F = shipped("camelhead.off")
+    b = np.flatnonzero(V[:, 1] < np.quantile(V[:, 1], 0.05))
+    arap = op.ARAP(V, F, b)
+    U = arap.solve(V[b], iterations=5)
+    assert np.abs(U - V).max() <= 1e-12 * size(V)
+    # E(1.1 V) = 0.01 sum g c |e|^2: the scale of the energy's terms, which cancel at rest
+    assert abs(arap.energies[0]) <= 1e-12 * arap.energy(1.1 * V) / 0.01
+
+
+def test_polar_rotations_agree_with_the_svd_formula():
+    """Newton where det > 0, the SVD elsewhere; more than one block of 8192, every kind of matrix."""
+    from igltut.operators._rotations import _svd_rotations, polar_rotations
+    rng = np.random.default_rng(5)
+    A = rng.standard_normal((9000, 3, 3))
+    A[:1000] *= [1.0, 1e-5, 1e-10]                 # ill-conditioned (columns scaled)
+    A[1000:1100] *= [1.0, 1.0, 0.0]                # singular
+    A[1100:1200] = 0.0
+    A[1200:2000] = np.eye(3) + 1e-3 * A[1200:2000]  # near the identity
+    A[2000:2100] = -np.eye(3)                       # det < 0: the rotation is not the polar factor
+    R = polar_rotations(A.transpose(1, 2, 0)).transpose(2, 0, 1)
+    np.testing.assert_allclose(np.einsum("kji,kjl->kil", R, R), np.broadcast_to(np.eye(3), R.shape), atol=1e-13)
+    np.testing.assert_allclose(np.linalg.det(R), 1.0, atol=1e-13)
+    good = np.r_[0:1000, 1200:9000]                 # where the SVD's answer is unique
+    np.testing.assert_allclose(R[good], _svd_rotations(A[good]), atol=1e-11)
+    # the rotation maximises trace(R^T A): no better one nearby
+    P = Rotation.from_rotvec(1e-3 * rng.standard_normal((len(A), 3))).as_matrix() @ R
+    assert np.all(np.einsum("kij,kij->k", R, A) >= np.einsum("kij,kij->k", P, A) - 1e-12)
+
+
 def test_arap_validates():
     V, F, S = knight()
     b = np.flatnonzero(S >= 0)
