@@ -96,14 +96,14 @@ class ARAP:
         F = self.F
         # term t = k * m + f of face f: the edge from corner a to corner b, opposite corner k
         ends = [((k + 1) % 3, (k + 2) % 3) for k in range(3)]
-        cot = np.empty((m, 3))
-        for k, (a, b) in enumerate(ends):
-            x, y = V[F[:, a]] - V[F[:, k]], V[F[:, b]] - V[F[:, k]]
-            cot[:, k] = np.einsum("ij,ij->i", x, y) / np.linalg.norm(np.cross(x, y), axis=1)
-        c = 0.5 * cot.T.ravel()
         start = np.concatenate([F[:, a] for a, _ in ends])
         end = np.concatenate([F[:, b] for _, b in ends])
         e = V[end] - V[start]             # rest edge vectors
+        # c: half the cotangent of the angle at corner k, between e_(k+2) and -e_(k+1) (|e_0 x e_1|: twice the area)
+        E = e.reshape(3, m, 3)
+        double_area = np.linalg.norm(np.cross(E[0], E[1]), axis=1)
+        c = np.concatenate([-0.5 * np.einsum("ij,ij->i", E[(k + 1) % 3], E[(k + 2) % 3]) / double_area
+                            for k in range(3)])
         ce = c[:, None] * e
         # the covariance of group r, S_r = sum c_t e_t d_t^T over its terms (d = U[end] - U[start]), is
         # linear in U: S_r[x, :] is row x * groups + r of C @ U, C = [C_0; C_1; C_2]
