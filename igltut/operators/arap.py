@@ -35,22 +35,29 @@ class ARAP:
     - ``"elements"``: per face, its three edges.
 
     :meth:`solve` alternates the paper's two steps. *Local*: the best
-    rotation of each group for the current ``U``, from the SVD of its 3 x 3
-    covariance :math:`S_r = \sum c_{ij} e_{ij} e_{ij}'^T`. *Global*: the
+    rotation of each group for the current ``U``, the rotation of the polar
+    decomposition of its 3 x 3 covariance :math:`S_r = \sum c_{ij} e_{ij} e_{ij}'^T`. *Global*: the
     positions for those rotations, the linear system
 
     .. math:: -g L\, U = b(R), \qquad b_i = \sum_{\text{terms } (i, j)} c_{ij} \Big(\sum_{r \ni (i, j)} R_r\Big) (v_i - v_j)
 
     (``L`` the cotangent Laplacian, ``g`` the number of groups holding each
     edge term) restricted to the free vertices, whose matrix is factored
-    here, once. Neither step can increase ``E``, so the energy decreases
-    monotonically; the rest pose with unmoved handles is a fixed point, and
-    a rigid motion of all handles converges to that rigid motion.
+    here, once (a sparse Cholesky factor, CHOLMOD through cholespy). Neither
+    step can increase ``E``, so the energy decreases monotonically; the rest
+    pose with unmoved handles is a fixed point, and a rigid motion of all
+    handles converges to that rigid motion.
 
-    Written in numpy and scipy, in double precision throughout: libigl
+    The covariances are linear in ``U`` and ``b`` is linear in the
+    rotations: one sparse matrix ``C``, built here, gives all the
+    covariances as ``C @ U``, and its transpose gathers ``b`` from the
+    stacked rotations, so an iteration is two sparse products, the
+    rotations (scaled Newton iterations for the polar factors, vectorized
+    over the groups; the SVD where det S_r <= 0) and a back-substitution.
+    Written in numpy, scipy and cholespy, in double precision throughout: libigl
     2.6.3's ``arap_solve`` drifts by about 5e-7 of the mesh's size per
     iteration even at the rest pose (its rotation fitting), so it is only a
-    cross-check (see the tests and ``bench/bench_deformation.py``).
+    cross-check (see the tests and ``bench/bench_arap.py``).
 
     Parameters
     ----------
@@ -67,7 +74,9 @@ class ARAP:
     V, F : the validated rest mesh (float64 (n, 3), int64 (m, 3))
     handles : (p,) int64
     energies : list of float
-        After :meth:`solve`: the energy of the starting guess, then after each iteration.
+        After :meth:`solve`: the energy of the starting guess, then after each
+        iteration (the last one, which costs one more local step, is computed
+        when first read).
     stopped : str
         After :meth:`solve`: how it stopped ("converged after k iterations: ...",
         "ran all k iterations", or "interrupted").
