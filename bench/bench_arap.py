@@ -20,6 +20,23 @@ the longest axis fixed, the top 5 % moved):
 - the solve part of chapter 3's live slider step on the knight (8
   warm-started iterations; the goal for the whole step, with the viewer's
   vertex update, is 30 ms).
+
+Measured on the 2-core development machine (load average 8 to 12 from other
+work, so single figures scatter by 2x; the ratios are from one run each):
+
+- solver, factor / solve of 3 right-hand sides, 64794 free vertices (45k
+  camel head: 40917): SuperLU COLAMD 2383 / 89 ms (885 / 61), SuperLU
+  MMD_AT_PLUS_A 2059 / 74 ms (5753 / 104), cholespy 1912 / 23 ms
+  (665 / 7.5), libigl min_quad_with_fixed 1075 / 75 ms (511 / 50).
+  cholespy: the fastest back-substitution, which every iteration runs;
+- before (igltut at 949733f) and after, with libigl, in one run: one
+  iteration on the 45k camel head 1079 -> 174 ms against libigl's 253
+  (ratio 4.26 -> 0.69), on the 72k fertility 1593 -> 292 ms against 321
+  (4.96 -> 0.91); precomputation + 10 iterations 2.05 -> 0.71 and 1.17 ->
+  0.66; on the knight one iteration 1.9 ms against libigl's 0.6 (per-call
+  numpy overhead; 22 -> 2.96) and precomputation + 10 iterations 2.03 ->
+  1.06. The rest pose moves by at most 1.1e-13 of the size (libigl:
+  7e-7 after 10 iterations).
 """
 
 import os

@@ -269,6 +269,16 @@ def test_polar_rotations_agree_with_the_svd_formula():
     assert np.all(np.einsum("kij,kij->k", R, A) >= np.einsum("kij,kij->k", P, A) - 1e-12)
 
 
+def test_arap_global_step_solver_and_its_fallback():
+    """Cholesky for a positive definite matrix; LU when the factorization finds it is not."""
+    import scipy.sparse as sp
+    from igltut.operators.arap import _factor
+    for M in ([[4.0, 1.0], [1.0, 3.0]], [[1.0, 2.0], [2.0, 1.0]]):
+        A = sp.csr_matrix(np.array(M))
+        b = np.array([[3.0, 1.0, 0.0], [3.0, -1.0, 2.0]])
+        np.testing.assert_allclose(A @ _factor(A)(b), b, atol=1e-14)
+
+
 def test_arap_validates():
     V, F, S = knight()
     b = np.flatnonzero(S >= 0)

@@ -254,11 +254,12 @@ class ARAP:
 def _factor(A):
     """A solver for the symmetric positive definite system A x = b (scipy sparse A, b (k,) or (k, 3)).
 
-    CHOLMOD's Cholesky through cholespy: on a 72k-vertex ARAP system it
-    factors as fast as SuperLU and back-substitutes three right-hand sides
-    about 3 times faster (``bench/bench_arap.py``). SuperLU if the
-    factorization finds the matrix not positive definite (rounding on a
-    nearly singular system).
+    CHOLMOD's Cholesky through cholespy, chosen by measurement
+    (``bench/bench_arap.py``): its back-substitution, which every iteration
+    runs, is the fastest of those tried (SciPy's SuperLU, libigl's
+    min_quad_with_fixed); libigl's factorization, run once, is faster.
+    SuperLU if the factorization finds the matrix not positive definite
+    (rounding on a nearly singular system).
     """
     A = sp.csc_matrix(A)
     try:
