@@ -309,7 +309,10 @@ def test_orientation_is_cached_for_the_faces_and_redone_when_they_change():
     d = p._view.drawn[0]
     p.update_object(vertices=V * 2)             # still outward: the buffers are patched, no redraw
     assert p._view.drawn[0] is d and d.passes[0].material.side == "FrontSide"
-    p.update_object(vertices=-V)                # turned inside out: redrawn with its back faces
+    p.update_object(vertices=-V)                # a vertex update keeps the side (a slider's frame)
+    assert p._view.drawn[0] is d and d.passes[0].material.side == "FrontSide"
+    np.testing.assert_array_equal(d.attrs["position"].array, (-V).astype(np.float32))
+    p.update_object(vertices=-V, faces=F)       # faces given again, the same: decided again
     assert [n.material.side for n in p._view.drawn[0].passes] == ["BackSide"]
     assert html.payload(p.scene)[0]["views"][0]["objects"][0]["draw"]["passes"] == [["back", 1]]
     p.update_object(vertices=V[:-1], faces=F[np.all(F < len(V) - 1, axis=1)])  # a hole: both sides
@@ -317,16 +320,49 @@ def test_orientation_is_cached_for_the_faces_and_redone_when_they_change():
     assert style.drawn_side(p.scene.objects[0]) == "double"
 
 
-def test_orientation_is_computed_once_per_pair_of_arrays(monkeypatch):
+def test_orientation_is_not_recomputed_on_vertex_updates_only_when_faces_change(monkeypatch):
     from igltut.viewer import scene as scene_module
     V, F = icosphere(2)
     s, obj = _mesh(V, F)
-    calls = []
-    real = scene_module.signed_volume
-    monkeypatch.setattr(scene_module, "signed_volume", lambda *a: calls.append(1) or real(*a))
-    assert [obj.orientation() for _ in range(3)] == [1, 1, 1] and len(calls) == 1
-    s.update_object(0, vertices=-V)  # a point reflection turns the faces inward
-    assert obj.orientation() == -1 and len(calls) == 2
+    calls = {"closed": 0, "volume": 0}
+    real_closed, real_volume = scene_module.closed_oriented, scene_module.signed_volume
+
+    def closed(*a):
+        calls["closed"] += 1
+        return real_closed(*a)
+
+    def volume(*a):
+        calls["volume"] += 1
+        return real_volume(*a)
+
+    monkeypatch.setattr(scene_module, "closed_oriented", closed)
+    monkeypatch.setattr(scene_module, "signed_volume", volume)
+    assert [obj.orientation() for _ in range(3)] == [1, 1, 1] and calls == {"closed": 1, "volume": 1}
+    for k in range(5):                     # a slider's frames, one mirrored among them
+        s.update_object(0, vertices=V * (1 + 0.1 * k) if k != 3 else -V)
+        assert obj.orientation() == 1
+    assert calls == {"closed": 1, "volume": 1}
+    s.update_object(0, vertices=-V, faces=F)  # new faces (the same ones): decided again, inward now
+    assert obj.orientation() == -1 and calls == {"closed": 2, "volume": 2}
+    s.update_object(0, colors=V[:, 0])     # a colour update keeps it too
+    assert obj.orientation() == -1 and calls == {"closed": 2, "volume": 2}
+
+
+def test_an_inside_out_mesh_given_new_faces_draws_its_outer_side():
+    import igltut
+    V, F = icosphere(2)
+    p = igltut.plot(V, F[:, ::-1])             # faces turned inward: their back side is the outside
+    assert [n.material.side for n in p._view.drawn[0].passes] == ["BackSide"]
+    p.update_object(faces=F)                    # the same surface, faces outward now
+    assert [n.material.side for n in p._view.drawn[0].passes] == ["FrontSide"]
+    W, G = icosphere(1)                         # another mesh, new vertices and faces, inward
+    p.update_object(vertices=W, faces=G[:, ::-1])
+    assert [n.material.side for n in p._view.drawn[0].passes] == ["BackSide"]
+    assert style.drawn_side(p.scene.objects[0]) == "back"
+    passes = html.payload(p.scene)[0]["views"][0]["objects"][0]["draw"]["passes"]
+    assert passes == [["back", 1]]             # the saved page draws the same side
+    p.update_object(vertices=W * 3)             # a vertex update keeps it
+    assert [n.material.side for n in p._view.drawn[0].passes] == ["BackSide"]
 
 
 # -- issue 20: one rule for both backends ------------------------------------------

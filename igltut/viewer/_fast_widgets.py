@@ -30,7 +30,9 @@ Private names touched, and what for
 - ``ipywidgets.widgets.widget._instances`` (ipywidgets 8; ``Widget.widgets``,
   deprecated, before): the registry of open widgets.
 - ``pythreejs.traits.WebGLDataUnion`` / ``ipydatawidgets.DataUnion.set``:
-  subclassed to skip comparing an array with itself.
+  subclassed to skip comparing an array with itself, and comparing every element
+  of a new array whose first ones already differ (its ``_validate`` and
+  traitlets' ``HasTraits._notify_trait``, as upstream's ``set`` calls them).
 
 Checked against ipywidgets 8.1.9, traitlets 5.16.1, pythreejs 2.4.2 and
 ipydatawidgets 4.3.5 (tests/test_viewer_widget.py
@@ -43,6 +45,7 @@ import warnings
 from typing import TYPE_CHECKING, Any
 
 import ipywidgets as widgets
+import numpy as np
 import pythreejs as three
 from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle  # not exported at top level
 
@@ -153,13 +156,35 @@ class _ArrayTrait(three.traits.WebGLDataUnion):
     ``DataUnion.set`` decides whether to notify with ``np.array_equal(old, new)``:
     building a BufferAttribute compared its whole array with itself (2.5 ms for
     an 892k-vertex mesh). Setting the very object that is already stored is a
-    no-op here, as it is upstream (equal, so silent); everything else is upstream's.
+    no-op here, as it is upstream (equal, so silent). A new array whose shape,
+    dtype or first _HEAD elements differ from the stored one notifies at once, as
+    upstream would after its full comparison (4 ms of every 892k-vertex update);
+    everything else is upstream's.
     """
 
     def set(self, obj, value):
-        if obj._trait_values.get(self.name, None) is value and value is not None:
+        old = obj._trait_values.get(self.name, None)
+        if old is value and value is not None:
             return
+        if isinstance(old, np.ndarray) and isinstance(value, np.ndarray) and old.size > _HEAD:
+            new = self._validate(obj, value)
+            if _heads_differ(old, new):  # unequal: notify without comparing every element
+                obj._trait_values[self.name] = new
+                obj._notify_trait(self.name, old, new)
+                return
         super().set(obj, value)
+
+
+#: elements compared first when an array trait gets a new array (_ArrayTrait.set)
+_HEAD = 4096
+
+
+def _heads_differ(a, b):
+    """True when arrays ``a`` and ``b`` are certainly unequal: another shape or dtype, or their
+    first _HEAD elements differ (a vertex update almost always moves the first vertices)."""
+    if not isinstance(b, np.ndarray) or a.shape != b.shape or a.dtype != b.dtype:
+        return True
+    return not np.array_equal(a.reshape(-1)[:_HEAD], b.reshape(-1)[:_HEAD])
 
 
 def live_widgets():

@@ -125,7 +125,8 @@ class Options(TypedDict, total=False):
     side: Annotated[str, Option(
         "choice", "auto", MESH, "faces drawn: 'front', 'back', 'double', or 'auto': one side "
         "(the one facing out) for an opaque, closed, consistently oriented mesh, else both "
-        "(the same picture from outside, half the triangles to draw)",
+        "(the same picture from outside, half the triangles to draw); decided when the faces "
+        "are given, kept by vertex updates",
         choices=("auto", "front", "back", "double"),
         aliases={"FrontSide": "front", "BackSide": "back", "DoubleSide": "double"})]
     roughness: Annotated[float, Option("number", 0.8, MESH,

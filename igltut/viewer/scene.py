@@ -39,25 +39,28 @@ class MeshObject:
     uv: Optional[np.ndarray] = None
     texture: Optional[np.ndarray] = None   # (h, w, 4) uint8, power-of-two sides, row 0 at v = 0 (with uv)
     checker: bool = False        # the texture is the uv checkerboard (uv=, no c=, no texture_data=)
-    _closed: Optional[tuple] = field(default=None, init=False, repr=False, compare=False)  # (faces, is_closed)
-    _sign: Optional[tuple] = field(default=None, init=False, repr=False, compare=False)    # (vertices, faces, sign)
+    _sign: Optional[tuple] = field(default=None, init=False, repr=False, compare=False)  # (faces, sign)
     kind = "mesh"
 
     def orientation(self):
         """+1 when the mesh is closed and its faces are oriented outward, -1 when closed and
         oriented inward, 0 otherwise (open, inconsistently oriented, non-manifold, or of
-        no volume). The closedness is cached for the faces array (a vertex update keeps
-        it), the volume's sign for the pair of arrays (the live view and the saved page
-        of one scene compute it once). See :func:`~igltut.viewer.mesh.closed_oriented`, :func:`~igltut.viewer.mesh.signed_volume`."""
-        if self._closed is None or self._closed[0] is not self.faces:
-            self._closed = (self.faces, closed_oriented(self.faces, len(self.vertices)))
-        if not self._closed[1]:
-            return 0
-        if self._sign is None or self._sign[0] is not self.vertices or self._sign[1] is not self.faces:
-            volume, diagonal = signed_volume(self.vertices, self.faces)
-            sign = 0 if abs(volume) <= VOLUME_EPS * diagonal ** 3 else (1 if volume > 0 else -1)
-            self._sign = (self.vertices, self.faces, sign)
-        return self._sign[2]
+        no volume). See :func:`~igltut.viewer.mesh.closed_oriented`, :func:`~igltut.viewer.mesh.signed_volume`.
+
+        Decided once per faces array, from the vertices it is first asked with (the first
+        draw after ``add_mesh`` or ``update_object(faces=...)``), and kept through
+        vertex-only updates: those are the frames of a slider, and the check (about 0.1 s
+        and 0.2 s at 892k vertices) would otherwise cost every frame more than sending it.
+        New vertices alone turn a closed mesh inside out only by a jump such as a mirror
+        image, or by folding it through itself; ``update_object(faces=...)`` (even with the
+        same faces) decides again (igltut.viewer.style "Sides")."""
+        if self._sign is None or self._sign[0] is not self.faces:
+            sign = 0
+            if closed_oriented(self.faces, len(self.vertices)):
+                volume, diagonal = signed_volume(self.vertices, self.faces)
+                sign = 0 if abs(volume) <= VOLUME_EPS * diagonal ** 3 else (1 if volume > 0 else -1)
+            self._sign = (self.faces, sign)
+        return self._sign[1]
 
     def counts(self):
         return {"vertex": len(self.vertices), "face": len(self.faces)}
@@ -554,6 +557,7 @@ class Scene:
         if faces is not None:
             if obj.kind == "mesh":
                 obj.faces = F
+                obj._sign = None   # side='auto' decides again (MeshObject.orientation)
             else:
                 obj.segments = F
             changed.add("faces")

@@ -64,12 +64,15 @@ Sides (:func:`drawn_side`)
     enclosed volume. From outside, the faces turned away are always hidden
     behind nearer ones, so the picture is that of 'double' while the
     rasteriser sets up half the triangles (1.6x faster frames on the 220k
-    bunny in SwiftShader: bench/bench_render.py). Closedness is decided
-    when the faces are given (about 0.2 s for 1.8M faces), the side again
-    after every vertex update (the volume's sign, about 0.13 s, computed
-    once the new vertices have been sent), so a mesh turned inside out by
-    new vertices is redrawn with its other side. A camera inside such a
-    mesh sees nothing of it; ``side='double'`` keeps both sides.
+    bunny in SwiftShader: bench/bench_render.py). Closedness and the
+    volume's sign are decided once per faces array, at the first draw after
+    the faces are given (about 0.2 s and 0.13 s for 1.8M faces), and kept
+    through vertex-only updates: those are a slider's frames, and the check
+    would cost each of them ten times the update itself (bench/bench_update.py).
+    New vertices turn a closed mesh inside out only by a jump such as a mirror
+    image, or by folding it through itself; its side is then decided again by
+    ``update_object(faces=...)`` (the same faces will do). A camera inside
+    such a mesh sees nothing of it; ``side='double'`` keeps both sides.
 
 Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
     A surface has polygon offset POLYGON_OFFSET (factor, units) when

@@ -211,16 +211,6 @@ def _mesh(obj, private=(), offset=True):
     return drawn
 
 
-def _sides_changed(drawn, obj):
-    """True when new vertices turned a closed mesh inside out (or flat): side='auto' now
-    draws the other side (style.drawn_side; the volume's sign, about 0.13 s at 1.8M faces,
-    checked after the new vertices have been sent)."""
-    if obj.kind != "mesh" or obj.style["side"] != "auto" or not drawn.passes:
-        return False
-    wanted = [_side(side) for side, _ in _style.mesh_passes(obj)]
-    return [n.material.side for n in drawn.passes] != wanted
-
-
 def _compute_normals(drawn, obj):
     """Smooth shading without given normals, indexed: have three.js compute them in the browser
     (un-indexed, per-face colours, the normals are shipped: style.shading_normals)."""
@@ -243,6 +233,16 @@ def _point_arrays(obj):
     if obj.color.kind != "uniform":
         out["color"] = element_rgb(obj.color)
     return out
+
+
+def _patched_arrays(obj, names):
+    """name -> array of the buffers ``names`` an update patches: the positions alone are the
+    vertex array itself wherever the buffer is indexed (no other buffer is rebuilt for them)."""
+    if list(names) == ["position"] and (
+            obj.kind == "points" or (obj.kind == "lines" and obj.color.kind == "uniform")
+            or (obj.kind == "mesh" and not _style.per_face(obj.color))):
+        return {"position": obj.vertices}
+    return object_arrays(obj)
 
 
 def object_arrays(obj):
@@ -553,18 +553,15 @@ class SceneView:
             self._draw(oid)
             self._sync_children()
         else:
-            arrays = object_arrays(obj)
+            arrays = _patched_arrays(obj, names)
             for name in names:
                 buffers.detach(d.attrs[name])  # its content changes: no longer what the store knew
                 d.attrs[name].array = arrays[name]
             if "vertices" in changed:
+                # the drawn side stays: side='auto' is decided per faces (MeshObject.orientation)
                 _compute_normals(d, obj)
                 if "bbox" in d.attrs:
                     d.attrs["bbox"].array = bbox_corners(obj.vertices)
-                # after the buffers are sent, so that their draw does not wait for the check
-                if _sides_changed(d, obj):
-                    self._draw(oid)
-                    self._sync_children()
         if "colors" in changed:
             self.refresh_colorbar()
 
