@@ -31,7 +31,6 @@ import argparse
 import json
 import os
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
@@ -149,8 +148,9 @@ def main(argv=None):
     if "K3D" in results:
         for label, _, _ in entries:
             if label.startswith("igltut"):
-                print(f"{label} / K3D: " + ", ".join(
-                    f"{s} {results[label][s][2] / results['K3D'][s][2]:.2f}" for s in sizes))
+                ratios = [results[label][s][2] / results["K3D"][s][2] for s in sizes]
+                print(f"{label} / K3D: " + ", ".join(f"{s} {r:.2f}" for s, r in zip(sizes, ratios))
+                      + ("  (goal <= 2: met)" if max(ratios) <= 2 else "  (goal <= 2: MISSED)"))
     return results
 
 

@@ -173,6 +173,29 @@ def test_vertex_update_ships_float32_positions_and_leaves_the_camera():
     assert drawn(p).geometry.attributes["position"].array.dtype == np.float32
 
 
+def test_vertex_update_sends_only_when_the_positions_change(monkeypatch):
+    from igltut.viewer import _fast_widgets, style as style_module
+    V6, F6 = icosphere(5)  # 10242 vertices: more than _fast_widgets._HEAD elements
+    n = len(V6)
+    assert 3 * n > _fast_widgets._HEAD
+    p = plot(V6, F6, V6[:, 0])
+    uv = drawn(p).attrs["uv"]
+    monkeypatch.setattr(style_module, "code_uv", lambda *a: pytest.fail("colour codes rebuilt"))
+    with bench.recorded_messages() as log:   # the same positions, a new array: nothing travels
+        p.update_object(vertices=V6.copy())
+    assert log == []
+    W = V6.copy()
+    W[-1] *= 2                                # only the last vertex moves (beyond the compared head)
+    with bench.recorded_messages() as log:
+        p.update_object(vertices=W)
+    assert sum(entry[2] for entry in log) == 12 * n
+    np.testing.assert_array_equal(drawn(p).attrs["position"].array[-1], W[-1].astype(np.float32))
+    with bench.recorded_messages() as log:   # every vertex moves
+        p.update_object(vertices=V6 * 0.5)
+    assert sum(entry[2] for entry in log) == 12 * n
+    assert drawn(p).attrs["uv"] is uv        # the colour buffer is untouched
+
+
 def test_first_display_bytes_within_five_percent_of_the_floor():
     V7, F7 = icosphere(6)  # 40962 vertices, 81920 faces
     n, m = len(V7), len(F7)
