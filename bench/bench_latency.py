@@ -51,6 +51,13 @@ First frame: ``notebook:run-cell`` on the display cell -> pixels of the first
 mesh draw (kernel+transport ends at the last payload-sized message before
 that draw). Drag: the left button held in the middle of the view, the mouse
 moved in small steps for ``--drag`` seconds; frames with a mesh draw per second.
+Slider (``--slider K``): K vertex steps requested at once, as a slider dragged
+faster than its frames are drawn queues them; from the first request to the
+pixels of the first mesh draw after the last step's payload (one read-back,
+none per step), divided by K: ms per step. ``--igltut-root`` times another
+igltut (a ``git archive`` export, see bench_update.py); ``--labextensions``
+adds a front-end extension (K3D's, from its wheel unpacked outside the venv)
+to the server's data directory.
 
 Variants (``--variants``, ``--k3d-variants``), to see where the render time
 goes. igltut's scene is patched in the kernel after the display (igltut's
@@ -274,6 +281,16 @@ INIT_JS = r"""
       B.maxCount = Math.max(B.maxCount || 0, count);
       if (count < B.meshCount) return;
       B.frameHadMesh = true;
+      // --slider: the first mesh draw after an upload that followed the last of sustainK payloads
+      if (B.armed && B.sustainK && B.sustainDone === null && B.msgs.length >= B.sustainK
+          && B.uploads.length && B.uploads[B.uploads.length - 1][0] >= B.msgs[B.sustainK - 1][0]) {
+        B.sustainDone = -1;
+        Promise.resolve().then(() => {
+          const px = new Uint8Array(4);
+          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+          B.sustainDone = now();
+        });
+      }
       if (!B.armed || B.done || B.drawStart !== null) return;
       if (!B.uploads.length) return;  // a frame drawn before the new data arrived
       B.drawStart = now();
@@ -332,6 +349,27 @@ JS_EXECUTE = """
 }
 """
 
+JS_SUSTAIN = """
+async ([id, code, K, timeoutMs]) => {
+  // K steps sent at once, as a slider dragged faster than they are drawn queues them:
+  // time from the first request to the pixels drawn after the last step's payload
+  const B = window.__bench;
+  const app = window.jupyterapp;
+  const w = Array.from(app.shell.widgets('main')).find(x => x.id === id);
+  const k = w.sessionContext.session.kernel;
+  B.sustainK = K; B.sustainDone = null;
+  B.t0 = performance.now();
+  const fs = [];
+  for (let i = 0; i < K; i++) fs.push(k.requestExecute({code, silent: false, store_history: false}).done);
+  await Promise.all(fs);
+  while ((B.sustainDone === null || B.sustainDone < 0) && performance.now() - B.t0 < timeoutMs)
+    await new Promise((r) => setTimeout(r, 5));
+  const out = {t0: B.t0, done: B.sustainDone, msgs: B.msgs.length};
+  B.sustainK = 0; B.armed = false;
+  return out;
+}
+"""
+
 JS_RUN_CELL = """
 ([id, index]) => {
   const app = window.jupyterapp;
@@ -355,6 +393,9 @@ JS_RESULT = """
 
 # -- kernel code -----------------------------------------------------------------------
 SETUP = r"""
+import sys
+if {root!r}:
+    sys.path.insert(0, {root!r})  # --igltut-root: another igltut (bench_update.export)
 import numpy as np, igltut
 from igltut.operators import upsample
 V0, F0 = igltut.io.read_mesh({data!r})
@@ -448,11 +489,11 @@ def vertex_step():
 class Page:
     """One library's notebook, open in its own browser context."""
 
-    def __init__(self, browser, server, lib, home, max_level):
+    def __init__(self, browser, server, lib, home, max_level, root=""):
         self.lib = lib
         data = str(ROOT / "data" / "bunny_small.off")
         nb = make_notebook(Path(home) / f"latency_{lib}.ipynb", [
-            SETUP.format(data=data, max_level=max_level) + LIB_SETUP[lib],
+            SETUP.format(data=data, max_level=max_level, root=root) + LIB_SETUP[lib],
             "show(LEVEL, VARIANT)" if lib == "k3d" else "show(LEVEL, VARIANT);",
         ])
         rel = server.add_notebook(nb)
@@ -547,7 +588,7 @@ def settle(page, timeout_s=60):
     return page.evaluate(JS_SETTLE, timeout_s * 1000)
 
 
-def measure(pg, level, n, m, variant, drag_s):
+def measure(pg, level, n, m, variant, drag_s, slider=0):
     """One run of one library at one size: dict of figure -> ms (fps for the drag)."""
     page = pg.page
     page.bring_to_front()
@@ -580,6 +621,13 @@ def measure(pg, level, n, m, variant, drag_s):
         out[name + "_upload"] = res["upBytes"]
         out[name + "_gap"] = gap(res)
         page.wait_for_timeout(300)
+    if slider:  # sustained vertex steps (no read-back per step: only after the last one)
+        page.evaluate(JS_ARM, [4 * n, 3 * m, False])
+        res = page.evaluate(JS_SUSTAIN, [pg.panel, "vertex_step()", slider, 300_000])
+        if res["done"] is None or res["done"] < 0:
+            raise TimeoutError(f"{pg.lib}: no frame after {slider} vertex steps ({res})")
+        out["slider"] = (res["done"] - res["t0"]) / slider
+        settle(page)
     # sustained drag
     page.mouse.move(x, y)
     page.mouse.down()
@@ -603,6 +651,13 @@ def main(argv=None):
     ap.add_argument("--sizes", default="14k,220k", help="comma list of " + ",".join(SIZES))
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--drag", type=float, default=3.0, help="seconds of drag per run")
+    ap.add_argument("--slider", type=int, default=0,
+                    help="also send this many vertex steps at once (a dragged slider) and time "
+                         "them to the pixels of the last: ms per step")
+    ap.add_argument("--igltut-root", default="",
+                    help="a directory holding another igltut package (bench_update.export) to time")
+    ap.add_argument("--labextensions", default="",
+                    help="a share/jupyter/labextensions directory to add to the server's data dir")
     ap.add_argument("--libs", default="igltut,k3d")
     ap.add_argument("--variants", default="", help="igltut variants: basic,lambert,offset,front,double,rgb,raf")
     ap.add_argument("--k3d-variants", default="", help="K3D variants: double")
@@ -633,14 +688,18 @@ def main(argv=None):
 
     results = {}  # (size, entry) -> list of run dicts
     with tempfile.TemporaryDirectory(prefix="igltut-latency-") as home:
-        server = JupyterServer(Path(home) / "server").start()
+        server = JupyterServer(Path(home) / "server")
+        if args.labextensions:  # e.g. K3D's, from a wheel unpacked outside the venv
+            import shutil
+            shutil.copytree(args.labextensions, server.home / "data" / "labextensions", dirs_exist_ok=True)
+        server.start()
         pages = {}
         try:
             with sync_playwright() as pw:
                 browser = _browser.launch(pw)
                 try:
                     for lib in libs:
-                        pages[lib] = Page(browser, server, lib, home, max_level)
+                        pages[lib] = Page(browser, server, lib, home, max_level, args.igltut_root)
                     for r in range(args.runs):
                         for size in sizes:
                             level = SIZES[size]
@@ -650,7 +709,7 @@ def main(argv=None):
                             k = r % len(entries)
                             order = entries[k:] + entries[:k]
                             for lib, variant in order:
-                                out = measure(pages[lib], level, n, m, variant, args.drag)
+                                out = measure(pages[lib], level, n, m, variant, args.drag, args.slider)
                                 results.setdefault((size, lib, variant), []).append(out)
                                 print(f"run {r + 1} {size} {lib}:{variant} " + _brief(out), flush=True)
                                 if args.longtasks:
@@ -671,7 +730,8 @@ def main(argv=None):
 def _brief(out):
     f = lambda t: "/".join(f"{x:.0f}" for x in t)  # noqa: E731
     return (f"first {f(out['first'])}  colour {f(out['colour'])}  vertex {f(out['vertex'])}"
-            f"  drag {out['drag_fps']:.1f} fps  canvas {out['canvas'][0]}x{out['canvas'][1]}"
+            + (f"  slider {out['slider']:.0f} ms/step" if "slider" in out else "")
+            + f"  drag {out['drag_fps']:.1f} fps  canvas {out['canvas'][0]}x{out['canvas'][1]}"
             "  (ms: transport/start/render/total)")
 
 
@@ -704,6 +764,12 @@ def report(results, sizes, entries, counts, runs):
                 print(f"{fig:7s}{key:15s}{a[0]:10.0f}{a[1]:8.0f}{a[2]:8.0f}{a[3]:8.0f}{up}")
         for key, row in table.items():
             print(f"{'drag':7s}{key:15s}{row['drag_fps']:10.1f} frames/s")
+        for lib, variant in entries:
+            runs_ = results.get((size, lib, variant), [])
+            if runs_ and "slider" in runs_[0]:
+                key = lib if variant == "std" else f"{lib}:{variant}"
+                table[key]["slider"] = med([o["slider"] for o in runs_])
+                print(f"{'slider':7s}{key:15s}{table[key]['slider']:10.0f} ms a vertex step")
         pairs = [("igltut", "k3d")] + [(g, "k3d") for g in table if g.startswith("igltut:")] + [
             ("igltut", k) for k in table if k.startswith("k3d:")]
         for gk, kk in pairs:
@@ -716,6 +782,8 @@ def report(results, sizes, entries, counts, runs):
                          enumerate(("transport", "start", "render", "total")) if k[fig][i] > 0]
                 print(f"  {fig:7s} " + "  ".join(parts))
             print(f"  drag    {k['drag_fps'] / g['drag_fps']:.2f}")
+            if "slider" in g and "slider" in k:
+                print(f"  slider  {g['slider'] / k['slider']:.2f}")
     print("\n" + MESHPLOT_NOTE)
 
 

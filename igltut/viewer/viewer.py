@@ -324,7 +324,9 @@ class Viewer(_Displayed):
         Only the changed buffers travel to the browser (positions float32,
         scalar colours one byte each); normals are recomputed there, the
         wireframe follows, the colorbar follows a new scalar range. Works for
-        meshes, lines (``faces`` = segments) and points alike.
+        meshes, lines (``faces`` = segments) and points alike. ``side='auto'``
+        keeps the side it drew through vertex-only updates (a slider's frames)
+        and decides it again when ``faces=`` is given (igltut.viewer.style, "Sides").
         """
         changed = self.scene.update_object(oid, vertices=vertices, colors=colors, faces=faces)
         if self._built is not None:
