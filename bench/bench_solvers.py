@@ -1,0 +1,171 @@
+"""igltut's linear-solver operators beside libigl's own call, per operator, and their growth with size (not a test).
+
+Run: python bench/bench_solvers.py [repeats] [--scale]
+
+Each line: igltut's time, libigl's time for the same problem (given arrays
+already in the dtypes libigl wants), and their ratio (goal <= 1.0), best of
+``repeats`` (default 3), measured in the same run, with BLAS on one thread.
+The meshes are ones no test uses: ``arm.obj`` and ``bump-domain.obj`` from
+the shipped data, each subdivided once by ``igltut.operators.upsample``
+(closed, about 33k vertices; a disk, about 16k). ``--scale`` also times each
+operator on a disk subdivided to about 10k, 100k and 1M vertices and prints
+the log-log slope of time against vertex count and the peak memory (VmHWM,
+reset with /proc/self/clear_refs) relative to the input arrays ``V`` and ``F``.
+Also printed: the sparse solvers compared on the systems these operators
+solve (libigl's Cholesky, SciPy's SuperLU, cholespy when installed).
+"""
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy / scipy / igl are imported
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import sys  # noqa: E402
+
+import igl  # noqa: E402
+import numpy as np  # noqa: E402
+import scipy.sparse as sp  # noqa: E402
+from scipy.sparse.linalg import splu  # noqa: E402
+
+import igltut  # noqa: E402
+from igltut import operators as op  # noqa: E402
+from _timing import best_with_result  # noqa: E402
+
+DATA = "/work/shared/data"
+
+
+def load(name, levels=1):
+    path = os.path.join(DATA, name)
+    V, F = igltut.read_mesh(path if os.path.exists(path) else igltut.data_path(name))
+    return op.upsample(V, F, levels) if levels else (V, F)
+
+
+# -- libigl's own calls, on arrays already in libigl's dtypes
+def igl_harmonic_parametrization(V, F):
+    b = igl.boundary_loop(F)
+    circle = igl.map_vertices_to_circle(np.asfortranarray(V), b.astype(np.int32))
+    return igl.harmonic(V, F, b, np.ascontiguousarray(circle), 1)
+
+
+def igl_arap(V, F, start, iterations):
+    data = igl.ARAPData()
+    data.with_dynamics = False
+    data.max_iter = iterations
+    igl.arap_precomputation(V, F, 2, np.zeros(1, dtype=np.int32), data)
+    return igl.arap_solve(start[:1], data, start)
+
+
+def cases(V, F, D, ring):
+    """name -> (igltut call, libigl call, how to compare the two results) for closed (V, F) and disk D."""
+    VD, FD = D
+    b = igl.boundary_loop(FD)
+    pinned = np.array([b[0], b[len(b) // 2]])
+    pin_uv = np.array([[0.0, 0.0], [1.0, 0.0]])
+    uv0 = igl_harmonic_parametrization(VD, FD)
+    Q = (-igl.cotmatrix(V, F)).tocsc()
+    known = np.arange(0, len(V), 50)
+    y = V[known, 2].copy()
+    hb = ring
+    hbc = V[hb] + np.array([0.0, 0.0, 0.1])
+    return {
+        "harmonic_parametrization": (lambda: op.harmonic_parametrization(VD, FD),
+                                     lambda: igl_harmonic_parametrization(VD, FD)),
+        "lscm": (lambda: op.lscm(VD, FD, pinned, pin_uv), lambda: igl.lscm(VD, FD, pinned, pin_uv)[0]),
+        "arap_parametrization x20": (lambda: op.arap_parametrization(VD, FD, uv0, 20),
+                                     lambda: igl_arap(VD, FD, uv0, 20)),
+        "min_quad_with_fixed (Laplace)": (lambda: op.min_quad_with_fixed(Q, None, known, y),
+                                          lambda: igl.min_quad_with_fixed(Q, np.zeros((len(V), 1)), known,
+                                                                          y[:, None])[:, 0]),
+        "harmonic k=2 (biharmonic)": (lambda: op.harmonic(V, F, hb, hbc, 2),
+                                      lambda: igl.harmonic(V, F, hb, hbc, 2)),
+    }
+
+
+def gap(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    return np.abs(a - b).max() / max(np.abs(b).max(), 1e-300)
+
+
+def handles(V, F):
+    """Two patches of vertices: around vertex 0 and around the vertex farthest from it."""
+    far = int(np.argmax(np.linalg.norm(V - V[0], axis=1)))
+    near = lambda i: np.flatnonzero(np.linalg.norm(V - V[i], axis=1) < 0.05 * np.ptp(V, axis=0).max())
+    return np.unique(np.concatenate([near(0), near(far)]))
+
+
+def ratios(repeats):
+    V, F = load("arm.obj")
+    D = load("bump-domain.obj")
+    print(f"closed mesh: arm.obj upsampled once, {len(V)} vertices; disk: bump-domain.obj upsampled once, "
+          f"{len(D[0])} vertices; best of {repeats}, ms, OPENBLAS_NUM_THREADS="
+          f"{os.environ.get('OPENBLAS_NUM_THREADS')}")
+    print(f"{'operator':32s} {'igltut':>9s} {'libigl':>9s} {'ratio':>6s}   max relative difference")
+    for name, (ours, theirs) in cases(V, F, D, handles(V, F)).items():
+        # interleaved: igltut, libigl, igltut, ... so that a busy moment hits both
+        t_ours, t_igl = [], []
+        for _ in range(repeats):
+            t, a = best_with_result(ours, 1)
+            t_ours.append(t)
+            t, b = best_with_result(theirs, 1)
+            t_igl.append(t)
+        to, ti = min(t_ours), min(t_igl)
+        print(f"{name:32s} {to * 1e3:9.1f} {ti * 1e3:9.1f} {to / ti:6.2f}   {gap(a, b):.1e}")
+
+
+def iglsolve(A, b):
+    k = A.shape[0]
+    return igl.min_quad_with_fixed(A, -b, np.zeros(0, dtype=np.int64), np.zeros((0, b.shape[1])),
+                                   sp.csc_matrix((0, k)), np.zeros((0, b.shape[1])), True)
+
+
+def superlu(A, b):
+    return splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}).solve(b)
+
+
+def solvers(repeats):
+    """The factor-and-solve of each operator's system with the three candidate solvers."""
+    try:
+        from cholespy import CholeskySolverD, MatrixType
+    except ImportError:
+        CholeskySolverD = None
+
+    def cholespy(A, b):
+        C = A.tocoo()
+        s = CholeskySolverD(A.shape[0], C.row.astype(np.int32), C.col.astype(np.int32), C.data, MatrixType.COO)
+        x = np.zeros_like(b)
+        s.solve(np.ascontiguousarray(b), x)
+        return x
+
+    print(f"\nsparse solvers, factor + solve of 2 right-hand sides, best of {repeats}, ms")
+    print(f"{'system':44s} {'libigl LLT':>10s} {'SuperLU':>9s} {'cholespy':>9s}")
+    V, F = load("arm.obj")
+    VD, FD = load("bump-domain.obj")
+    Lc, Ld = igl.cotmatrix(V, F), igl.cotmatrix(VD, FD)
+    M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
+    free_d = np.ones(len(VD), bool)
+    free_d[igl.boundary_loop(FD)] = False
+    h = handles(V, F)
+    free_c = np.ones(len(V), bool)
+    free_c[h] = False
+    K = (-Lc).tocsc()
+    systems = {
+        f"disk Laplacian, interior ({free_d.sum()})": (-Ld).tocsc()[free_d][:, free_d],
+        f"closed bi-Laplacian, free ({free_c.sum()})": (K @ sp.diags(1 / M) @ K).tocsc()[free_c][:, free_c],
+    }
+    for name, A in systems.items():
+        A = sp.csc_matrix(A)
+        b = np.random.default_rng(0).standard_normal((A.shape[0], 2))
+        t1, x1 = best_with_result(lambda: iglsolve(A, b), repeats)
+        t2, x2 = best_with_result(lambda: superlu(A, b), repeats)
+        t3 = best_with_result(lambda: cholespy(A, b), repeats)[0] if CholeskySolverD else np.nan
+        print(f"{name:44s} {t1 * 1e3:10.1f} {t2 * 1e3:9.1f} {t3 * 1e3:9.1f}   (SuperLU vs LLT {gap(x2, x1):.0e})")
+
+
+if __name__ == "__main__":
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    repeats = int(args[0]) if args else 3
+    ratios(repeats)
+    solvers(repeats)
+    if "--scale" in sys.argv:
+        from bench_solvers_scale import scale
+        scale()
