@@ -1,6 +1,6 @@
 """igltut's linear-solver operators beside libigl's own call, per operator, and their growth with size (not a test).
 
-Run: python bench/bench_solvers.py [repeats] [--scale]
+Run: python bench/bench_solvers.py [repeats] [--scale] [--before=DIR]
 
 Each line: igltut's time, libigl's time for the same problem (given arrays
 already in the dtypes libigl wants), and their ratio (goal <= 1.0), best of
@@ -11,6 +11,9 @@ the shipped data, each subdivided once by ``igltut.operators.upsample``
 operator on a disk subdivided to about 10k, 100k and 1M vertices and prints
 the log-log slope of time against vertex count and the peak memory (VmHWM,
 reset with /proc/self/clear_refs) relative to the input arrays ``V`` and ``F``.
+``--before=DIR`` also times an older igltut (DIR holds its ``igltut`` folder,
+e.g. from ``git archive <commit> igltut | tar -x -C DIR``), imported under
+another name, in the same interleaved loop.
 Also printed: the sparse solvers compared on the systems these operators
 solve (libigl's Cholesky, SciPy's SuperLU, cholespy when installed).
 """
@@ -55,8 +58,21 @@ def igl_arap(V, F, start, iterations):
     return igl.arap_solve(start[:1], data, start)
 
 
-def cases(V, F, D, ring):
-    """name -> (igltut call, libigl call, how to compare the two results) for closed (V, F) and disk D."""
+def older(folder):
+    """The operators of the igltut package in ``folder``/igltut, imported as ``igltut_before``."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("igltut_before", os.path.join(folder, "igltut", "__init__.py"),
+                                                  submodule_search_locations=[os.path.join(folder, "igltut")])
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["igltut_before"] = module
+    spec.loader.exec_module(module)
+    return importlib.import_module("igltut_before.operators")  # not module.operators: igltut's lazy
+    # attributes import "igltut.<name>", which is the current package
+
+
+def cases(V, F, D, ring, op=op):
+    """name -> (igltut call, libigl call) for closed (V, F) and disk D; ``op``: the operators to time."""
     VD, FD = D
     b = igl.boundary_loop(FD)
     pinned = np.array([b[0], b[len(b) // 2]])
@@ -81,6 +97,13 @@ def cases(V, F, D, ring):
     }
 
 
+def rotation_gap(uv, ref):
+    """max |ref - R uv| / max |ref| for the best rotation R (the boundary loops start at different vertices)."""
+    z, w = uv[:, 0] + 1j * uv[:, 1], ref[:, 0] + 1j * ref[:, 1]
+    rot = np.vdot(z, w) / np.vdot(z, z)
+    return np.abs(w - rot / abs(rot) * z).max() / np.abs(w).max()
+
+
 def gap(a, b):
     a, b = np.asarray(a), np.asarray(b)
     return np.abs(a - b).max() / max(np.abs(b).max(), 1e-300)
@@ -93,23 +116,35 @@ def handles(V, F):
     return np.unique(np.concatenate([near(0), near(far)]))
 
 
-def ratios(repeats):
+def ratios(repeats, before=None):
     V, F = load("arm.obj")
     D = load("bump-domain.obj")
     print(f"closed mesh: arm.obj upsampled once, {len(V)} vertices; disk: bump-domain.obj upsampled once, "
           f"{len(D[0])} vertices; best of {repeats}, ms, OPENBLAS_NUM_THREADS="
           f"{os.environ.get('OPENBLAS_NUM_THREADS')}")
-    print(f"{'operator':32s} {'igltut':>9s} {'libigl':>9s} {'ratio':>6s}   max relative difference")
-    for name, (ours, theirs) in cases(V, F, D, handles(V, F)).items():
-        # interleaved: igltut, libigl, igltut, ... so that a busy moment hits both
-        t_ours, t_igl = [], []
+    ring = handles(V, F)
+    old = cases(V, F, D, ring, older(before)) if before else {}
+    print(f"{'operator':32s} {'first':>8s} {'igltut':>9s} {'libigl':>9s} {'ratio':>6s}"
+          + (f" {'before':>9s} {'ratio':>6s}" if old else "") + "   max relative difference")
+    for name, (ours, theirs) in cases(V, F, D, ring).items():
+        igltut._validate._CHECKED.clear()
+        first = best_with_result(ours, 1)[0]  # the mesh's checks not yet cached
+        # interleaved: igltut, libigl, (before,) igltut, ... so that a busy moment hits all
+        t_ours, t_igl, t_old = [], [], []
         for _ in range(repeats):
             t, a = best_with_result(ours, 1)
             t_ours.append(t)
             t, b = best_with_result(theirs, 1)
             t_igl.append(t)
+            if old:
+                t, c = best_with_result(old[name][0], 1)
+                t_old.append(t)
         to, ti = min(t_ours), min(t_igl)
-        print(f"{name:32s} {to * 1e3:9.1f} {ti * 1e3:9.1f} {to / ti:6.2f}   {gap(a, b):.1e}")
+        extra = f" {min(t_old) * 1e3:9.1f} {min(t_old) / ti:6.2f}" if old else ""
+        same = rotation_gap(a, b) if name == "harmonic_parametrization" else gap(a, b)
+        print(f"{name:32s} {first * 1e3:8.1f} {to * 1e3:9.1f} {ti * 1e3:9.1f} {to / ti:6.2f}{extra}   {same:.1e}"
+              + (f" (before: {gap(a, c):.0e})" if old else ""))
+    print("first: igltut's first call on the mesh, with its checks not yet cached (ms)")
 
 
 def iglsolve(A, b):
@@ -164,7 +199,8 @@ def solvers(repeats):
 if __name__ == "__main__":
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     repeats = int(args[0]) if args else 3
-    ratios(repeats)
+    before = next((a.split("=", 1)[1] for a in sys.argv if a.startswith("--before=")), None)
+    ratios(repeats, before)
     solvers(repeats)
     if "--scale" in sys.argv:
         from bench_solvers_scale import scale

@@ -1633,3 +1633,84 @@ def every_vertex_in_a_face(F, n, purpose):
         i = int(np.flatnonzero(loose)[0])
         raise ValueError(f"V has {int(loose.sum())} vertex(es) in no face of F, first vertex {i}: "
                          f"{purpose} needs every vertex in a face (remove unreferenced vertices)")
+
+
+# -- issue 23 (solver speed): the mesh checks that cost about as much as a solve, done once per mesh
+# A student re-runs a parametrization or a deformation on the same mesh many times (a slider, a new
+# handle); the topology and triangle-shape checks only see V and F, so their verdict is kept under a
+# content hash of the arrays (as exact_geodesic does) and redone only when a byte of V or F changes.
+# Only passes are kept: a failing check raises every time. The cheap checks (shapes, dtypes,
+# finiteness, index range) still run on every call, before the hash.
+import collections  # noqa: E402
+import hashlib  # noqa: E402
+
+_CHECKED: collections.OrderedDict = collections.OrderedDict()  # (check name, content key) -> check() result
+CHECKED_MESHES = 16  # verdicts kept (least recently used dropped first)
+
+
+def content_key(*arrays):
+    """A 16-byte digest of the shapes, dtypes and bytes of ``arrays`` (equal exactly when they are)."""
+    h = hashlib.blake2b(digest_size=16)
+    for a in arrays:
+        h.update(str((a.shape, a.dtype.str)).encode())
+        h.update(np.ascontiguousarray(a).reshape(-1).view(np.uint8))
+    return h.digest()
+
+
+def checked_once(name, arrays, check):
+    """``check()``'s result, computed once per content of ``arrays`` (validated numpy arrays).
+
+    ``check`` raises on bad input (nothing is kept then) or returns what the
+    caller needs (kept read-only, so that no caller can change it for the next).
+    """
+    key = (name, content_key(*arrays))
+    if key in _CHECKED:
+        _CHECKED.move_to_end(key)
+        return _CHECKED[key]
+    out = check()
+    if isinstance(out, np.ndarray):
+        out.setflags(write=False)
+    _CHECKED[key] = out
+    while len(_CHECKED) > CHECKED_MESHES:
+        _CHECKED.popitem(last=False)
+    return out
+
+
+def disk_once(V, F, purpose):
+    """:func:`disk` and :func:`cotangents_defined`, the topology and shape part once per mesh.
+
+    Returns ``(V, F, boundary)`` as :func:`disk` does (``boundary`` read-only).
+    """
+    V, F = mesh(V, F)
+
+    def check():
+        boundary = disk(V, F, purpose)[2]
+        cotangents_defined(V, F, purpose)
+        return boundary
+    return V, F, checked_once("disk, cotangents", (V, F), check)
+
+
+def surface_once(V, F, purpose):
+    """:func:`surface` and :func:`cotangents_defined`, the per-face part once per mesh; returns ``(V, F)``."""
+    V, F = mesh(V, F)
+
+    def check():
+        surface(V, F)
+        cotangents_defined(V, F, purpose)
+    checked_once("surface, cotangents", (V, F), check)
+    return V, F
+
+
+def anchored_components_once(F, n_vertices, fixed, purpose, name="the fixed vertices"):
+    """:func:`anchored_components`, with the connected pieces of ``F`` found once per ``F``."""
+    from scipy.sparse.csgraph import connected_components
+
+    def pieces():
+        E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+        A = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n_vertices, n_vertices))
+        return connected_components(A, directed=False)[1]
+    label = checked_once(f"pieces of {n_vertices}", (F,), pieces)
+    anchored = np.zeros(int(label.max()) + 1, dtype=bool)
+    anchored[label[fixed]] = True
+    if not anchored.all():
+        anchored_components(F, n_vertices, fixed, purpose, name)  # raises, with its message

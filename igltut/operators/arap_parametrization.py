@@ -74,8 +74,7 @@ def arap_parametrization(V, F, initial_uv, iterations=20):
     so any size from 1e-150 to 1e150 works.
     """
     V, e = _validate.normalize(V)  # lengths in units of 2**e, uv too (the map keeps lengths)
-    V, F, _ = _validate.disk(V, F, "arap_parametrization")
-    _validate.cotangents_defined(V, F, "arap_parametrization")
+    V, F, _ = _validate.disk_once(V, F, "arap_parametrization")
     start = _validate.uv_coordinates(initial_uv, len(V), "initial_uv")
     start = _validate.rescale(start, e, -1, "initial_uv / size")
     iterations = _validate.integer(iterations, "iterations", 1, 2**31 - 1, " (libigl keeps it in a C int)")

@@ -57,14 +57,13 @@ def harmonic(V, F, b, bc, k=1):
     same similarity. The solve runs on ``V`` and ``bc`` each divided by a
     power of two near its size, so any size from 1e-150 to 1e150 works.
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_once(V, F, "harmonic")  # with cotangents_defined: the Laplacian and M^-1
     b = _validate.distinct_vertex_ids(b, len(V), "b")
     bc = _validate.finite_matrix(bc, "bc", rows=len(b), ndim=(1, 2))
     bc, e = _validate.normalize_values(bc, "bc")  # u is linear in bc: solve for bc / 2**e, multiply back
     k = _validate.integer(k, "k", 1, MAX_K, " (each power of the Laplacian multiplies the condition "
                           "number of the system by that of L: beyond k = 5 the solve loses its digits)")
-    _validate.cotangents_defined(V, F, "harmonic")  # cotangent Laplacian; the mass matrix is inverted
-    _validate.anchored_components(F, len(V), b, "harmonic", "b")
+    _validate.anchored_components_once(F, len(V), b, "harmonic", "b")
     one = bc.ndim == 1
     u = igl.harmonic(V, F, b, bc[:, None] if one else bc, k)
     u = np.ascontiguousarray(u)

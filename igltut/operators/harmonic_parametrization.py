@@ -36,7 +36,6 @@ def harmonic_parametrization(V, F):
         Boundary vertices on the unit circle (counter-clockwise when ``F`` is
         counter-clockwise seen from its normals), interior vertices inside.
     """
-    V, F, boundary = _validate.disk(V, F, "harmonic_parametrization")
-    _validate.cotangents_defined(V, F, "harmonic_parametrization")
+    V, F, boundary = _validate.disk_once(V, F, "harmonic_parametrization")
     circle = igl.map_vertices_to_circle(np.asfortranarray(V), boundary.astype(np.int32))
     return np.ascontiguousarray(igl.harmonic(V, F, boundary, np.ascontiguousarray(circle), 1))

@@ -49,8 +49,7 @@ def lscm(V, F, pinned, pinned_uv):
     are each divided by a power of two near their size before libigl sees
     them, so any size from 1e-150 to 1e150 works.
     """
-    V, F, _ = _validate.disk(V, F, "lscm")
-    _validate.cotangents_defined(V, F, "lscm")
+    V, F, _ = _validate.disk_once(V, F, "lscm")
     b, bc = _validate.pins(pinned, pinned_uv, len(V))
     bc, e = _validate.normalize_values(bc, "pinned_uv")  # uv is linear in the pins: solve for bc / 2**e
     uv, _Q = igl.lscm(V, F, b, bc)

@@ -1,0 +1,88 @@
+"""Growth with size of the solver operators of bench_solvers.py: time and peak memory (not a test).
+
+Run: python bench/bench_solvers_scale.py [max_level]   (or bench_solvers.py --scale)
+
+The disk ``bump-domain.obj`` (4172 vertices) is subdivided by
+``igltut.operators.upsample`` 1, 2 and 4 times (about 16k, 65k and 1.04M
+vertices) where the operator's time allows it on a 2-core machine; ``lscm``
+stops at 3 levels (261k), ``harmonic k=2`` and ``arap x20`` at 2 (65k): their
+1M-vertex solves take many minutes and gigabytes. libigl's own call is run
+the same way up to 2 levels (its peak memory is the sparse factor's fill, as
+igltut's is). Each size
+runs in a fresh subprocess, once, BLAS on one thread. Printed: the time, the
+log-log slope of time against vertex count over the sizes (goal <= 1.1),
+and the peak memory above the resident size before the call (VmHWM after
+``/proc/self/clear_refs``), in units of the input arrays ``V`` and ``F``
+(goal <= 1.5).
+"""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+OPERATORS = {  # name -> (largest level, igltut's call, libigl's; V, F, b (boundary), h (handles) are defined)
+    "harmonic_parametrization": (4, "op.harmonic_parametrization(V, F)",
+                                 "igl.harmonic(V, F, b, igl.map_vertices_to_circle(V, b), 1)"),
+    "lscm": (3, "op.lscm(V, F, b[[0, len(b) // 2]], [[0.0, 0.0], [1.0, 0.0]])",
+             "igl.lscm(V, F, b[[0, len(b) // 2]], np.array([[0.0, 0.0], [1.0, 0.0]]))"),
+    "min_quad_with_fixed": (4, "op.min_quad_with_fixed(-op.cotangent_laplacian(V, F), None, b, V[b, 2])",
+                            "igl.min_quad_with_fixed((-igl.cotmatrix(V, F)).tocsc(), np.zeros((len(V), 1)), b, "
+                            "V[b, 2:])"),
+    "harmonic k=2": (2, "op.harmonic(V, F, h, V[h, 2] + 0.1, 2)", "igl.harmonic(V, F, h, V[h, 2:] + 0.1, 2)"),
+    "arap_parametrization x20": (2, "op.arap_parametrization(V, F, uv, 20)", None),
+}
+REFERENCE_LEVELS = 2  # libigl's call is timed beside igltut's up to this level
+
+CHILD = r"""
+import os, sys, time, json
+os.environ["OMP_NUM_THREADS"] = os.environ["OPENBLAS_NUM_THREADS"] = "1"
+import numpy as np, igl, igltut
+from igltut import operators as op
+V, F = igltut.read_mesh(sys.argv[1])
+V, F = op.upsample(V, F, int(sys.argv[2]))
+b = igl.boundary_loop(F)
+h = np.concatenate([b, [int(np.argmin(np.linalg.norm(V - V.mean(0), axis=1)))]])
+uv = op.harmonic_parametrization(V, F) if "arap" in sys.argv[3] else None
+def status(key):
+    return int(next(l for l in open("/proc/self/status") if l.startswith(key)).split()[1]) * 1024
+open("/proc/self/clear_refs", "w").write("5")
+before = status("VmRSS:")
+t = time.perf_counter()
+out = eval(sys.argv[3])
+t = time.perf_counter() - t
+print(json.dumps({"n": len(V), "t": t, "peak": (status("VmHWM:") - before) / (V.nbytes + F.nbytes)}))
+"""
+
+
+def scale(max_level=4):
+    path = os.path.join("/work/shared/data", "bump-domain.obj")
+    if not os.path.exists(path):
+        import igltut
+        path = str(igltut.data_path("bump-domain.obj"))
+    print("\nscale: bump-domain.obj subdivided; one run per size in a fresh process; "
+          "peak = extra resident memory / (V.nbytes + F.nbytes)")
+    for name, (top, call, reference) in OPERATORS.items():
+        for who, what, last in (("igltut", call, top), ("libigl", reference, min(top, REFERENCE_LEVELS))):
+            if what is None:
+                continue
+            rows = []
+            for level in (1, 2, 4) if min(last, max_level) == 4 else range(1, min(last, max_level) + 1):
+                run = subprocess.run([sys.executable, "-c", CHILD, path, str(level), what],
+                                     capture_output=True, text=True, timeout=3600)
+                if run.returncode:
+                    print(f"{name:28s} level {level}: failed: {run.stderr.strip().splitlines()[-1]}")
+                    break
+                rows.append(json.loads(run.stdout.strip().splitlines()[-1]))
+            if not rows:
+                continue
+            n, t = np.array([r["n"] for r in rows]), np.array([r["t"] for r in rows])
+            slope = np.polyfit(np.log(n), np.log(t), 1)[0] if len(rows) > 1 else np.nan
+            cells = "  ".join(f"{r['n']:>8d}: {r['t']:7.2f} s, peak {r['peak']:4.1f}x" for r in rows)
+            print(f"{name + ' (' + who + ')':38s} {cells}   slope {slope:.2f}", flush=True)
+
+
+if __name__ == "__main__":
+    scale(int(sys.argv[1]) if len(sys.argv) > 1 else 4)

@@ -1,0 +1,105 @@
+"""Issue 23: the mesh checks kept per mesh content (``_validate.checked_once``) give the same results
+as checking every time, and are redone when a byte of the mesh changes."""
+
+import igl
+import numpy as np
+import pytest
+
+from igltut import _validate
+from igltut import operators as op
+
+from _meshes import icosphere, perturbed_grid
+
+
+@pytest.fixture(autouse=True)
+def fresh_cache():
+    _validate._CHECKED.clear()
+    yield
+    _validate._CHECKED.clear()
+
+
+def test_a_check_runs_once_per_content_and_again_after_a_change():
+    V, F = perturbed_grid()
+    calls = []
+
+    def check():
+        calls.append(1)
+        return np.arange(3)
+    a = _validate.checked_once("t", (V, F), check)
+    b = _validate.checked_once("t", (V.copy(), F.copy()), check)  # equal bytes, other arrays
+    assert len(calls) == 1 and a is b and a.tolist() == [0, 1, 2]
+    assert not a.flags.writeable  # no caller can change the verdict for the next one
+    V[3, 2] += 1e-9
+    _validate.checked_once("t", (V, F), check)
+    assert len(calls) == 2
+    _validate.checked_once("t", (V, F.astype(np.int32)), check)  # another dtype is another content
+    assert len(calls) == 3
+
+
+def test_a_failing_check_is_not_kept():
+    V, F = perturbed_grid()
+    calls = []
+
+    def check():
+        calls.append(1)
+        raise ValueError("bad")
+    for _ in range(2):
+        with pytest.raises(ValueError, match="bad"):
+            _validate.checked_once("t", (V, F), check)
+    assert len(calls) == 2 and not _validate._CHECKED
+
+
+def test_the_cache_keeps_a_bounded_number_of_verdicts():
+    V, F = perturbed_grid()
+    for i in range(_validate.CHECKED_MESHES + 5):
+        _validate.checked_once("t", (V + i, F), lambda: None)
+    assert len(_validate._CHECKED) == _validate.CHECKED_MESHES
+
+
+def test_cached_parametrizations_equal_the_uncached_ones_and_libigl():
+    V, F = perturbed_grid(20, 17)
+    first = op.harmonic_parametrization(V, F)
+    assert len(_validate._CHECKED) == 1
+    again = op.harmonic_parametrization(V, F)
+    np.testing.assert_array_equal(first, again)
+    b = igl.boundary_loop(F)
+    ref = igl.harmonic(V, F, b, igl.map_vertices_to_circle(V, b), 1)
+    z, w = first[:, 0] + 1j * first[:, 1], ref[:, 0] + 1j * ref[:, 1]
+    rot = np.vdot(z, w) / np.vdot(z, z)  # the loops may start at other vertices: a rotation apart
+    assert abs(abs(rot) - 1) < 1e-12 and np.abs(w - rot * z).max() < 1e-12
+    pins, uv = [b[0], b[len(b) // 2]], [[0.0, 0.0], [1.0, 0.0]]
+    l1, l2 = op.lscm(V, F, pins, uv), op.lscm(V, F, pins, uv)
+    np.testing.assert_array_equal(l1, l2)
+    np.testing.assert_allclose(l1, igl.lscm(V, F, np.array(pins), np.array(uv))[0], atol=1e-12)
+    a1, a2 = op.arap_parametrization(V, F, first, 3), op.arap_parametrization(V, F, first, 3)
+    np.testing.assert_array_equal(a1, a2)
+
+
+def test_a_mesh_changed_in_place_is_checked_again():
+    V, F = perturbed_grid(12, 9)
+    op.harmonic_parametrization(V, F)
+    i, j, k = F[0]
+    V[k] = (V[i] + V[j]) / 2  # the first triangle collapses onto its edge ij
+    with pytest.raises(ValueError, match="zero area"):
+        op.harmonic_parametrization(V, F)
+    V, F = perturbed_grid(12, 9)
+    op.lscm(V, F, [0, 11], [[0, 0], [1, 0]])
+    F[0] = F[1]  # a duplicated face: not a disk any more
+    with pytest.raises(ValueError, match="edge-manifold"):
+        op.lscm(V, F, [0, 11], [[0, 0], [1, 0]])
+
+
+def test_harmonic_checks_anchoring_for_every_b_with_cached_pieces():
+    V1, F1 = icosphere(2)
+    V = np.vstack([V1, V1 + [3.0, 0, 0]])
+    F = np.vstack([F1, F1 + len(V1)])  # two spheres
+    both = [0, len(V1)]
+    u = op.harmonic(V, F, both, [0.0, 1.0], 2)
+    np.testing.assert_allclose(u[:len(V1)], 0, atol=1e-12)  # constants are reproduced on each piece
+    np.testing.assert_allclose(u[len(V1):], 1, atol=1e-12)
+    np.testing.assert_array_equal(u, op.harmonic(V, F, both, [0.0, 1.0], 2))
+    with pytest.raises(ValueError, match="no fixed vertex"):
+        op.harmonic(V, F, [0, 1], [0.0, 1.0], 2)  # the second sphere has none: still refused
+    np.testing.assert_allclose(op.harmonic(V1, F1, [0, 5], [0.0, 1.0], 2),
+                               igl.harmonic(V1, F1, np.array([0, 5]), np.array([[0.0], [1.0]]), 2)[:, 0],
+                               atol=1e-12)
