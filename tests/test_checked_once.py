@@ -103,3 +103,11 @@ def test_harmonic_checks_anchoring_for_every_b_with_cached_pieces():
     np.testing.assert_allclose(op.harmonic(V1, F1, [0, 5], [0.0, 1.0], 2),
                                igl.harmonic(V1, F1, np.array([0, 5]), np.array([[0.0], [1.0]]), 2)[:, 0],
                                atol=1e-12)
+
+
+def test_sorted_member_is_isin():
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        a = rng.integers(0, 50, rng.integers(0, 30))
+        s = np.sort(rng.integers(0, 50, rng.integers(0, 30)))
+        np.testing.assert_array_equal(_validate.sorted_member(a, s), np.isin(a, s))
