@@ -10,7 +10,11 @@ dense operations slow down many times when OpenBLAS threads compete for cores.
 """
 
 import os
-import sys
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # BLAS on one thread, set before numpy / scipy load it
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import sys  # noqa: E402
 
 import numpy as np
 import scipy.sparse as sp
@@ -72,9 +76,14 @@ def main(repeats=3):
     Q = (L.T @ sp.diags(1 / m) @ L).tocsc()
     n = len(V)
     Aeq = sp.csc_matrix(m[None, :])
+    qp_module = sys.modules["igltut.operators.quadratic_program"]
+    steps, solve = [], qp_module.solve
+    qp_module.solve = lambda *a: steps.append(1) or solve(*a)  # counts the active-set steps
     t1, zq = best_with_result(lambda: op.quadratic_program(Q, None, [2556], [1.0], 0.0, 1.0, Aeq, [0.08]), 1)
+    qp_module.solve = solve
     print(f"quadratic_program cheburashka (tutorial QP)  {t1 * 1e3:10.2f} ms; z in "
-          f"[{zq.min():.3g}, {zq.max():.3g}], integral {m @ zq:.6f}")
+          f"[{zq.min():.3g}, {zq.max():.3g}], integral {m @ zq:.6f}, {len(steps)} active-set steps "
+          f"(goal 500 ms)")
     t2, za = best_with_result(lambda: igl.active_set(Q, np.zeros(n), np.array([2556]), np.array([1.0]), Aeq,
                                             np.array([0.08]), sp.csc_matrix((0, n)), np.zeros(0),
                                             np.zeros(n), np.ones(n), max_iter=8), 1)
@@ -99,6 +108,27 @@ def main(repeats=3):
         print(f"  clarabel {clarabel.__version__} (interior point)          {t3 * 1e3:10.2f} ms; "
               f"{sol.status}, max |difference| {np.abs(x - zq[free]).max():.1e}, "
               f"bounds violated by {max(0, -x.min(), x.max() - 1):.1e}")
+
+    try:
+        import osqp
+    except ImportError:
+        print("  osqp not installed: no operator-splitting solver to compare with (pip install osqp)")
+    else:
+        A = sp.vstack([Aeq, sp.eye(n)]).tocsc()  # OSQP's l <= A z <= u: the integral, then the bounds
+        lo, hi = np.concatenate([[0.08], np.zeros(n)]), np.concatenate([[0.08], np.ones(n)])
+        lo[1 + 2556] = 1.0
+        for eps in (1e-3, 1e-6):
+            def run():
+                solver = osqp.OSQP()
+                solver.setup(sp.triu(Q).tocsc(), np.zeros(n), A, lo, hi, verbose=False, eps_abs=eps,
+                             eps_rel=eps, polishing=True, max_iter=100_000)
+                return solver.solve()
+            t3, sol = best_with_result(run, 1)
+            x = np.asarray(sol.x)
+            print(f"  osqp {osqp.__version__} eps {eps:.0e} (ADMM, polished)  {t3 * 1e3:10.2f} ms; "
+                  f"{sol.info.iter} iterations, max |difference| {np.abs(x - zq).max():.1e}, "
+                  f"bounds violated by {max(0, -x.min(), x.max() - 1):.1e}")
+    print("  cholespy / SuperLU per active-set step: see bench_solvers.py (both slower than libigl's LLT)")
 
     V, F = igltut.read_mesh(igltut.data_path("beetle.off"))
     t1, (lam, U) = best_with_result(lambda: op.eigen_decomposition(V, F, 10), repeats)

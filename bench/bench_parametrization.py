@@ -11,9 +11,13 @@ LSCM, ARAP or quad planarity. gpytoolbox is optional (bench only:
 Run: python bench/bench_parametrization.py [repeats]
 """
 
+import os
 import sys
 
-import igl
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # BLAS on one thread, set before numpy / scipy load it
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import igl  # noqa: E402
 import numpy as np
 
 import igltut
