@@ -855,13 +855,7 @@ def quadratic_matrix(Q, name="Q"):
         raise ValueError(f"{name} must be a non-empty square (n, n) matrix, got shape {A.shape}")
     if not np.isfinite(A.data).all():
         raise ValueError(f"{name} has non-finite entries (NaN or inf)")
-    asym = abs(A - A.T)
-    scale = abs(A).max()
-    if asym.nnz and asym.max() > 1e-12 * scale:
-        raise ValueError(
-            f"{name} must be symmetric (the energy 1/2 z'Qz only sees (Q + Q')/2); "
-            f"max |{name} - {name}'| = {asym.max():.3g}, max |{name}| = {scale:.3g}"
-        )
+    symmetric_once(A, name)
     A.sum_duplicates()
     return A
 
@@ -1720,3 +1714,20 @@ def sorted_member(a, s):
     """``np.isin(a, s)`` for a sorted 1-D ``s``, by binary search (about 5x faster than isin on 100k edge keys)."""
     i = np.minimum(np.searchsorted(s, a), len(s) - 1)
     return (s[i] == a) if len(s) else np.zeros(a.shape, dtype=bool)
+
+
+def symmetric_once(A, name="Q"):
+    """Check that a finite CSC matrix is symmetric (to 1e-12 of its largest entry), once per content.
+
+    ``A - A.T`` converts the transpose to CSC: about a tenth of a Laplacian
+    solve, so the verdict is kept like the mesh checks above.
+    """
+    def check():
+        asym = abs(A - A.T)
+        scale = abs(A).max()
+        if asym.nnz and asym.max() > 1e-12 * scale:
+            raise ValueError(
+                f"{name} must be symmetric (the energy 1/2 z'Qz only sees (Q + Q')/2); "
+                f"max |{name} - {name}'| = {asym.max():.3g}, max |{name}| = {scale:.3g}"
+            )
+    checked_once(f"symmetric {A.shape}", (A.indptr, A.indices, A.data), check)

@@ -111,3 +111,19 @@ def test_sorted_member_is_isin():
         a = rng.integers(0, 50, rng.integers(0, 30))
         s = np.sort(rng.integers(0, 50, rng.integers(0, 30)))
         np.testing.assert_array_equal(_validate.sorted_member(a, s), np.isin(a, s))
+
+
+def test_min_quad_with_fixed_symmetry_verdict_follows_the_matrix_content():
+    V, F = perturbed_grid(12, 9)
+    Q = (-igl.cotmatrix(V, F)).tocsc()
+    b = igl.boundary_loop(F)
+    z1 = op.min_quad_with_fixed(Q, None, b, V[b, 2])
+    z2 = op.min_quad_with_fixed(Q, None, b, V[b, 2])
+    np.testing.assert_array_equal(z1, z2)
+    np.testing.assert_allclose(z1, igl.min_quad_with_fixed(Q, np.zeros((len(V), 1)), b, V[b, 2:])[:, 0],
+                               atol=1e-12)
+    i = int(np.flatnonzero(Q.indices[Q.indptr[5]:Q.indptr[6]] != 5)[0]) + Q.indptr[5]
+    Q.data[i] += 0.5  # one off-diagonal entry changed in place: Q is no longer symmetric
+    for _ in range(2):
+        with pytest.raises(ValueError, match="symmetric"):
+            op.min_quad_with_fixed(Q, None, b, V[b, 2])
