@@ -39,25 +39,28 @@ class MeshObject:
     uv: Optional[np.ndarray] = None
     texture: Optional[np.ndarray] = None   # (h, w, 4) uint8, power-of-two sides, row 0 at v = 0 (with uv)
     checker: bool = False        # the texture is the uv checkerboard (uv=, no c=, no texture_data=)
-    _closed: Optional[tuple] = field(default=None, init=False, repr=False, compare=False)  # (faces, is_closed)
-    _sign: Optional[tuple] = field(default=None, init=False, repr=False, compare=False)    # (vertices, faces, sign)
+    _sign: Optional[tuple] = field(default=None, init=False, repr=False, compare=False)  # (faces, sign)
     kind = "mesh"
 
     def orientation(self):
         """+1 when the mesh is closed and its faces are oriented outward, -1 when closed and
         oriented inward, 0 otherwise (open, inconsistently oriented, non-manifold, or of
-        no volume). The closedness is cached for the faces array (a vertex update keeps
-        it), the volume's sign for the pair of arrays (the live view and the saved page
-        of one scene compute it once). See :func:`~igltut.viewer.mesh.closed_oriented`, :func:`~igltut.viewer.mesh.signed_volume`."""
-        if self._closed is None or self._closed[0] is not self.faces:
-            self._closed = (self.faces, closed_oriented(self.faces, len(self.vertices)))
-        if not self._closed[1]:
-            return 0
-        if self._sign is None or self._sign[0] is not self.vertices or self._sign[1] is not self.faces:
-            volume, diagonal = signed_volume(self.vertices, self.faces)
-            sign = 0 if abs(volume) <= VOLUME_EPS * diagonal ** 3 else (1 if volume > 0 else -1)
-            self._sign = (self.vertices, self.faces, sign)
-        return self._sign[2]
+        no volume). See :func:`~igltut.viewer.mesh.closed_oriented`, :func:`~igltut.viewer.mesh.signed_volume`.
+
+        Decided once per faces array, from the vertices it is first asked with (the first
+        draw after ``add_mesh`` or ``update_object(faces=...)``), and kept through
+        vertex-only updates: those are the frames of a slider, and the check (about 0.1 s
+        and 0.2 s at 892k vertices) would otherwise cost every frame more than sending it.
+        New vertices alone turn a closed mesh inside out only by a jump such as a mirror
+        image, or by folding it through itself; ``update_object(faces=...)`` (even with the
+        same faces) decides again (igltut.viewer.style "Sides")."""
+        if self._sign is None or self._sign[0] is not self.faces:
+            sign = 0
+            if closed_oriented(self.faces, len(self.vertices)):
+                volume, diagonal = signed_volume(self.vertices, self.faces)
+                sign = 0 if abs(volume) <= VOLUME_EPS * diagonal ** 3 else (1 if volume > 0 else -1)
+            self._sign = (self.faces, sign)
+        return self._sign[1]
 
     def counts(self):
         return {"vertex": len(self.vertices), "face": len(self.faces)}
@@ -246,15 +249,17 @@ def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0),
                   far=float(distance + 4 * radius), projection=projection, height=float(height))
 
 
-def _positions(V, name):
+def _positions(V, name, framed=True):
     """Validated (k, 2|3) points as float32 (k, 3); 2-D input gets z = 0.
 
     A float (k, 3) array is cast once and its bounding box (needed anyway to
     frame the camera, and cached) checks finiteness: NaN and inf propagate into
     the box, and the cast turns values too large for float32 into inf. Anything
-    else, and every error, goes through :func:`igltut._validate.vertices_float32`.
+    else, and every error, goes through :func:`igltut._validate.vertices_float32`;
+    so does an update's array (``framed=False``: the camera stays, and one sum
+    checks finiteness in half the time of the box, about 2 ms at 892k vertices).
     """
-    if isinstance(V, np.ndarray) and V.ndim == 2 and V.shape[1] == 3 and V.shape[0] \
+    if framed and isinstance(V, np.ndarray) and V.ndim == 2 and V.shape[1] == 3 and V.shape[0] \
             and V.dtype in (np.float64, np.float32):
         with np.errstate(over="ignore", invalid="ignore"):
             out = V.astype(np.float32)
@@ -529,7 +534,7 @@ class Scene:
             if obj.kind == "lines" and isinstance(vertices, tuple) and len(vertices) == 2:
                 V = _interleave(vertices[0], vertices[1])  # (beginning, ending) as add_lines takes
             else:
-                V = _positions(vertices, "vertices")
+                V = _positions(vertices, "vertices", framed=False)
             if faces is None:
                 _check_same_count(V, obj.vertices, "vertices")
         if faces is not None:
@@ -554,6 +559,7 @@ class Scene:
         if faces is not None:
             if obj.kind == "mesh":
                 obj.faces = F
+                obj._sign = None   # side='auto' decides again (MeshObject.orientation)
             else:
                 obj.segments = F
             changed.add("faces")
