@@ -147,8 +147,11 @@ def test_quick_calls_show_nothing(monkeypatch, capsys):
 
 
 # -- interrupts: a long call stops within a second and leaves nothing broken ------------------------
+# The child turns SIGINT into KeyboardInterrupt whatever it inherited: a shell without job
+# control starts background jobs with SIGINT ignored, and Python keeps an ignored SIGINT.
 SETUP = """
-import sys, time
+import signal, sys, time
+signal.signal(signal.SIGINT, signal.default_int_handler)
 sys.path.insert(0, {here!r})
 import numpy as np, igltut.operators as op
 from _meshes import icosphere, disk
