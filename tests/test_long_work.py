@@ -210,10 +210,14 @@ def test_kernel_interrupt_stops_a_long_call_and_the_kernel_answers():
         # loaded test machine and the kernel's messages
         assert took < 3.0, f"the interrupt took {took:.2f} s"
         # the kernel answers, and the operator still works
-        answer = {}
-        kc.execute_interactive("print(float(op.ambient_occlusion(V, F, samples=8).max()), 'A' in dir())",
-                               timeout=60, output_hook=lambda m: answer.update(m["content"]))
-        assert answer.get("text", "").split() == ["0.0", "False"]
+        # (read from the reply's user expression: a stream message may reach the client after
+        # the kernel's idle status, and execute_interactive stops at that status)
+        seen = []
+        reply = kc.execute_interactive("R = (float(op.ambient_occlusion(V, F, samples=8).max()), 'A' in dir())",
+                                       user_expressions={"R": "R"}, timeout=60,
+                                       output_hook=lambda m: seen.append((m["msg_type"], m["content"])))
+        assert reply["content"]["status"] == "ok", (reply["content"], seen)
+        assert reply["content"]["user_expressions"]["R"]["data"]["text/plain"] == "(0.0, False)", seen
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
