@@ -78,3 +78,30 @@ def test_hooks_stay_silent_when_the_shapes_are_there(tmp_path):
     if (el.dataset.adopted !== "1") throw new Error("not adopted: " + el.dataset.adopted);
     """
     assert _run(tmp_path, render_now.ESM, script) == []
+
+
+def test_render_now_leaves_a_view_not_yet_on_the_page_to_pythreejs_frame(tmp_path):
+    # A view reopened from saved state asks for its first draw before its element is on the
+    # page. The deferred draw must then fall back to pythreejs's tick (an animation frame),
+    # not be dropped (that left chapter1b's views blank); once on the page, it draws at once.
+    script = f"""
+    const calls = [];
+    class View {{ tick() {{ calls.push("frame"); }} tock() {{ calls.push("draw"); }}
+                  stopListening() {{}} listenTo() {{}} }}
+    const renderer = {{}};
+    const view = new View(); view.model = renderer; view.el = {{ isConnected: false }};
+    renderer.views = {{ a: Promise.resolve(view) }};
+    const manager = {{ get_model: async () => renderer }};
+    const el = {_el()};
+    mod.render({{ model: {{ widget_manager: manager, get: () => "IPY_MODEL_r" }}, el }});
+    await new Promise((r) => setTimeout(r, 100));
+    view.tick();
+    await new Promise((r) => setTimeout(r, 20));
+    if (calls.join() !== "frame") throw new Error("detached view: " + calls.join());
+    view.el.isConnected = true;
+    await new Promise((r) => setTimeout(r, 80));
+    view.tick();
+    await new Promise((r) => setTimeout(r, 20));
+    if (calls.join() !== "frame,draw") throw new Error("attached view: " + calls.join());
+    """
+    assert _run(tmp_path, render_now.ESM, script) == []

@@ -13,6 +13,10 @@ per animation frame. It holds no state but its Renderer, draws nothing and
 takes no room (zero size, in the view's row after the colorbar), and it works
 in a notebook reopened without a kernel too.
 
+It also aims the camera of a view reopened from a notebook's saved state: pythreejs's
+front end builds the orbit controls aimed at the origin, and the kernel's message that
+re-aims them at the target (``SceneView``) is not part of the saved state.
+
 The patch is on pythreejs's renderer-view class, so every pythreejs renderer
 of the page made after it (igltut's or not) gets the same treatment; if the
 class does not look as expected (another pythreejs version), nothing changes.

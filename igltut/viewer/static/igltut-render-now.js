@@ -1,5 +1,6 @@
 // igltut's RenderNow widget (igltut/viewer/render_now.py): draw a change from the kernel
-// in the task that brings it, not one animation frame later.
+// in the task that brings it, not one animation frame later; and aim the camera of a view
+// reopened from saved state at its target (aimCameras).
 //
 // pythreejs's renderer view answers every change of its scene ("rerender": a buffer, a
 // material, the camera) with tick(), which asks for an animation frame and renders in
@@ -49,9 +50,13 @@ function patchPrototype(view) {
     this.__igltutSoon = true;
     setTimeout(() => {
       this.__igltutSoon = false;
-      // a frame was asked for meanwhile, or the view was taken off the page
-      if (this._ticking || !this.el || !this.el.isConnected) return;
+      if (this._ticking) return;  // a frame was asked for meanwhile
+      // Not on the page (yet): a view reopened from a notebook's saved state asks for its
+      // first draw before the front end attaches its output. pythreejs's animation frame
+      // draws it; dropping the draw here left such views blank until the mouse moved them.
+      if (!this.el || !this.el.isConnected) return tick.call(this);
       this.tock();
+      return undefined;
     }, 0);
     return undefined;
   };
@@ -67,6 +72,24 @@ function adopt(view) {
   }
   view.__igltutAdopted = true;
   return true;
+}
+
+// pythreejs builds its OrbitControls with target (0, 0, 0), and three.js aims the camera
+// there at once; the model's target is applied afterwards, without re-aiming. A live view
+// is re-aimed by a message from the kernel (SceneView), which a notebook's saved state does
+// not keep: reopened, every view looked at the origin, off centre or (chapter1b's fandisk,
+// 45 degrees away) blank. Re-aim each controls once here and draw.
+function aimCameras(view) {
+  const controls = typeof view.model.get === "function" ? view.model.get("controls") : null;
+  if (!Array.isArray(controls)) return;
+  let aimed = false;
+  for (const c of controls) {
+    if (!c || !c.obj || c.__igltutAimed || typeof c.obj.update !== "function") continue;
+    c.__igltutAimed = true;
+    c.obj.update();
+    aimed = true;
+  }
+  if (aimed) view.tick();
 }
 
 // The renderer's views once it has one (igltut-models.js); [] after the wait.
@@ -88,7 +111,10 @@ function render({ model, el }) {
   }
   rendererViews(manager, model.get("renderer")).then((views) => {
     let adopted = 0;
-    for (const v of views) if (adopt(v) || v.__igltutAdopted) adopted += 1;
+    for (const v of views) {
+      if (adopt(v) || v.__igltutAdopted) adopted += 1;
+      aimCameras(v);
+    }
     el.dataset.adopted = String(adopted);
     if (!views.length) warnOnce("the renderer has no view after the wait");
     else if (!adopted) warnOnce("pythreejs's renderer view has no tick() and tock() on one prototype");
