@@ -645,6 +645,57 @@ _JS_SIGNATURE = """
 """
 
 
+# Every view's pixels read in the page in one call, for tests that look at many views
+# only to see that each draws a shaded picture: the canvas (or frozen <img>) drawn over
+# white into a 2-D canvas at its displayed size, then the figures browser_pixels computes
+# from a screenshot: the background (commonest border colour), the fraction of pixels
+# more than 12 from it in some channel (and the box [x0, y0, x1, y1) around them), and
+# the distinct colours at 32 levels a channel.
+# A view that is not laid out (zero size, display:none, visibility:hidden) reports
+# visible: false.
+_JS_PIXEL_STATS = """
+() => Array.from(document.querySelectorAll('[data-igltut-view]')).map(el => {
+  const index = Number(el.getAttribute('data-igltut-view'));
+  const src = el.querySelector('canvas, img');
+  if (!src) return { index, error: 'no canvas or img' };
+  const r = src.getBoundingClientRect();
+  const style = getComputedStyle(src);
+  const w = Math.round(r.width), h = Math.round(r.height);
+  if (!w || !h || style.visibility === 'hidden' || src.offsetParent === null)
+    return { index, visible: false, width: w, height: h };
+  const c = document.createElement('canvas');
+  c.width = w; c.height = h;
+  const ctx = c.getContext('2d');
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, w, h);
+  let d;
+  try { ctx.drawImage(src, 0, 0, w, h); d = ctx.getImageData(0, 0, w, h).data; }
+  catch (e) { return { index, error: String(e) }; }
+  const key = (i) => (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
+  const border = new Map();
+  const count = (i) => { const k = key(i); border.set(k, (border.get(k) || 0) + 1); };
+  for (let x = 0; x < w; x++) { count(4 * x); count(4 * ((h - 1) * w + x)); }
+  for (let y = 0; y < h; y++) { count(4 * y * w); count(4 * (y * w + w - 1)); }
+  let bg = 0, most = -1;
+  border.forEach((n, k) => { if (n > most) { most = n; bg = k; } });
+  const br = bg >> 16, bgG = (bg >> 8) & 255, bb = bg & 255;
+  const colours = new Set();
+  let fg = 0, x0 = w, x1 = -1, y0 = h, y1 = -1;
+  for (let i = 0; i < d.length; i += 4) {
+    if (Math.max(Math.abs(d[i] - br), Math.abs(d[i + 1] - bgG), Math.abs(d[i + 2] - bb)) > 12) {
+      fg++;
+      const p = i / 4, x = p % w, y = (p - x) / w;
+      if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
+    }
+    colours.add(((d[i] >> 3) << 10) | ((d[i + 1] >> 3) << 5) | (d[i + 2] >> 3));
+  }
+  return { index, visible: true, width: w, height: h, kind: src.tagName.toLowerCase(),
+           background: [br, bgG, bb], foreground: fg / (w * h), colours: colours.size,
+           box: fg ? [x0, y0, x1 + 1, y1 + 1] : null };
+})
+"""
+
+
 @dataclass
 class View:
     """One pythreejs renderer view in the page."""
@@ -840,6 +891,12 @@ class NotebookRun:
                  self.page.locator(f'[data-igltut-view="{v["index"]}"]'), self)
             for v in info["views"]
         ]
+
+    def pixel_stats(self) -> dict:
+        """{view index: figures of its pixels, read in the page} for every view (see
+        _JS_PIXEL_STATS): one call instead of a screenshot per view."""
+        self.refresh()
+        return {s["index"]: s for s in self.page.evaluate(_JS_PIXEL_STATS)}
 
     def boxes(self, views) -> list:
         """Bounding boxes (page pixels) of ``views``' canvases, read in one go so that

@@ -54,6 +54,20 @@ def test_empty_renderer_is_caught(broken):
         px.assert_not_blank(img)
 
 
+def test_pixels_read_in_the_page_match_the_screenshots(broken):
+    """NotebookRun.pixel_stats (one in-page call, used by the newcomer test) gives the same
+    figures as a screenshot, for a blank, a one-hue and a pseudocoloured view."""
+    stats = broken.pixel_stats()
+    for v in broken.views:
+        img = v.screenshot(f"stats-{v.index}")
+        st = stats[v.index]
+        assert st["visible"] and (st["width"], st["height"]) == img.size, (st, img.size)
+        assert abs(st["foreground"] - px.foreground_fraction(img)) < 1e-3, (v.index, st)
+        assert st["colours"] == px.distinct_colours(img), (v.index, st)
+    (blank,) = broken.views_in_cell(3)
+    assert stats[blank.index]["foreground"] == 0 and stats[blank.index]["colours"] == 1
+
+
 def test_grid_shape_is_measured(broken):
     views = broken.views_in_cell(4)
     boxes = broken.boxes(views)

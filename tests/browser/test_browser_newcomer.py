@@ -15,12 +15,14 @@ the notebook panel), and the page keeps the front end's default settings.
   JupyterLab and in Notebook 7: every widget output renders from the saved
   state (no "model not found"), every igltut view of the stored outputs has a
   renderer on the page, and each shows shaded pixels after the kernel (started
-  by the front end, never asked to run anything) is shut down.
+  by the front end, never asked to run anything) is shut down, centred on its
+  target (not on the origin, where pythreejs aims a reopened camera). The pixels are
+  read in the page (``NotebookRun.pixel_stats``); a view that fails there is
+  judged again on a screenshot.
 
 Before ``make lab`` signed the chapters, they opened untrusted and drew 0 views:
-each output showed its text summary. This is the only Notebook 7 pass of a
-chapter; the live run of a chapter (cells executed, sliders moved) is in
-JupyterLab (test_browser_chapter1.py and its siblings).
+each output showed its text summary. The live runs of the chapters (cells
+executed, sliders moved) are in test_browser_chapter*.py.
 """
 
 from __future__ import annotations
@@ -142,16 +144,8 @@ def test_first_screen_is_chapter0_without_news_prompt(frontend, newcomer, browse
         context.close()
 
 
-# Open (found at the merge of 2026-12-22): reopened from its saved state, chapter1b's first
-# normals view (cell 5, the flat per-face panel of the 1 x 3 grid) draws nothing in either front
-# end, while the same view drawn live passes (tests/browser/test_browser_chapter1b_4b.py).
-REOPEN_OPEN = {"chapter1b": "chapter1b's flat per-face normals panel is blank when reopened (undiagnosed)"}
-
-
 @pytest.mark.parametrize("frontend", ["lab", "notebook"])
-@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xfail(reason=REOPEN_OPEN[p.stem], strict=False))
-                                  if p.stem in REOPEN_OPEN else p for p in CHAPTERS],
-                         ids=[p.stem for p in CHAPTERS])
+@pytest.mark.parametrize("path", CHAPTERS, ids=[p.stem for p in CHAPTERS])
 def test_chapter_opened_by_a_newcomer_shows_every_view(path, frontend, newcomer, browser, record_timing):
     server = newcomer(frontend)
     want = expected_views(path)
@@ -177,19 +171,47 @@ def test_chapter_opened_by_a_newcomer_shows_every_view(path, frontend, newcomer,
         assert len(run.views) == want, f"{len(run.views)} views on the page, {want} in the outputs"
         # The fresh kernel the front end started has never run a cell: stop it, so that
         # nothing below can come from a kernel.
+        # (A kernel still starting on a loaded machine can outlast the front end's request:
+        # after 10 s the server is asked too.)
         run.page.evaluate(_JS_SHUTDOWN, run.panel_id)
-        deadline = time.monotonic() + 30
+        t_stop, asked = time.monotonic(), False
         while server.api("GET", "/api/kernels"):
-            assert time.monotonic() < deadline, "the kernel is still running"
+            waited = time.monotonic() - t_stop
+            assert waited < 60, "the kernel is still running"
+            if waited > 10 and not asked:
+                server.shutdown_kernels()
+                asked = True
             time.sleep(0.2)
         run.wait_frames(timeout=60)
         record_timing(f"{path.stem} opened by a newcomer in {frontend}, every view drawn",
                       time.monotonic() - t0)
+        # Every view's pixels read in the page in one call (the same figures as from a
+        # screenshot); a view that looks blank or flat there is judged on a real screenshot.
+        stats = run.pixel_stats()
         for v in run.views:
+            st = stats.get(v.index, {})
+            if st.get("visible") and st["foreground"] >= 0.01 and st["colours"] >= 3:
+                continue
             img = v.screenshot(f"cell{v.cell}-view{v.index}")
             px.assert_not_blank(img, what=f"{path.name} cell {v.cell} view {v.index} ({frontend})")
             assert px.distinct_colours(img) >= 3, \
                 f"{path.name} cell {v.cell} view {v.index} ({frontend}): flat, not shaded"
+        # ... and each looks at its target: the camera frames the scene's box about the
+        # target, so the drawn pixels are about the middle of the view. (Before
+        # render-now re-aimed reopened views, pythreejs left every camera aimed at the
+        # origin: drawn boxes 0.2-0.4 of the view off centre, chapter1b's blank.) A frame
+        # player's first frame may fill only part of the box framed for all frames.
+        animated = {i for i, c in enumerate(json.loads(path.read_text())["cells"])
+                    if "animated over" in json.dumps(c.get("outputs", []))}
+        for v in run.views:
+            st = stats[v.index]
+            if v.cell in animated or not st.get("box"):
+                continue
+            x0, y0, x1, y1 = st["box"]
+            off = ((x0 + x1) / 2 / st["width"] - 0.5, (y0 + y1) / 2 / st["height"] - 0.5)
+            assert (off[0] ** 2 + off[1] ** 2) ** 0.5 < 0.2, (
+                f"{path.name} cell {v.cell} view {v.index} ({frontend}): the picture's middle is "
+                f"({off[0]:+.2f}, {off[1]:+.2f}) of the view from its centre: not aimed at its target")
         assert not run.other_console_errors, run.other_console_errors[:3]
     finally:
         run.close()
