@@ -72,13 +72,15 @@ check: lint
 	$(PYTEST) $(XDIST) -m "not slow and not browser" tests --ignore=tests/browser $(CHAPTERS) $(NBVAL)
 
 # The whole suite: the linters, unit tests (slow ones too) and the chapters under strict
-# nbval in parallel; then the browser tests in ONE session (one Jupyter server,
-# one Chromium; they run whenever /usr/bin/chromium exists, and must under
-# CI=true); then the Binder environment check. Any non-zero pytest exit fails,
-# 5 (nothing collected) included.
+# nbval in parallel; then the browser tests, a file per worker on BROWSER_JOBS workers
+# (each its own Jupyter server and Chromium; the suite mostly waits on the page, so two
+# workers on two cores take 16 minutes where one takes 22; they run whenever
+# /usr/bin/chromium exists, and must under CI=true); then the Binder environment check.
+# Any non-zero pytest exit fails, 5 (nothing collected) included.
+BROWSER_JOBS ?= 2
 test: lint
 	$(PYTEST) $(XDIST) tests --ignore=tests/browser $(CHAPTERS) $(NBVAL)
-	$(PYTEST) tests/browser
+	$(PYTEST) -n $(BROWSER_JOBS) --dist loadfile tests/browser
 	$(MAKE) binder-check
 
 # ruff (rules in pyproject.toml [tool.ruff]) and mypy ([tool.mypy]) on igltut/
@@ -93,7 +95,7 @@ notebooks: $(STAMP)
 	$(PYTEST) $(XDIST) $(CHAPTERS) $(NBVAL)
 
 browser: $(STAMP)
-	$(PYTEST) tests/browser
+	$(PYTEST) -n $(BROWSER_JOBS) --dist loadfile tests/browser
 
 # Re-execute the chapter notebooks in place so that their stored outputs are
 # what the code prints now (run after any change to igltut, then commit).

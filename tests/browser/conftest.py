@@ -1,4 +1,5 @@
-"""Fixtures for the browser tests: one Jupyter server and one Chromium per session.
+"""Fixtures for the browser tests: one Jupyter server and one Chromium per session (per
+pytest-xdist worker under ``make test``).
 
 Writing a test against a notebook::
 
@@ -111,9 +112,15 @@ def browser(playwright_instance):
     b.close()
 
 
+def _timings_path() -> Path:
+    """build/browser/timings.txt, or timings-gw0.txt ... for each pytest-xdist worker."""
+    worker = os.environ.get("PYTEST_XDIST_WORKER")
+    return BUILD_DIR / (f"timings-{worker}.txt" if worker else "timings.txt")
+
+
 @pytest.fixture(scope="session")
 def timings_file(build_dir):
-    path = build_dir / "timings.txt"
+    path = _timings_path()
     path.write_text("")
     return path
 
@@ -141,7 +148,7 @@ def _report(run) -> None:
     line = (f"{run.label} ({run.frontend} {run.path}): open {run.timings['open']:.1f} s, "
             f"run all + first frames {run.timings['total']:.1f} s, {len(run.views)} views")
     print(f"\n[browser] {line}")
-    with open(BUILD_DIR / "timings.txt", "a") as f:
+    with open(_timings_path(), "a") as f:
         f.write(line + "\n")
     for kind in ("pythreejs", "jupyter", "anywidget-late", "other"):
         errs = run._errors_of(kind)
