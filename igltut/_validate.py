@@ -20,7 +20,9 @@ libigl can still spoil (needle triangles, folded faces) are checked for NaN
 and inf by :func:`finite_result` instead of being returned silently.
 """
 
+import collections
 import functools
+import hashlib
 import inspect
 import math
 import numbers
@@ -1024,18 +1026,24 @@ def skinning_inputs(V, W, T):
     return V, W, bone_transforms(T, W.shape[1])
 
 
-def anchored_components(F, n_vertices, fixed, purpose, name="the fixed vertices"):
+def vertex_pieces(F, n_vertices):
+    """(n_vertices,) int: the connected piece of every vertex, joined by the edges of the faces
+    ``F`` (a vertex in no face is a piece of its own), numbered from 0."""
+    from scipy.sparse.csgraph import connected_components
+    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    A = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n_vertices, n_vertices))
+    return connected_components(A, directed=False)[1]
+
+
+def anchored_components(F, n_vertices, fixed, purpose, name="the fixed vertices", pieces=None):
     """Check that every connected piece of the mesh (and every vertex in no face) has a vertex in ``fixed``.
 
     Without one, the linear systems of harmonic interpolation and ARAP are
     singular on that piece: its values (or its position) are not determined.
+    ``pieces`` is :func:`vertex_pieces` of ``F`` when the caller has it.
     """
-    import scipy.sparse as sp
-    from scipy.sparse.csgraph import connected_components
-    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    A = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n_vertices, n_vertices))
-    count, label = connected_components(A, directed=False)
-    anchored = np.zeros(count, dtype=bool)
+    label = vertex_pieces(F, n_vertices) if pieces is None else pieces
+    anchored = np.zeros(int(label.max(initial=-1)) + 1, dtype=bool)
     anchored[label[fixed]] = True
     if not anchored.all():
         loose = np.flatnonzero(~anchored[label])
@@ -1635,9 +1643,6 @@ def every_vertex_in_a_face(F, n, purpose):
 # content hash of the arrays (as exact_geodesic does) and redone only when a byte of V or F changes.
 # Only passes are kept: a failing check raises every time. The cheap checks (shapes, dtypes,
 # finiteness, index range) still run on every call, before the hash.
-import collections  # noqa: E402
-import hashlib  # noqa: E402
-
 _CHECKED: collections.OrderedDict = collections.OrderedDict()  # (check name, content key) -> check() result
 CHECKED_MESHES = 16  # verdicts kept (least recently used dropped first)
 
@@ -1697,17 +1702,8 @@ def surface_once(V, F, purpose):
 
 def anchored_components_once(F, n_vertices, fixed, purpose, name="the fixed vertices"):
     """:func:`anchored_components`, with the connected pieces of ``F`` found once per ``F``."""
-    from scipy.sparse.csgraph import connected_components
-
-    def pieces():
-        E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-        A = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n_vertices, n_vertices))
-        return connected_components(A, directed=False)[1]
-    label = checked_once(f"pieces of {n_vertices}", (F,), pieces)
-    anchored = np.zeros(int(label.max()) + 1, dtype=bool)
-    anchored[label[fixed]] = True
-    if not anchored.all():
-        anchored_components(F, n_vertices, fixed, purpose, name)  # raises, with its message
+    pieces = checked_once(f"pieces of {n_vertices}", (F,), lambda: vertex_pieces(F, n_vertices))
+    anchored_components(F, n_vertices, fixed, purpose, name, pieces=pieces)
 
 
 def sorted_member(a, s):

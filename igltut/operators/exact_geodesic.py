@@ -2,8 +2,6 @@ import hashlib
 
 import igl
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 
 from .. import _validate
 
@@ -95,7 +93,7 @@ class _Mesh:
         _validate.positive_areas(V, F, "exact_geodesic")  # libigl 2.6.3 can loop forever on a flat face
         self.V, self.F = V, F
         self.used = np.bincount(F.ravel(), minlength=len(V)) > 0
-        self.component = _vertex_components(F, len(V))
+        self.component = _validate.vertex_pieces(F, len(V))
         self._solvers = {}  # reached components -> _Kirsanov
 
     def solver(self, reached):
@@ -169,11 +167,3 @@ class _Kirsanov:
         if not np.isfinite(D).all():  # the same stall, when the garbage source index fits an int
             raise ValueError(_STALLED)
         return D
-
-
-def _vertex_components(F, n):
-    """Connected component label of every vertex (edges of the faces; isolated vertices alone)."""
-    i = F.ravel()
-    j = np.roll(F, 1, axis=1).ravel()
-    A = sp.coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
-    return connected_components(A, directed=False)[1]

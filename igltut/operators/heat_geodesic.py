@@ -3,7 +3,6 @@ import numpy as np
 
 from .. import _validate
 from .average_edge_length import average_edge_length
-from .exact_geodesic import _vertex_components
 
 
 class HeatGeodesic:
@@ -81,7 +80,7 @@ class HeatGeodesic:
         self._new = np.full(n, -1, dtype=np.int64)
         self._new[used] = np.arange(int(used.sum()))
         self._used, self._n, self._e = used, n, e
-        self._component = _vertex_components(F, n)
+        self._component = _validate.vertex_pieces(F, n)
         U, G = V[used], self._new[F]
         if t is None:
             t_unit = float(average_edge_length(U, G) ** 2)
