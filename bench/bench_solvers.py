@@ -33,6 +33,8 @@ from scipy.sparse.linalg import splu  # noqa: E402
 import igltut  # noqa: E402
 from igltut import operators as op  # noqa: E402
 from _timing import best_with_result  # noqa: E402
+# libigl's own calls, on arrays already in libigl's dtypes, and the gap up to a rotation
+from bench_parametrization import igl_arap, igl_harmonic, rotation_gap  # noqa: E402
 
 DATA = "/work/shared/data"
 
@@ -41,21 +43,6 @@ def load(name, levels=1):
     path = os.path.join(DATA, name)
     V, F = igltut.read_mesh(path if os.path.exists(path) else igltut.data_path(name))
     return op.upsample(V, F, levels) if levels else (V, F)
-
-
-# -- libigl's own calls, on arrays already in libigl's dtypes
-def igl_harmonic_parametrization(V, F):
-    b = igl.boundary_loop(F)
-    circle = igl.map_vertices_to_circle(np.asfortranarray(V), b.astype(np.int32))
-    return igl.harmonic(V, F, b, np.ascontiguousarray(circle), 1)
-
-
-def igl_arap(V, F, start, iterations):
-    data = igl.ARAPData()
-    data.with_dynamics = False
-    data.max_iter = iterations
-    igl.arap_precomputation(V, F, 2, np.zeros(1, dtype=np.int32), data)
-    return igl.arap_solve(start[:1], data, start)
 
 
 def older(folder):
@@ -77,7 +64,7 @@ def cases(V, F, D, ring, op=op):
     b = igl.boundary_loop(FD)
     pinned = np.array([b[0], b[len(b) // 2]])
     pin_uv = np.array([[0.0, 0.0], [1.0, 0.0]])
-    uv0 = igl_harmonic_parametrization(VD, FD)
+    uv0 = igl_harmonic(VD, FD)
     Q = (-igl.cotmatrix(V, F)).tocsc()
     known = np.arange(0, len(V), 50)
     y = V[known, 2].copy()
@@ -85,7 +72,7 @@ def cases(V, F, D, ring, op=op):
     hbc = V[hb] + np.array([0.0, 0.0, 0.1])
     return {
         "harmonic_parametrization": (lambda: op.harmonic_parametrization(VD, FD),
-                                     lambda: igl_harmonic_parametrization(VD, FD)),
+                                     lambda: igl_harmonic(VD, FD)),
         "lscm": (lambda: op.lscm(VD, FD, pinned, pin_uv), lambda: igl.lscm(VD, FD, pinned, pin_uv)[0]),
         "arap_parametrization x20": (lambda: op.arap_parametrization(VD, FD, uv0, 20),
                                      lambda: igl_arap(VD, FD, uv0, 20)),
@@ -95,13 +82,6 @@ def cases(V, F, D, ring, op=op):
         "harmonic k=2 (biharmonic)": (lambda: op.harmonic(V, F, hb, hbc, 2),
                                       lambda: igl.harmonic(V, F, hb, hbc, 2)),
     }
-
-
-def rotation_gap(uv, ref):
-    """max |ref - R uv| / max |ref| for the best rotation R (the boundary loops start at different vertices)."""
-    z, w = uv[:, 0] + 1j * uv[:, 1], ref[:, 0] + 1j * ref[:, 1]
-    rot = np.vdot(z, w) / np.vdot(z, z)
-    return np.abs(w - rot / abs(rot) * z).max() / np.abs(w).max()
 
 
 def gap(a, b):
@@ -141,7 +121,9 @@ def ratios(repeats, before=None):
                 t_old.append(t)
         to, ti = min(t_ours), min(t_igl)
         extra = f" {min(t_old) * 1e3:9.1f} {min(t_old) / ti:6.2f}" if old else ""
-        same = rotation_gap(a, b) if name == "harmonic_parametrization" else gap(a, b)
+        # relative, as gap is (the boundary loops start at different vertices)
+        same = (rotation_gap(a, b) / np.abs(b).max() if name == "harmonic_parametrization"
+                else gap(a, b))
         print(f"{name:32s} {first * 1e3:8.1f} {to * 1e3:9.1f} {ti * 1e3:9.1f} {to / ti:6.2f}{extra}   {same:.1e}"
               + (f" (before: {gap(a, c):.0e})" if old else ""))
     print("first: igltut's first call on the mesh, with its checks not yet cached (ms)")
