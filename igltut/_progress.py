@@ -39,6 +39,8 @@ class Progress:
     """
 
     def __init__(self, label, total, unit="iterations"):
+        # total 0: the number of steps is unknown (one native call, igltut._child); only the
+        # elapsed time is shown
         self.label, self.total, self.unit = label, int(total), unit
         self.start = time.monotonic()
         self.done = 0
@@ -62,8 +64,8 @@ class Progress:
         self.done, self.note = int(done), note
         if not self.enabled or (self._bar is None and not self._text and self.elapsed < SHOW_AFTER):
             return
-        line = f"{self.label}: {self.done}/{self.total} {self.unit}, {self.elapsed:.1f} s" + \
-            (f", {note}" if note else "")
+        count = f"{self.done}/{self.total} {self.unit}, " if self.total else ""  # 0: steps unknown
+        line = f"{self.label}: {count}{self.elapsed:.1f} s" + (f", {note}" if note else "")
         if self._bar is None and not self._text:
             self._open()
         if self._bar is not None:

@@ -59,10 +59,15 @@ from _meshes import icosphere
 def status(key):
     return int(next(l for l in open("/proc/self/status") if l.startswith(key)).split()[1]) * 1024
 V, F = icosphere(3)
+import resource
 open("/proc/self/clear_refs", "w").write("5")  # the peak (VmHWM) starts again from now
 before = status("VmRSS:")
-U, G = op.{name}(V, F, 5)
-print(status("VmHWM:") - before, len(F) * 4**5)
+U, G = op.{name}(V, F, 6)   # 5.2 million faces out: the last level forked
+# the kernel's own peak, plus what the children (igltut._child's forks, which start with this
+# process's pages) added to theirs: an upper bound of the two at once
+mine = status("VmHWM:") - before
+children = max(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024 - before, 0)
+print(mine + children, len(F) * 4**6, mine, children)
 """
 
 
@@ -163,9 +168,11 @@ LONG_CALLS = {
     # (on 642 vertices a fast machine reached the fixed point before the interrupt was sent)
     "ARAP.solve": "W, G = icosphere(5); arap = op.ARAP(W, G, [0, 1]); "
                   "arap.solve(W[[0, 1]] + [[0, 0, 3], [0, 0, -3]], iterations=10**6)",
+    # one libigl call each, seconds long: forked (igltut._child)
+    "loop_subdivision": "W, G = op.upsample(*icosphere(6), 2); op.loop_subdivision(W, G, 1)",
+    "harmonic": "W, G = disk(150); op.harmonic(W, G, np.arange(300), np.ones(300), 3)",
+    "exact_geodesic": "W, G = icosphere(6); op.exact_geodesic(W, G, [0])",
 }
-# Not here: a subdivision hears the interrupt between levels only; its last level is one libigl
-# call (3.4 s for 1.3 million faces out, bench/bench_long_work.py).
 
 
 @pytest.mark.slow
@@ -191,13 +198,20 @@ def test_sigint_stops_a_long_call_within_a_second(name):
     assert word == "interrupted" and float(at) - sent < 1.0, out
 
 
-def test_kernel_interrupt_stops_a_long_call_and_the_kernel_answers():
+KERNEL_CALLS = {
+    "chunked": "A = op.ambient_occlusion(V, F, samples=2**20)",   # about 10 minutes of rays
+    "forked": "A = op.loop_subdivision(*op.upsample(*icosphere(6), 2), 1)",  # one libigl call, about 7 s
+}
+
+
+@pytest.mark.parametrize("how", sorted(KERNEL_CALLS))
+def test_kernel_interrupt_stops_a_long_call_and_the_kernel_answers(how):
     jupyter_client = pytest.importorskip("jupyter_client")
     km, kc = jupyter_client.manager.start_new_kernel(kernel_name="python3",
                                                      env={**os.environ, "IGLTUT_PROGRESS": "0"})
     try:
         kc.execute_interactive(SETUP.format(here=HERE), timeout=120)
-        msg_id = kc.execute("A = op.ambient_occlusion(V, F, samples=2**20)")  # about 10 minutes of rays
+        msg_id = kc.execute(KERNEL_CALLS[how])
         time.sleep(3.0)
         sent = time.monotonic()
         km.interrupt_kernel()
@@ -206,8 +220,8 @@ def test_kernel_interrupt_stops_a_long_call_and_the_kernel_answers():
             reply = kc.get_shell_msg(timeout=30)
         took = time.monotonic() - sent
         assert reply["content"]["status"] == "error" and reply["content"]["ename"] == "KeyboardInterrupt"
-        # within a second on an idle core (a chunk of rays is about 0.1 s); the margin is for a
-        # loaded test machine and the kernel's messages
+        # within a second on an idle core (a chunk of rays is about 0.1 s; a forked call is
+        # killed at once); the margin is for a loaded test machine and the kernel's messages
         assert took < 3.0, f"the interrupt took {took:.2f} s"
         # the kernel answers, and the operator still works
         # (read from the reply's user expression: a stream message may reach the client after

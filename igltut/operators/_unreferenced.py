@@ -13,7 +13,7 @@ Direct Delta Mush), whose systems it would make singular.
 
 import numpy as np
 
-from .. import _progress, _validate
+from .. import _child, _progress, _validate
 
 
 def subdivide_used(V, F, subdivide):
@@ -38,11 +38,13 @@ def subdivide_used(V, F, subdivide):
     return out, back[np.asarray(G, dtype=np.int64)]
 
 
-def by_levels(V, F, levels, one_level, label):
+def by_levels(V, F, levels, one_level, label, in_child_from):
     """``levels`` subdivisions, one libigl call ``one_level(V, F, 1)`` each (the same result as one
-    call with ``levels``): the kernel's interrupt is heard between levels, and progress is shown."""
+    call with ``levels``): the kernel's interrupt is heard between levels, and progress is shown. A
+    level of at least ``in_child_from`` output faces runs in a child process (igltut._child), so
+    that the interrupt is heard within it too."""
     with _progress.Progress(label, levels, "levels") as bar:
         for k in range(levels):
-            V, F = one_level(V, F, 1)
+            V, F = _child.call(label, one_level, V, F, 1, long=4 * len(F) >= in_child_from)
             bar.update(k + 1)
     return V, F

@@ -1,7 +1,7 @@
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 
 @_validate.scale_normalized(0)  # coordinates have no unit
@@ -56,7 +56,9 @@ def biharmonic_coordinates(V, T, controls):
     if len(c) < 4 or np.linalg.matrix_rank(spread, tol=1e-9 * np.abs(spread).max()) < 3:
         raise ValueError(f"controls: need at least 4 vertices not all in one plane for linear precision, got {len(c)}")
     T = _validate.positively_oriented(V, T)
-    W = np.ascontiguousarray(igl.biharmonic_coordinates(V, T, [[int(i)] for i in c], 2))
+    W = _child.call("biharmonic_coordinates", igl.biharmonic_coordinates, V, T, [[int(i)] for i in c], 2,
+                    long=len(V) >= _child.SOLVE_FROM)
+    W = np.ascontiguousarray(W)
     if W.shape != (len(V), len(c)):
         raise ValueError("biharmonic_coordinates: libigl's solve failed (a piece of the mesh without controls?)")
     return W

@@ -3,7 +3,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
-from .. import _validate
+from .. import _child, _progress, _validate
 
 MAX_ITERATIONS = 100  # active-set rounds per weight (measured: up to 27 on hand.mesh at tolerance 1e-6)
 
@@ -82,11 +82,13 @@ def bounded_biharmonic_weights(V, elements, handles, handle_values, tolerance=1e
     free = np.setdiff1d(np.arange(len(V)), b)
     Qff = Q[free][:, free].tocsc()
     Qfb = Q[free][:, b]
-    first = _solver(Qff)(-(Qfb @ bc))                   # the unbounded biharmonic weights, all at once
+    first = _solve(Qff, -(Qfb @ bc))                    # the unbounded biharmonic weights, all at once
     W = np.empty((len(V), bc.shape[1]))
     W[b] = bc
-    for j in range(bc.shape[1]):
-        W[free, j] = _bounded(Qff, Qfb @ bc[:, j], first[:, j], j, tolerance)
+    with _progress.Progress("bounded_biharmonic_weights", bc.shape[1], "weights") as bar:
+        for j in range(bc.shape[1]):
+            W[free, j] = _bounded(Qff, Qfb @ bc[:, j], first[:, j], j, tolerance)
+            bar.update(j + 1)
     sums = W.sum(axis=1)
     if (sums <= 1e-12).any():
         i = int(np.argmin(sums))
@@ -95,11 +97,16 @@ def bounded_biharmonic_weights(V, elements, handles, handle_values, tolerance=1e
     return W / sums[:, None]
 
 
-def _solver(A):
-    """A solve with a symmetric positive definite sparse A: SuperLU with a symmetric ordering and
-    diagonal pivots (measured on hand.mesh: a quarter of the time and half the fill of the default)."""
+def _solve(A, rhs):
+    """A^-1 rhs for a symmetric positive definite sparse A: SuperLU with a symmetric ordering and
+    diagonal pivots (measured on hand.mesh: a quarter of the time and half the fill of the default),
+    in a child process from igltut._child.SOLVE_FROM rows on (the kernel's interrupt stops it)."""
+    return _child.call("bounded_biharmonic_weights", _factor_and_solve, A, rhs, long=A.shape[0] >= _child.SOLVE_FROM)
+
+
+def _factor_and_solve(A, rhs):
     lu = sla.splu(A.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options=dict(SymmetricMode=True))
-    return lu.solve
+    return lu.solve(rhs)
 
 
 def _bounded(Q, g, x, column, tolerance):
@@ -113,7 +120,7 @@ def _bounded(Q, g, x, column, tolerance):
         x = np.where(upper, 1.0, 0.0)
         if inactive.size:
             rhs = -(g[inactive] + Q[inactive][:, np.flatnonzero(upper)] @ np.ones(int(upper.sum())))
-            x[inactive] = _solver(Q[inactive][:, inactive])(rhs)
+            x[inactive] = _solve(Q[inactive][:, inactive], rhs)
         gradient = Q @ x + g                               # the multipliers of the active bounds
         slack = tolerance * scale
         new_lower = (~active & (x < -tolerance)) | (lower & (gradient >= -slack))

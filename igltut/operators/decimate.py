@@ -3,7 +3,7 @@ import warnings
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 _METHODS = ("shortest_edge", "qslim")
 
@@ -52,7 +52,8 @@ def decimate(V, F, max_faces, method="shortest_edge"):
     if max_faces >= len(F):
         return V.copy(), F.copy()
     collapse = igl.decimate if method == "shortest_edge" else igl.qslim
-    U, G, _, _ = collapse(np.asfortranarray(V), np.asfortranarray(F, dtype=np.int32), max_faces)
+    U, G, _, _ = _child.call("decimate", collapse, np.asfortranarray(V), np.asfortranarray(F, dtype=np.int32),
+                             max_faces, long=len(F) >= 200_000)
     if len(G) == 0:  # libigl's way of saying it gave up
         raise ValueError(f"libigl's {collapse.__name__} failed on this mesh (it returned no faces)")
     if len(G) > max_faces:

@@ -4,7 +4,7 @@ import scipy.sparse as sp
 from scipy.linalg import eigh
 from scipy.sparse.linalg import LinearOperator, eigsh, splu
 
-from .. import _validate
+from .. import _child, _validate
 from .mass_matrix import vertex_areas
 
 
@@ -71,13 +71,8 @@ def eigen_decomposition(V, F, k):
     K = (-igl.cotmatrix(V, F)).tocsc()  # stiffness, positive semi-definite
     M = sp.diags(area, format="csc")
     sigma = -1e-8 * K.diagonal().sum() / area.sum()  # small against the first nonzero eigenvalue
-    # shift-invert: factor K - sigma M once (a symmetric fill-reducing order; eigsh's own default,
-    # COLAMD, makes 1.6 times the fill on beetle.off)
-    factor = splu(K - sigma * M, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                  options={"SymmetricMode": True})
-    OPinv = LinearOperator((n, n), matvec=factor.solve, dtype=np.float64)
-    rng = np.random.default_rng(0)  # a fixed start vector: the same iterations on every run
-    lam, U = eigsh(K, k=k, M=M, sigma=sigma, which="LM", OPinv=OPinv, v0=rng.standard_normal(n))
+    lam, U = _child.call("eigen_decomposition", _shift_invert_eigsh, K, M, sigma, k,
+                         long=n >= _child.SOLVE_FROM)
     lam, R = eigh(U.T @ (K @ U), U.T @ (M @ U))  # Rayleigh-Ritz: ascending, M-orthonormal
     U = U @ R
     biggest = np.argmax(np.abs(U), axis=0)
@@ -87,3 +82,15 @@ def eigen_decomposition(V, F, k):
     # the first eigenvalue of a closed or free-boundary mesh is 0 up to rounding: let it underflow
     lam = _validate.rescale(lam, e, -2, "eigen_decomposition's eigenvalues", underflow=True)
     return lam, _validate.rescale(U, e, -1, "eigen_decomposition's eigenvectors")
+
+
+def _shift_invert_eigsh(K, M, sigma, k):
+    """The k eigenpairs of K u = lam M u nearest ``sigma``: ARPACK in shift-invert mode."""
+    n = K.shape[0]
+    # shift-invert: factor K - sigma M once (a symmetric fill-reducing order; eigsh's own default,
+    # COLAMD, makes 1.6 times the fill on beetle.off)
+    factor = splu(K - sigma * M, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                  options={"SymmetricMode": True})
+    OPinv = LinearOperator((n, n), matvec=factor.solve, dtype=np.float64)
+    rng = np.random.default_rng(0)  # a fixed start vector: the same iterations on every run
+    return eigsh(K, k=k, M=M, sigma=sigma, which="LM", OPinv=OPinv, v0=rng.standard_normal(n))

@@ -3,7 +3,10 @@ import hashlib
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
+
+#: vertices reached from which a call is forked (igltut._child): about a second here
+IN_CHILD_FROM = 5_000
 
 
 @_validate.scale_normalized(1, finite=False)  # distances; inf where unreachable
@@ -69,10 +72,12 @@ def exact_geodesic(V, F, sources, targets=None):
     D = np.full(len(targets), np.inf)
     if reachable.any():
         solver = mesh.solver(reached)
+        long = int(reached.sum()) >= IN_CHILD_FROM
         if solver is None:
-            D[reachable] = igl.exact_geodesic(V, F, VS=sources, VT=targets[reachable])
+            D[reachable] = _child.call("exact_geodesic", igl.exact_geodesic, V, F, VS=sources,
+                                       VT=targets[reachable], long=long)
         else:
-            D[reachable] = solver(sources, targets[reachable])
+            D[reachable] = _child.call("exact_geodesic", solver, sources, targets[reachable], long=long)
     return D
 
 

@@ -1,7 +1,7 @@
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 
 # Largest power of the Laplacian: the system's condition number grows like cond(L)**k. Measured on
@@ -65,7 +65,8 @@ def harmonic(V, F, b, bc, k=1):
                           "number of the system by that of L: beyond k = 5 the solve loses its digits)")
     _validate.anchored_components_once(F, len(V), b, "harmonic", "b")
     one = bc.ndim == 1
-    u = igl.harmonic(V, F, b, bc[:, None] if one else bc, k)
+    u = _child.call("harmonic", igl.harmonic, V, F, b, bc[:, None] if one else bc, k,
+                    long=len(V) >= _child.SOLVE_FROM)
     u = np.ascontiguousarray(u)
     u = _validate.rescale(u, e, 1, "harmonic")
     return u[:, 0] if one else u

@@ -1,7 +1,7 @@
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 
 @_validate.scale_normalized(0)  # the unit disk, whatever the mesh's size
@@ -38,4 +38,6 @@ def harmonic_parametrization(V, F):
     """
     V, F, boundary = _validate.disk_once(V, F, "harmonic_parametrization")
     circle = igl.map_vertices_to_circle(np.asfortranarray(V), boundary.astype(np.int32))
-    return np.ascontiguousarray(igl.harmonic(V, F, boundary, np.ascontiguousarray(circle), 1))
+    uv = _child.call("harmonic_parametrization", igl.harmonic, V, F, boundary, np.ascontiguousarray(circle), 1,
+                     long=len(V) >= _child.SOLVE_FROM)
+    return np.ascontiguousarray(uv)

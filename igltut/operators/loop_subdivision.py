@@ -3,8 +3,11 @@ import igl
 from .. import _validate
 from ._unreferenced import by_levels, subdivide_used
 
-#: libigl's peak memory per output face (measured, bench/bench_long_work.py)
-PEAK_BYTES_PER_FACE = 240
+#: peak memory per output face: libigl's, and a forked level's result on its way back (igltut._child;
+#: measured, bench/bench_long_work.py)
+PEAK_BYTES_PER_FACE = 280
+#: output faces from which a level runs in a child process (about half a second here)
+IN_CHILD_FROM = 500_000
 
 
 @_validate.scale_normalized((1, None))  # positions (averages of vertices); faces
@@ -42,4 +45,4 @@ def loop_subdivision(V, F, levels=1):
                          f"{len(F)} faces subdivided {levels} times")
     # vertices in no face keep their place and position (libigl's loop reads past them); one
     # level per libigl call, so that the kernel's interrupt is heard between levels
-    return subdivide_used(V, F, lambda V, F: by_levels(V, F, levels, igl.loop, "loop_subdivision"))
+    return subdivide_used(V, F, lambda V, F: by_levels(V, F, levels, igl.loop, "loop_subdivision", IN_CHILD_FROM))

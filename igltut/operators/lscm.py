@@ -1,7 +1,7 @@
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 
 @_validate.scale_normalized(0)  # uv is in the units of pinned_uv, whatever the mesh's size
@@ -52,7 +52,7 @@ def lscm(V, F, pinned, pinned_uv):
     V, F, _ = _validate.disk_once(V, F, "lscm")
     b, bc = _validate.pins(pinned, pinned_uv, len(V))
     bc, e = _validate.normalize_values(bc, "pinned_uv")  # uv is linear in the pins: solve for bc / 2**e
-    uv, _Q = igl.lscm(V, F, b, bc)
+    uv, _Q = _child.call("lscm", igl.lscm, V, F, b, bc, long=len(V) >= _child.SOLVE_FROM)
     uv = np.ascontiguousarray(uv)
     if not np.isfinite(uv).all():
         raise ValueError("lscm: the linear solve failed (non-finite uv); the mesh may be degenerate")

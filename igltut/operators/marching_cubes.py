@@ -1,7 +1,7 @@
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 
 def marching_cubes(values, grid_points, shape, isovalue=0.0):
@@ -44,7 +44,8 @@ def marching_cubes(values, grid_points, shape, isovalue=0.0):
         raise ValueError(f"isovalue must be one number, got {np.asarray(isovalue).tolist()}")
     isovalue = float(_validate.finite_values(isovalue, "isovalue")[0])
     e = _validate.exponent(G)
-    V, F, _ = igl.marching_cubes(values, np.ldexp(G, -e), nx, ny, nz, isovalue)
+    V, F, _ = _child.call("marching_cubes", igl.marching_cubes, values, np.ldexp(G, -e), nx, ny, nz, isovalue,
+                          long=len(values) >= 4_000_000)
     if len(F) == 0:
         return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)
     _validate.finite_result(V, "marching_cubes")

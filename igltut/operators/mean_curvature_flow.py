@@ -3,7 +3,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .. import _validate
+from .. import _child, _validate
 from .mass_matrix import vertex_areas
 
 _KINDS = ("barycentric", "voronoi")
@@ -70,7 +70,8 @@ def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
         U = frames[-1]
         # diagonal; a vertex in no face gets 1 instead of 0, so it stays where it is
         M = sp.diags(vertex_areas(U, F, kind) + unused)
-        U_next = spla.spsolve((M - dt * L).tocsc(), M @ U)
+        U_next = _child.call("mean_curvature_flow", spla.spsolve, (M - dt * L).tocsc(), M @ U,
+                             long=len(V) >= _child.SOLVE_FROM)
         U_next = np.ascontiguousarray(U_next.reshape(U.shape))
         if not np.isfinite(U_next).all():
             raise ValueError(f"mean_curvature_flow: step {k + 1} produced non-finite positions "

@@ -1,7 +1,7 @@
 import igl.copyleft.cgal
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 _OPERATIONS = ("union", "intersection", "difference", "xor")
 
@@ -50,7 +50,8 @@ def mesh_boolean(VA, FA, VB, FB, operation="union"):
     VB, FB = _validate.solid(VB, FB, "B")
     e = _validate.exponent(np.concatenate([VA.reshape(-1), VB.reshape(-1)]))
     try:
-        V, F, _ = igl.copyleft.cgal.mesh_boolean(np.ldexp(VA, -e), FA, np.ldexp(VB, -e), FB, operation)
+        V, F, _ = _child.call("mesh_boolean", igl.copyleft.cgal.mesh_boolean, np.ldexp(VA, -e), FA,
+                              np.ldexp(VB, -e), FB, operation, long=len(FA) + len(FB) >= 10_000)
     except RuntimeError as err:
         raise ValueError(f"CGAL's mesh_boolean failed on these meshes: {err}") from None
     if len(F) == 0:

@@ -3,7 +3,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
-from .. import _validate
+from .. import _child, _validate
 
 _PIVOT_RATIO = 1e-12  # a pivot below this fraction of the largest counts as zero (singular)
 
@@ -140,8 +140,9 @@ def positive_definite_solve(A, rhs):
     probe = np.random.default_rng(12345).standard_normal(k)
     B = -np.column_stack([rhs, probe])
     try:
-        X = igl.min_quad_with_fixed(A, B, np.zeros(0, dtype=np.int64), np.zeros((0, B.shape[1])),
-                                    sp.csc_matrix((0, k)), np.zeros((0, B.shape[1])), True)
+        X = _child.call("min_quad_with_fixed", igl.min_quad_with_fixed, A, B, np.zeros(0, dtype=np.int64),
+                        np.zeros((0, B.shape[1])), sp.csc_matrix((0, k)), np.zeros((0, B.shape[1])), True,
+                        long=k >= _child.SOLVE_FROM)
     except RuntimeError:  # "Optimization failed": a pivot of the Cholesky factorisation was not positive
         X = None
     if X is not None and np.isfinite(X).all():
@@ -151,6 +152,10 @@ def positive_definite_solve(A, rhs):
         residual = np.abs(A @ X - rhs).max(initial=0)
         if 0 < quotient * diagonal.max() < _PROBE_RATIO and residual <= _RESIDUAL * scale:
             return X
+    return _child.call("min_quad_with_fixed", _factor_and_solve, A, rhs, long=k >= _child.SOLVE_FROM)
+
+
+def _factor_and_solve(A, rhs):
     return positive_definite_factor(A).solve(rhs)
 
 

@@ -3,7 +3,7 @@ from typing import NamedTuple
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 
 class PrincipalCurvature(NamedTuple):
@@ -69,5 +69,6 @@ def principal_curvature(V, F, radius=5):
     # libigl 2.6.3 segfaults where its vertex normals are NaN (found by fuzzing)
     _validate.positive_areas(V, F, "principal_curvature")
     _validate.vertex_normals_defined(V, F, "principal_curvature")
-    d1, d2, k1, k2, bad = igl.principal_curvature(V, F, radius=radius)
+    d1, d2, k1, k2, bad = _child.call("principal_curvature", igl.principal_curvature, V, F, radius=radius,
+                                      long=len(V) >= 10_000)  # about half a second here
     return PrincipalCurvature(d1, d2, k1, k2, np.array(sorted(bad), dtype=np.int64))

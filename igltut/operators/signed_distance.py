@@ -1,7 +1,7 @@
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 _SIGNS = {"winding": igl.SIGNED_DISTANCE_TYPE_WINDING_NUMBER,
           "pseudonormal": igl.SIGNED_DISTANCE_TYPE_PSEUDONORMAL}
@@ -55,7 +55,8 @@ def signed_distance(points, V, F, sign="winding"):
         _validate.oriented_manifold(F, closed=True)
     e = _validate.exponent(np.concatenate([V.reshape(-1), points.reshape(-1)]))
     P, U = np.ldexp(points, -e), np.ldexp(V, -e)
-    S, _, C, _ = igl.signed_distance(P, U, F, _SIGNS[sign])
+    S, _, C, _ = _child.call("signed_distance", igl.signed_distance, P, U, F, _SIGNS[sign],
+                             long=len(P) + len(F) >= 200_000)
     d = np.linalg.norm(P - C, axis=1)
     d = np.where(S < 0, -d, d)
     _validate.finite_result(d, "signed_distance")

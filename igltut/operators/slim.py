@@ -1,7 +1,9 @@
+import time
+
 import igl
 import numpy as np
 
-from .. import _validate
+from .. import _progress, _validate
 
 _ENERGIES = {
     "symmetric_dirichlet": igl.MappingEnergyType.SYMMETRIC_DIRICHLET,
@@ -52,7 +54,10 @@ def slim(V, F, initial_uv, iterations=10, energy="symmetric_dirichlet"):
         Every triangle must keep its orientation (positive signed area):
         :func:`harmonic_parametrization` of a disk is a good start.
     iterations : int, 1 <= iterations < 2**31
-        SLIM iterations (no early stop).
+        At most this many SLIM iterations. They run in chunks of about
+        0.2 s (the kernel's interrupt stops the call between two; progress
+        shows after 1.5 s), and stop early at a fixed point: a chunk that
+        moves no coordinate by more than 1e-13 of the mesh's size.
     energy : {"symmetric_dirichlet", "arap", "log_arap", "conformal", "exp_conformal", "exp_symmetric_dirichlet"}
         The distortion energy (libigl's ``MappingEnergyType``).
 
@@ -79,7 +84,31 @@ def slim(V, F, initial_uv, iterations=10, energy="symmetric_dirichlet"):
     data = igl.slim_precompute(np.asfortranarray(V), np.asfortranarray(F, dtype=np.int32),
                                np.asfortranarray(start), _ENERGIES[energy],
                                np.zeros(0, dtype=np.int32), np.zeros((0, 2), order="F"), 0.0)
-    uv = np.ascontiguousarray(igl.slim_solve(data, iterations), dtype=np.float64)
+    uv = _iterate(data, iterations)
     _validate.finite_result(uv, "slim", why="the energy overflowed (try 'symmetric_dirichlet', or a start "
                                             "closer to the surface's size)")
     return _validate.rescale(uv, e, 1, "slim")
+
+
+#: a chunk of iterations that moves no uv coordinate by more than this (in units of the mesh's
+#: size) is a fixed point: the next ones would give the same map
+FIXED_POINT = 1e-13
+
+
+def _iterate(data, iterations):
+    """Up to ``iterations`` of ``igl.slim_solve`` on ``data``, in timed chunks (the same iterates as
+    one call: each call continues from the last)."""
+    done, chunk, uv = 0, 1, None
+    with _progress.Progress("slim", iterations) as bar:
+        while done < iterations:
+            chunk = min(chunk, iterations - done)
+            start = time.perf_counter()
+            new = np.array(igl.slim_solve(data, chunk), dtype=np.float64)
+            done += chunk
+            moved = np.inf if uv is None else np.abs(new - uv).max()
+            uv = new
+            bar.update(done)
+            if moved <= FIXED_POINT * max(np.abs(uv).max(), 1.0):
+                break
+            chunk = _progress.chunk_size((time.perf_counter() - start) / chunk)
+    return uv

@@ -3,7 +3,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .. import _validate
+from .. import _child, _validate
 
 ENERGIES = ("laplacian", "hessian", "curved_hessian")
 
@@ -88,6 +88,7 @@ def smooth_function(V, F, f, alpha, energy="laplacian"):
     if (M.diagonal() <= 0).any():
         raise ValueError("V, F: some vertex is in no triangle; smooth_function needs every vertex in a face")
     Q = _energy_matrix(V, F, energy, M)
-    u = spla.spsolve((w * Q + M).tocsc(), M @ f)
+    u = _child.call("smooth_function", spla.spsolve, (w * Q + M).tocsc(), M @ f,
+                    long=len(V) >= _child.SOLVE_FROM)
     _validate.finite_result(u, "smooth_function", why="the system is singular (a degenerate mesh?)")
     return _validate.rescale(np.asarray(u, dtype=np.float64), ef, 1, "smooth_function")

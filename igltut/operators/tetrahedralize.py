@@ -3,7 +3,7 @@ import tempfile
 
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 # the four faces of a positively oriented tetrahedron (a, b, c, d), each seen from outside
 _TET_FACES = np.array([[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]])
@@ -85,7 +85,8 @@ def tetrahedralize(V, F, max_volume=None, quality=True, keep_surface=None):
     with tempfile.TemporaryDirectory(prefix="igltut-tetgen-") as scratch:
         os.chdir(scratch)
         try:
-            out = igl.copyleft.tetgen.tetrahedralize(U, F, flags=flags)
+            out = _child.call("tetrahedralize", igl.copyleft.tetgen.tetrahedralize, U, F, flags=flags,
+                              long=len(F) >= 10_000)
         except RuntimeError as error:
             raise ValueError(f"TetGen could not tetrahedralize the surface: {error}") from None
         finally:

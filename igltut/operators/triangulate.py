@@ -1,6 +1,6 @@
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 
 def triangulate(points, segments, holes=None, max_area=None, min_angle=None):
@@ -66,7 +66,8 @@ def triangulate(points, segments, holes=None, max_area=None, min_angle=None):
     max_area = _validate.element_bound(max_area, "max_area", np.ldexp(hi - lo, -e), e, 2, "the units of points, squared")
     if max_area is not None:
         flags += f"a{max_area:.40f}"  # fixed point: Triangle misreads 1e-12
-    V, F = igl.triangle.triangulate(U, E, UH, flags=flags)[:2]
+    V, F = _child.call("triangulate", igl.triangle.triangulate, U, E, UH, flags=flags,
+                       long=len(U) + len(E) >= 50_000)[:2]
     if len(F) == 0:
         raise ValueError("nothing was left to triangulate: the segments must enclose a region "
                          "(closed loops) that is not inside a hole")

@@ -3,8 +3,11 @@ import igl
 from .. import _validate
 from ._unreferenced import by_levels, subdivide_used
 
-#: libigl's peak memory per output face (measured, bench/bench_long_work.py)
-PEAK_BYTES_PER_FACE = 120
+#: peak memory per output face: libigl's, and a forked level's result on its way back (igltut._child;
+#: measured, bench/bench_long_work.py)
+PEAK_BYTES_PER_FACE = 150
+#: output faces from which a level runs in a child process (about a third of a second here)
+IN_CHILD_FROM = 2_000_000
 
 
 @_validate.scale_normalized((1, None))  # positions (averages of vertices); faces
@@ -37,4 +40,4 @@ def upsample(V, F, levels=1):
                          f"{len(F)} faces subdivided {levels} times")
     # vertices in no face keep their place and position (libigl's upsample reads past them); one
     # level per libigl call, so that the kernel's interrupt is heard between levels
-    return subdivide_used(V, F, lambda V, F: by_levels(V, F, levels, igl.upsample, "upsample"))
+    return subdivide_used(V, F, lambda V, F: by_levels(V, F, levels, igl.upsample, "upsample", IN_CHILD_FROM))

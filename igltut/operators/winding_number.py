@@ -1,6 +1,6 @@
 import numpy as np
 
-from .. import _validate
+from .. import _child, _validate
 
 
 def winding_number(V, F, points, exact=True):
@@ -50,6 +50,8 @@ def winding_number(V, F, points, exact=True):
     e = _validate.exponent(np.concatenate([V.ravel(), Q.ravel()]))
     exact = _validate.boolean(exact, "exact")
     wn = igl.winding_number if exact else igl.fast_winding_number
-    w = np.ascontiguousarray(wn(np.ldexp(V, -e), F, np.ldexp(Q, -e)), dtype=np.float64)
+    work = len(Q) * len(F) / 1000 if exact else len(Q) + len(F)  # the exact sum visits every face
+    w = _child.call("winding_number", wn, np.ldexp(V, -e), F, np.ldexp(Q, -e), long=work >= 200_000)
+    w = np.ascontiguousarray(w, dtype=np.float64)
     _validate.finite_result(w, "winding_number", why="a query point is on a corner of the mesh")
     return w
