@@ -49,10 +49,16 @@ class Progress:
         self._text = False
         self.enabled = os.environ.get("IGLTUT_PROGRESS", "1") != "0"
 
+    #: the calls showing progress now, outermost first: an inner one (a forked solve inside
+    #: bounded_biharmonic_weights' loop) writes its note into the outer one's display
+    _running: list = []
+
     def __enter__(self):
+        Progress._running.append(self)
         return self
 
     def __exit__(self, *exc):
+        Progress._running.remove(self)
         self.close()
         return False
 
@@ -62,6 +68,10 @@ class Progress:
 
     def update(self, done, note=""):
         self.done, self.note = int(done), note
+        outer = Progress._running[0] if Progress._running else self
+        if outer is not self and self in Progress._running:
+            outer.update(outer.done, note if self.label == outer.label or not note else f"{self.label}: {note}")
+            return
         if not self.enabled or (self._bar is None and not self._text and self.elapsed < SHOW_AFTER):
             return
         count = f"{self.done}/{self.total} {self.unit}, " if self.total else ""  # 0: steps unknown
@@ -70,7 +80,7 @@ class Progress:
             self._open()
         if self._bar is not None:
             self._bar.children[0].value = min(self.done, self.total)
-            self._bar.children[1].value = line
+            self._bar.children[1].value = line[len(self.label) + 2:]  # the bar's description is the label
         else:
             sys.stderr.write("\r" + line)
             sys.stderr.flush()

@@ -2,6 +2,7 @@
 allocations refused before they are attempted (igltut/_progress.py and the operators using it)."""
 
 import os
+import re
 import resource
 import signal
 import subprocess
@@ -141,6 +142,23 @@ def test_progress_is_plain_text_outside_jupyter(monkeypatch, capsys):
     arap.solve(V[[0]] + 0.1, iterations=3)
     err = capsys.readouterr().err
     assert "ARAP.solve: 3/3 iterations" in err and err.endswith("\n")
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="no os.fork: nothing is forked")
+def test_a_forked_call_shows_its_time_and_inside_a_loop_writes_into_the_loops_line(monkeypatch, capsys):
+    monkeypatch.setenv("IGLTUT_PROGRESS", "1")
+    monkeypatch.setattr(_progress, "SHOW_AFTER", 0.0)
+    from igltut import _child
+    _child.call("alone", time.sleep, 0.3)
+    alone = capsys.readouterr().err
+    assert re.search(r"alone: \d+\.\d s, running in a child process", alone) and "/" not in alone
+    with _progress.Progress("outer", 2, "steps") as bar:
+        _child.call("inner", time.sleep, 0.3)
+        bar.update(1)
+    lines = capsys.readouterr().err.strip("\n").split("\r")[1:]
+    assert lines[0].startswith("outer: 0/2 steps,") and lines[0].endswith("inner: running in a child process")
+    assert lines[-1].startswith("outer: 1/2 steps,")
+    assert all(line.startswith("outer:") for line in lines)   # one display: the outer call's
 
 
 def test_quick_calls_show_nothing(monkeypatch, capsys):
