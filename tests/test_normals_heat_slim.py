@@ -8,6 +8,9 @@ import igltut
 from igltut import operators as op
 from igltut.operators.uv_distortion import face_jacobians
 
+import importlib
+_heat_module = importlib.import_module("igltut.operators.heat_geodesic")
+
 import _meshes
 
 
@@ -239,17 +242,96 @@ def test_slim_other_energies_keep_every_triangle(energy):
     assert (signed_areas(uv, F) > 0).all() and np.isfinite(uv).all()
 
 
-def test_heat_geodesic_uses_the_intrinsic_delaunay_laplacian_where_libigl_fails_without():
+def test_heat_geodesic_factors_a_mesh_where_libigl_2_6_3_fails():
     V, F = _meshes.perturbed_grid()
     data = igl.HeatGeodesicsData()
     with pytest.raises(RuntimeError, match="Precomputation failed"):
-        igl.heat_geodesics_precompute(V, F, 0.01, data)  # libigl's own factorization fails here
+        igl.heat_geodesics_precompute(V, F, 0.01, data)  # libigl's Cholesky of its Poisson system fails
+    exact = op.exact_geodesic(V, F, 0)
+    for intrinsic in (False, True):
+        heat = op.HeatGeodesic(V, F, intrinsic_delaunay=intrinsic)
+        assert heat.intrinsic_delaunay == intrinsic
+        D = heat.distance(0)
+        assert D[0] == 0 and np.abs(D - exact).max() < 0.1 * exact.max()  # measured 0.096 and 0.094
+    heat = op.HeatGeodesic(V, F)
+    for s in ([0], [5, 60]):
+        np.testing.assert_allclose(heat.distance(s), dense_heat_method(V, F, heat.t, s), rtol=0, atol=1e-10)
+
+
+def test_heat_geodesic_without_cholmod_raises_where_libigl_fails(monkeypatch):
+    V, F = _meshes.perturbed_grid()
+    monkeypatch.setattr(_heat_module, "CholeskySolverD", None)  # as if cholespy were not installed
     with pytest.raises(ValueError, match="intrinsic_delaunay=True"):
         op.HeatGeodesic(V, F)
     heat = op.HeatGeodesic(V, F, intrinsic_delaunay=True)
-    assert heat.intrinsic_delaunay
+    assert heat._solver is None
     D, exact = heat.distance(0), op.exact_geodesic(V, F, 0)
     assert D[0] == 0 and np.abs(D - exact).max() < 0.1 * exact.max()
+
+
+def dense_heat_method(V, F, t, sources):
+    """libigl 2.6.3's heat_geodesics_solve written out with dense matrices (a reference for the
+    tests): Neumann and Dirichlet heat averaged, unit field, then the Poisson system's KKT matrix
+    with libigl's constraint diag(M)' phi = 0, solved by LU; shifted to mean 0 at the sources."""
+    n = len(V)
+    L = igl.cotmatrix(V, F).toarray()
+    M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_DEFAULT).diagonal()
+    G, a = igl.grad(V, F).toarray(), igl.doublearea(V, F)
+    Q = np.diag(M) - t * L
+    delta = np.zeros(n)
+    delta[sources] = 1
+    u = np.linalg.solve(Q, delta)
+    b = np.unique(igl.boundary_facets(F)[0])
+    if len(b):
+        i = np.setdiff1d(np.arange(n), b)
+        uD = np.zeros(n)
+        uD[i] = np.linalg.solve(Q[np.ix_(i, i)], delta[i])
+        u = (u + uD) / 2
+    g = (G @ u).reshape(3, -1)
+    X = -g / np.linalg.norm(g, axis=0)
+    K = np.block([[-L, M[:, None]], [M[None, :], np.zeros((1, 1))]])
+    phi = np.linalg.solve(K, np.append(0.5 * G.T @ (np.tile(a, 3) * X.ravel()), 0.0))[:n]
+    phi -= phi[sources].mean()
+    return -phi if phi.mean() < 0 else phi
+
+
+@pytest.mark.parametrize("name, boundary", [("bumpy.off", False), ("camelhead.off", True)])
+@pytest.mark.parametrize("intrinsic", [False, True])
+def test_heat_geodesic_cholmod_solve_equals_libigls(name, boundary, intrinsic):
+    V, F = igltut.read_mesh(igltut.data_path(name))
+    heat = op.HeatGeodesic(V, F, intrinsic_delaunay=intrinsic)
+    assert heat._solver is not None and (heat._solver.boundary is not None) == boundary
+    data = igl.HeatGeodesicsData()
+    data.use_intrinsic_delaunay = intrinsic
+    igl.heat_geodesics_precompute(V, F, heat.t, data)
+    for s in ([0], [10, 400, 999]):
+        D, ref = heat.distance(s), igl.heat_geodesics_solve(data, np.array(s))
+        assert np.abs(D - ref).max() < 1e-10 * np.abs(ref).max()  # measured 2e-14 .. 1e-13
+    monkeypatch = pytest.MonkeyPatch()
+    with monkeypatch.context() as m:  # without cholespy: libigl's own solve, the same numbers
+        m.setattr(_heat_module, "CholeskySolverD", None)
+        slow = op.HeatGeodesic(V, F, intrinsic_delaunay=intrinsic)
+        assert slow._solver is None
+        np.testing.assert_allclose(slow.distance([10, 400, 999]), heat.distance([10, 400, 999]),
+                                   rtol=0, atol=1e-10 * np.abs(ref).max())
+
+
+def test_heat_geodesic_on_a_small_mesh_equals_the_dense_formula():
+    V, F = _meshes.grid(8, 6)  # with boundary: Neumann and Dirichlet heat averaged
+    V[:, 2] = 0.3 * np.sin(3 * V[:, 0]) * V[:, 1]
+    heat = op.HeatGeodesic(V, F, t=0.02)
+    for s in ([0], [7, 30]):
+        np.testing.assert_allclose(heat.distance(s), dense_heat_method(V, F, 0.02, s), rtol=0, atol=1e-12)
+
+
+def test_heat_geodesic_is_zero_at_the_source_of_each_piece():
+    V, F = _meshes.icosphere(2)
+    W, G = np.vstack([V, V + [5.0, 0, 0]]), np.vstack([F, F + len(V)])  # two spheres apart
+    D = op.HeatGeodesic(W, G).distance([3, len(V) + 40])
+    one = op.HeatGeodesic(V, F)
+    assert D[3] == 0 and D[len(V) + 40] == 0  # each piece shifted by its own source
+    np.testing.assert_allclose(D[:len(V)], one.distance(3), atol=1e-12)
+    np.testing.assert_allclose(D[len(V):], one.distance(40), atol=1e-12)
 
 
 # --- the viewer takes per-corner normals ------------------------------------------------

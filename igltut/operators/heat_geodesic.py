@@ -1,8 +1,14 @@
 import igl
 import numpy as np
+import scipy.sparse as sp
 
 from .. import _validate
 from .average_edge_length import average_edge_length
+
+try:  # CHOLMOD's back-substitution: a click's two solves in about half of libigl's time
+    from cholespy import CholeskySolverD, MatrixType
+except ImportError:  # then libigl's heat_geodesics_solve does the same work
+    CholeskySolverD = MatrixType = None
 
 
 class HeatGeodesic:
@@ -21,20 +27,29 @@ class HeatGeodesic:
        :math:`\phi` so that it is 0 at the sources.
 
     Both matrices depend only on the mesh and ``t``, so they are factored
-    here, once; :meth:`distance` then costs two back-substitutions and a
-    gradient, which is what makes a click-to-redraw interactive. As ``t``
+    here, once; :meth:`distance` then costs two back-substitutions (three
+    on a mesh with boundary) and a gradient, which is what makes a click-to-redraw interactive. As ``t``
     goes to 0 the smooth method becomes exact, but on a mesh a ``t`` well
     below the squared edge length keeps the heat in the first rings of
     triangles and a larger one smooths the distance around corners (the
     tests and ``notebooks/chapter1b.ipynb`` measure both); the paper's
     choice, used when ``t`` is None, is
     :math:`t = h^2` with ``h`` the mean edge length
-    (:func:`average_edge_length`). This wraps libigl's
-    ``heat_geodesics_precompute`` / ``heat_geodesics_solve`` (the C++
-    tutorial's section 806; timings in ``bench/bench_heat_geodesic.py``).
+    (:func:`average_edge_length`). The matrices are libigl's and the steps
+    those of its ``heat_geodesics_precompute`` / ``heat_geodesics_solve``
+    (the C++ tutorial's section 806; on a mesh with boundary the heat is the
+    mean of its Neumann and Dirichlet solutions), the factors CHOLMOD's
+    (cholespy): a click on 115k vertices in about 0.6 of libigl's time, the
+    same distances to about 1e-13 (``_CholmodHeat``; timings in
+    ``bench/bench_heat_geodesic.py``). Without cholespy, or if CHOLMOD
+    finds a matrix not positive definite, libigl's own solver runs.
     Traps of libigl 2.6.3 that this class removes: ``heat_geodesics_solve`` crashes on a source
     index out of range, negative or an empty list, and returns finite
-    distances on components that no source reaches (here ``inf``).
+    distances on components that no source reaches (here ``inf``); its
+    precomputation fails on some meshes with obtuse triangles whose
+    matrices are all positive definite (its Cholesky factorization of the
+    mean-constrained Poisson system; ``_meshes.perturbed_grid`` in the
+    tests is one), which CHOLMOD factors here.
 
     Parameters
     ----------
@@ -45,15 +60,15 @@ class HeatGeodesic:
         The heat's time step, in units of length**2 (it scales with ``V``
         squared). Default ``average_edge_length(V, F)**2``.
     intrinsic_delaunay : bool, default False
-        False: libigl factors the cotangent Laplacian of ``F`` itself (as
-        the C++ tutorial does). On some meshes with obtuse triangles that
-        factorization fails ("Precomputation failed" in libigl, a
-        ValueError here; ``_meshes.perturbed_grid`` in the tests is one).
+        False: the cotangent Laplacian of ``F`` itself (as the C++ tutorial
+        does). With obtuse triangles its weights can be negative, and where
+        that leaves a matrix not positive definite no factorization exists
+        (a ValueError that suggests True).
         True: ``L`` and ``M`` of the intrinsic Delaunay triangulation of the
         same surface (edges flipped, lengths kept, until every cotangent
         weight is >= 0; Fisher et al. 2007; recommended by Crane, Weischedel
         and Wardetzky 2017, "The heat method for distance computation"),
-        which factors there. Which nearly cocircular edges it flips depends
+        whose matrices are then positive definite. Which nearly cocircular edges it flips depends
         on rounding, so a rotated copy of a regular mesh can differ by about
         0.5% (measured on ``bumpy.off``), where False agrees to 1e-11.
 
@@ -81,6 +96,8 @@ class HeatGeodesic:
         self._new[used] = np.arange(int(used.sum()))
         self._used, self._n, self._e = used, n, e
         self._component = _validate.vertex_pieces(F, n)
+        pieces = np.unique(self._component[used], return_inverse=True)[1]  # numbered 0.. on U
+        self._pieces = int(pieces.max()) + 1
         U, G = V[used], self._new[F]
         if t is None:
             t_unit = float(average_edge_length(U, G) ** 2)
@@ -88,14 +105,18 @@ class HeatGeodesic:
             t_unit = _validate.rescale(_validate.positive_float(t, "t"), e, -2, "t / size**2")
         self.t = _validate.rescale(t_unit, e, 2, "t")
         self.intrinsic_delaunay = _validate.boolean(intrinsic_delaunay, "intrinsic_delaunay")
-        self._data = igl.HeatGeodesicsData()
-        self._data.use_intrinsic_delaunay = self.intrinsic_delaunay
-        try:
-            igl.heat_geodesics_precompute(U, G, t_unit, self._data)
-        except RuntimeError:  # libigl: "Precomputation failed" (a Cholesky factorization)
-            hint = "" if self.intrinsic_delaunay else "; try intrinsic_delaunay=True"
-            raise ValueError(f"HeatGeodesic: libigl could not factor the heat or Poisson system of "
-                             f"this mesh{hint}") from None
+        self._solver = None
+        if CholeskySolverD is not None:
+            self._solver = _CholmodHeat.build(U, G, t_unit, self.intrinsic_delaunay, pieces)
+        if self._solver is None:  # no cholespy, or CHOLMOD found a matrix not positive definite
+            self._data = igl.HeatGeodesicsData()
+            self._data.use_intrinsic_delaunay = self.intrinsic_delaunay
+            try:
+                igl.heat_geodesics_precompute(U, G, t_unit, self._data)
+            except RuntimeError:  # libigl: "Precomputation failed" (a Cholesky factorization)
+                hint = "" if self.intrinsic_delaunay else "; try intrinsic_delaunay=True"
+                raise ValueError(f"HeatGeodesic: libigl could not factor the heat or Poisson system of "
+                                 f"this mesh{hint}") from None
 
     def distance(self, sources):
         """Distance from every vertex to the nearest of ``sources``.
@@ -109,18 +130,185 @@ class HeatGeodesic:
         -------
         D : (n,) float64
             Approximate geodesic distances, 0 at a single source (with
-            several, their mean is 0 and each is close to 0); ``inf`` at
-            vertices that no source reaches (another component, or a vertex
-            in no face).
+            several in one connected piece, their mean is 0 and each is
+            close to 0); ``inf`` at vertices that no source reaches (another
+            component, or a vertex in no face).
         """
         sources = np.unique(_validate.vertex_ids(sources, self._n, "sources"))
         if not self._used[sources].all():
             bad = int(sources[~self._used[sources]][0])
             raise ValueError(f"sources has vertex {bad}, which belongs to no face of F")
-        D = np.full(self._n, np.inf)
-        D[self._used] = igl.heat_geodesics_solve(self._data, self._new[sources])
-        reached = np.isin(self._component, self._component[sources]) & self._used
-        D[~reached] = np.inf
+        S = self._new[sources]
+        if self._solver is not None:
+            d = self._solver.distance(S)
+        else:
+            d = igl.heat_geodesics_solve(self._data, S)
+        if self._pieces == 1 and len(d) == self._n:  # one piece, every vertex in it: no inf
+            D, reached = d, None
+        else:
+            hit = np.zeros(self._component.max() + 1, dtype=bool)
+            hit[self._component[sources]] = True
+            reached = hit[self._component] & self._used
+            D = np.full(self._n, np.inf)
+            D[self._used] = d
+            D[~reached] = np.inf
         _validate.finite_result(D, "HeatGeodesic.distance", rows=reached,
                                 why="the heat did not reach there (t too small for the mesh?)")
         return _validate.rescale(D, self._e, 1, "HeatGeodesic.distance")
+
+
+def _cholmod(A):
+    """CHOLMOD's Cholesky factor of the symmetric positive definite scipy sparse ``A`` (cholespy),
+    or None if CHOLMOD finds ``A`` not positive definite."""
+    A = sp.csc_matrix(A)
+    A.sum_duplicates()
+    A.sort_indices()
+    try:
+        return CholeskySolverD(A.shape[0], A.indptr.astype(np.int32), A.indices.astype(np.int32),
+                               np.ascontiguousarray(A.data, dtype=np.float64), MatrixType.CSC)
+    except ValueError:
+        return None
+
+
+def _pinned(A, rows):
+    """``A`` (scipy sparse, square) with the rows and columns ``rows`` replaced by those of the
+    identity: solving it with 0 at ``rows`` of the right-hand side solves the system of the other
+    unknowns with those fixed at 0, without moving any vector into a smaller numbering."""
+    keep = np.ones(A.shape[0])
+    keep[rows] = 0.0
+    K = sp.diags(keep)
+    return (K @ A @ K + sp.diags(1.0 - keep)).tocsc()
+
+
+def _intrinsic_gradient(l, F, dblA, n):
+    """(2m, n) sparse gradient on the triangles ``F`` (m, 3) of edge lengths ``l`` (m, 3), ``l[f, c]``
+    opposite corner ``c`` (libigl's convention), double areas ``dblA`` (m,), each triangle laid
+    out in its own plane.
+
+    Corner 0 at the origin, corner 1 at ``(l2, 0)``, corner 2 at ``(x, dblA / l2)`` with
+    ``x = (l1**2 + l2**2 - l0**2) / (2 l2)``; the hat function of corner ``c`` has gradient
+    ``rot90(e_c) / dblA`` with ``e_c`` the edge opposite ``c``, counter-clockwise. Rows ``d * m + f``
+    hold component ``d`` of face ``f`` (libigl's ``grad_intrinsic`` layout). The frames differ from
+    face to face, which the heat method does not see: it only takes lengths and dot products of
+    gradients within a face."""
+    m = len(F)
+    l0, l1, l2 = l[:, 0], l[:, 1], l[:, 2]
+    P = np.zeros((m, 3, 2))
+    P[:, 1, 0] = l2
+    P[:, 2, 0] = (l1 * l1 + l2 * l2 - l0 * l0) / (2 * l2)
+    P[:, 2, 1] = dblA / l2
+    E = P[:, [2, 0, 1]] - P[:, [1, 2, 0]]  # e_c = p_{c+2} - p_{c+1}
+    B = np.stack([-E[..., 1], E[..., 0]], axis=-1) / dblA[:, None, None]  # (m, 3 corners, 2)
+    rows = np.arange(m)[:, None] + m * np.arange(2)[None, :]  # (m, 2)
+    I = np.broadcast_to(rows[:, None, :], (m, 3, 2))
+    J = np.broadcast_to(F[:, :, None], (m, 3, 2))
+    return sp.csr_matrix((B.ravel(), (I.ravel(), J.ravel())), shape=(2 * m, n))
+
+
+class _CholmodHeat:
+    r"""libigl 2.6.3's ``heat_geodesics_solve`` with CHOLMOD factors (cholespy), on a mesh whose
+    every vertex is in a face.
+
+    Same matrices as libigl's ``heat_geodesics_precompute`` (``cotmatrix`` ``L``, Voronoi
+    ``massmatrix`` ``M``, ``grad`` ``G`` (ng * m, n), ``doublearea`` ``a``; or their intrinsic
+    Delaunay versions) and the same steps, for sources ``S``:
+
+    1. :math:`(M - tL)\,u_N = \delta_S`; on a mesh with boundary ``b`` also :math:`u_D`, the
+       same with :math:`u_D = 0` on ``b``, and :math:`u = (u_N + u_D)/2`;
+    2. :math:`X_f = -(Gu)_f / |(Gu)_f|` (0 where :math:`(Gu)_f = 0`; the norm scaled by the
+       largest component first, as libigl, since far from the sources ``Gu`` is ~1e-300);
+    3. :math:`-L\,\phi = 	frac12 G^	op \mathrm{diag}(a)\,X - \lambda\,\mathrm{diag}(M)`,
+       the least-squares fit :math:`\min \sum_f 	frac{a_f}{2} |(G\phi)_f - X_f|^2` with
+       :math:`\lambda` making the right side sum to 0 on each connected piece (libigl's
+       Lagrange multiplier for its constraint :math:`\mathrm{diag}(M)^	op \phi = 0`);
+       solved with one vertex per piece fixed at 0;
+    4. on each piece, :math:`\phi` minus its mean over the sources there, negated if its mean
+       is negative.
+
+    Libigl factors the Poisson system's KKT matrix by LU, which is most of its precomputation;
+    here every factor is a Cholesky factor. Agreement with libigl: ~1e-13 relative on the tests'
+    meshes (``tests/test_normals_heat_slim.py``).
+    """
+
+    @classmethod
+    def build(cls, V, F, t, intrinsic_delaunay, pieces):
+        """The factors for ``V`` (n, 3) float64, ``F`` (m, 3) int64 (every vertex in a face),
+        ``t`` > 0, and ``pieces`` (n,) int, the connected piece of each vertex; None if CHOLMOD
+        finds one of the matrices not positive definite."""
+        if intrinsic_delaunay:
+            L, l, Fi = igl.intrinsic_delaunay_cotmatrix(V, F)
+            M = igl.massmatrix_intrinsic(l, Fi, igl.MASSMATRIX_TYPE_DEFAULT)
+            a = igl.doublearea(l, 0.0)
+            G = _intrinsic_gradient(l, Fi, a, len(V))
+        else:
+            L = igl.cotmatrix(V, F)
+            M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_DEFAULT)
+            a = igl.doublearea(V, F)
+            G = igl.grad(V, F).tocsr()
+        self = cls()
+        n, m = len(V), len(F)
+        self.n, self.ng = n, G.shape[0] // m
+        Q = (M - t * L).tocsc()
+        boundary = np.unique(igl.boundary_facets(F)[0])
+        self.boundary = boundary if len(boundary) else None
+        self.first = np.unique(pieces, return_index=True)[1]  # one vertex per piece, fixed at 0
+        self.neumann = _cholmod(Q)
+        self.dirichlet = _cholmod(_pinned(Q, boundary)) if len(boundary) else None
+        self.poisson = _cholmod(_pinned(-L, self.first))
+        if self.neumann is None or self.poisson is None or (len(boundary) and self.dirichlet is None):
+            return None
+        self.G = G
+        self.div = (0.5 * G.T @ sp.diags(np.tile(a, self.ng))).tocsc()  # CSC: ~2x CSR's product here
+        self.mass = M.diagonal()
+        self.pieces = pieces if len(self.first) > 1 else None
+        if self.pieces is None:
+            self.mass_total = self.mass.sum()
+        else:
+            self.mass_total = np.bincount(pieces, self.mass)
+        return self
+
+    @staticmethod
+    def _solve(factor, b):
+        x = np.empty_like(b)
+        factor.solve(b, x)
+        return x
+
+    def distance(self, S):
+        """(n,) float64: the heat method's distance from the vertices ``S`` (s,) int64, distinct."""
+        u0 = np.zeros(self.n)
+        u0[S] = 1.0
+        u = self._solve(self.neumann, u0)
+        if self.boundary is not None:
+            u0[self.boundary] = 0.0
+            u += self._solve(self.dirichlet, u0)
+            u *= 0.5
+        g = (self.G @ u).reshape(self.ng, -1)
+        norm = np.sqrt(np.einsum("ij,ij->j", g, g))
+        tiny = np.flatnonzero(norm < 1e-140)  # squares near or below 1e-300: scale first
+        if len(tiny):
+            gt = g[:, tiny]
+            big = np.abs(gt).max(axis=0)
+            zero = big == 0
+            big[zero] = 1.0
+            gt = gt / big
+            norm[tiny] = np.where(zero, np.inf, big * np.sqrt(np.einsum("ij,ij->j", gt, gt)))
+        X = g / -norm  # rows of -grad(u) / |grad(u)|, 0 where grad(u) is 0 (norm inf there)
+        r = self.div @ X.ravel()
+        if self.pieces is None:
+            r -= self.mass * (r.sum() / self.mass_total)
+        else:
+            r -= self.mass * (np.bincount(self.pieces, r, len(self.first)) / self.mass_total)[self.pieces]
+        r[self.first] = 0.0
+        D = self._solve(self.poisson, r)
+        if self.pieces is None:
+            D -= D[S].mean()
+            if D.mean() < 0:
+                D = -D
+        else:
+            k = len(self.first)
+            at = self.pieces[S]
+            shift = np.bincount(at, D[S], k) / np.maximum(np.bincount(at, minlength=k), 1)
+            D -= shift[self.pieces]
+            sign = np.where(np.bincount(self.pieces, D, k) < 0, -1.0, 1.0)
+            D *= sign[self.pieces]
+        return D
