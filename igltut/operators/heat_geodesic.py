@@ -39,7 +39,7 @@ class HeatGeodesic:
     those of its ``heat_geodesics_precompute`` / ``heat_geodesics_solve``
     (the C++ tutorial's section 806; on a mesh with boundary the heat is the
     mean of its Neumann and Dirichlet solutions), the factors CHOLMOD's
-    (cholespy): a click on 115k vertices in about 0.6 of libigl's time, the
+    (cholespy): a click on 115k vertices in about 0.7 of libigl's time, the
     same distances to about 1e-13 (``_CholmodHeat``; timings in
     ``bench/bench_heat_geodesic.py``). Without cholespy, or if CHOLMOD
     finds a matrix not positive definite, libigl's own solver runs.
