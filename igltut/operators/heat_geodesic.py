@@ -216,18 +216,20 @@ class _CholmodHeat:
     1. :math:`(M - tL)\,u_N = \delta_S`; on a mesh with boundary ``b`` also :math:`u_D`, the
        same with :math:`u_D = 0` on ``b``, and :math:`u = (u_N + u_D)/2`;
     2. :math:`X_f = -(Gu)_f / |(Gu)_f|` (0 where :math:`(Gu)_f = 0`; the norm scaled by the
-       largest component first, as libigl, since far from the sources ``Gu`` is ~1e-300);
-    3. :math:`-L\,\phi = 	frac12 G^	op \mathrm{diag}(a)\,X - \lambda\,\mathrm{diag}(M)`,
-       the least-squares fit :math:`\min \sum_f 	frac{a_f}{2} |(G\phi)_f - X_f|^2` with
+       largest component first where it is small, as libigl does everywhere);
+    3. :math:`-L\,\phi = \tfrac12 G^\top \mathrm{diag}(a)\,X - \lambda\,\mathrm{diag}(M)`,
+       the least-squares fit :math:`\min \sum_f \tfrac{a_f}{2} |(G\phi)_f - X_f|^2` with
        :math:`\lambda` making the right side sum to 0 on each connected piece (libigl's
-       Lagrange multiplier for its constraint :math:`\mathrm{diag}(M)^	op \phi = 0`);
+       Lagrange multiplier for its constraint :math:`\mathrm{diag}(M)^\top \phi = 0`);
        solved with one vertex per piece fixed at 0;
     4. on each piece, :math:`\phi` minus its mean over the sources there, negated if its mean
        is negative.
 
-    Libigl factors the Poisson system's KKT matrix by LU, which is most of its precomputation;
-    here every factor is a Cholesky factor. Agreement with libigl: ~1e-13 relative on the tests'
-    meshes (``tests/test_normals_heat_slim.py``).
+    Libigl's factorization of its mean-constrained Poisson system is most of its
+    precomputation (and fails on some meshes whose matrices are all positive definite); here
+    every factor is a sparse Cholesky factor. The heat far from the sources can be ~1e-300, so
+    step 2 scales before squaring where ``|Gu|`` is small. Agreement with libigl: ~1e-13
+    relative on the tests' meshes (``tests/test_normals_heat_slim.py``).
     """
 
     @classmethod
