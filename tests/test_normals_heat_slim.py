@@ -1,5 +1,7 @@
 """Issue 21's sections of the C++ tutorial: 201 corner normals, 806 heat geodesics, 709 SLIM (values asserted)."""
 
+import importlib
+
 import igl
 import numpy as np
 import pytest
@@ -8,10 +10,9 @@ import igltut
 from igltut import operators as op
 from igltut.operators.uv_distortion import face_jacobians
 
-import importlib
-_heat_module = importlib.import_module("igltut.operators.heat_geodesic")
-
 import _meshes
+
+_heat_module = importlib.import_module("igltut.operators.heat_geodesic")  # the module (op.HeatGeodesic is the class)
 
 
 def cube():
@@ -143,11 +144,16 @@ def test_heat_geodesic_reuses_its_factorization_and_matches_libigl():
         np.testing.assert_allclose(heat.distance(s), igl.heat_geodesics_solve(data, np.array(s)), atol=1e-12)
 
 
-def test_heat_geodesic_gives_inf_where_no_source_reaches_unlike_libigl():
+@pytest.mark.parametrize("cholmod", [True, False])
+def test_heat_geodesic_gives_inf_where_no_source_reaches_unlike_libigl(cholmod, monkeypatch):
+    if not cholmod:
+        monkeypatch.setattr(_heat_module, "CholeskySolverD", None)  # libigl's solver
     V, F = _meshes.icosphere(2)
     W = np.vstack([V, V + [3.0, 0, 0], [[9.0, 9, 9]]])  # two spheres and a vertex in no face
     G = np.vstack([F, F + len(V)])
-    D = op.HeatGeodesic(W, G).distance(0)
+    heat = op.HeatGeodesic(W, G)
+    assert (heat._solver is not None) == cholmod
+    D = heat.distance(0)
     assert np.isinf(D[len(V):]).all() and np.isfinite(D[:len(V)]).all()
     np.testing.assert_allclose(D[:len(V)], op.HeatGeodesic(V, F).distance(0), atol=1e-12)
     data = igl.HeatGeodesicsData()
@@ -297,7 +303,7 @@ def dense_heat_method(V, F, t, sources):
 
 @pytest.mark.parametrize("name, boundary", [("bumpy.off", False), ("camelhead.off", True)])
 @pytest.mark.parametrize("intrinsic", [False, True])
-def test_heat_geodesic_cholmod_solve_equals_libigls(name, boundary, intrinsic):
+def test_heat_geodesic_cholmod_solve_equals_libigls(name, boundary, intrinsic, monkeypatch):
     V, F = igltut.read_mesh(igltut.data_path(name))
     heat = op.HeatGeodesic(V, F, intrinsic_delaunay=intrinsic)
     assert heat._solver is not None and (heat._solver.boundary is not None) == boundary
@@ -307,13 +313,11 @@ def test_heat_geodesic_cholmod_solve_equals_libigls(name, boundary, intrinsic):
     for s in ([0], [10, 400, 999]):
         D, ref = heat.distance(s), igl.heat_geodesics_solve(data, np.array(s))
         assert np.abs(D - ref).max() < 1e-10 * np.abs(ref).max()  # measured 2e-14 .. 1e-13
-    monkeypatch = pytest.MonkeyPatch()
-    with monkeypatch.context() as m:  # without cholespy: libigl's own solve, the same numbers
-        m.setattr(_heat_module, "CholeskySolverD", None)
-        slow = op.HeatGeodesic(V, F, intrinsic_delaunay=intrinsic)
-        assert slow._solver is None
-        np.testing.assert_allclose(slow.distance([10, 400, 999]), heat.distance([10, 400, 999]),
-                                   rtol=0, atol=1e-10 * np.abs(ref).max())
+    monkeypatch.setattr(_heat_module, "CholeskySolverD", None)  # without cholespy: libigl's solve
+    slow = op.HeatGeodesic(V, F, intrinsic_delaunay=intrinsic)
+    assert slow._solver is None
+    np.testing.assert_allclose(slow.distance([10, 400, 999]), heat.distance([10, 400, 999]),
+                               rtol=0, atol=1e-10 * np.abs(ref).max())
 
 
 def test_heat_geodesic_on_a_small_mesh_equals_the_dense_formula():
