@@ -23,20 +23,22 @@ processes share) with wall-clock seconds beside them.
 - slim, 5 iterations on camelhead.off, against ``igl.slim_precompute`` +
   ``slim_solve`` directly.
 
-Measured (December 2026, 2 cores shared with other work; repeats 5), in one
-run: one click's distance 39.2 ms CPU with CHOLMOD against 57.0 ms for
-libigl's heat_geodesics_solve (ratio 0.69) and 56.5 ms for igltut before;
-the whole kernel side of a click 44.8 ms (distance 42.7, update_object 1.5,
-the pick 0.5) against 63.8 ms before: the 50 ms goal is met, with little
-margin on a busy machine (two CHOLMOD back-substitutions are ~30 ms of it;
-an earlier run with 8 busy processes had libigl's solve at 68 ms). The
-factorization 3.5 s CPU against 4.3 s before (0.82). The two solvers'
-distances differ by at most 2.9e-13 of the largest. With boundary (45k
-vertices): 21.0 ms against 31.3 (0.67), factorization 1.73 s against 1.27
-(1.36: CHOLMOD factors three matrices with reference BLAS). On fandisk.off,
-one heat solve 1.8 ms against 363 ms for one exact geodesic. corner_normals
-44 ms CPU against libigl's 7.1 ms (numpy, on 14,454 faces). slim, 5
-iterations: 1.33 s CPU against libigl's 1.29 s.
+Measured (December 2026, 2 cores shared with other work, load average about
+5; repeats 5; two runs, each figure compared within its run): one click's
+distance 36.8-39.2 ms CPU with CHOLMOD against 56.1-57.0 ms for libigl's
+heat_geodesics_solve (ratio 0.66-0.69) and 56.5-58.0 ms for igltut before;
+the whole kernel side of a click 40.2-44.8 ms (distance 38.2-42.7,
+update_object 1.5, the pick 0.5) against 60.8-63.8 ms before: the 50 ms goal
+is met, with little margin on a busy machine (the two CHOLMOD
+back-substitutions are ~30 ms of it; an earlier run with 8 busy processes had
+libigl's solve at 68 ms). The factorization 3.5-4.4 s CPU, 0.82-1.05 of
+before. The two solvers' distances differ by at most 2.9e-13 of the largest.
+With boundary (45k vertices): 17.5-21.0 ms against 23.9-31.3 (0.67-0.73), the
+factorization 1.36-1.44 of before (CHOLMOD factors three matrices, with the
+reference BLAS that cholespy ships). On fandisk.off, one heat solve 1.4-1.8
+ms against 242-363 ms for one exact geodesic. corner_normals 29-44 ms CPU
+against libigl's 3.9-7.1 ms (numpy, on 14,454 faces). slim, 5 iterations:
+1.33 s CPU against libigl's 1.29 s.
 """
 
 import sys
