@@ -9,7 +9,8 @@ by their source text. Checked, on pixels:
   and the per-corner normals (an (m, 3, 3) ``n=``) keep the creases as the flat
   view has them (nearly the same pixels);
 * 806: the heat and exact geodesic views are two coloured views (the
-  periodic twilight bands, several hues) and nearly the same picture;
+  periodic twilight bands, several hues) and nearly the same picture; a double
+  click on the live view moves the heat source (JupyterLab): new bands, same camera;
 * 709: the ARAP and SLIM uv domains are coloured (magma), the ARAP one has cyan
   dots on its flipped triangles and the SLIM one none.
 """
@@ -26,6 +27,7 @@ CHAPTER4B = REPO_ROOT / "notebooks" / "chapter4b.ipynb"
 CELLS1B = {
     "normals": ((r"n=CN", r"n=VN\[\"angle\"\]", r"\bsubplot\("), 3),
     "geodesics": ((r"heat method, t = h", r"exact geodesic"), 2),
+    "click": ((r"live\.on_click\(move_source\)",), 1),
 }
 CELLS4B = {"slim": ((r"grid = show\(uv_arap", r"show\(uv_slim"), 2)}
 TIMEOUT, FRAME_TIMEOUT = 300, 60
@@ -72,6 +74,26 @@ def test_heat_and_exact_geodesic_bands(run1b):
     for img, what in ((a, "heat"), (b, "exact")):
         px.assert_pseudocolour(img, min_hues=3, what=f"{what} geodesic bands")
     assert px.changed_fraction(a, b, tol=40) < 0.25  # the same bands, up to the approximation
+
+
+def test_lab_double_click_moves_the_heat_source(lab1b):
+    """A double click on the part runs the kernel's handler: heat distances from the clicked vertex,
+    new bands, same camera."""
+    (v,) = views(lab1b, "click")
+    v.locator.evaluate("el => el.scrollIntoView({block: 'center'})")
+    first = v.screenshot("heat-click-0")
+    box = v.surface.bounding_box()
+    x, y = box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"]
+    lab1b.page.mouse.move(x, y)
+    lab1b.page.wait_for_timeout(200)
+    lab1b.page.mouse.dblclick(x, y)
+    moved = v.wait_changed(first, name="heat-click-moved")
+    px.assert_changed(first, moved, min_fraction=0.02, what="bands after the double click")
+    px.assert_pseudocolour(moved, min_hues=3, what="bands after the double click")
+    iou = px.mask_iou(first, moved)
+    assert iou > 0.97, f"the click moved the camera (silhouette IoU {iou:.3f})"
+    lab1b.refresh()
+    assert not lab1b.errors, f"cell errors after the click: {lab1b.errors}"
 
 
 def test_chapter4b_runs_clean(run4b):
