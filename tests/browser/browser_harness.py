@@ -927,14 +927,22 @@ class NotebookRun:
             handle.press(key)
         self.page.wait_for_timeout(200)
         if readout.inner_text().strip() == start:
-            # Notebook 7 does not hand the arrow keys to the slider: drag the
-            # handle by ``presses`` steps instead (noUiSlider's aria range).
+            # Notebook 7 does not hand the arrow keys to the slider: its shortcuts listen
+            # in the capture phase (JupyterLab's bubble), so ArrowRight / ArrowLeft on the
+            # focused handle run "move to the next / previous heading", which scrolls the
+            # notebook and may leave the handle under the menu bar. Drag the handle by
+            # ``presses`` steps instead (noUiSlider's aria range), from where it is now.
             lo = float(handle.get_attribute("aria-valuemin"))
             hi = float(handle.get_attribute("aria-valuemax"))
+            handle.scroll_into_view_if_needed()
             track = slider.locator(".noUi-target, .noUi-base").first.bounding_box()
             hb = handle.bounding_box()
             sign = -1 if key in ("ArrowLeft", "ArrowDown") else 1
             x, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
+            hit = handle.evaluate("(h, [x, y]) => { const e = document.elementFromPoint(x, y);"
+                                  " return h.contains(e) ? '' : (e ? e.outerHTML.slice(0, 120) : 'nothing'); }",
+                                  [x, y])
+            assert not hit, f"{self.label}: the drag would press {hit}, not the slider's handle"
             dx = sign * presses * track["width"] / max(hi - lo, 1)
             self.page.mouse.move(x, y)
             self.page.mouse.down()

@@ -198,14 +198,14 @@ def test_notebook7_chapter3_runs_clean(ch3_nb7):
     ch3_nb7.assert_clean()
 
 
-# Open (found at the merge of issue 18): since chapter 3 gained its linked 1 x 4 polyharmonic
-# grid, the polyharmonic slider's view in Notebook 7 does not change (0 % of pixels), also when
-# this test runs alone; in JupyterLab it does (test_lab_chapter3_sliders_change_the_picture).
-# Suspect: the page's views outnumber Chromium's 16 WebGL contexts. Not yet diagnosed.
-@pytest.mark.xfail(reason="Notebook 7: chapter 3's polyharmonic slider view does not redraw (undiagnosed)",
-                   strict=False)
+# Notebook 7's shortcuts take the arrow keys of a focused slider (ArrowRight: "next heading",
+# which scrolls the page), so the harness drags the handle there, as a user with a mouse would.
+# The view must redraw, and the frame player must have drawn the frame the slider shows.
 def test_notebook7_chapter3_slides(ch3_nb7):
-    slider_changes(ch3_nb7, "poly", 3, tag="-nb7")
+    readout, _ = slider_changes(ch3_nb7, "poly", 3, tag="-nb7")
+    player = ch3_nb7.cell(cell(ch3_nb7, "poly")).locator(".igltut-frame-player").first
+    assert readout == "3", f"the polyharmonic slider reads {readout} after moving 3 steps"
+    assert player.get_attribute("data-shown") == "3", "the frame player did not draw frame 3"
 
 
 def test_notebook7_chapter7_grid_slider(ch7_nb7):
