@@ -11,7 +11,8 @@ by their source text, never by index. Checked, on pixels:
   (the harmonic map's disk is drawn as a round disk, not an ellipse) and filling
   its view (its outline spans the canvas up to the orthographic margin), coloured
   by the magma colormap, with its triangles' edges drawn (the wireframe's grey);
-* the quad pair shows black quad edges and is linked (dragging one view turns both).
+* the quad pair shows black quad edges, is seen from above one corner (not from straight
+  above, where the roof looks flat) and is linked (dragging one view turns both).
 
 Notebook 7: the notebook runs clean, the checkerboard and the flat disk as above.
 """
@@ -152,6 +153,11 @@ def test_lab_quads_show_edges_and_are_linked(lab):
     for i, img in enumerate(shots):
         px.assert_coloured_view(img, min_hues=2, what=f"quad view {i}")
         assert dark_grey_pixels(img) >= 200, f"quad view {i}: no black quad edges"
+    # the roof (z up) seen from above one corner: from straight above (0 degrees) its waves do not show
+    tilt = float(lab.kernel_execute(
+        "import numpy as _np\n_p, _t, _u = grid[0].get_camera()\n_d = _np.subtract(_p, _t)\n"
+        "print(float(_np.degrees(_np.arccos(_d[2] / _np.linalg.norm(_d)))))"))
+    assert 40 <= tilt <= 75, f"the quad roof is seen {tilt:.0f} degrees from straight above (want 40-75)"
     drag(lab.page, before.surface, dx=70, dy=20)
     turned = [v.wait_changed(s, name=f"quads{i}-turned") for i, (v, s) in enumerate(zip((before, after), shots))]
     for i in range(2):
