@@ -49,6 +49,8 @@ sys.path.insert(0, {tests!r})
 import numpy as np, igltut.operators as op
 from igltut import _child
 from _meshes import icosphere, disk
+OCTAHEDRON = (np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], float),
+              np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]]))
 {setup}
 def best(mode):
     import os
@@ -61,14 +63,14 @@ def best(mode):
     return min(times)
 print(best("0"), best("always"))
 """
-FORKED = {  # label: (setup, call)
+FORKED = {  # label: (setup, call), at about the size from which each forks
     "loop_subdivision, 131k -> 524k faces": ("W, G = op.upsample(*icosphere(4), 3)", "op.loop_subdivision(W, G, 1)"),
-    "upsample, 524k -> 2.1M faces": ("W, G = op.upsample(*icosphere(5), 2)", "op.upsample(W, G, 1)"),
-    "harmonic k=2, 20k vertices": ("W, G = disk(82); b = np.arange(200)", "op.harmonic(W, G, b, np.ones(200), 2)"),
-    "harmonic_parametrization, 20k vertices": ("W, G = disk(82)", "op.harmonic_parametrization(W, G)"),
-    "eigen_decomposition k=10, 20k vertices": ("W, G = op.upsample(*icosphere(4), 1)", "op.eigen_decomposition(W, G, 10)"),
+    "upsample, 2.1M -> 8.4M faces": ("W, G = op.upsample(*OCTAHEDRON, 9)", "op.upsample(W, G, 1)"),
+    "harmonic k=2, 25k vertices": ("W, G = disk(91); b = np.arange(200)", "op.harmonic(W, G, b, np.ones(200), 2)"),
+    "harmonic_parametrization, 50k vertices": ("W, G = disk(129)", "op.harmonic_parametrization(W, G)"),
+    "eigen_decomposition k=10, 10k vertices": ("W, G = icosphere(5)", "op.eigen_decomposition(W, G, 10)"),
     "principal_curvature, 10k vertices": ("W, G = icosphere(5)", "op.principal_curvature(W, G)"),
-    "exact_geodesic, 5k vertices": ("W, G = op.upsample(*icosphere(3), 1)", "op.exact_geodesic(W, G, [0])"),
+    "exact_geodesic, 41k vertices": ("W, G = icosphere(6)", "op.exact_geodesic(W, G, [0])"),
 }
 
 INTERRUPT = """
@@ -105,7 +107,8 @@ def main():
               f"per sample, {samples / float(t):.3g} rays/s")
     for label, call in (("ambient_occlusion(samples=2**20)", "op.ambient_occlusion(V, F, samples=2**20)"),
                         ("ARAP.solve(iterations=10**6)",
-                         "a = op.ARAP(V, F, [0, 1]); a.solve(V[[0, 1]] * 3, iterations=10**6)"),
+                         "W, G = icosphere(5); a = op.ARAP(W, G, [0, 1]); "
+                         "a.solve(W[[0, 1]] + [[0, 0, 3], [0, 0, -3]], iterations=10**6)"),
                         ("loop_subdivision, one level of 5.2M faces out (forked)",
                          "op.loop_subdivision(*op.upsample(*icosphere(6), 2), 1)"),
                         ("exact_geodesic on 41k vertices (forked)", "op.exact_geodesic(*icosphere(6), [0])")):

@@ -40,8 +40,9 @@ from . import _progress
 
 _IN_CHILD = False
 
-#: rows of a sparse factorization from which it is forked (about 0.2 s of work and more here)
-SOLVE_FROM = 20_000
+#: rows of a sparse factorization of a Laplacian from which it is forked (about half a second of
+#: work here, bench/bench_long_work.py); a bi-Laplacian, four times denser, from a quarter of it
+SOLVE_FROM = 50_000
 
 
 def forks(long=True):

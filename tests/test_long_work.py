@@ -180,26 +180,27 @@ import numpy as np, igltut.operators as op
 from _meshes import icosphere, disk
 V, F = icosphere(3)
 """
-LONG_CALLS = {
-    "ambient_occlusion": "op.ambient_occlusion(V, F, samples=2**20)",
+LONG_CALLS = {  # name: (set-up, before the clock starts; the long call)
+    "ambient_occlusion": ("", "op.ambient_occlusion(V, F, samples=2**20)"),
     # 10242 vertices: tens of ms an iteration, far from its fixed point after 2 s on any machine
     # (on 642 vertices a fast machine reached the fixed point before the interrupt was sent)
-    "ARAP.solve": "W, G = icosphere(5); arap = op.ARAP(W, G, [0, 1]); "
-                  "arap.solve(W[[0, 1]] + [[0, 0, 3], [0, 0, -3]], iterations=10**6)",
+    "ARAP.solve": ("W, G = icosphere(5); arap = op.ARAP(W, G, [0, 1])",
+                   "arap.solve(W[[0, 1]] + [[0, 0, 3], [0, 0, -3]], iterations=10**6)"),
     # one libigl call each, seconds long: forked (igltut._child)
-    "loop_subdivision": "W, G = op.upsample(*icosphere(6), 2); op.loop_subdivision(W, G, 1)",
-    "harmonic": "W, G = disk(150); op.harmonic(W, G, np.arange(300), np.ones(300), 3)",
-    "exact_geodesic": "W, G = icosphere(6); op.exact_geodesic(W, G, [0])",
+    "loop_subdivision": ("W, G = op.upsample(*icosphere(6), 2)", "op.loop_subdivision(W, G, 1)"),
+    "harmonic": ("W, G = disk(150)", "op.harmonic(W, G, np.arange(300), np.ones(300), 3)"),
+    "exact_geodesic": ("W, G = icosphere(6)", "op.exact_geodesic(W, G, [0])"),
 }
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(LONG_CALLS))
 def test_sigint_stops_a_long_call_within_a_second(name):
-    code = SETUP.format(here=HERE) + textwrap.dedent(f"""
+    setup, call = LONG_CALLS[name]
+    code = SETUP.format(here=HERE) + setup + textwrap.dedent(f"""
         print("ready", flush=True)
         try:
-            {LONG_CALLS[name]}
+            {call}
             print("finished")
         except KeyboardInterrupt:
             print("interrupted", time.monotonic(), flush=True)

@@ -57,7 +57,7 @@ def biharmonic_coordinates(V, T, controls):
         raise ValueError(f"controls: need at least 4 vertices not all in one plane for linear precision, got {len(c)}")
     T = _validate.positively_oriented(V, T)
     W = _child.call("biharmonic_coordinates", igl.biharmonic_coordinates, V, T, [[int(i)] for i in c], 2,
-                    long=len(V) >= _child.SOLVE_FROM)
+                    long=len(V) >= _child.SOLVE_FROM // 4)  # a bi-Laplacian
     W = np.ascontiguousarray(W)
     if W.shape != (len(V), len(c)):
         raise ValueError("biharmonic_coordinates: libigl's solve failed (a piece of the mesh without controls?)")

@@ -100,8 +100,10 @@ def bounded_biharmonic_weights(V, elements, handles, handle_values, tolerance=1e
 def _solve(A, rhs):
     """A^-1 rhs for a symmetric positive definite sparse A: SuperLU with a symmetric ordering and
     diagonal pivots (measured on hand.mesh: a quarter of the time and half the fill of the default),
-    in a child process from igltut._child.SOLVE_FROM rows on (the kernel's interrupt stops it)."""
-    return _child.call("bounded_biharmonic_weights", _factor_and_solve, A, rhs, long=A.shape[0] >= _child.SOLVE_FROM)
+    in a child process from a quarter of igltut._child.SOLVE_FROM rows on (a bi-Laplacian; the
+    kernel's interrupt stops it)."""
+    return _child.call("bounded_biharmonic_weights", _factor_and_solve, A, rhs,
+                       long=A.shape[0] >= _child.SOLVE_FROM // 4)
 
 
 def _factor_and_solve(A, rhs):

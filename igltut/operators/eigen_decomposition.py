@@ -72,7 +72,7 @@ def eigen_decomposition(V, F, k):
     M = sp.diags(area, format="csc")
     sigma = -1e-8 * K.diagonal().sum() / area.sum()  # small against the first nonzero eigenvalue
     lam, U = _child.call("eigen_decomposition", _shift_invert_eigsh, K, M, sigma, k,
-                         long=n >= _child.SOLVE_FROM)
+                         long=n >= _child.SOLVE_FROM // 5)  # many solves: seconds at 10k
     lam, R = eigh(U.T @ (K @ U), U.T @ (M @ U))  # Rayleigh-Ritz: ascending, M-orthonormal
     U = U @ R
     biggest = np.argmax(np.abs(U), axis=0)

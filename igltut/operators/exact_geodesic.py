@@ -6,7 +6,7 @@ import numpy as np
 from .. import _child, _validate
 
 #: vertices reached from which a call is forked (igltut._child): about a second here
-IN_CHILD_FROM = 5_000
+IN_CHILD_FROM = 20_000
 
 
 @_validate.scale_normalized(1, finite=False)  # distances; inf where unreachable

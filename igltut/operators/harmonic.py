@@ -66,7 +66,7 @@ def harmonic(V, F, b, bc, k=1):
     _validate.anchored_components_once(F, len(V), b, "harmonic", "b")
     one = bc.ndim == 1
     u = _child.call("harmonic", igl.harmonic, V, F, b, bc[:, None] if one else bc, k,
-                    long=len(V) >= _child.SOLVE_FROM)
+                    long=len(V) * k >= _child.SOLVE_FROM)  # L^k: k times denser
     u = np.ascontiguousarray(u)
     u = _validate.rescale(u, e, 1, "harmonic")
     return u[:, 0] if one else u

@@ -89,6 +89,6 @@ def smooth_function(V, F, f, alpha, energy="laplacian"):
         raise ValueError("V, F: some vertex is in no triangle; smooth_function needs every vertex in a face")
     Q = _energy_matrix(V, F, energy, M)
     u = _child.call("smooth_function", spla.spsolve, (w * Q + M).tocsc(), M @ f,
-                    long=len(V) >= _child.SOLVE_FROM)
+                    long=len(V) >= _child.SOLVE_FROM // 4)  # a Hessian energy: two rings
     _validate.finite_result(u, "smooth_function", why="the system is singular (a degenerate mesh?)")
     return _validate.rescale(np.asarray(u, dtype=np.float64), ef, 1, "smooth_function")

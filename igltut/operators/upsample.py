@@ -6,8 +6,9 @@ from ._unreferenced import by_levels, subdivide_used
 #: peak memory per output face: libigl's, and a forked level's result on its way back (igltut._child;
 #: measured, bench/bench_long_work.py)
 PEAK_BYTES_PER_FACE = 150
-#: output faces from which a level runs in a child process (about a third of a second here)
-IN_CHILD_FROM = 2_000_000
+#: output faces from which a level runs in a child process (about 1.5 s here: the way back of
+#: its result costs about as much as the level up to 2 million faces)
+IN_CHILD_FROM = 8_000_000
 
 
 @_validate.scale_normalized((1, None))  # positions (averages of vertices); faces
