@@ -18,8 +18,8 @@ their source text. Checked on pixels:
 
 from __future__ import annotations
 
-
 import browser_pixels as px
+import numpy as np
 from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views
 
 NOTEBOOKS = {5: REPO_ROOT / "notebooks" / "chapter5.ipynb", 6: REPO_ROOT / "notebooks" / "chapter6.ipynb"}
@@ -106,7 +106,11 @@ def check_isolines(run, tag):
             assert n >= 100 and n > 3 * max(counts[1], 10), f"{name}: isolines not visible ({n} vs {counts[1]})"
     for name, img in zip(names, shots):
         frac = px.foreground_fraction(img)
-        assert frac > 0.15, f"{name}: the car fills only {frac:.0%} of its cell"
+        ys, xs = np.nonzero(px.foreground_mask(img))
+        span = max((xs.max() - xs.min() + 1) / img.width, (ys.max() - ys.min() + 1) / img.height)
+        print(f"[browser] {tag} {name}: the car covers {frac:.0%} of its cell and spans {span:.0%} of it")
+        # measured 20% and 72%: readable; the grid of 300-px cells this replaced drew it in a fifth
+        assert frac > 0.15 and span > 0.6, f"{name}: the car fills {frac:.0%} of its cell, spans {span:.0%}"
     px.assert_coloured_view(shots[2], min_hues=3, what="isolines over pseudocolour")
 
 
