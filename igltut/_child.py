@@ -24,6 +24,11 @@ the input's size against a per-operator threshold measured in
 cost tens of milliseconds. Where ``os.fork`` does not exist (Windows), when
 already in a child, or with ``IGLTUT_CHILD=0``, the call runs in the process
 as before (:func:`forks`).
+
+Not forked: the one-time factorizations of the classes (``ARAP``,
+``HeatGeodesic``), whose CHOLMOD factor must live in the kernel's process to
+serve the later solves. Each is one native call that the interrupt cannot
+stop; it grows slightly faster than the mesh (seconds at 100k vertices).
 """
 
 import faulthandler

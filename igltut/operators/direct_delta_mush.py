@@ -2,7 +2,7 @@ import igl
 import numpy as np
 import scipy.sparse as sp
 
-from .. import _validate
+from .. import _progress, _validate
 from ._rotations import polar_rotations
 
 
@@ -173,9 +173,13 @@ class DirectDeltaMush:
             return ((1 - mid) * Y + op @ Y) / half
         T_prev, T = X, apply(X)
         out = c[0] * T_prev + (c[1] * T if len(c) > 1 else 0)
-        for k in range(2, len(c)):
-            T_prev, T = T, 2 * apply(T) - T_prev
-            out = out + c[k] * T
+        # one sparse product a term: the kernel's interrupt is heard between two, and a big mesh
+        # shows its progress
+        with _progress.Progress(f"DirectDeltaMush ({name})", len(c) - 1, "terms") as bar:
+            for k in range(2, len(c)):
+                T_prev, T = T, 2 * apply(T) - T_prev
+                out = out + c[k] * T
+                bar.update(k)
         self._degrees = getattr(self, "_degrees", []) + [len(c) - 1]
         return np.ascontiguousarray(out)
 

@@ -7,8 +7,8 @@ found by their source text, never by index. In file order:
   yellow and the chin's blue handle points both show); the polyharmonic
   1 x 4 grid shows four different bumps; the polyharmonic slider over k, the
   ARAP animation slider and the live ARAP ``interact`` slider change the picture;
-* chapter 7 in JupyterLab runs clean; the rigid and the LBS view each change
-  with their slider over the 457 frames (kernel); in the skinning grid ONE
+* chapter 7 in JupyterLab runs clean; the rigid, the LBS and the DDM view each
+  change with their slider over the 457 frames (kernel); in the skinning grid ONE
   slider moves all three cells, and the red skeleton stays on the (transparent) mesh;
 * the same notebooks in Notebook 7 run clean and their sliders work;
 * with every kernel shut down, the kernel-free sliders of both chapters still
@@ -40,6 +40,7 @@ CELLS = {
     "chapter7": {
         "rigid": ((r"rigid_view = plot",), 1),
         "lbs": ((r"lbs_view = plot",), 1),
+        "ddm": ((r"ddm_view = plot",), 1),
         "grid": ((r"grid\.add_animation\(",), 3),
     },
 }
@@ -150,7 +151,7 @@ def test_lab_chapter3_sliders_change_the_picture(ch3_lab, name, presses):
     print(f"[browser] chapter 3 {name}: slider readout {readout}")
 
 
-@pytest.mark.parametrize("name", ["rigid", "lbs"])
+@pytest.mark.parametrize("name", ["rigid", "lbs", "ddm"])
 def test_lab_chapter7_method_sliders_run_over_the_frames(ch7_lab, name):
     ch7_lab.assert_clean()
     out = ch7_lab.cell(cell(ch7_lab, name))
