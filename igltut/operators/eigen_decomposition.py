@@ -23,7 +23,8 @@ def eigen_decomposition(V, F, k):
     surface the first is 0 with a constant eigenvector. On a sphere of
     radius *r* the next three are :math:`2/r^2`.
 
-    libigl 2.6.3's Python bindings have no ``eigs``; this uses SciPy's
+    libigl 2.6.3's ``igl.spectra.eigs`` gives the same pairs (chapter 2 compares
+    them, in descending order); this uses SciPy's
     ``eigsh`` (ARPACK) in shift-invert mode (one sparse LU factorisation) around a small negative shift
     :math:`\sigma` (``-L - \sigma M`` is then positive definite), followed by a
     Rayleigh-Ritz step in the span of the vectors found, which makes them

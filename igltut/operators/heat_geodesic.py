@@ -61,14 +61,16 @@ class HeatGeodesic:
         squared). Default ``average_edge_length(V, F)**2``.
     intrinsic_delaunay : bool, default False
         False: the cotangent Laplacian of ``F`` itself (as the C++ tutorial
-        does). With obtuse triangles its weights can be negative, and where
-        that leaves a matrix not positive definite no factorization exists
-        (a ValueError that suggests True).
+        does). With obtuse triangles its weights can be negative, which
+        spoils the maximum principle but not the factorization: the
+        Laplacian of linear finite elements stays negative semi-definite.
+        Only where libigl's solver runs and fails (above) is a ValueError
+        raised, and it suggests True.
         True: ``L`` and ``M`` of the intrinsic Delaunay triangulation of the
         same surface (edges flipped, lengths kept, until every cotangent
         weight is >= 0; Fisher et al. 2007; recommended by Crane, Weischedel
         and Wardetzky 2017, "The heat method for distance computation"),
-        whose matrices are then positive definite. Which nearly cocircular edges it flips depends
+        which libigl's solver also factors there. Which nearly cocircular edges it flips depends
         on rounding, so a rotated copy of a regular mesh can differ by about
         0.5% (measured on ``bumpy.off``), where False agrees to 1e-11.
 
