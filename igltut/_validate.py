@@ -18,6 +18,19 @@ of two before libigl sees them and multiplies the result back, so that
 coordinates from 1e-150 to 1e150 give the same (scaled) answers. Results that
 libigl can still spoil (needle triangles, folded faces) are checked for NaN
 and inf by :func:`finite_result` instead of being returned silently.
+
+The helpers are grouped by topic, each group under a ``# --`` comment line:
+
+1. arrays and dtypes (:func:`vertices`, :func:`matrix`, :func:`finite_matrix`, ...);
+2. indices and faces (:func:`indices`, :func:`faces`, :func:`triangles`, ...);
+3. triangle shapes (:func:`surface`, :func:`positive_areas`, :func:`cotangents_defined`, ...);
+4. mesh structure: manifold, orientation, boundary, disks, closed surfaces, tets
+   (:func:`manifold_edges`, :func:`disk`, :func:`closed_surface`, :func:`tet_mesh`, ...);
+5. numbers and choices (:func:`boolean`, :func:`integer`, :func:`choice`, ...);
+6. operator arguments: pins, skinning, handles, brushes, grids (:func:`pins`, ...);
+7. scaling (:func:`normalize`, :func:`rescale`, :func:`scale_normalized`);
+8. solvers and results (:func:`finite_result`, :func:`quadratic_problem`, :func:`allocation`);
+9. caches (:func:`checked_once` and the ``*_once`` checks built on it).
 """
 
 import collections
@@ -31,6 +44,7 @@ import os
 import numpy as np
 import scipy.sparse as sp
 
+# -- arrays and dtypes: the conversion every check starts from, real numbers, vertex positions
 
 def _as_array(x, name):
     if x is None:
@@ -63,6 +77,149 @@ def vertices(V, name="V", dims=(3,)):
     return a
 
 
+def vertices_float32(V, name="V", dims=(3,)):
+    """:func:`vertices`, returning float32 (n, d) C-contiguous for the viewer, in fewer passes.
+
+    A float32 or float64 array is cast once; its finiteness is checked with one
+    sum over the float32 copy (NaN and inf propagate; only a sum that overflows
+    from huge finite values needs the element-wise test). Values beyond
+    float32's range (|x| > 3.4e38) are rejected. Anything else, and every
+    error, goes through :func:`vertices` for its precise message.
+    """
+    with np.errstate(over="ignore", invalid="ignore"):
+        if isinstance(V, np.ndarray) and V.ndim == 2 and V.shape[1] in dims and V.shape[0] \
+                and V.dtype in (np.float64, np.float32):
+            out = V.astype(np.float32)
+            # the cast keeps NaN and inf and turns too large finite values into inf
+            if np.isfinite(np.add.reduce(out.reshape(-1))) or np.isfinite(out).all():
+                return out
+        a = vertices(V, name, dims)
+        out = a.astype(np.float32)
+    if not np.isfinite(out).all():
+        raise ValueError(f"{name} has coordinates too large for float32 (|x| > 3.4e38)")
+    return out
+
+
+def matrix(A, name):
+    """Check a real 1-D or 2-D array (may be empty, may hold NaN); return float64."""
+    a = _as_array(A, name)
+    if a.ndim not in (1, 2):
+        raise ValueError(f"{name} must be 1-D or 2-D, got shape {a.shape}")
+    if not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)
+            or a.dtype == np.bool_):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    return np.asarray(a, dtype=np.float64)
+
+
+def finite_matrix(A, name, rows=None, cols=None, ndim=(2,)):
+    """Check a finite real array with ``ndim`` dimensions, ``rows`` rows and ``cols`` columns (None: any).
+
+    Return float64 C-contiguous.
+    """
+    a = _as_array(A, name)
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    want = " or ".join(["(k,)" if d == 1 else f"(k, {cols if cols is not None else 'd'})" for d in ndim])
+    if a.ndim not in ndim:
+        raise ValueError(f"{name} must have shape {want}, got {a.shape}")
+    if rows is not None and a.shape[0] != rows:
+        raise ValueError(f"{name} must have {rows} rows, got shape {a.shape}")
+    if cols is not None and a.ndim == 2 and a.shape[1] != cols:
+        raise ValueError(f"{name} must have {cols} columns, got shape {a.shape}")
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} has non-finite values (NaN or inf)")
+    return a
+
+
+def finite_values(x, name):
+    """Check a non-empty scalar or 1-D list of finite real numbers; return 1-D float64."""
+    a = _as_array(x, name)
+    if a.ndim > 1:
+        raise ValueError(f"{name} must be a number or a 1-D list of numbers, got shape {a.shape}")
+    if a.size == 0:
+        raise ValueError(f"{name} is empty: give at least one value")
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    a = np.asarray(a, dtype=np.float64).reshape(-1)
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} must be finite numbers, got {a.tolist()}")
+    return a
+
+
+def vertex_field(S, n, name):
+    """Check one finite real value per vertex: (n,) (or (n, 1)); return 1-D float64."""
+    a = _as_array(S, name)
+    if a.ndim == 2 and a.shape[1] == 1:
+        a = a[:, 0]
+    if a.ndim != 1 or a.shape[0] != n:
+        raise ValueError(f"{name} must hold one value per vertex, shape ({n},), got {a.shape}")
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} has non-finite values (NaN or inf), first at index "
+                         f"{int(np.flatnonzero(~np.isfinite(a))[0])}")
+    return a
+
+
+def point(x, name, dim=3):
+    """Check one finite point: ``dim`` real numbers (a list, a (dim,) or (1, dim) array); return (dim,) float64."""
+    a = _as_array(x, name)
+    if a.size != dim or a.ndim > 2 or (a.ndim == 2 and a.shape[0] != 1):
+        raise ValueError(f"{name} must be {dim} numbers (shape ({dim},)), got shape {a.shape}")
+    return vertices(a.reshape(1, dim), name, dims=(dim,))[0]
+
+
+def query_points(P, name="points"):
+    """Check query points: (k, 3) real and finite, k >= 1; return float64 C-contiguous."""
+    return vertices(P, name)
+
+
+def uv_coordinates(UV, n, name="uv"):
+    """Check (n, 2) finite uv coordinates, one row per vertex; return float64 C-contiguous."""
+    a = vertices(UV, name, dims=(2,))
+    if len(a) != n:
+        raise ValueError(f"{name} must have one row per vertex ({n}), got {len(a)}")
+    return a
+
+
+def image(img, name="texture_data", max_side=4096):
+    """Check an image: (h, w), (h, w, 3) or (h, w, 4), floats in [0, 1] or integers in 0..255.
+
+    Returns (h, w, 4) uint8 RGBA (grey images repeated, alpha 255 when absent),
+    row 0 first as given. Floats are clipped to [0, 1]; NaN, inf, complex
+    numbers and sides beyond ``max_side`` pixels are errors.
+    """
+    a = _as_array(img, name)
+    if np.iscomplexobj(a):
+        raise TypeError(f"{name} holds complex numbers; an image is real")
+    if a.ndim == 2:
+        a = a[:, :, None]
+    if a.ndim != 3 or a.shape[2] not in (1, 3, 4):
+        raise ValueError(f"{name} must have shape (h, w), (h, w, 3) or (h, w, 4), got {np.shape(img)}")
+    h, w = a.shape[:2]
+    if h == 0 or w == 0 or h > max_side or w > max_side:
+        raise ValueError(f"{name} must be 1..{max_side} pixels on each side, got {h} x {w}")
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise TypeError(f"{name} must hold numbers, got dtype {a.dtype}")
+    if np.issubdtype(a.dtype, np.floating):
+        if not np.isfinite(a).all():
+            raise ValueError(f"{name} has non-finite values (NaN or inf)")
+        a = np.rint(np.clip(a, 0.0, 1.0) * 255).astype(np.uint8)
+    else:
+        if a.min() < 0 or a.max() > 255:
+            raise ValueError(f"{name}: integer images must lie in 0..255")
+        a = a.astype(np.uint8)
+    if a.shape[2] == 1:
+        a = np.repeat(a, 3, axis=2)
+    if a.shape[2] == 3:
+        a = np.concatenate([a, np.full((h, w, 1), 255, np.uint8)], axis=2)
+    return np.ascontiguousarray(a)
+
+
+# -- indices and faces: indices into range(n), faces of a given width, faces given without vertices
+
 def indices(I, n, name, shape_hint=None, allow_empty=False):
     """Check integer indices into ``range(n)``; return int64 C-contiguous (any shape).
 
@@ -86,6 +243,25 @@ def indices(I, n, name, shape_hint=None, allow_empty=False):
     return np.ascontiguousarray(a, dtype=np.int64)
 
 
+def vertex_ids(I, n, name):
+    """Check a non-empty scalar or 1-D list of vertex indices into ``range(n)``; return 1-D int64."""
+    a = _as_array(I, name)
+    if a.ndim > 1:
+        raise ValueError(f"{name} must be a vertex index or a 1-D list of them, got shape {a.shape}")
+    if a.size == 0:
+        raise ValueError(f"{name} is empty: give at least one vertex index")
+    return indices(a.reshape(-1), n, name)
+
+
+def distinct_vertex_ids(I, n, name):
+    """:func:`vertex_ids`, and no index twice (a fixed vertex gets one value); return 1-D int64."""
+    a = vertex_ids(I, n, name)
+    values, counts = np.unique(a, return_counts=True)
+    if (counts > 1).any():
+        raise ValueError(f"{name} lists vertex {int(values[np.argmax(counts)])} more than once")
+    return a
+
+
 def faces(F, n_vertices, name="F", columns=3):
     """Check an (m, columns) index array into ``range(n_vertices)``; return int64 C-contiguous."""
     a = _as_array(F, name)
@@ -96,11 +272,140 @@ def faces(F, n_vertices, name="F", columns=3):
     return indices(a, n_vertices, name)
 
 
+_FACE_CHUNK = 1 << 16  # elements per block: the cast and the check of a block share the cache
+
+
+def faces_uint32(F, n_vertices, name="F", columns=3):
+    """:func:`faces`, returning uint32 (m, columns) C-contiguous for the viewer, in one pass.
+
+    For an integer array, viewing it as unsigned makes every negative index
+    huge, so one maximum checks both ends of the range; it is taken block by
+    block together with the cast, while the block is in cache. Anything else,
+    and every error, goes through :func:`faces` for its precise message.
+    """
+    if isinstance(F, np.ndarray) and F.ndim == 2 and F.shape[1] == columns and F.shape[0] \
+            and F.dtype.kind in "iu" and 0 < n_vertices <= 2 ** 32:
+        a = np.ascontiguousarray(F).reshape(-1)
+        u = a.view(np.dtype(f"u{a.dtype.itemsize}"))
+        out = np.empty(a.shape, dtype=np.uint32)
+        top = 0
+        for s in range(0, a.size, _FACE_CHUNK):  # cast a block, then its maximum while it is in cache
+            out[s:s + _FACE_CHUNK] = a[s:s + _FACE_CHUNK]  # (unsafe cast: wrapped values are caught below)
+            top = max(top, int(u[s:s + _FACE_CHUNK].max()))
+        if top < n_vertices:
+            return out.reshape(F.shape)
+    return faces(F, n_vertices, name, columns).astype(np.uint32)
+
+
 def mesh(V, F):
     """Check a triangle mesh; return ``(V, F)`` as float64 (n, 3) and int64 (m, 3)."""
     V = vertices(V, "V")
     return V, faces(F, V.shape[0], "F")
 
+
+_CORNER_WORDS = {3: "three", 4: "four"}
+
+
+def distinct_corners(cells, name, counted, each):
+    """Check that every row of the (m, k) int64 index array ``cells`` (triangles, quads,
+    tetrahedra) names k different vertices; the message counts ``counted`` ("face(s)") and
+    says what ``each`` one ("triangle") needs."""
+    k = cells.shape[1]
+    repeated = np.zeros(len(cells), dtype=bool)
+    for a in range(k):  # column pairs: cheaper than a row sort on the hot path of every surface
+        for b in range(a + 1, k):
+            repeated |= cells[:, a] == cells[:, b]
+    if repeated.any():
+        i = int(np.flatnonzero(repeated)[0])
+        raise ValueError(f"{name} has {int(repeated.sum())} {counted} that repeat a vertex, first "
+                         f"{name}[{i}] = {cells[i].tolist()}: each {each} needs "
+                         f"{_CORNER_WORDS.get(k, k)} different vertices")
+
+
+def polygon_faces(F, n_vertices, name="F"):
+    """Check polygon faces into ``range(n_vertices)``, as :func:`igltut.read_mesh` returns them.
+
+    ``F`` is an (m, k) integer array with k >= 3 (triangles, quads, ...) or a
+    non-empty list of 1-D index sequences of length >= 3 (mixed polygons).
+    Returns an (m, k) int64 array or a list of 1-D int64 arrays.
+    """
+    if isinstance(F, (list, tuple)) and F and any(np.ndim(f) != 1 or len(f) != len(F[0]) for f in F):
+        out = []
+        for i, f in enumerate(F):
+            a = _as_array(f, f"{name}[{i}]")
+            if a.ndim != 1 or a.size < 3:
+                raise ValueError(f"{name}[{i}] must be a 1-D list of at least 3 vertex indices, got shape {a.shape}")
+            out.append(indices(a, n_vertices, f"{name}[{i}]"))
+        return out
+    a = _as_array(F, name)
+    if a.ndim != 2 or a.shape[1] < 3:
+        raise ValueError(f"{name} must have shape (m, k) with k >= 3 corners per face, got {a.shape}")
+    return faces(a, n_vertices, name, columns=a.shape[1])
+
+
+def triangles(F, name="F"):
+    """Check triangles given without vertices: (m, 3) integer indices >= 0, three distinct per face.
+
+    Returns ``(F, n)``: int64 (m, 3) C-contiguous and the vertex count implied
+    by the largest index. (The boundary operators need only ``F``.)
+    """
+    a = _as_array(F, name)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise ValueError(f"{name} must have shape (m, 3), got {a.shape}")
+    if a.shape[0] == 0:
+        raise ValueError(f"{name} is empty: a mesh needs at least one face")
+    numeric = a.dtype.kind in "iuf" and bool(np.isfinite(a).all())
+    if numeric and a.min() < 0:
+        raise ValueError(f"{name} has index {a.min():g}: vertex indices start at 0")
+    n = int(a.max()) + 1 if numeric else 1  # non-numbers fail in indices() with its message
+    a = indices(a, n, name)
+    repeated = (a[:, 0] == a[:, 1]) | (a[:, 1] == a[:, 2]) | (a[:, 2] == a[:, 0])
+    if repeated.any():
+        i = int(np.flatnonzero(repeated)[0])
+        raise ValueError(f"{name}[{i}] = {a[i].tolist()} repeats a vertex: each triangle needs three different vertices")
+    return a, n
+
+
+def triangles_or_quads(F, name="F"):
+    """Check faces alone (no vertices given): (m, 3) triangles or (m, 4) quads, indices >= 0.
+
+    Returns int64 C-contiguous; the number of vertices is taken as ``F.max() + 1``.
+    """
+    a = _as_array(F, name)
+    if a.ndim != 2 or a.shape[1] not in (3, 4):
+        raise ValueError(f"{name} must have shape (m, 3) or (m, 4), got {a.shape}")
+    if a.shape[0] == 0:
+        raise ValueError(f"{name} is empty: a mesh needs at least one face")
+    return indices(a, np.iinfo(np.int64).max, name)
+
+
+def compact_faces(F):
+    """Renumber the vertices of validated faces ``F`` 0..k-1 in increasing order of their index.
+
+    Returns ``(G, used)``: ``G`` the faces with new indices (same shape) and
+    ``used`` (k,) int64 the original index of each new one (``used[G] == F``).
+    Lets operators that take only faces work in memory proportional to the
+    faces, whatever their largest index (2**40 asks for nothing).
+    """
+    used, inverse = np.unique(F, return_inverse=True)
+    return inverse.reshape(F.shape).astype(np.int64), used.astype(np.int64)
+
+
+def unreferenced(F, n):
+    """(n,) bool: the vertices of ``range(n)`` that no face of validated ``F`` uses."""
+    return np.bincount(F.reshape(-1), minlength=n) == 0
+
+
+def every_vertex_in_a_face(F, n, purpose):
+    """Refuse a vertex in no face, for operators that need every vertex in one (see ``UNREFERENCED``)."""
+    loose = unreferenced(F, n)
+    if loose.any():
+        i = int(np.flatnonzero(loose)[0])
+        raise ValueError(f"V has {int(loose.sum())} vertex(es) in no face of F, first vertex {i}: "
+                         f"{purpose} needs every vertex in a face (remove unreferenced vertices)")
+
+
+# -- triangle shapes: distinct corners, areas, needles, normals
 
 def surface(V, F):
     """Check a triangle mesh for the operators: :func:`mesh`, and every face has three distinct corners.
@@ -126,40 +431,6 @@ def surface(V, F):
                 f"(V[{j}] == V[{k}]): merge duplicate vertices or remove the face"
             )
     return V, F
-
-
-_CORNER_WORDS = {3: "three", 4: "four"}
-
-
-def distinct_corners(cells, name, counted, each):
-    """Check that every row of the (m, k) int64 index array ``cells`` (triangles, quads,
-    tetrahedra) names k different vertices; the message counts ``counted`` ("face(s)") and
-    says what ``each`` one ("triangle") needs."""
-    k = cells.shape[1]
-    repeated = np.zeros(len(cells), dtype=bool)
-    for a in range(k):  # column pairs: cheaper than a row sort on the hot path of every surface
-        for b in range(a + 1, k):
-            repeated |= cells[:, a] == cells[:, b]
-    if repeated.any():
-        i = int(np.flatnonzero(repeated)[0])
-        raise ValueError(f"{name} has {int(repeated.sum())} {counted} that repeat a vertex, first "
-                         f"{name}[{i}] = {cells[i].tolist()}: each {each} needs "
-                         f"{_CORNER_WORDS.get(k, k)} different vertices")
-
-
-def manifold_edges(F, name="F"):
-    """Check that no undirected edge of the (m, 3) int64 faces ``F`` is shared by more than two faces."""
-    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
-    size = int(E.max()) + 1 if E.size else 1
-    # one int64 key per edge: np.unique of a 1-D array is ~10x faster than with axis=0
-    keys, counts = np.unique(E[:, 0] * size + E[:, 1], return_counts=True)
-    if (counts > 2).any():
-        i = int(np.argmax(counts))
-        edge = [int(keys[i] // size), int(keys[i] % size)]
-        raise ValueError(
-            f"{name} is not edge-manifold: edge {edge} is shared by {int(counts[i])} "
-            f"faces (at most 2 allowed; duplicated faces cause this too)"
-        )
 
 
 def _face_cross(V, F):
@@ -253,15 +524,494 @@ def vertex_normals_defined(V, F, purpose):
         )
 
 
-def vertex_ids(I, n, name):
-    """Check a non-empty scalar or 1-D list of vertex indices into ``range(n)``; return 1-D int64."""
-    a = _as_array(I, name)
-    if a.ndim > 1:
-        raise ValueError(f"{name} must be a vertex index or a 1-D list of them, got shape {a.shape}")
-    if a.size == 0:
-        raise ValueError(f"{name} is empty: give at least one vertex index")
-    return indices(a.reshape(-1), n, name)
+def every_vertex_has_area(area, name="V"):
+    """Check that every vertex of a validated mesh has a positive (mass-matrix) area."""
+    empty = area <= 0
+    if empty.any():
+        i = int(np.flatnonzero(empty)[0])
+        raise ValueError(
+            f"{name} has {int(empty.sum())} vertex(es) in no face (or only in faces of zero area), "
+            f"first vertex {i}: remove unreferenced vertices first"
+        )
 
+
+def quads(V, Q):
+    """Check a quad mesh: V (n, 3) finite, Q (m, 4) indices, four distinct corners per quad.
+
+    Returns ``(V, Q)`` as float64 (n, 3) and int64 (m, 4).
+    """
+    V = vertices(V, "V")
+    Q = faces(Q, len(V), "Q", columns=4)
+    distinct_corners(Q, "Q", "quad(s)", "quad")
+    d1 = np.linalg.norm(V[Q[:, 2]] - V[Q[:, 0]], axis=1)
+    d2 = np.linalg.norm(V[Q[:, 3]] - V[Q[:, 1]], axis=1)
+    short = (d1 == 0) | (d2 == 0)
+    if short.any():
+        i = int(np.flatnonzero(short)[0])
+        raise ValueError(f"Q[{i}] = {Q[i].tolist()} has a diagonal of length zero (two opposite "
+                         f"corners at the same position): its planarity is undefined")
+    return V, Q
+
+
+# -- mesh structure: manifold, orientation, boundary, disks, pieces, closed surfaces, planar graphs, tets
+# Triangle and TetGen hang, abort or return garbage on inputs that these checks reject
+# (NaN coordinates hang both; crossing segments give Triangle a wrong triangulation; open,
+# non-manifold or self-intersecting surfaces and duplicated faces make TetGen fail).
+
+def manifold_edges(F, name="F"):
+    """Check that no undirected edge of the (m, 3) int64 faces ``F`` is shared by more than two faces."""
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    size = int(E.max()) + 1 if E.size else 1
+    # one int64 key per edge: np.unique of a 1-D array is ~10x faster than with axis=0
+    keys, counts = np.unique(E[:, 0] * size + E[:, 1], return_counts=True)
+    if (counts > 2).any():
+        i = int(np.argmax(counts))
+        edge = [int(keys[i] // size), int(keys[i] % size)]
+        raise ValueError(
+            f"{name} is not edge-manifold: edge {edge} is shared by {int(counts[i])} "
+            f"faces (at most 2 allowed; duplicated faces cause this too)"
+        )
+
+
+def _directed_edges(F):
+    return np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+
+
+def oriented_manifold(F, name="F", closed=False):
+    """Check that the (m, 3) int64 faces ``F`` are edge-manifold and consistently oriented:
+    no directed edge appears twice (an edge shared by two faces is walked once each way).
+    ``closed=True``: also every edge is shared by exactly two faces (no boundary)."""
+    E = _directed_edges(F)
+    size = int(F.max()) + 1
+    keys, counts = np.unique(E[:, 0] * size + E[:, 1], return_counts=True)
+    if (counts > 1).any():
+        manifold_edges(F, name)  # an edge of three or more faces: say so first
+        k = int(keys[np.argmax(counts)])
+        raise ValueError(f"{name} is not consistently oriented: edge {[k // size, k % size]} is walked in "
+                         f"the same direction by two faces (flip the faces of one side so that "
+                         f"neighbours walk their shared edge in opposite directions)")
+    if closed:
+        reverse = E[:, 1] * size + E[:, 0]
+        open_ = ~np.isin(reverse, keys)
+        if open_.any():
+            i = int(np.flatnonzero(open_)[0])
+            raise ValueError(f"{name} is not closed: {int(open_.sum())} edge(s) belong to one face only, "
+                             f"first {E[i].tolist()} (fill the holes first)")
+
+
+def vertex_manifold(F, name="F"):
+    """Check that the faces around each vertex of the (m, 3) int64 faces ``F`` form one fan
+    (libigl's ``is_vertex_manifold``; unreferenced vertices are ignored)."""
+    import igl
+
+    good = igl.is_vertex_manifold(F)
+    used = np.unique(F)
+    bad = used[~good[used]]
+    if len(bad):
+        raise ValueError(f"{name} is not vertex-manifold: the faces around vertex {int(bad[0])} "
+                         f"({len(bad)} such vertices) form more than one fan (two sheets touch there)")
+
+
+def sorted_member(a, s):
+    """``np.isin(a, s)`` for a sorted 1-D ``s``, by binary search (about 5x faster than isin on 100k edge keys)."""
+    i = np.minimum(np.searchsorted(s, a), len(s) - 1)
+    return (s[i] == a) if len(s) else np.zeros(a.shape, dtype=bool)
+
+
+def _boundary_loops(F, n):
+    """The boundary loops of an edge-manifold (m, 3) int64 face array into ``range(n)``.
+
+    A boundary edge is a directed edge whose opposite is in no face; following
+    them from tail to head walks each loop. Returns a list of lists of vertex
+    ids, or ``None`` if some vertex has two outgoing boundary edges (the
+    boundary pinches there).
+    """
+    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    keys = D[:, 0] * n + D[:, 1]
+    boundary = D[~sorted_member(D[:, 1] * n + D[:, 0], np.sort(keys))]
+    if len(np.unique(boundary[:, 0])) != len(boundary):
+        return None
+    nxt = dict(boundary.tolist())
+    loops = []
+    while nxt:
+        v, loop = next(iter(nxt)), []
+        while v in nxt:
+            loop.append(v)
+            v = nxt.pop(v)
+        loops.append(loop)
+    return loops
+
+
+def boundary_edges(F, name="F", simple_loops=False, ids=None):
+    """Check edge-manifoldness of the (m, 3) int64 faces ``F``; return its boundary edges.
+
+    Every edge may be in at most two faces (a non-manifold edge, or a
+    duplicated face, is a ValueError). The boundary edges are those in exactly
+    one face, returned as a (k, 2) int64 array oriented as in their face, in
+    face order. With ``simple_loops`` every boundary vertex must also have
+    exactly two boundary edges (two loops touching at a vertex, a "bowtie",
+    make the loops ambiguous). Edges are compared as one int64 key each (a
+    1-D sort, about 100 times faster than ``np.unique(..., axis=0)``).
+    ``ids`` (optional, from :func:`compact_faces`): the original index of
+    each vertex of ``F``, used in the messages.
+    """
+    ids = np.arange(int(F.max()) + 1) if ids is None else ids
+    n = int(F.max()) + 1
+    D = np.stack([F, np.roll(F, -1, axis=1)], axis=2).reshape(-1, 2)  # directed edges, face by face
+    keys = np.minimum(D[:, 0], D[:, 1]) * n + np.maximum(D[:, 0], D[:, 1])
+    order = np.argsort(keys, kind="stable")
+    sorted_keys = keys[order]
+    starts = np.flatnonzero(np.r_[True, sorted_keys[1:] != sorted_keys[:-1]])
+    counts = np.diff(np.r_[starts, len(keys)])
+    if (counts > 2).any():
+        i = int(np.argmax(counts))
+        k = int(sorted_keys[starts[i]])
+        raise ValueError(
+            f"{name} is not edge-manifold: edge {[int(ids[k // n]), int(ids[k % n])]} is shared by {int(counts[i])} "
+            f"faces (at most 2 allowed; duplicated faces cause this too)"
+        )
+    once = np.sort(order[starts[counts == 1]])  # rows of D, back in face order
+    E = D[once]
+    if simple_loops and len(E):
+        degree = np.bincount(E.reshape(-1), minlength=n)
+        bad = np.flatnonzero((degree != 0) & (degree != 2))
+        if len(bad):
+            v = int(bad[0])
+            raise ValueError(
+                f"{name} is not manifold at vertex {int(ids[v])}: it has {int(degree[v])} boundary edges "
+                f"(a vertex on a boundary loop has 2; several loops or fans meet there)"
+            )
+    return E
+
+
+def disk(V, F, purpose):
+    """Check a mesh for a parametrization: :func:`surface`, and a topological disk.
+
+    A disk here is edge-manifold, uses every vertex, is connected, has exactly
+    one boundary loop without pinches, and Euler characteristic V - E + F = 1.
+    ``purpose`` names the caller in the messages. Returns ``(V, F, boundary)``,
+    the boundary as a 1-D int64 array of vertex ids in order (the mesh's
+    faces are on its left, counter-clockwise seen from the side the faces
+    point to).
+    """
+    V, F = surface(V, F)
+    n = len(V)
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    keys, counts = np.unique(E[:, 0] * n + E[:, 1], return_counts=True)
+    if (counts > 2).any():
+        i = int(np.argmax(counts))
+        raise ValueError(
+            f"F is not edge-manifold: edge {[int(keys[i] // n), int(keys[i] % n)]} is shared by "
+            f"{int(counts[i])} faces (at most 2 allowed; duplicated faces cause this too)")
+    used = np.bincount(F.ravel(), minlength=n) > 0
+    if not used.all():
+        i = int(np.flatnonzero(~used)[0])
+        raise ValueError(f"V has {int((~used).sum())} vertex(es) in no face, first {i}: {purpose} "
+                         f"gives every vertex a uv position, so each must be in a face "
+                         f"(remove unreferenced vertices)")
+    loops = _boundary_loops(F, n)
+    if loops is None:
+        raise ValueError(f"F's boundary touches itself at a vertex: {purpose} needs a disk, "
+                         f"whose boundary is one simple loop")
+    if len(loops) != 1:
+        raise ValueError(f"F has {len(loops)} boundary loops: {purpose} needs a topological disk "
+                         f"(exactly one boundary loop; cut a closed mesh open, fill extra holes)")
+    chi = n - len(keys) + len(F)
+    if chi != 1:
+        raise ValueError(f"F has Euler characteristic {chi}, not 1: {purpose} needs a topological "
+                         f"disk (one connected piece, genus 0, one boundary loop)")
+    return V, F, np.array(loops[0], dtype=np.int64)
+
+
+def vertex_pieces(F, n_vertices):
+    """(n_vertices,) int: the connected piece of every vertex, joined by the edges of the faces
+    ``F`` (a vertex in no face is a piece of its own), numbered from 0."""
+    from scipy.sparse.csgraph import connected_components
+    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    A = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n_vertices, n_vertices))
+    return connected_components(A, directed=False)[1]
+
+
+def anchored_components(F, n_vertices, fixed, purpose, name="the fixed vertices", pieces=None):
+    """Check that every connected piece of the mesh (and every vertex in no face) has a vertex in ``fixed``.
+
+    Without one, the linear systems of harmonic interpolation and ARAP are
+    singular on that piece: its values (or its position) are not determined.
+    ``pieces`` is :func:`vertex_pieces` of ``F`` when the caller has it.
+    """
+    label = vertex_pieces(F, n_vertices) if pieces is None else pieces
+    anchored = np.zeros(int(label.max(initial=-1)) + 1, dtype=bool)
+    anchored[label[fixed]] = True
+    if not anchored.all():
+        loose = np.flatnonzero(~anchored[label])
+        raise ValueError(
+            f"{purpose}: vertex {int(loose[0])} is in a piece of the mesh with no fixed vertex "
+            f"({len(loose)} such vertices; a vertex in no face counts as its own piece): "
+            f"give every connected piece at least one vertex in {name}")
+
+
+def orientation_kept(uv, F, name):
+    """Check that every triangle of validated ``F`` has a positive signed area in the (n, 2) map ``uv``.
+
+    A flipped (negative) or degenerate (zero) triangle makes an injectivity
+    barrier such as SLIM's energy infinite. A map with every triangle
+    negative is mirrored: the message says so.
+    """
+    a, b = uv[F[:, 1]] - uv[F[:, 0]], uv[F[:, 2]] - uv[F[:, 0]]
+    signed = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    bad = signed <= 0
+    if bad.all():
+        raise ValueError(f"{name} is mirrored: every triangle has a negative signed area; "
+                         f"flip one axis first ({name}[:, 1] *= -1)")
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name} turns {int(bad.sum())} of {len(F)} triangle(s) over or flat "
+                         f"(signed area <= 0), first F[{i}] = {F[i].tolist()}: start from a map "
+                         f"without flips, e.g. harmonic_parametrization")
+
+
+def duplicate_points(P, name):
+    """Check that no two rows of the (n, d) float array ``P`` are equal (the same position)."""
+    order = np.lexsort(P.T[::-1])
+    same = (np.diff(P[order], axis=0) == 0).all(axis=1)
+    if same.any():
+        k = int(np.flatnonzero(same)[0])
+        i, j = sorted((int(order[k]), int(order[k + 1])))
+        raise ValueError(f"{name}[{i}] and {name}[{j}] are the same point {P[i].tolist()}: "
+                         f"merge duplicate points first")
+
+
+def _orient2d(a, b, c):
+    return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
+
+
+def crossing_segments(P, E, name="segments"):
+    """Check that segments ``E`` ((s, 2) int64 into the (n, 2) points ``P``) meet only at shared
+    endpoints, and that no point lies inside a segment. O(s * (s + n)) in blocks."""
+    a, b = P[E[:, 0]], P[E[:, 1]]
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    scale = float(np.abs(P).max()) or 1.0
+    tol = 1e-14 * scale * scale
+    block = max(1, 2_000_000 // max(len(E), 1))
+    for start in range(0, len(E), block):
+        i = np.arange(start, min(start + block, len(E)))[:, None]
+        j = np.arange(len(E))[None, :]
+        boxes = (lo[i, 0] <= hi[j, 0]) & (lo[j, 0] <= hi[i, 0]) & (lo[i, 1] <= hi[j, 1]) & (lo[j, 1] <= hi[i, 1])
+        boxes &= j > i
+        ii, jj = np.nonzero(boxes)
+        ii = ii + start
+        shared = (E[ii][:, :, None] == E[jj][:, None, :]).any(axis=(1, 2))
+        ii, jj = ii[~shared], jj[~shared]
+        d1 = _orient2d(a[ii], b[ii], a[jj])
+        d2 = _orient2d(a[ii], b[ii], b[jj])
+        d3 = _orient2d(a[jj], b[jj], a[ii])
+        d4 = _orient2d(a[jj], b[jj], b[ii])
+        proper = (d1 * d2 < 0) & (d3 * d4 < 0)
+
+        def within(p, s):  # p (rows) inside the box of segment rows s
+            return ((lo[s] <= p) & (p <= hi[s])).all(axis=1)
+
+        # an end on (or within rounding of) the other segment: a T-junction or an overlap
+        touching = ((np.abs(d1) <= tol) & within(a[jj], ii)) | ((np.abs(d2) <= tol) & within(b[jj], ii)) \
+            | ((np.abs(d3) <= tol) & within(a[ii], jj)) | ((np.abs(d4) <= tol) & within(b[ii], jj))
+        bad = proper | touching
+        if bad.any():
+            k = int(np.flatnonzero(bad)[0])
+            s, t = int(ii[k]), int(jj[k])
+            raise ValueError(
+                f"{name}[{s}] = {E[s].tolist()} and {name}[{t}] = {E[t].tolist()} cross or touch away from "
+                f"a shared endpoint: Triangle needs segments that meet only at their endpoints "
+                f"(split them at the crossing point first)")
+    # a point that lies inside a segment without being one of its ends
+    for start in range(0, len(E), block):
+        s = np.arange(start, min(start + block, len(E)))
+        q = np.arange(len(P))
+        inside_box = ((lo[s, None, 0] <= P[None, :, 0]) & (P[None, :, 0] <= hi[s, None, 0])
+                      & (lo[s, None, 1] <= P[None, :, 1]) & (P[None, :, 1] <= hi[s, None, 1]))
+        ss, qq = np.nonzero(inside_box)
+        ss = ss + start
+        ends = (E[ss, 0] == q[qq]) | (E[ss, 1] == q[qq])
+        ss, qq = ss[~ends], qq[~ends]
+        on = np.abs(_orient2d(a[ss], b[ss], P[qq])) <= tol
+        if on.any():
+            k = int(np.flatnonzero(on)[0])
+            raise ValueError(f"points[{int(qq[k])}] = {P[qq[k]].tolist()} lies on {name}[{int(ss[k])}] = "
+                             f"{E[ss[k]].tolist()}: split the segment there first")
+
+
+def planar_graph(points, segments, holes):
+    """Check a planar straight-line graph for :func:`~igltut.operators.triangulate`.
+
+    Returns float64 (n, 2) points, int64 (s, 2) segments and float64 (h, 2) holes.
+    """
+    P = vertices(points, "points", dims=(2,))
+    if len(P) < 3:
+        raise ValueError(f"points must hold at least 3 points, got {len(P)}")
+    duplicate_points(P, "points")
+    E = faces(segments, len(P), "segments", columns=2)
+    zero = E[:, 0] == E[:, 1]
+    if zero.any():
+        i = int(np.flatnonzero(zero)[0])
+        raise ValueError(f"segments[{i}] = {E[i].tolist()} has zero length (both ends are one point)")
+    key = np.sort(E, axis=1)
+    if len(np.unique(key, axis=0)) < len(E):
+        raise ValueError("segments lists the same segment twice")
+    if np.linalg.matrix_rank(P - P.mean(axis=0)) < 2:
+        raise ValueError("points are all on one line: there is nothing to triangulate")
+    crossing_segments(P, E)
+    H = np.zeros((0, 2)) if holes is None else vertices(holes, "holes", dims=(2,))
+    return P, E, H
+
+
+def self_intersections(V, F):
+    """Pairs of faces of the float64 (n, 3) ``V``, int64 (m, 3) ``F`` that intersect (CGAL's exact
+    test, detection only): ``(count, (i, j))``, the smallest pair, or ``(0, None)``. CGAL finds the
+    pairs in parallel, so the first one found varies between runs: the smallest one does not."""
+    import igl.copyleft.cgal
+
+    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True)[2]
+    if not len(pairs):
+        return 0, None
+    pairs = np.sort(pairs, axis=1)
+    i, j = (int(x) for x in pairs[np.lexsort(pairs.T[::-1])[0]])
+    return len(pairs), (i, j)
+
+
+def closed_surface(V, F, purpose="tetrahedralize"):
+    """Check a surface that TetGen can fill: a :func:`surface` whose faces have positive area, with
+    no duplicate or unused vertices, every edge in exactly two faces (closed, edge-manifold, no
+    duplicated faces) and no two faces intersecting (CGAL's exact test). Returns ``(V, F)``."""
+    V, F = surface(V, F)
+    positive_areas(V, F, purpose)
+    used = np.zeros(len(V), bool)
+    used[F.ravel()] = True
+    if not used.all():
+        i = int(np.flatnonzero(~used)[0])
+        raise ValueError(f"V[{i}] is in no face ({int((~used).sum())} such vertices): {purpose} would "
+                         f"put them in the volume; remove unreferenced vertices first")
+    duplicate_points(V, "V")
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    keys, counts = np.unique(E[:, 0] * len(V) + E[:, 1], return_counts=True)
+    if (counts != 2).any():
+        k = int(np.flatnonzero(counts != 2)[0])
+        edge = [int(keys[k] // len(V)), int(keys[k] % len(V))]
+        what = "open: it has a boundary" if counts[k] == 1 else "not edge-manifold (or has a duplicated face)"
+        raise ValueError(f"the surface (V, F) is {what}: edge {edge} is in {int(counts[k])} face(s), "
+                         f"and {purpose} needs every edge in exactly two faces")
+    count, pair = self_intersections(V, F)
+    if count:
+        i, j = pair
+        raise ValueError(f"the surface (V, F) intersects itself ({count} pairs of faces, first "
+                         f"F[{i}] and F[{j}]): {purpose} needs a surface without self-intersections")
+    return V, F
+
+
+def signed_volume(V, F):
+    """The volume enclosed by a closed, oriented surface: sum of det[a, b, c] / 6 over faces (float)."""
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+
+def solid(V, F, name="A"):
+    """Check a solid's boundary for CGAL's booleans: a :func:`surface` that is closed,
+    :func:`oriented_manifold`, outward (positive enclosed volume) and free of
+    self-intersections (:func:`self_intersections`). Returns ``(V, F)`` float64 / int64."""
+    V = vertices(V, f"V{name}")
+    F = faces(F, len(V), f"F{name}")
+    distinct_corners(F, f"F{name}", "face(s)", "triangle")
+    oriented_manifold(F, f"F{name}", closed=True)
+    for a, b in ((0, 1), (1, 2), (2, 0)):
+        same = (V[F[:, a]] == V[F[:, b]]).all(axis=1)
+        if same.any():
+            i = int(np.flatnonzero(same)[0])
+            raise ValueError(f"F{name}[{i}] = {F[i].tolist()} has two corners at the same position")
+    if signed_volume(np.ldexp(V, -exponent(V)), F) <= 0:  # at size about 1: no underflow
+        raise ValueError(f"mesh {name} is inside out (its enclosed volume is negative or zero): "
+                         f"reverse its faces, F{name}[:, ::-1]")
+    count, pair = self_intersections(V, F)
+    if count:
+        raise ValueError(f"mesh {name} intersects itself (faces {list(pair)} cross): "
+                         f"a boolean needs the boundary of a solid")
+    return V, F
+
+
+def decimation_inputs(V, F, max_faces):
+    """Check decimate's inputs: a :func:`surface` that is :func:`oriented_manifold` and
+    :func:`vertex_manifold` (libigl returns nothing for non-manifold input and never
+    returns for inconsistently oriented input), and ``max_faces`` an int >= 1."""
+    V, F = surface(V, F)
+    oriented_manifold(F)
+    vertex_manifold(F)
+    return V, F, integer(max_faces, "max_faces", 1)
+
+
+def subdivision_inputs(V, F, levels):
+    """Check a subdivision's inputs: an edge-manifold :func:`surface` and a number of
+    :func:`subdivision_levels`; return ``(V, F, levels)``."""
+    V, F = surface(V, F)
+    manifold_edges(F)
+    return V, F, subdivision_levels(levels, len(F))
+
+
+def tet_mesh(TV, TT, names=("TV", "TT")):
+    """Check a tetrahedral mesh: (n, 3) vertices and (m, 4) int indices with four distinct corners.
+
+    Returns ``(TV, TT)`` as float64 (n, 3) and int64 (m, 4); ``names``: the arguments' names.
+    """
+    TV = vertices(TV, names[0])
+    TT = faces(TT, TV.shape[0], names[1], columns=4)
+    distinct_corners(TT, names[1], "tetrahedra", "tetrahedron")
+    return TV, TT
+
+
+def simplices(V, elements, name="elements"):
+    """Check a triangle mesh (m, 3) or a tetrahedral mesh (m, 4) over ``V`` for the Laplacian solvers.
+
+    Every element has distinct corners and a size (area or volume) above
+    1e-12 times the cube (square) of the longest edge: libigl's cotangent
+    weights turn a flat element into NaN or inf. Every vertex is in some
+    element (else its row of the Laplacian is zero and the solve singular).
+    Returns ``(V, elements)`` as float64 (n, 3) and int64 (m, 3 or 4).
+    """
+    V = vertices(V, "V")
+    E = _as_array(elements, name)
+    if E.ndim != 2 or E.shape[1] not in (3, 4):
+        raise ValueError(f"{name} must have shape (m, 3) (triangles) or (m, 4) (tetrahedra), got {E.shape}")
+    E = faces(E, len(V), name, columns=E.shape[1])
+    kind = "triangle" if E.shape[1] == 3 else "tetrahedron"
+    distinct_corners(E, name, "element(s)", kind)
+    P = V[E]
+    edges = P[:, 1:] - P[:, :1]
+    longest = np.max([np.linalg.norm(P[:, i] - P[:, j], axis=1)
+                      for i in range(E.shape[1]) for j in range(i)], axis=0)
+    if E.shape[1] == 3:
+        size, power = np.linalg.norm(np.cross(edges[:, 0], edges[:, 1]), axis=1), 2
+    else:
+        size, power = np.abs(np.einsum("ij,ij->i", edges[:, 0], np.cross(edges[:, 1], edges[:, 2]))), 3
+    flat = size <= 1e-12 * longest ** power
+    if flat.any():
+        i = int(np.flatnonzero(flat)[0])
+        raise ValueError(f"{name}[{i}] = {E[i].tolist()} is flat (zero {'area' if power == 2 else 'volume'}): "
+                         f"{int(flat.sum())} such element(s); remove them or fix their vertices")
+    used = np.zeros(len(V), dtype=bool)
+    used[E.reshape(-1)] = True
+    if not used.all():
+        raise ValueError(f"V has {int((~used).sum())} vertex(es) in no element of {name}, first "
+                         f"{int(np.flatnonzero(~used)[0])}: remove unreferenced vertices first")
+    return V, E
+
+
+def positively_oriented(V, T):
+    """Tetrahedra (m, 4) with two corners swapped where their signed volume is negative; return int64."""
+    e = V[T[:, 1:]] - V[T[:, :1]]
+    inverted = np.einsum("ij,ij->i", e[:, 0], np.cross(e[:, 1], e[:, 2])) < 0
+    if inverted.any():
+        T = T.copy()
+        T[inverted] = T[inverted][:, [0, 2, 1, 3]]
+    return T
+
+
+# -- numbers and choices: switches, counts, numbers in a range, strings, file names
 
 def choice(value, name, allowed):
     """Check that ``value`` is one of the strings ``allowed``; return it."""
@@ -269,6 +1019,24 @@ def choice(value, name, allowed):
         names = ", ".join(repr(a) for a in allowed)
         raise ValueError(f"{name} must be one of {names}, got {value!r}")
     return value
+
+
+def _is_real(x):
+    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
+
+
+def boolean(x, name):
+    """Check ``True`` or ``False`` (numpy's too; not 0, 1 or strings such as "no"); return bool."""
+    if isinstance(x, (bool, np.bool_)):
+        return bool(x)
+    raise TypeError(f"{name} must be True or False, got {x!r}")
+
+
+def flag(x, name):
+    """Check a switch: ``True`` or ``False`` (Python or numpy bool); return bool."""
+    if not isinstance(x, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {x!r}")
+    return bool(x)
 
 
 def integer(x, name, minimum, maximum=None, why=""):
@@ -295,15 +1063,14 @@ def positive_float(x, name):
     return x
 
 
-def _is_real(x):
-    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
-
-
-def boolean(x, name):
-    """Check ``True`` or ``False`` (numpy's too; not 0, 1 or strings such as "no"); return bool."""
-    if isinstance(x, (bool, np.bool_)):
-        return bool(x)
-    raise TypeError(f"{name} must be True or False, got {x!r}")
+def open_unit_interval(x, name):
+    """Check a real number strictly between 0 and 1; return float."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+        raise TypeError(f"{name} must be a number between 0 and 1, got {x!r}")
+    x = float(x)
+    if not (0.0 < x < 1.0):
+        raise ValueError(f"{name} must be strictly between 0 and 1, got {x}")
+    return x
 
 
 def number_in(x, name, low, high, unit=""):
@@ -373,46 +1140,211 @@ def path(p, name="path"):
     return p
 
 
-def matrix(A, name):
-    """Check a real 1-D or 2-D array (may be empty, may hold NaN); return float64."""
-    a = _as_array(A, name)
-    if a.ndim not in (1, 2):
-        raise ValueError(f"{name} must be 1-D or 2-D, got shape {a.shape}")
-    if not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)
-            or a.dtype == np.bool_):
-        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
-    return np.asarray(a, dtype=np.float64)
+def subdivision_levels(levels, faces, name="levels"):
+    """Check a number of subdivision levels (int >= 0) whose ``faces * 4**levels`` triangles fit in 4 GiB.
 
-
-def finite_result(x, purpose, rows=None, why="the mesh is degenerate there"):
-    """Raise ValueError if a result holds NaN or inf (in the given ``rows`` only, if any).
-
-    ``x``: ndarray, scipy sparse matrix or float. ``rows``: optional (n,)
-    bool mask of the rows that must be finite, for results whose other rows
-    are NaN or inf by design (vertices in no face). The message names
-    ``purpose`` (the operator), the first bad row and ``why``.
+    Each level splits every triangle into four; the result (int64 faces and
+    about half as many float64 vertices, 36 bytes per face) must fit in
+    4 GiB. Returns int.
     """
-    a = x.tocoo() if sp.issparse(x) else np.asarray(x, dtype=np.float64)
-    if sp.issparse(x):
-        bad_rows = a.row[~np.isfinite(a.data)]
-    else:
-        bad = ~np.isfinite(a)
-        bad_rows = np.flatnonzero(bad.any(axis=tuple(range(1, a.ndim)))) if a.ndim else np.flatnonzero(bad.reshape(1))
-    if rows is not None:
-        bad_rows = bad_rows[rows[bad_rows]]
-    if len(bad_rows):
+    most = 0
+    while faces * 4 ** (most + 1) * 36 <= 2**32:
+        most += 1
+    return integer(levels, name, 0, most, f" (the {faces} faces times 4**{name} would not fit in 4 GiB)")
+
+
+#: Triangle's quality refinement is proven to end for angle bounds up to about 20.7 degrees
+#: and in practice ends up to about 33.8 (Shewchuk 1996); larger bounds can run forever.
+MAX_MIN_ANGLE = 33.0
+
+
+#: the most elements that max_area / max_volume may ask for (about 1 GB of output)
+MAX_ELEMENTS = 10_000_000
+
+
+def element_bound(x, name, extent, e, dim, unit):
+    """Check ``max_area`` (``dim`` 2) / ``max_volume`` (3): None or a positive number asking for at most
+    :data:`MAX_ELEMENTS` elements in the bounding box, whose sides divided by ``2**e`` are ``extent``.
+
+    Returns the bound in those units (``x / 2**(dim e)``), or None."""
+    x = size(x, name, none_ok=True)
+    if x is None:
+        return None
+    with np.errstate(over="ignore", under="ignore"):
+        scaled = float(np.ldexp(x, -dim * e))
+    total = float(np.prod(extent))
+    if scaled == 0 or total / scaled > MAX_ELEMENTS:
+        raise ValueError(f"{name}={x:g} asks for about {total / scaled if scaled else math.inf:.2g} elements "
+                         f"in the bounding box; at most {MAX_ELEMENTS:.0e} are allowed: choose a larger {name} "
+                         f"(in {unit})")
+    return min(scaled, 2.0 * total)
+
+
+# -- operator arguments: pins, skinning weights and poses, handles, brushes, point samples, grids
+
+def pins(pinned, pinned_uv, n):
+    """Check LSCM's pins: >= 2 distinct vertex ids and (k, 2) finite targets, not all at one point.
+
+    Returns ``(pinned, pinned_uv)`` as 1-D int64 and (k, 2) float64.
+    """
+    b = vertex_ids(pinned, n, "pinned")
+    if len(np.unique(b)) != len(b):
+        raise ValueError(f"pinned repeats a vertex: {b.tolist()}")
+    if len(b) < 2:
+        raise ValueError(f"pinned must hold at least 2 vertices (one fixes only a translation; "
+                         f"LSCM then collapses to a point), got {len(b)}")
+    bc = vertices(pinned_uv, "pinned_uv", dims=(2,))
+    if len(bc) != len(b):
+        raise ValueError(f"pinned_uv must have one row per pinned vertex ({len(b)}), got {len(bc)}")
+    if np.ptp(bc, axis=0).max() == 0:
+        raise ValueError("pinned_uv puts every pinned vertex at the same point: the map would "
+                         "collapse; give two different positions")
+    return b, bc
+
+
+def skinning_weights(W, n_vertices, n_bones=None, name="W", tolerance=1e-6):
+    """Check skinning weights: (n_vertices, n_bones) finite, every row summing to one.
+
+    Weights that do not sum to one make even the identity pose move the mesh
+    (LBS scales each vertex by its weight sum), so they are an error here.
+    Return float64 C-contiguous.
+    """
+    W = finite_matrix(W, name, rows=n_vertices, cols=n_bones)
+    if W.shape[1] == 0:
+        raise ValueError(f"{name} has no columns: give one weight per vertex and bone")
+    error = np.abs(W.sum(axis=1) - 1)
+    if (error > tolerance).any():
+        i = int(np.argmax(error))
         raise ValueError(
-            f"{purpose} produced NaN or inf in {len(np.unique(bad_rows))} row(s), first row "
-            f"{int(bad_rows.min())}: {why}"
-        )
+            f"{name}: the weights of each vertex must sum to 1 (within {tolerance}); row {i} sums to "
+            f"{W[i].sum():.6g} ({int((error > tolerance).sum())} rows are off). Normalise them: "
+            f"{name} / {name}.sum(axis=1, keepdims=True)")
+    return W
 
 
-# -- scale: run libigl on coordinates of size about 1 -----------------------------------
+def bone_transforms(T, n_bones, name="T"):
+    """Check one pose: (n_bones, 3, 4) affine matrices [R | t] (x -> R x + t), finite; return float64."""
+    a = _as_array(T, name)
+    if a.ndim != 3 or a.shape[1:] != (3, 4):
+        raise ValueError(f"{name} must have shape (#bones, 3, 4): one affine [R | t] per bone, got {a.shape}")
+    if a.shape[0] != n_bones:
+        raise ValueError(f"{name} has {a.shape[0]} transforms but there are {n_bones} bones")
+    return finite_matrix(a, name, ndim=(3,))
+
+
+def skinning_inputs(V, W, T):
+    """Check the three inputs of a skinning: rest positions V (n, 3), weights W (n, B)
+    and one pose T (B, 3, 4); return them as float64 arrays."""
+    V = vertices(V, "V")
+    W = skinning_weights(W, len(V))
+    return V, W, bone_transforms(T, W.shape[1])
+
+
+def handle_weights(values, n_handles, name="handle_values"):
+    """Check the prescribed weights of the handle vertices: (p, k), values in [0, 1], rows summing to 1.
+
+    Every column must be 1 at some handle vertex. Returns float64 C-contiguous.
+    """
+    W = finite_matrix(values, name, rows=n_handles)
+    if W.shape[1] == 0:
+        raise ValueError(f"{name} has no columns: give one column per weight function")
+    if (W < 0).any() or (W > 1).any():
+        raise ValueError(f"{name} must lie in [0, 1] (bounded weights), got values in {W.min():g}..{W.max():g}")
+    error = np.abs(W.sum(axis=1) - 1)
+    if (error > 1e-9).any():
+        raise ValueError(f"{name}: each handle vertex's weights must sum to 1 (partition of unity); "
+                         f"row {int(np.argmax(error))} sums to {W[int(np.argmax(error))].sum():.6g}")
+    for j in range(W.shape[1]):
+        if not (W[:, j] == 1).any():
+            raise ValueError(f"{name}: column {j} is 1 at no handle vertex: every weight needs a handle of its own")
+    return W
+
+
+def rotations(R, name="T", tolerance=1e-6):
+    """Check that every (3, 3) block of ``R`` (k, 3, 3) is a rotation: R^T R = I within ``tolerance``, det > 0."""
+    error = np.abs(np.einsum("kji,kjl->kil", R, R) - np.eye(3)).max(axis=(1, 2))
+    det = np.linalg.det(R)
+    bad = (error > tolerance) | (det <= 0)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name}[{i}] is not a rigid transform: its 3 x 3 part must be a rotation (orthonormal "
+                         f"within {tolerance:g}, determinant +1), got |R^T R - I| = {error[i]:.2g}, det = {det[i]:.4g}")
+
+
+def kelvinlet_force(force, brush):
+    """Check a Kelvinlet brush's load: (3,) for grab and twist, a number for scale, symmetric (3, 3) for pinch.
+
+    Returns the force vector (grab) or the force matrix ``F`` of the brush (twist: the cross-product
+    matrix of the axis; scale: ``s I``), float64.
+    """
+    if brush in ("grab", "twist"):
+        f = finite_matrix(force, "force", rows=3, ndim=(1,))
+        if brush == "grab":
+            return f
+        return np.array([[0.0, -f[2], f[1]], [f[2], 0.0, -f[0]], [-f[1], f[0], 0.0]])
+    if brush == "scale":
+        a = _as_array(force, "force")
+        if a.ndim != 0 or not _is_real(a.item()) or not math.isfinite(a.item()):
+            raise ValueError(f"force must be a finite number for the scale brush, got {force!r}")
+        return float(a) * np.eye(3)
+    F = finite_matrix(force, "force", rows=3, cols=3)
+    if np.abs(F - F.T).max() > 1e-12 * np.abs(F).max():
+        raise ValueError("force must be a symmetric (3, 3) matrix for the pinch brush (its skew part is a twist)")
+    return 0.5 * (F + F.T)
+
+
+def point_normals(P, N, name_points="points", name_normals="normals"):
+    """Check sample points (k, 3) and their normals (k, 3), each normal of non-zero length.
+
+    Returns ``(P, N)`` as float64 with ``N`` normalised to unit length.
+    """
+    P = vertices(P, name_points)
+    N = vertices(N, name_normals)
+    if N.shape != P.shape:
+        raise ValueError(f"{name_normals} must have the shape of {name_points}, {P.shape}, got {N.shape}")
+    length = np.linalg.norm(N, axis=1)
+    if (length <= 1e-300).any():
+        i = int(np.flatnonzero(length <= 1e-300)[0])
+        raise ValueError(f"{name_normals}[{i}] is zero: every sample needs a direction")
+    return P, N / length[:, None]
+
+
+def grid_inputs(values, grid_points, shape):
+    """Check a regular grid for marching cubes.
+
+    ``shape`` = (nx, ny, nz), each an int >= 2; ``values`` (nx*ny*nz,) finite;
+    ``grid_points`` (nx*ny*nz, 3) finite, in libigl's order: point
+    ``x + nx*y + nx*ny*z`` is corner (x, y, z), so x varies fastest, and the
+    x coordinate depends on x only (strictly increasing), likewise y and z.
+    Returns ``(values, grid_points, (nx, ny, nz))``.
+    """
+    if isinstance(shape, (str, bytes)) or np.ndim(shape) != 1 or len(shape) != 3:
+        raise ValueError(f"shape must be three grid sizes (nx, ny, nz), got {shape!r}")
+    nx, ny, nz = (integer(s, f"shape[{i}]", 2, 2**20) for i, s in enumerate(shape))
+    n = nx * ny * nz
+    values = vertex_field(values, n, "values")
+    G = vertices(grid_points, "grid_points")
+    if len(G) != n:
+        raise ValueError(f"grid_points must have nx*ny*nz = {n} rows, got {len(G)}")
+    lattice = G.reshape(nz, ny, nx, 3)
+    for axis, (label, size_) in enumerate((("x", nx), ("y", ny), ("z", nz))):
+        along = 2 - axis  # x varies along the last array axis (fastest), z along the first
+        c = lattice[..., axis]
+        first = np.moveaxis(c, along, -1).reshape(-1, size_)
+        if not (first == first[:1]).all():
+            raise ValueError(f"grid_points are not in libigl's order: the {label} coordinate must depend on "
+                             f"the {label} index only, with point x + nx*y + nx*ny*z at corner (x, y, z) "
+                             f"(x fastest: np.meshgrid(x, y, z, indexing='ij') stacked and transposed to (z, y, x))")
+        if not (np.diff(first[0]) > 0).all():
+            raise ValueError(f"grid_points' {label} coordinates must increase strictly with the {label} index")
+    return values, G, (nx, ny, nz)
+
+
+# -- scaling: run libigl on coordinates of size about 1 (normalize, rescale, scale_normalized)
 # libigl squares and multiplies lengths (areas from edge lengths take their fourth power),
 # so coordinates beyond about 1e+-77 overflow to inf or underflow to 0, and some of its
 # algorithms (exact geodesics below 1e-40) stop returning. The operators therefore compute
 # on V / 2**e with max|V / 2**e| in [0.5, 1) and scale the result back.
-
 
 def exponent(a):
     """The power of two near the size of an array: ``e`` with ``0.5 <= max |a| / 2**e < 1`` (0 if ``a`` is all 0 or empty)."""
@@ -553,292 +1485,31 @@ def scale_normalized(power, *, finite=True):
             return rescale(out, e, power, name, coordinates=first)
         return scaled
     return decorate
-def image(img, name="texture_data", max_side=4096):
-    """Check an image: (h, w), (h, w, 3) or (h, w, 4), floats in [0, 1] or integers in 0..255.
 
-    Returns (h, w, 4) uint8 RGBA (grey images repeated, alpha 255 when absent),
-    row 0 first as given. Floats are clipped to [0, 1]; NaN, inf, complex
-    numbers and sides beyond ``max_side`` pixels are errors.
+
+# -- solvers and results: finite results, quadratic problems, memory refused before it is asked for
+
+def finite_result(x, purpose, rows=None, why="the mesh is degenerate there"):
+    """Raise ValueError if a result holds NaN or inf (in the given ``rows`` only, if any).
+
+    ``x``: ndarray, scipy sparse matrix or float. ``rows``: optional (n,)
+    bool mask of the rows that must be finite, for results whose other rows
+    are NaN or inf by design (vertices in no face). The message names
+    ``purpose`` (the operator), the first bad row and ``why``.
     """
-    a = _as_array(img, name)
-    if np.iscomplexobj(a):
-        raise TypeError(f"{name} holds complex numbers; an image is real")
-    if a.ndim == 2:
-        a = a[:, :, None]
-    if a.ndim != 3 or a.shape[2] not in (1, 3, 4):
-        raise ValueError(f"{name} must have shape (h, w), (h, w, 3) or (h, w, 4), got {np.shape(img)}")
-    h, w = a.shape[:2]
-    if h == 0 or w == 0 or h > max_side or w > max_side:
-        raise ValueError(f"{name} must be 1..{max_side} pixels on each side, got {h} x {w}")
-    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
-        raise TypeError(f"{name} must hold numbers, got dtype {a.dtype}")
-    if np.issubdtype(a.dtype, np.floating):
-        if not np.isfinite(a).all():
-            raise ValueError(f"{name} has non-finite values (NaN or inf)")
-        a = np.rint(np.clip(a, 0.0, 1.0) * 255).astype(np.uint8)
+    a = x.tocoo() if sp.issparse(x) else np.asarray(x, dtype=np.float64)
+    if sp.issparse(x):
+        bad_rows = a.row[~np.isfinite(a.data)]
     else:
-        if a.min() < 0 or a.max() > 255:
-            raise ValueError(f"{name}: integer images must lie in 0..255")
-        a = a.astype(np.uint8)
-    if a.shape[2] == 1:
-        a = np.repeat(a, 3, axis=2)
-    if a.shape[2] == 3:
-        a = np.concatenate([a, np.full((h, w, 1), 255, np.uint8)], axis=2)
-    return np.ascontiguousarray(a)
-
-
-# -- fast variants for the viewer: the same checks and errors, fewer passes over big arrays
-_FACE_CHUNK = 1 << 16  # elements per block: the cast and the check of a block share the cache
-
-
-def vertices_float32(V, name="V", dims=(3,)):
-    """:func:`vertices`, returning float32 (n, d) C-contiguous for the viewer, in fewer passes.
-
-    A float32 or float64 array is cast once; its finiteness is checked with one
-    sum over the float32 copy (NaN and inf propagate; only a sum that overflows
-    from huge finite values needs the element-wise test). Values beyond
-    float32's range (|x| > 3.4e38) are rejected. Anything else, and every
-    error, goes through :func:`vertices` for its precise message.
-    """
-    with np.errstate(over="ignore", invalid="ignore"):
-        if isinstance(V, np.ndarray) and V.ndim == 2 and V.shape[1] in dims and V.shape[0] \
-                and V.dtype in (np.float64, np.float32):
-            out = V.astype(np.float32)
-            # the cast keeps NaN and inf and turns too large finite values into inf
-            if np.isfinite(np.add.reduce(out.reshape(-1))) or np.isfinite(out).all():
-                return out
-        a = vertices(V, name, dims)
-        out = a.astype(np.float32)
-    if not np.isfinite(out).all():
-        raise ValueError(f"{name} has coordinates too large for float32 (|x| > 3.4e38)")
-    return out
-
-
-def faces_uint32(F, n_vertices, name="F", columns=3):
-    """:func:`faces`, returning uint32 (m, columns) C-contiguous for the viewer, in one pass.
-
-    For an integer array, viewing it as unsigned makes every negative index
-    huge, so one maximum checks both ends of the range; it is taken block by
-    block together with the cast, while the block is in cache. Anything else,
-    and every error, goes through :func:`faces` for its precise message.
-    """
-    if isinstance(F, np.ndarray) and F.ndim == 2 and F.shape[1] == columns and F.shape[0] \
-            and F.dtype.kind in "iu" and 0 < n_vertices <= 2 ** 32:
-        a = np.ascontiguousarray(F).reshape(-1)
-        u = a.view(np.dtype(f"u{a.dtype.itemsize}"))
-        out = np.empty(a.shape, dtype=np.uint32)
-        top = 0
-        for s in range(0, a.size, _FACE_CHUNK):  # cast a block, then its maximum while it is in cache
-            out[s:s + _FACE_CHUNK] = a[s:s + _FACE_CHUNK]  # (unsafe cast: wrapped values are caught below)
-            top = max(top, int(u[s:s + _FACE_CHUNK].max()))
-        if top < n_vertices:
-            return out.reshape(F.shape)
-    return faces(F, n_vertices, name, columns).astype(np.uint32)
-
-
-# -- chapter 4: parametrization and quad meshes
-def _boundary_loops(F, n):
-    """The boundary loops of an edge-manifold (m, 3) int64 face array into ``range(n)``.
-
-    A boundary edge is a directed edge whose opposite is in no face; following
-    them from tail to head walks each loop. Returns a list of lists of vertex
-    ids, or ``None`` if some vertex has two outgoing boundary edges (the
-    boundary pinches there).
-    """
-    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    keys = D[:, 0] * n + D[:, 1]
-    boundary = D[~sorted_member(D[:, 1] * n + D[:, 0], np.sort(keys))]
-    if len(np.unique(boundary[:, 0])) != len(boundary):
-        return None
-    nxt = dict(boundary.tolist())
-    loops = []
-    while nxt:
-        v, loop = next(iter(nxt)), []
-        while v in nxt:
-            loop.append(v)
-            v = nxt.pop(v)
-        loops.append(loop)
-    return loops
-
-
-def disk(V, F, purpose):
-    """Check a mesh for a parametrization: :func:`surface`, and a topological disk.
-
-    A disk here is edge-manifold, uses every vertex, is connected, has exactly
-    one boundary loop without pinches, and Euler characteristic V - E + F = 1.
-    ``purpose`` names the caller in the messages. Returns ``(V, F, boundary)``,
-    the boundary as a 1-D int64 array of vertex ids in order (the mesh's
-    faces are on its left, counter-clockwise seen from the side the faces
-    point to).
-    """
-    V, F = surface(V, F)
-    n = len(V)
-    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
-    keys, counts = np.unique(E[:, 0] * n + E[:, 1], return_counts=True)
-    if (counts > 2).any():
-        i = int(np.argmax(counts))
+        bad = ~np.isfinite(a)
+        bad_rows = np.flatnonzero(bad.any(axis=tuple(range(1, a.ndim)))) if a.ndim else np.flatnonzero(bad.reshape(1))
+    if rows is not None:
+        bad_rows = bad_rows[rows[bad_rows]]
+    if len(bad_rows):
         raise ValueError(
-            f"F is not edge-manifold: edge {[int(keys[i] // n), int(keys[i] % n)]} is shared by "
-            f"{int(counts[i])} faces (at most 2 allowed; duplicated faces cause this too)")
-    used = np.bincount(F.ravel(), minlength=n) > 0
-    if not used.all():
-        i = int(np.flatnonzero(~used)[0])
-        raise ValueError(f"V has {int((~used).sum())} vertex(es) in no face, first {i}: {purpose} "
-                         f"gives every vertex a uv position, so each must be in a face "
-                         f"(remove unreferenced vertices)")
-    loops = _boundary_loops(F, n)
-    if loops is None:
-        raise ValueError(f"F's boundary touches itself at a vertex: {purpose} needs a disk, "
-                         f"whose boundary is one simple loop")
-    if len(loops) != 1:
-        raise ValueError(f"F has {len(loops)} boundary loops: {purpose} needs a topological disk "
-                         f"(exactly one boundary loop; cut a closed mesh open, fill extra holes)")
-    chi = n - len(keys) + len(F)
-    if chi != 1:
-        raise ValueError(f"F has Euler characteristic {chi}, not 1: {purpose} needs a topological "
-                         f"disk (one connected piece, genus 0, one boundary loop)")
-    return V, F, np.array(loops[0], dtype=np.int64)
-
-
-def uv_coordinates(UV, n, name="uv"):
-    """Check (n, 2) finite uv coordinates, one row per vertex; return float64 C-contiguous."""
-    a = vertices(UV, name, dims=(2,))
-    if len(a) != n:
-        raise ValueError(f"{name} must have one row per vertex ({n}), got {len(a)}")
-    return a
-
-
-def pins(pinned, pinned_uv, n):
-    """Check LSCM's pins: >= 2 distinct vertex ids and (k, 2) finite targets, not all at one point.
-
-    Returns ``(pinned, pinned_uv)`` as 1-D int64 and (k, 2) float64.
-    """
-    b = vertex_ids(pinned, n, "pinned")
-    if len(np.unique(b)) != len(b):
-        raise ValueError(f"pinned repeats a vertex: {b.tolist()}")
-    if len(b) < 2:
-        raise ValueError(f"pinned must hold at least 2 vertices (one fixes only a translation; "
-                         f"LSCM then collapses to a point), got {len(b)}")
-    bc = vertices(pinned_uv, "pinned_uv", dims=(2,))
-    if len(bc) != len(b):
-        raise ValueError(f"pinned_uv must have one row per pinned vertex ({len(b)}), got {len(bc)}")
-    if np.ptp(bc, axis=0).max() == 0:
-        raise ValueError("pinned_uv puts every pinned vertex at the same point: the map would "
-                         "collapse; give two different positions")
-    return b, bc
-
-
-def quads(V, Q):
-    """Check a quad mesh: V (n, 3) finite, Q (m, 4) indices, four distinct corners per quad.
-
-    Returns ``(V, Q)`` as float64 (n, 3) and int64 (m, 4).
-    """
-    V = vertices(V, "V")
-    Q = faces(Q, len(V), "Q", columns=4)
-    distinct_corners(Q, "Q", "quad(s)", "quad")
-    d1 = np.linalg.norm(V[Q[:, 2]] - V[Q[:, 0]], axis=1)
-    d2 = np.linalg.norm(V[Q[:, 3]] - V[Q[:, 1]], axis=1)
-    short = (d1 == 0) | (d2 == 0)
-    if short.any():
-        i = int(np.flatnonzero(short)[0])
-        raise ValueError(f"Q[{i}] = {Q[i].tolist()} has a diagonal of length zero (two opposite "
-                         f"corners at the same position): its planarity is undefined")
-    return V, Q
-
-
-# -- chapters 0 and 2: switches, polygon faces (write_mesh), boundaries and quadratic problems
-
-def flag(x, name):
-    """Check a switch: ``True`` or ``False`` (Python or numpy bool); return bool."""
-    if not isinstance(x, (bool, np.bool_)):
-        raise TypeError(f"{name} must be True or False, got {x!r}")
-    return bool(x)
-
-
-def polygon_faces(F, n_vertices, name="F"):
-    """Check polygon faces into ``range(n_vertices)``, as :func:`igltut.read_mesh` returns them.
-
-    ``F`` is an (m, k) integer array with k >= 3 (triangles, quads, ...) or a
-    non-empty list of 1-D index sequences of length >= 3 (mixed polygons).
-    Returns an (m, k) int64 array or a list of 1-D int64 arrays.
-    """
-    if isinstance(F, (list, tuple)) and F and any(np.ndim(f) != 1 or len(f) != len(F[0]) for f in F):
-        out = []
-        for i, f in enumerate(F):
-            a = _as_array(f, f"{name}[{i}]")
-            if a.ndim != 1 or a.size < 3:
-                raise ValueError(f"{name}[{i}] must be a 1-D list of at least 3 vertex indices, got shape {a.shape}")
-            out.append(indices(a, n_vertices, f"{name}[{i}]"))
-        return out
-    a = _as_array(F, name)
-    if a.ndim != 2 or a.shape[1] < 3:
-        raise ValueError(f"{name} must have shape (m, k) with k >= 3 corners per face, got {a.shape}")
-    return faces(a, n_vertices, name, columns=a.shape[1])
-
-
-def triangles(F, name="F"):
-    """Check triangles given without vertices: (m, 3) integer indices >= 0, three distinct per face.
-
-    Returns ``(F, n)``: int64 (m, 3) C-contiguous and the vertex count implied
-    by the largest index. (The boundary operators need only ``F``.)
-    """
-    a = _as_array(F, name)
-    if a.ndim != 2 or a.shape[1] != 3:
-        raise ValueError(f"{name} must have shape (m, 3), got {a.shape}")
-    if a.shape[0] == 0:
-        raise ValueError(f"{name} is empty: a mesh needs at least one face")
-    numeric = a.dtype.kind in "iuf" and bool(np.isfinite(a).all())
-    if numeric and a.min() < 0:
-        raise ValueError(f"{name} has index {a.min():g}: vertex indices start at 0")
-    n = int(a.max()) + 1 if numeric else 1  # non-numbers fail in indices() with its message
-    a = indices(a, n, name)
-    repeated = (a[:, 0] == a[:, 1]) | (a[:, 1] == a[:, 2]) | (a[:, 2] == a[:, 0])
-    if repeated.any():
-        i = int(np.flatnonzero(repeated)[0])
-        raise ValueError(f"{name}[{i}] = {a[i].tolist()} repeats a vertex: each triangle needs three different vertices")
-    return a, n
-
-
-def boundary_edges(F, name="F", simple_loops=False, ids=None):
-    """Check edge-manifoldness of the (m, 3) int64 faces ``F``; return its boundary edges.
-
-    Every edge may be in at most two faces (a non-manifold edge, or a
-    duplicated face, is a ValueError). The boundary edges are those in exactly
-    one face, returned as a (k, 2) int64 array oriented as in their face, in
-    face order. With ``simple_loops`` every boundary vertex must also have
-    exactly two boundary edges (two loops touching at a vertex, a "bowtie",
-    make the loops ambiguous). Edges are compared as one int64 key each (a
-    1-D sort, about 100 times faster than ``np.unique(..., axis=0)``).
-    ``ids`` (optional, from :func:`compact_faces`): the original index of
-    each vertex of ``F``, used in the messages.
-    """
-    ids = np.arange(int(F.max()) + 1) if ids is None else ids
-    n = int(F.max()) + 1
-    D = np.stack([F, np.roll(F, -1, axis=1)], axis=2).reshape(-1, 2)  # directed edges, face by face
-    keys = np.minimum(D[:, 0], D[:, 1]) * n + np.maximum(D[:, 0], D[:, 1])
-    order = np.argsort(keys, kind="stable")
-    sorted_keys = keys[order]
-    starts = np.flatnonzero(np.r_[True, sorted_keys[1:] != sorted_keys[:-1]])
-    counts = np.diff(np.r_[starts, len(keys)])
-    if (counts > 2).any():
-        i = int(np.argmax(counts))
-        k = int(sorted_keys[starts[i]])
-        raise ValueError(
-            f"{name} is not edge-manifold: edge {[int(ids[k // n]), int(ids[k % n])]} is shared by {int(counts[i])} "
-            f"faces (at most 2 allowed; duplicated faces cause this too)"
+            f"{purpose} produced NaN or inf in {len(np.unique(bad_rows))} row(s), first row "
+            f"{int(bad_rows.min())}: {why}"
         )
-    once = np.sort(order[starts[counts == 1]])  # rows of D, back in face order
-    E = D[once]
-    if simple_loops and len(E):
-        degree = np.bincount(E.reshape(-1), minlength=n)
-        bad = np.flatnonzero((degree != 0) & (degree != 2))
-        if len(bad):
-            v = int(bad[0])
-            raise ValueError(
-                f"{name} is not manifold at vertex {int(ids[v])}: it has {int(degree[v])} boundary edges "
-                f"(a vertex on a boundary loop has 2; several loops or fans meet there)"
-            )
-    return E
 
 
 def quadratic_matrix(Q, name="Q"):
@@ -946,623 +1617,6 @@ def bounds(lower, upper, n):
     return out[0], out[1]
 
 
-def every_vertex_has_area(area, name="V"):
-    """Check that every vertex of a validated mesh has a positive (mass-matrix) area."""
-    empty = area <= 0
-    if empty.any():
-        i = int(np.flatnonzero(empty)[0])
-        raise ValueError(
-            f"{name} has {int(empty.sum())} vertex(es) in no face (or only in faces of zero area), "
-            f"first vertex {i}: remove unreferenced vertices first"
-        )
-
-
-# -- deformation and skinning (chapters 3 and 7)
-def finite_matrix(A, name, rows=None, cols=None, ndim=(2,)):
-    """Check a finite real array with ``ndim`` dimensions, ``rows`` rows and ``cols`` columns (None: any).
-
-    Return float64 C-contiguous.
-    """
-    a = _as_array(A, name)
-    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
-        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
-    want = " or ".join(["(k,)" if d == 1 else f"(k, {cols if cols is not None else 'd'})" for d in ndim])
-    if a.ndim not in ndim:
-        raise ValueError(f"{name} must have shape {want}, got {a.shape}")
-    if rows is not None and a.shape[0] != rows:
-        raise ValueError(f"{name} must have {rows} rows, got shape {a.shape}")
-    if cols is not None and a.ndim == 2 and a.shape[1] != cols:
-        raise ValueError(f"{name} must have {cols} columns, got shape {a.shape}")
-    a = np.ascontiguousarray(a, dtype=np.float64)
-    if not np.isfinite(a).all():
-        raise ValueError(f"{name} has non-finite values (NaN or inf)")
-    return a
-
-
-def distinct_vertex_ids(I, n, name):
-    """:func:`vertex_ids`, and no index twice (a fixed vertex gets one value); return 1-D int64."""
-    a = vertex_ids(I, n, name)
-    values, counts = np.unique(a, return_counts=True)
-    if (counts > 1).any():
-        raise ValueError(f"{name} lists vertex {int(values[np.argmax(counts)])} more than once")
-    return a
-
-
-def skinning_weights(W, n_vertices, n_bones=None, name="W", tolerance=1e-6):
-    """Check skinning weights: (n_vertices, n_bones) finite, every row summing to one.
-
-    Weights that do not sum to one make even the identity pose move the mesh
-    (LBS scales each vertex by its weight sum), so they are an error here.
-    Return float64 C-contiguous.
-    """
-    W = finite_matrix(W, name, rows=n_vertices, cols=n_bones)
-    if W.shape[1] == 0:
-        raise ValueError(f"{name} has no columns: give one weight per vertex and bone")
-    error = np.abs(W.sum(axis=1) - 1)
-    if (error > tolerance).any():
-        i = int(np.argmax(error))
-        raise ValueError(
-            f"{name}: the weights of each vertex must sum to 1 (within {tolerance}); row {i} sums to "
-            f"{W[i].sum():.6g} ({int((error > tolerance).sum())} rows are off). Normalise them: "
-            f"{name} / {name}.sum(axis=1, keepdims=True)")
-    return W
-
-
-def bone_transforms(T, n_bones, name="T"):
-    """Check one pose: (n_bones, 3, 4) affine matrices [R | t] (x -> R x + t), finite; return float64."""
-    a = _as_array(T, name)
-    if a.ndim != 3 or a.shape[1:] != (3, 4):
-        raise ValueError(f"{name} must have shape (#bones, 3, 4): one affine [R | t] per bone, got {a.shape}")
-    if a.shape[0] != n_bones:
-        raise ValueError(f"{name} has {a.shape[0]} transforms but there are {n_bones} bones")
-    return finite_matrix(a, name, ndim=(3,))
-
-
-def skinning_inputs(V, W, T):
-    """Check the three inputs of a skinning: rest positions V (n, 3), weights W (n, B)
-    and one pose T (B, 3, 4); return them as float64 arrays."""
-    V = vertices(V, "V")
-    W = skinning_weights(W, len(V))
-    return V, W, bone_transforms(T, W.shape[1])
-
-
-def vertex_pieces(F, n_vertices):
-    """(n_vertices,) int: the connected piece of every vertex, joined by the edges of the faces
-    ``F`` (a vertex in no face is a piece of its own), numbered from 0."""
-    from scipy.sparse.csgraph import connected_components
-    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    A = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n_vertices, n_vertices))
-    return connected_components(A, directed=False)[1]
-
-
-def anchored_components(F, n_vertices, fixed, purpose, name="the fixed vertices", pieces=None):
-    """Check that every connected piece of the mesh (and every vertex in no face) has a vertex in ``fixed``.
-
-    Without one, the linear systems of harmonic interpolation and ARAP are
-    singular on that piece: its values (or its position) are not determined.
-    ``pieces`` is :func:`vertex_pieces` of ``F`` when the caller has it.
-    """
-    label = vertex_pieces(F, n_vertices) if pieces is None else pieces
-    anchored = np.zeros(int(label.max(initial=-1)) + 1, dtype=bool)
-    anchored[label[fixed]] = True
-    if not anchored.all():
-        loose = np.flatnonzero(~anchored[label])
-        raise ValueError(
-            f"{purpose}: vertex {int(loose[0])} is in a piece of the mesh with no fixed vertex "
-            f"({len(loose)} such vertices; a vertex in no face counts as its own piece): "
-            f"give every connected piece at least one vertex in {name}")
-
-
-# -- chapters 5 and 6: per-vertex data, tetrahedral meshes, parameters in an interval
-
-
-def vertex_field(S, n, name):
-    """Check one finite real value per vertex: (n,) (or (n, 1)); return 1-D float64."""
-    a = _as_array(S, name)
-    if a.ndim == 2 and a.shape[1] == 1:
-        a = a[:, 0]
-    if a.ndim != 1 or a.shape[0] != n:
-        raise ValueError(f"{name} must hold one value per vertex, shape ({n},), got {a.shape}")
-    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
-        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
-    a = np.ascontiguousarray(a, dtype=np.float64)
-    if not np.isfinite(a).all():
-        raise ValueError(f"{name} has non-finite values (NaN or inf), first at index "
-                         f"{int(np.flatnonzero(~np.isfinite(a))[0])}")
-    return a
-
-
-def finite_values(x, name):
-    """Check a non-empty scalar or 1-D list of finite real numbers; return 1-D float64."""
-    a = _as_array(x, name)
-    if a.ndim > 1:
-        raise ValueError(f"{name} must be a number or a 1-D list of numbers, got shape {a.shape}")
-    if a.size == 0:
-        raise ValueError(f"{name} is empty: give at least one value")
-    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
-        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
-    a = np.asarray(a, dtype=np.float64).reshape(-1)
-    if not np.isfinite(a).all():
-        raise ValueError(f"{name} must be finite numbers, got {a.tolist()}")
-    return a
-
-
-def point_normals(P, N, name_points="points", name_normals="normals"):
-    """Check sample points (k, 3) and their normals (k, 3), each normal of non-zero length.
-
-    Returns ``(P, N)`` as float64 with ``N`` normalised to unit length.
-    """
-    P = vertices(P, name_points)
-    N = vertices(N, name_normals)
-    if N.shape != P.shape:
-        raise ValueError(f"{name_normals} must have the shape of {name_points}, {P.shape}, got {N.shape}")
-    length = np.linalg.norm(N, axis=1)
-    if (length <= 1e-300).any():
-        i = int(np.flatnonzero(length <= 1e-300)[0])
-        raise ValueError(f"{name_normals}[{i}] is zero: every sample needs a direction")
-    return P, N / length[:, None]
-
-
-def tet_mesh(TV, TT, names=("TV", "TT")):
-    """Check a tetrahedral mesh: (n, 3) vertices and (m, 4) int indices with four distinct corners.
-
-    Returns ``(TV, TT)`` as float64 (n, 3) and int64 (m, 4); ``names``: the arguments' names.
-    """
-    TV = vertices(TV, names[0])
-    TT = faces(TT, TV.shape[0], names[1], columns=4)
-    distinct_corners(TT, names[1], "tetrahedra", "tetrahedron")
-    return TV, TT
-
-
-def open_unit_interval(x, name):
-    """Check a real number strictly between 0 and 1; return float."""
-    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
-        raise TypeError(f"{name} must be a number between 0 and 1, got {x!r}")
-    x = float(x)
-    if not (0.0 < x < 1.0):
-        raise ValueError(f"{name} must be strictly between 0 and 1, got {x}")
-    return x
-
-
-def triangles_or_quads(F, name="F"):
-    """Check faces alone (no vertices given): (m, 3) triangles or (m, 4) quads, indices >= 0.
-
-    Returns int64 C-contiguous; the number of vertices is taken as ``F.max() + 1``.
-    """
-    a = _as_array(F, name)
-    if a.ndim != 2 or a.shape[1] not in (3, 4):
-        raise ValueError(f"{name} must have shape (m, 3) or (m, 4), got {a.shape}")
-    if a.shape[0] == 0:
-        raise ValueError(f"{name} is empty: a mesh needs at least one face")
-    return indices(a, np.iinfo(np.int64).max, name)
-
-
-def subdivision_inputs(V, F, levels):
-    """Check a subdivision's inputs: an edge-manifold :func:`surface` and a number of
-    :func:`subdivision_levels`; return ``(V, F, levels)``."""
-    V, F = surface(V, F)
-    manifold_edges(F)
-    return V, F, subdivision_levels(levels, len(F))
-
-
-def subdivision_levels(levels, faces, name="levels"):
-    """Check a number of subdivision levels (int >= 0) whose ``faces * 4**levels`` triangles fit in 4 GiB.
-
-    Each level splits every triangle into four; the result (int64 faces and
-    about half as many float64 vertices, 36 bytes per face) must fit in
-    4 GiB. Returns int.
-    """
-    most = 0
-    while faces * 4 ** (most + 1) * 36 <= 2**32:
-        most += 1
-    return integer(levels, name, 0, most, f" (the {faces} faces times 4**{name} would not fit in 4 GiB)")
-
-
-# --- meshes with insides (issue 22): Triangle, TetGen, winding numbers ------------------
-# Triangle and TetGen hang, abort or return garbage on inputs that these checks reject
-# (NaN coordinates hang both; crossing segments give Triangle a wrong triangulation; open,
-# non-manifold or self-intersecting surfaces and duplicated faces make TetGen fail).
-
-#: Triangle's quality refinement is proven to end for angle bounds up to about 20.7 degrees
-#: and in practice ends up to about 33.8 (Shewchuk 1996); larger bounds can run forever.
-MAX_MIN_ANGLE = 33.0
-#: the most elements that max_area / max_volume may ask for (about 1 GB of output)
-MAX_ELEMENTS = 10_000_000
-
-
-def duplicate_points(P, name):
-    """Check that no two rows of the (n, d) float array ``P`` are equal (the same position)."""
-    order = np.lexsort(P.T[::-1])
-    same = (np.diff(P[order], axis=0) == 0).all(axis=1)
-    if same.any():
-        k = int(np.flatnonzero(same)[0])
-        i, j = sorted((int(order[k]), int(order[k + 1])))
-        raise ValueError(f"{name}[{i}] and {name}[{j}] are the same point {P[i].tolist()}: "
-                         f"merge duplicate points first")
-
-
-def _orient2d(a, b, c):
-    return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
-
-
-def crossing_segments(P, E, name="segments"):
-    """Check that segments ``E`` ((s, 2) int64 into the (n, 2) points ``P``) meet only at shared
-    endpoints, and that no point lies inside a segment. O(s * (s + n)) in blocks."""
-    a, b = P[E[:, 0]], P[E[:, 1]]
-    lo, hi = np.minimum(a, b), np.maximum(a, b)
-    scale = float(np.abs(P).max()) or 1.0
-    tol = 1e-14 * scale * scale
-    block = max(1, 2_000_000 // max(len(E), 1))
-    for start in range(0, len(E), block):
-        i = np.arange(start, min(start + block, len(E)))[:, None]
-        j = np.arange(len(E))[None, :]
-        boxes = (lo[i, 0] <= hi[j, 0]) & (lo[j, 0] <= hi[i, 0]) & (lo[i, 1] <= hi[j, 1]) & (lo[j, 1] <= hi[i, 1])
-        boxes &= j > i
-        ii, jj = np.nonzero(boxes)
-        ii = ii + start
-        shared = (E[ii][:, :, None] == E[jj][:, None, :]).any(axis=(1, 2))
-        ii, jj = ii[~shared], jj[~shared]
-        d1 = _orient2d(a[ii], b[ii], a[jj])
-        d2 = _orient2d(a[ii], b[ii], b[jj])
-        d3 = _orient2d(a[jj], b[jj], a[ii])
-        d4 = _orient2d(a[jj], b[jj], b[ii])
-        proper = (d1 * d2 < 0) & (d3 * d4 < 0)
-
-        def within(p, s):  # p (rows) inside the box of segment rows s
-            return ((lo[s] <= p) & (p <= hi[s])).all(axis=1)
-
-        # an end on (or within rounding of) the other segment: a T-junction or an overlap
-        touching = ((np.abs(d1) <= tol) & within(a[jj], ii)) | ((np.abs(d2) <= tol) & within(b[jj], ii)) \
-            | ((np.abs(d3) <= tol) & within(a[ii], jj)) | ((np.abs(d4) <= tol) & within(b[ii], jj))
-        bad = proper | touching
-        if bad.any():
-            k = int(np.flatnonzero(bad)[0])
-            s, t = int(ii[k]), int(jj[k])
-            raise ValueError(
-                f"{name}[{s}] = {E[s].tolist()} and {name}[{t}] = {E[t].tolist()} cross or touch away from "
-                f"a shared endpoint: Triangle needs segments that meet only at their endpoints "
-                f"(split them at the crossing point first)")
-    # a point that lies inside a segment without being one of its ends
-    for start in range(0, len(E), block):
-        s = np.arange(start, min(start + block, len(E)))
-        q = np.arange(len(P))
-        inside_box = ((lo[s, None, 0] <= P[None, :, 0]) & (P[None, :, 0] <= hi[s, None, 0])
-                      & (lo[s, None, 1] <= P[None, :, 1]) & (P[None, :, 1] <= hi[s, None, 1]))
-        ss, qq = np.nonzero(inside_box)
-        ss = ss + start
-        ends = (E[ss, 0] == q[qq]) | (E[ss, 1] == q[qq])
-        ss, qq = ss[~ends], qq[~ends]
-        on = np.abs(_orient2d(a[ss], b[ss], P[qq])) <= tol
-        if on.any():
-            k = int(np.flatnonzero(on)[0])
-            raise ValueError(f"points[{int(qq[k])}] = {P[qq[k]].tolist()} lies on {name}[{int(ss[k])}] = "
-                             f"{E[ss[k]].tolist()}: split the segment there first")
-
-
-def planar_graph(points, segments, holes):
-    """Check a planar straight-line graph for :func:`~igltut.operators.triangulate`.
-
-    Returns float64 (n, 2) points, int64 (s, 2) segments and float64 (h, 2) holes.
-    """
-    P = vertices(points, "points", dims=(2,))
-    if len(P) < 3:
-        raise ValueError(f"points must hold at least 3 points, got {len(P)}")
-    duplicate_points(P, "points")
-    E = faces(segments, len(P), "segments", columns=2)
-    zero = E[:, 0] == E[:, 1]
-    if zero.any():
-        i = int(np.flatnonzero(zero)[0])
-        raise ValueError(f"segments[{i}] = {E[i].tolist()} has zero length (both ends are one point)")
-    key = np.sort(E, axis=1)
-    if len(np.unique(key, axis=0)) < len(E):
-        raise ValueError("segments lists the same segment twice")
-    if np.linalg.matrix_rank(P - P.mean(axis=0)) < 2:
-        raise ValueError("points are all on one line: there is nothing to triangulate")
-    crossing_segments(P, E)
-    H = np.zeros((0, 2)) if holes is None else vertices(holes, "holes", dims=(2,))
-    return P, E, H
-
-
-def closed_surface(V, F, purpose="tetrahedralize"):
-    """Check a surface that TetGen can fill: a :func:`surface` whose faces have positive area, with
-    no duplicate or unused vertices, every edge in exactly two faces (closed, edge-manifold, no
-    duplicated faces) and no two faces intersecting (CGAL's exact test). Returns ``(V, F)``."""
-    V, F = surface(V, F)
-    positive_areas(V, F, purpose)
-    used = np.zeros(len(V), bool)
-    used[F.ravel()] = True
-    if not used.all():
-        i = int(np.flatnonzero(~used)[0])
-        raise ValueError(f"V[{i}] is in no face ({int((~used).sum())} such vertices): {purpose} would "
-                         f"put them in the volume; remove unreferenced vertices first")
-    duplicate_points(V, "V")
-    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
-    keys, counts = np.unique(E[:, 0] * len(V) + E[:, 1], return_counts=True)
-    if (counts != 2).any():
-        k = int(np.flatnonzero(counts != 2)[0])
-        edge = [int(keys[k] // len(V)), int(keys[k] % len(V))]
-        what = "open: it has a boundary" if counts[k] == 1 else "not edge-manifold (or has a duplicated face)"
-        raise ValueError(f"the surface (V, F) is {what}: edge {edge} is in {int(counts[k])} face(s), "
-                         f"and {purpose} needs every edge in exactly two faces")
-    count, pair = self_intersections(V, F)
-    if count:
-        i, j = pair
-        raise ValueError(f"the surface (V, F) intersects itself ({count} pairs of faces, first "
-                         f"F[{i}] and F[{j}]): {purpose} needs a surface without self-intersections")
-    return V, F
-
-
-def self_intersections(V, F):
-    """Pairs of faces of the float64 (n, 3) ``V``, int64 (m, 3) ``F`` that intersect (CGAL's exact
-    test, detection only): ``(count, (i, j))``, the smallest pair, or ``(0, None)``. CGAL finds the
-    pairs in parallel, so the first one found varies between runs: the smallest one does not."""
-    import igl.copyleft.cgal
-
-    pairs = igl.copyleft.cgal.remesh_self_intersections(V, F, detect_only=True)[2]
-    if not len(pairs):
-        return 0, None
-    pairs = np.sort(pairs, axis=1)
-    i, j = (int(x) for x in pairs[np.lexsort(pairs.T[::-1])[0]])
-    return len(pairs), (i, j)
-
-
-def element_bound(x, name, extent, e, dim, unit):
-    """Check ``max_area`` (``dim`` 2) / ``max_volume`` (3): None or a positive number asking for at most
-    :data:`MAX_ELEMENTS` elements in the bounding box, whose sides divided by ``2**e`` are ``extent``.
-
-    Returns the bound in those units (``x / 2**(dim e)``), or None."""
-    x = size(x, name, none_ok=True)
-    if x is None:
-        return None
-    with np.errstate(over="ignore", under="ignore"):
-        scaled = float(np.ldexp(x, -dim * e))
-    total = float(np.prod(extent))
-    if scaled == 0 or total / scaled > MAX_ELEMENTS:
-        raise ValueError(f"{name}={x:g} asks for about {total / scaled if scaled else math.inf:.2g} elements "
-                         f"in the bounding box; at most {MAX_ELEMENTS:.0e} are allowed: choose a larger {name} "
-                         f"(in {unit})")
-    return min(scaled, 2.0 * total)
-
-
-
-
-# -- meshes with insides, part 2: decimation, signed distance, marching cubes, booleans (issue 22) --
-
-
-def _directed_edges(F):
-    return np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-
-
-def oriented_manifold(F, name="F", closed=False):
-    """Check that the (m, 3) int64 faces ``F`` are edge-manifold and consistently oriented:
-    no directed edge appears twice (an edge shared by two faces is walked once each way).
-    ``closed=True``: also every edge is shared by exactly two faces (no boundary)."""
-    E = _directed_edges(F)
-    size = int(F.max()) + 1
-    keys, counts = np.unique(E[:, 0] * size + E[:, 1], return_counts=True)
-    if (counts > 1).any():
-        manifold_edges(F, name)  # an edge of three or more faces: say so first
-        k = int(keys[np.argmax(counts)])
-        raise ValueError(f"{name} is not consistently oriented: edge {[k // size, k % size]} is walked in "
-                         f"the same direction by two faces (flip the faces of one side so that "
-                         f"neighbours walk their shared edge in opposite directions)")
-    if closed:
-        reverse = E[:, 1] * size + E[:, 0]
-        open_ = ~np.isin(reverse, keys)
-        if open_.any():
-            i = int(np.flatnonzero(open_)[0])
-            raise ValueError(f"{name} is not closed: {int(open_.sum())} edge(s) belong to one face only, "
-                             f"first {E[i].tolist()} (fill the holes first)")
-
-
-def vertex_manifold(F, name="F"):
-    """Check that the faces around each vertex of the (m, 3) int64 faces ``F`` form one fan
-    (libigl's ``is_vertex_manifold``; unreferenced vertices are ignored)."""
-    import igl
-
-    good = igl.is_vertex_manifold(F)
-    used = np.unique(F)
-    bad = used[~good[used]]
-    if len(bad):
-        raise ValueError(f"{name} is not vertex-manifold: the faces around vertex {int(bad[0])} "
-                         f"({len(bad)} such vertices) form more than one fan (two sheets touch there)")
-
-
-def signed_volume(V, F):
-    """The volume enclosed by a closed, oriented surface: sum of det[a, b, c] / 6 over faces (float)."""
-    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
-
-
-def decimation_inputs(V, F, max_faces):
-    """Check decimate's inputs: a :func:`surface` that is :func:`oriented_manifold` and
-    :func:`vertex_manifold` (libigl returns nothing for non-manifold input and never
-    returns for inconsistently oriented input), and ``max_faces`` an int >= 1."""
-    V, F = surface(V, F)
-    oriented_manifold(F)
-    vertex_manifold(F)
-    return V, F, integer(max_faces, "max_faces", 1)
-
-
-def query_points(P, name="points"):
-    """Check query points: (k, 3) real and finite, k >= 1; return float64 C-contiguous."""
-    return vertices(P, name)
-
-
-def solid(V, F, name="A"):
-    """Check a solid's boundary for CGAL's booleans: a :func:`surface` that is closed,
-    :func:`oriented_manifold`, outward (positive enclosed volume) and free of
-    self-intersections (:func:`self_intersections`). Returns ``(V, F)`` float64 / int64."""
-    V = vertices(V, f"V{name}")
-    F = faces(F, len(V), f"F{name}")
-    distinct_corners(F, f"F{name}", "face(s)", "triangle")
-    oriented_manifold(F, f"F{name}", closed=True)
-    for a, b in ((0, 1), (1, 2), (2, 0)):
-        same = (V[F[:, a]] == V[F[:, b]]).all(axis=1)
-        if same.any():
-            i = int(np.flatnonzero(same)[0])
-            raise ValueError(f"F{name}[{i}] = {F[i].tolist()} has two corners at the same position")
-    if signed_volume(np.ldexp(V, -exponent(V)), F) <= 0:  # at size about 1: no underflow
-        raise ValueError(f"mesh {name} is inside out (its enclosed volume is negative or zero): "
-                         f"reverse its faces, F{name}[:, ::-1]")
-    count, pair = self_intersections(V, F)
-    if count:
-        raise ValueError(f"mesh {name} intersects itself (faces {list(pair)} cross): "
-                         f"a boolean needs the boundary of a solid")
-    return V, F
-
-
-def grid_inputs(values, grid_points, shape):
-    """Check a regular grid for marching cubes.
-
-    ``shape`` = (nx, ny, nz), each an int >= 2; ``values`` (nx*ny*nz,) finite;
-    ``grid_points`` (nx*ny*nz, 3) finite, in libigl's order: point
-    ``x + nx*y + nx*ny*z`` is corner (x, y, z), so x varies fastest, and the
-    x coordinate depends on x only (strictly increasing), likewise y and z.
-    Returns ``(values, grid_points, (nx, ny, nz))``.
-    """
-    if isinstance(shape, (str, bytes)) or np.ndim(shape) != 1 or len(shape) != 3:
-        raise ValueError(f"shape must be three grid sizes (nx, ny, nz), got {shape!r}")
-    nx, ny, nz = (integer(s, f"shape[{i}]", 2, 2**20) for i, s in enumerate(shape))
-    n = nx * ny * nz
-    values = vertex_field(values, n, "values")
-    G = vertices(grid_points, "grid_points")
-    if len(G) != n:
-        raise ValueError(f"grid_points must have nx*ny*nz = {n} rows, got {len(G)}")
-    lattice = G.reshape(nz, ny, nx, 3)
-    for axis, (label, size_) in enumerate((("x", nx), ("y", ny), ("z", nz))):
-        along = 2 - axis  # x varies along the last array axis (fastest), z along the first
-        c = lattice[..., axis]
-        first = np.moveaxis(c, along, -1).reshape(-1, size_)
-        if not (first == first[:1]).all():
-            raise ValueError(f"grid_points are not in libigl's order: the {label} coordinate must depend on "
-                             f"the {label} index only, with point x + nx*y + nx*ny*z at corner (x, y, z) "
-                             f"(x fastest: np.meshgrid(x, y, z, indexing='ij') stacked and transposed to (z, y, x))")
-        if not (np.diff(first[0]) > 0).all():
-            raise ValueError(f"grid_points' {label} coordinates must increase strictly with the {label} index")
-    return values, G, (nx, ny, nz)
-
-
-# -- issue 21 (C++ tutorial 201 normals, 806 heat geodesics, 709 SLIM): uv maps that keep orientation
-def orientation_kept(uv, F, name):
-    """Check that every triangle of validated ``F`` has a positive signed area in the (n, 2) map ``uv``.
-
-    A flipped (negative) or degenerate (zero) triangle makes an injectivity
-    barrier such as SLIM's energy infinite. A map with every triangle
-    negative is mirrored: the message says so.
-    """
-    a, b = uv[F[:, 1]] - uv[F[:, 0]], uv[F[:, 2]] - uv[F[:, 0]]
-    signed = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    bad = signed <= 0
-    if bad.all():
-        raise ValueError(f"{name} is mirrored: every triangle has a negative signed area; "
-                         f"flip one axis first ({name}[:, 1] *= -1)")
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"{name} turns {int(bad.sum())} of {len(F)} triangle(s) over or flat "
-                         f"(signed area <= 0), first F[{i}] = {F[i].tolist()}: start from a map "
-                         f"without flips, e.g. harmonic_parametrization")
-# -- C++ tutorial sections 403, 404, 407 and 409: bounded biharmonic weights, dual-quaternion
-# skinning, biharmonic coordinates and Kelvinlets (issue 21)
-def simplices(V, elements, name="elements"):
-    """Check a triangle mesh (m, 3) or a tetrahedral mesh (m, 4) over ``V`` for the Laplacian solvers.
-
-    Every element has distinct corners and a size (area or volume) above
-    1e-12 times the cube (square) of the longest edge: libigl's cotangent
-    weights turn a flat element into NaN or inf. Every vertex is in some
-    element (else its row of the Laplacian is zero and the solve singular).
-    Returns ``(V, elements)`` as float64 (n, 3) and int64 (m, 3 or 4).
-    """
-    V = vertices(V, "V")
-    E = _as_array(elements, name)
-    if E.ndim != 2 or E.shape[1] not in (3, 4):
-        raise ValueError(f"{name} must have shape (m, 3) (triangles) or (m, 4) (tetrahedra), got {E.shape}")
-    E = faces(E, len(V), name, columns=E.shape[1])
-    kind = "triangle" if E.shape[1] == 3 else "tetrahedron"
-    distinct_corners(E, name, "element(s)", kind)
-    P = V[E]
-    edges = P[:, 1:] - P[:, :1]
-    longest = np.max([np.linalg.norm(P[:, i] - P[:, j], axis=1)
-                      for i in range(E.shape[1]) for j in range(i)], axis=0)
-    if E.shape[1] == 3:
-        size, power = np.linalg.norm(np.cross(edges[:, 0], edges[:, 1]), axis=1), 2
-    else:
-        size, power = np.abs(np.einsum("ij,ij->i", edges[:, 0], np.cross(edges[:, 1], edges[:, 2]))), 3
-    flat = size <= 1e-12 * longest ** power
-    if flat.any():
-        i = int(np.flatnonzero(flat)[0])
-        raise ValueError(f"{name}[{i}] = {E[i].tolist()} is flat (zero {'area' if power == 2 else 'volume'}): "
-                         f"{int(flat.sum())} such element(s); remove them or fix their vertices")
-    used = np.zeros(len(V), dtype=bool)
-    used[E.reshape(-1)] = True
-    if not used.all():
-        raise ValueError(f"V has {int((~used).sum())} vertex(es) in no element of {name}, first "
-                         f"{int(np.flatnonzero(~used)[0])}: remove unreferenced vertices first")
-    return V, E
-
-
-def handle_weights(values, n_handles, name="handle_values"):
-    """Check the prescribed weights of the handle vertices: (p, k), values in [0, 1], rows summing to 1.
-
-    Every column must be 1 at some handle vertex. Returns float64 C-contiguous.
-    """
-    W = finite_matrix(values, name, rows=n_handles)
-    if W.shape[1] == 0:
-        raise ValueError(f"{name} has no columns: give one column per weight function")
-    if (W < 0).any() or (W > 1).any():
-        raise ValueError(f"{name} must lie in [0, 1] (bounded weights), got values in {W.min():g}..{W.max():g}")
-    error = np.abs(W.sum(axis=1) - 1)
-    if (error > 1e-9).any():
-        raise ValueError(f"{name}: each handle vertex's weights must sum to 1 (partition of unity); "
-                         f"row {int(np.argmax(error))} sums to {W[int(np.argmax(error))].sum():.6g}")
-    for j in range(W.shape[1]):
-        if not (W[:, j] == 1).any():
-            raise ValueError(f"{name}: column {j} is 1 at no handle vertex: every weight needs a handle of its own")
-    return W
-
-
-def rotations(R, name="T", tolerance=1e-6):
-    """Check that every (3, 3) block of ``R`` (k, 3, 3) is a rotation: R^T R = I within ``tolerance``, det > 0."""
-    error = np.abs(np.einsum("kji,kjl->kil", R, R) - np.eye(3)).max(axis=(1, 2))
-    det = np.linalg.det(R)
-    bad = (error > tolerance) | (det <= 0)
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"{name}[{i}] is not a rigid transform: its 3 x 3 part must be a rotation (orthonormal "
-                         f"within {tolerance:g}, determinant +1), got |R^T R - I| = {error[i]:.2g}, det = {det[i]:.4g}")
-
-
-def kelvinlet_force(force, brush):
-    """Check a Kelvinlet brush's load: (3,) for grab and twist, a number for scale, symmetric (3, 3) for pinch.
-
-    Returns the force vector (grab) or the force matrix ``F`` of the brush (twist: the cross-product
-    matrix of the axis; scale: ``s I``), float64.
-    """
-    if brush in ("grab", "twist"):
-        f = finite_matrix(force, "force", rows=3, ndim=(1,))
-        if brush == "grab":
-            return f
-        return np.array([[0.0, -f[2], f[1]], [f[2], 0.0, -f[0]], [-f[1], f[0], 0.0]])
-    if brush == "scale":
-        a = _as_array(force, "force")
-        if a.ndim != 0 or not _is_real(a.item()) or not math.isfinite(a.item()):
-            raise ValueError(f"force must be a finite number for the scale brush, got {force!r}")
-        return float(a) * np.eye(3)
-    F = finite_matrix(force, "force", rows=3, cols=3)
-    if np.abs(F - F.T).max() > 1e-12 * np.abs(F).max():
-        raise ValueError("force must be a symmetric (3, 3) matrix for the pinch brush (its skew part is a twist)")
-    return 0.5 * (F + F.T)
-
-
-def positively_oriented(V, T):
-    """Tetrahedra (m, 4) with two corners swapped where their signed volume is negative; return int64."""
-    e = V[T[:, 1:]] - V[T[:, :1]]
-    inverted = np.einsum("ij,ij->i", e[:, 0], np.cross(e[:, 1], e[:, 2])) < 0
-    if inverted.any():
-        T = T.copy()
-        T[inverted] = T[inverted][:, [0, 2, 1, 3]]
-    return T
-# -- issue 19: counts bounded above, memory refused before it is asked for, face-only inputs, points
 def memory_budget():
     """Bytes a single call may allocate: 80 % of the memory the system reports as available.
 
@@ -1603,41 +1657,7 @@ def allocation(nbytes, name, what):
                          f"more than the {_bytes(budget)} available; make it smaller")
 
 
-def compact_faces(F):
-    """Renumber the vertices of validated faces ``F`` 0..k-1 in increasing order of their index.
-
-    Returns ``(G, used)``: ``G`` the faces with new indices (same shape) and
-    ``used`` (k,) int64 the original index of each new one (``used[G] == F``).
-    Lets operators that take only faces work in memory proportional to the
-    faces, whatever their largest index (2**40 asks for nothing).
-    """
-    used, inverse = np.unique(F, return_inverse=True)
-    return inverse.reshape(F.shape).astype(np.int64), used.astype(np.int64)
-
-
-def point(x, name, dim=3):
-    """Check one finite point: ``dim`` real numbers (a list, a (dim,) or (1, dim) array); return (dim,) float64."""
-    a = _as_array(x, name)
-    if a.size != dim or a.ndim > 2 or (a.ndim == 2 and a.shape[0] != 1):
-        raise ValueError(f"{name} must be {dim} numbers (shape ({dim},)), got shape {a.shape}")
-    return vertices(a.reshape(1, dim), name, dims=(dim,))[0]
-
-
-def unreferenced(F, n):
-    """(n,) bool: the vertices of ``range(n)`` that no face of validated ``F`` uses."""
-    return np.bincount(F.reshape(-1), minlength=n) == 0
-
-
-def every_vertex_in_a_face(F, n, purpose):
-    """Refuse a vertex in no face, for operators that need every vertex in one (see ``UNREFERENCED``)."""
-    loose = unreferenced(F, n)
-    if loose.any():
-        i = int(np.flatnonzero(loose)[0])
-        raise ValueError(f"V has {int(loose.sum())} vertex(es) in no face of F, first vertex {i}: "
-                         f"{purpose} needs every vertex in a face (remove unreferenced vertices)")
-
-
-# -- issue 23 (solver speed): the mesh checks that cost about as much as a solve, done once per mesh
+# -- caches: the mesh checks that cost about as much as a solve, done once per mesh
 # A student re-runs a parametrization or a deformation on the same mesh many times (a slider, a new
 # handle); the topology and triangle-shape checks only see V and F, so their verdict is kept under a
 # content hash of the arrays (as exact_geodesic does) and redone only when a byte of V or F changes.
@@ -1704,12 +1724,6 @@ def anchored_components_once(F, n_vertices, fixed, purpose, name="the fixed vert
     """:func:`anchored_components`, with the connected pieces of ``F`` found once per ``F``."""
     pieces = checked_once(f"pieces of {n_vertices}", (F,), lambda: vertex_pieces(F, n_vertices))
     anchored_components(F, n_vertices, fixed, purpose, name, pieces=pieces)
-
-
-def sorted_member(a, s):
-    """``np.isin(a, s)`` for a sorted 1-D ``s``, by binary search (about 5x faster than isin on 100k edge keys)."""
-    i = np.minimum(np.searchsorted(s, a), len(s) - 1)
-    return (s[i] == a) if len(s) else np.zeros(a.shape, dtype=bool)
 
 
 def symmetric_once(A, name="Q"):
