@@ -58,6 +58,17 @@ def _as_array(x, name):
     return a
 
 
+def _real_dtype(dtype):
+    """True for integer and floating dtypes: not bool, complex, strings or objects."""
+    return dtype != np.bool_ and (np.issubdtype(dtype, np.floating) or np.issubdtype(dtype, np.integer))
+
+
+def _real_numbers(a, name):
+    """Raise TypeError unless the array (or sparse matrix) ``a`` holds real numbers (:func:`_real_dtype`)."""
+    if not _real_dtype(a.dtype):
+        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+
+
 def vertices(V, name="V", dims=(3,)):
     """Check vertex positions: (n, d) real and finite, d in ``dims``; return float64 C-contiguous."""
     a = _as_array(V, name)
@@ -66,10 +77,7 @@ def vertices(V, name="V", dims=(3,)):
         raise ValueError(f"{name} must have shape {want}, got {a.shape}")
     if a.shape[0] == 0:
         raise ValueError(f"{name} is empty: a mesh needs at least one vertex")
-    if a.dtype == np.bool_ or not (
-        np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)
-    ):
-        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    _real_numbers(a, name)
     a = np.ascontiguousarray(a, dtype=np.float64)
     if not np.isfinite(a).all():
         bad = int(np.flatnonzero(~np.isfinite(a).all(axis=1))[0])
@@ -105,8 +113,7 @@ def matrix(A, name):
     a = _as_array(A, name)
     if a.ndim not in (1, 2):
         raise ValueError(f"{name} must be 1-D or 2-D, got shape {a.shape}")
-    if not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)
-            or a.dtype == np.bool_):
+    if not (_real_dtype(a.dtype) or a.dtype == np.bool_):
         raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
     return np.asarray(a, dtype=np.float64)
 
@@ -117,8 +124,7 @@ def finite_matrix(A, name, rows=None, cols=None, ndim=(2,)):
     Return float64 C-contiguous.
     """
     a = _as_array(A, name)
-    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
-        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    _real_numbers(a, name)
     want = " or ".join(["(k,)" if d == 1 else f"(k, {cols if cols is not None else 'd'})" for d in ndim])
     if a.ndim not in ndim:
         raise ValueError(f"{name} must have shape {want}, got {a.shape}")
@@ -139,8 +145,7 @@ def finite_values(x, name):
         raise ValueError(f"{name} must be a number or a 1-D list of numbers, got shape {a.shape}")
     if a.size == 0:
         raise ValueError(f"{name} is empty: give at least one value")
-    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
-        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    _real_numbers(a, name)
     a = np.asarray(a, dtype=np.float64).reshape(-1)
     if not np.isfinite(a).all():
         raise ValueError(f"{name} must be finite numbers, got {a.tolist()}")
@@ -154,8 +159,7 @@ def vertex_field(S, n, name):
         a = a[:, 0]
     if a.ndim != 1 or a.shape[0] != n:
         raise ValueError(f"{name} must hold one value per vertex, shape ({n},), got {a.shape}")
-    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
-        raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
+    _real_numbers(a, name)
     a = np.ascontiguousarray(a, dtype=np.float64)
     if not np.isfinite(a).all():
         raise ValueError(f"{name} has non-finite values (NaN or inf), first at index "
@@ -201,7 +205,7 @@ def image(img, name="texture_data", max_side=4096):
     h, w = a.shape[:2]
     if h == 0 or w == 0 or h > max_side or w > max_side:
         raise ValueError(f"{name} must be 1..{max_side} pixels on each side, got {h} x {w}")
-    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+    if not _real_dtype(a.dtype):
         raise TypeError(f"{name} must hold numbers, got dtype {a.dtype}")
     if np.issubdtype(a.dtype, np.floating):
         if not np.isfinite(a).all():
@@ -1032,11 +1036,7 @@ def boolean(x, name):
     raise TypeError(f"{name} must be True or False, got {x!r}")
 
 
-def flag(x, name):
-    """Check a switch: ``True`` or ``False`` (Python or numpy bool); return bool."""
-    if not isinstance(x, (bool, np.bool_)):
-        raise TypeError(f"{name} must be True or False, got {x!r}")
-    return bool(x)
+flag = boolean  # the name igltut/viewer/html.py still calls (the viewer is edited elsewhere now)
 
 
 def integer(x, name, minimum, maximum=None, why=""):
@@ -1055,7 +1055,7 @@ def integer(x, name, minimum, maximum=None, why=""):
 
 def positive_float(x, name):
     """Check a finite real number ``> 0``; return float."""
-    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+    if not _is_real(x):
         raise TypeError(f"{name} must be a positive number, got {x!r}")
     x = float(x)
     if not math.isfinite(x) or x <= 0:
@@ -1065,7 +1065,7 @@ def positive_float(x, name):
 
 def open_unit_interval(x, name):
     """Check a real number strictly between 0 and 1; return float."""
-    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+    if not _is_real(x):
         raise TypeError(f"{name} must be a number between 0 and 1, got {x!r}")
     x = float(x)
     if not (0.0 < x < 1.0):
@@ -1519,8 +1519,7 @@ def quadratic_matrix(Q, name="Q"):
     if Q is None:
         raise TypeError(f"{name} is required, got None")
     if sp.issparse(Q):
-        if Q.dtype == np.bool_ or not (np.issubdtype(Q.dtype, np.floating) or np.issubdtype(Q.dtype, np.integer)):
-            raise TypeError(f"{name} must be real numbers, got dtype {Q.dtype}")
+        _real_numbers(Q, name)
         A = sp.csc_matrix(Q, dtype=np.float64)
     else:
         A = sp.csc_matrix(matrix(Q, name))

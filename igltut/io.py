@@ -67,7 +67,7 @@ def read_mesh(path, polygons=False):
         ``path`` is not a str or path, or ``polygons`` is not a bool.
     """
     path = _validate.path(path, "path")
-    polygons = _validate.flag(polygons, "polygons")
+    polygons = _validate.boolean(polygons, "polygons")
     ext = _mesh_extension(path)
     lines = _text_lines(path)
     V, faces = _parse_off(path, lines) if ext == ".off" else _parse_obj(path, lines)
