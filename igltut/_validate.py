@@ -46,7 +46,7 @@ import scipy.sparse as sp
 
 # -- arrays and dtypes: the conversion every check starts from, real numbers, vertex positions
 
-def _as_array(x, name):
+def _as_array(x, name) -> np.ndarray:
     if x is None:
         raise TypeError(f"{name} is required, got None")
     try:
@@ -58,18 +58,18 @@ def _as_array(x, name):
     return a
 
 
-def _real_dtype(dtype):
+def _real_dtype(dtype) -> bool:
     """True for integer and floating dtypes: not bool, complex, strings or objects."""
     return dtype != np.bool_ and (np.issubdtype(dtype, np.floating) or np.issubdtype(dtype, np.integer))
 
 
-def _real_numbers(a, name):
+def _real_numbers(a, name) -> None:
     """Raise TypeError unless the array (or sparse matrix) ``a`` holds real numbers (:func:`_real_dtype`)."""
     if not _real_dtype(a.dtype):
         raise TypeError(f"{name} must be real numbers, got dtype {a.dtype}")
 
 
-def vertices(V, name="V", dims=(3,)):
+def vertices(V, name="V", dims=(3,)) -> np.ndarray:
     """Check vertex positions: (n, d) real and finite, d in ``dims``; return float64 C-contiguous."""
     a = _as_array(V, name)
     if a.ndim != 2 or a.shape[1] not in dims:
@@ -85,7 +85,7 @@ def vertices(V, name="V", dims=(3,)):
     return a
 
 
-def vertices_float32(V, name="V", dims=(3,)):
+def vertices_float32(V, name="V", dims=(3,)) -> np.ndarray:
     """:func:`vertices`, returning float32 (n, d) C-contiguous for the viewer, in fewer passes.
 
     A float32 or float64 array is cast once; its finiteness is checked with one
@@ -108,7 +108,7 @@ def vertices_float32(V, name="V", dims=(3,)):
     return out
 
 
-def matrix(A, name):
+def matrix(A, name) -> np.ndarray:
     """Check a real 1-D or 2-D array (may be empty, may hold NaN); return float64."""
     a = _as_array(A, name)
     if a.ndim not in (1, 2):
@@ -118,7 +118,7 @@ def matrix(A, name):
     return np.asarray(a, dtype=np.float64)
 
 
-def finite_matrix(A, name, rows=None, cols=None, ndim=(2,)):
+def finite_matrix(A, name, rows=None, cols=None, ndim=(2,)) -> np.ndarray:
     """Check a finite real array with ``ndim`` dimensions, ``rows`` rows and ``cols`` columns (None: any).
 
     Return float64 C-contiguous.
@@ -138,7 +138,7 @@ def finite_matrix(A, name, rows=None, cols=None, ndim=(2,)):
     return a
 
 
-def finite_values(x, name):
+def finite_values(x, name) -> np.ndarray:
     """Check a non-empty scalar or 1-D list of finite real numbers; return 1-D float64."""
     a = _as_array(x, name)
     if a.ndim > 1:
@@ -152,7 +152,7 @@ def finite_values(x, name):
     return a
 
 
-def vertex_field(S, n, name):
+def vertex_field(S, n, name) -> np.ndarray:
     """Check one finite real value per vertex: (n,) (or (n, 1)); return 1-D float64."""
     a = _as_array(S, name)
     if a.ndim == 2 and a.shape[1] == 1:
@@ -167,7 +167,7 @@ def vertex_field(S, n, name):
     return a
 
 
-def point(x, name, dim=3):
+def point(x, name, dim=3) -> np.ndarray:
     """Check one finite point: ``dim`` real numbers (a list, a (dim,) or (1, dim) array); return (dim,) float64."""
     a = _as_array(x, name)
     if a.size != dim or a.ndim > 2 or (a.ndim == 2 and a.shape[0] != 1):
@@ -175,12 +175,12 @@ def point(x, name, dim=3):
     return vertices(a.reshape(1, dim), name, dims=(dim,))[0]
 
 
-def query_points(P, name="points"):
+def query_points(P, name="points") -> np.ndarray:
     """Check query points: (k, 3) real and finite, k >= 1; return float64 C-contiguous."""
     return vertices(P, name)
 
 
-def uv_coordinates(UV, n, name="uv"):
+def uv_coordinates(UV, n, name="uv") -> np.ndarray:
     """Check (n, 2) finite uv coordinates, one row per vertex; return float64 C-contiguous."""
     a = vertices(UV, name, dims=(2,))
     if len(a) != n:
@@ -188,7 +188,7 @@ def uv_coordinates(UV, n, name="uv"):
     return a
 
 
-def image(img, name="texture_data", max_side=4096):
+def image(img, name="texture_data", max_side=4096) -> np.ndarray:
     """Check an image: (h, w), (h, w, 3) or (h, w, 4), floats in [0, 1] or integers in 0..255.
 
     Returns (h, w, 4) uint8 RGBA (grey images repeated, alpha 255 when absent),
@@ -224,7 +224,7 @@ def image(img, name="texture_data", max_side=4096):
 
 # -- indices and faces: indices into range(n), faces of a given width, faces given without vertices
 
-def indices(I, n, name, shape_hint=None, allow_empty=False):
+def indices(I, n, name, shape_hint=None, allow_empty=False) -> np.ndarray:
     """Check integer indices into ``range(n)``; return int64 C-contiguous (any shape).
 
     The range is checked on the original values, before the conversion to
@@ -247,7 +247,7 @@ def indices(I, n, name, shape_hint=None, allow_empty=False):
     return np.ascontiguousarray(a, dtype=np.int64)
 
 
-def vertex_ids(I, n, name):
+def vertex_ids(I, n, name) -> np.ndarray:
     """Check a non-empty scalar or 1-D list of vertex indices into ``range(n)``; return 1-D int64."""
     a = _as_array(I, name)
     if a.ndim > 1:
@@ -257,7 +257,7 @@ def vertex_ids(I, n, name):
     return indices(a.reshape(-1), n, name)
 
 
-def distinct_vertex_ids(I, n, name):
+def distinct_vertex_ids(I, n, name) -> np.ndarray:
     """:func:`vertex_ids`, and no index twice (a fixed vertex gets one value); return 1-D int64."""
     a = vertex_ids(I, n, name)
     values, counts = np.unique(a, return_counts=True)
@@ -266,7 +266,7 @@ def distinct_vertex_ids(I, n, name):
     return a
 
 
-def faces(F, n_vertices, name="F", columns=3):
+def faces(F, n_vertices, name="F", columns=3) -> np.ndarray:
     """Check an (m, columns) index array into ``range(n_vertices)``; return int64 C-contiguous."""
     a = _as_array(F, name)
     if a.ndim != 2 or a.shape[1] != columns:
@@ -279,7 +279,7 @@ def faces(F, n_vertices, name="F", columns=3):
 _FACE_CHUNK = 1 << 16  # elements per block: the cast and the check of a block share the cache
 
 
-def faces_uint32(F, n_vertices, name="F", columns=3):
+def faces_uint32(F, n_vertices, name="F", columns=3) -> np.ndarray:
     """:func:`faces`, returning uint32 (m, columns) C-contiguous for the viewer, in one pass.
 
     For an integer array, viewing it as unsigned makes every negative index
@@ -301,7 +301,7 @@ def faces_uint32(F, n_vertices, name="F", columns=3):
     return faces(F, n_vertices, name, columns).astype(np.uint32)
 
 
-def mesh(V, F):
+def mesh(V, F) -> tuple[np.ndarray, np.ndarray]:
     """Check a triangle mesh; return ``(V, F)`` as float64 (n, 3) and int64 (m, 3)."""
     V = vertices(V, "V")
     return V, faces(F, V.shape[0], "F")
@@ -310,7 +310,7 @@ def mesh(V, F):
 _CORNER_WORDS = {3: "three", 4: "four"}
 
 
-def distinct_corners(cells, name, counted, each):
+def distinct_corners(cells, name, counted, each) -> None:
     """Check that every row of the (m, k) int64 index array ``cells`` (triangles, quads,
     tetrahedra) names k different vertices; the message counts ``counted`` ("face(s)") and
     says what ``each`` one ("triangle") needs."""
@@ -326,7 +326,7 @@ def distinct_corners(cells, name, counted, each):
                          f"{_CORNER_WORDS.get(k, k)} different vertices")
 
 
-def polygon_faces(F, n_vertices, name="F"):
+def polygon_faces(F, n_vertices, name="F") -> np.ndarray | list[np.ndarray]:
     """Check polygon faces into ``range(n_vertices)``, as :func:`igltut.read_mesh` returns them.
 
     ``F`` is an (m, k) integer array with k >= 3 (triangles, quads, ...) or a
@@ -347,7 +347,7 @@ def polygon_faces(F, n_vertices, name="F"):
     return faces(a, n_vertices, name, columns=a.shape[1])
 
 
-def triangles(F, name="F"):
+def triangles(F, name="F") -> tuple[np.ndarray, int]:
     """Check triangles given without vertices: (m, 3) integer indices >= 0, three distinct per face.
 
     Returns ``(F, n)``: int64 (m, 3) C-contiguous and the vertex count implied
@@ -370,7 +370,7 @@ def triangles(F, name="F"):
     return a, n
 
 
-def triangles_or_quads(F, name="F"):
+def triangles_or_quads(F, name="F") -> np.ndarray:
     """Check faces alone (no vertices given): (m, 3) triangles or (m, 4) quads, indices >= 0.
 
     Returns int64 C-contiguous; the number of vertices is taken as ``F.max() + 1``.
@@ -383,7 +383,7 @@ def triangles_or_quads(F, name="F"):
     return indices(a, np.iinfo(np.int64).max, name)
 
 
-def compact_faces(F):
+def compact_faces(F) -> tuple[np.ndarray, np.ndarray]:
     """Renumber the vertices of validated faces ``F`` 0..k-1 in increasing order of their index.
 
     Returns ``(G, used)``: ``G`` the faces with new indices (same shape) and
@@ -395,12 +395,12 @@ def compact_faces(F):
     return inverse.reshape(F.shape).astype(np.int64), used.astype(np.int64)
 
 
-def unreferenced(F, n):
+def unreferenced(F, n) -> np.ndarray:
     """(n,) bool: the vertices of ``range(n)`` that no face of validated ``F`` uses."""
     return np.bincount(F.reshape(-1), minlength=n) == 0
 
 
-def every_vertex_in_a_face(F, n, purpose):
+def every_vertex_in_a_face(F, n, purpose) -> None:
     """Refuse a vertex in no face, for operators that need every vertex in one (see ``UNREFERENCED``)."""
     loose = unreferenced(F, n)
     if loose.any():
@@ -411,7 +411,7 @@ def every_vertex_in_a_face(F, n, purpose):
 
 # -- triangle shapes: distinct corners, areas, needles, normals
 
-def surface(V, F):
+def surface(V, F) -> tuple[np.ndarray, np.ndarray]:
     """Check a triangle mesh for the operators: :func:`mesh`, and every face has three distinct corners.
 
     Rejected: a face that repeats an index, such as ``[4, 4, 7]`` (libigl
@@ -437,12 +437,12 @@ def surface(V, F):
     return V, F
 
 
-def _face_cross(V, F):
+def _face_cross(V, F) -> np.ndarray:
     """(m, 3) cross products (v1 - v0) x (v2 - v0): twice the area times the unit normal."""
     return np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
 
 
-def relative_heights(V, F):
+def relative_heights(V, F) -> np.ndarray:
     """(m,) twice each face's area over its longest edge squared: its height over that edge, per unit of it.
 
     0 for collinear corners, ``sqrt(3) / 2`` for an equilateral triangle; a
@@ -455,7 +455,7 @@ def relative_heights(V, F):
     return twice_area / longest2
 
 
-def positive_areas(V, F, purpose, q=None):
+def positive_areas(V, F, purpose, q=None) -> None:
     """Check that no face of a validated mesh has (numerically) zero area; ``purpose`` names the caller.
 
     A face counts as flat when its :func:`relative_heights` (``q``, computed
@@ -475,7 +475,7 @@ def positive_areas(V, F, purpose, q=None):
 MIN_RELATIVE_HEIGHT = 1e-6
 
 
-def cotangents_defined(V, F, purpose):
+def cotangents_defined(V, F, purpose) -> None:
     """Check that no face is too thin for libigl's cotangent weights (``cotmatrix``).
 
     libigl 2.6.3 computes the cotangents from the edge lengths (Heron's
@@ -510,7 +510,7 @@ def cotangents_defined(V, F, purpose):
         )
 
 
-def vertex_normals_defined(V, F, purpose):
+def vertex_normals_defined(V, F, purpose) -> None:
     """Check that at every vertex used by ``F`` the area-weighted face normals do not cancel out."""
     cross = _face_cross(V, F)
     total = np.zeros_like(V)
@@ -528,7 +528,7 @@ def vertex_normals_defined(V, F, purpose):
         )
 
 
-def every_vertex_has_area(area, name="V"):
+def every_vertex_has_area(area, name="V") -> None:
     """Check that every vertex of a validated mesh has a positive (mass-matrix) area."""
     empty = area <= 0
     if empty.any():
@@ -539,7 +539,7 @@ def every_vertex_has_area(area, name="V"):
         )
 
 
-def quads(V, Q):
+def quads(V, Q) -> tuple[np.ndarray, np.ndarray]:
     """Check a quad mesh: V (n, 3) finite, Q (m, 4) indices, four distinct corners per quad.
 
     Returns ``(V, Q)`` as float64 (n, 3) and int64 (m, 4).
@@ -562,7 +562,7 @@ def quads(V, Q):
 # (NaN coordinates hang both; crossing segments give Triangle a wrong triangulation; open,
 # non-manifold or self-intersecting surfaces and duplicated faces make TetGen fail).
 
-def manifold_edges(F, name="F"):
+def manifold_edges(F, name="F") -> None:
     """Check that no undirected edge of the (m, 3) int64 faces ``F`` is shared by more than two faces."""
     E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
     size = int(E.max()) + 1 if E.size else 1
@@ -577,11 +577,11 @@ def manifold_edges(F, name="F"):
         )
 
 
-def _directed_edges(F):
+def _directed_edges(F) -> np.ndarray:
     return np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
 
 
-def oriented_manifold(F, name="F", closed=False):
+def oriented_manifold(F, name="F", closed=False) -> None:
     """Check that the (m, 3) int64 faces ``F`` are edge-manifold and consistently oriented:
     no directed edge appears twice (an edge shared by two faces is walked once each way).
     ``closed=True``: also every edge is shared by exactly two faces (no boundary)."""
@@ -603,7 +603,7 @@ def oriented_manifold(F, name="F", closed=False):
                              f"first {E[i].tolist()} (fill the holes first)")
 
 
-def vertex_manifold(F, name="F"):
+def vertex_manifold(F, name="F") -> None:
     """Check that the faces around each vertex of the (m, 3) int64 faces ``F`` form one fan
     (libigl's ``is_vertex_manifold``; unreferenced vertices are ignored)."""
     import igl
@@ -616,13 +616,13 @@ def vertex_manifold(F, name="F"):
                          f"({len(bad)} such vertices) form more than one fan (two sheets touch there)")
 
 
-def sorted_member(a, s):
+def sorted_member(a, s) -> np.ndarray:
     """``np.isin(a, s)`` for a sorted 1-D ``s``, by binary search (about 5x faster than isin on 100k edge keys)."""
     i = np.minimum(np.searchsorted(s, a), len(s) - 1)
     return (s[i] == a) if len(s) else np.zeros(a.shape, dtype=bool)
 
 
-def _boundary_loops(F, n):
+def _boundary_loops(F, n) -> list[list[int]] | None:
     """The boundary loops of an edge-manifold (m, 3) int64 face array into ``range(n)``.
 
     A boundary edge is a directed edge whose opposite is in no face; following
@@ -646,7 +646,7 @@ def _boundary_loops(F, n):
     return loops
 
 
-def boundary_edges(F, name="F", simple_loops=False, ids=None):
+def boundary_edges(F, name="F", simple_loops=False, ids=None) -> np.ndarray:
     """Check edge-manifoldness of the (m, 3) int64 faces ``F``; return its boundary edges.
 
     Every edge may be in at most two faces (a non-manifold edge, or a
@@ -688,7 +688,7 @@ def boundary_edges(F, name="F", simple_loops=False, ids=None):
     return E
 
 
-def disk(V, F, purpose):
+def disk(V, F, purpose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Check a mesh for a parametrization: :func:`surface`, and a topological disk.
 
     A disk here is edge-manifold, uses every vertex, is connected, has exactly
@@ -727,7 +727,7 @@ def disk(V, F, purpose):
     return V, F, np.array(loops[0], dtype=np.int64)
 
 
-def vertex_pieces(F, n_vertices):
+def vertex_pieces(F, n_vertices) -> np.ndarray:
     """(n_vertices,) int: the connected piece of every vertex, joined by the edges of the faces
     ``F`` (a vertex in no face is a piece of its own), numbered from 0."""
     from scipy.sparse.csgraph import connected_components
@@ -736,7 +736,7 @@ def vertex_pieces(F, n_vertices):
     return connected_components(A, directed=False)[1]
 
 
-def anchored_components(F, n_vertices, fixed, purpose, name="the fixed vertices", pieces=None):
+def anchored_components(F, n_vertices, fixed, purpose, name="the fixed vertices", pieces=None) -> None:
     """Check that every connected piece of the mesh (and every vertex in no face) has a vertex in ``fixed``.
 
     Without one, the linear systems of harmonic interpolation and ARAP are
@@ -754,7 +754,7 @@ def anchored_components(F, n_vertices, fixed, purpose, name="the fixed vertices"
             f"give every connected piece at least one vertex in {name}")
 
 
-def orientation_kept(uv, F, name):
+def orientation_kept(uv, F, name) -> None:
     """Check that every triangle of validated ``F`` has a positive signed area in the (n, 2) map ``uv``.
 
     A flipped (negative) or degenerate (zero) triangle makes an injectivity
@@ -774,7 +774,7 @@ def orientation_kept(uv, F, name):
                          f"without flips, e.g. harmonic_parametrization")
 
 
-def duplicate_points(P, name):
+def duplicate_points(P, name) -> None:
     """Check that no two rows of the (n, d) float array ``P`` are equal (the same position)."""
     order = np.lexsort(P.T[::-1])
     same = (np.diff(P[order], axis=0) == 0).all(axis=1)
@@ -785,7 +785,7 @@ def duplicate_points(P, name):
                          f"merge duplicate points first")
 
 
-def _orient2d(a, b, c):
+def _orient2d(a, b, c) -> np.ndarray:
     return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
 
 
@@ -843,7 +843,7 @@ def crossing_segments(P, E, name="segments"):
                              f"{E[ss[k]].tolist()}: split the segment there first")
 
 
-def planar_graph(points, segments, holes):
+def planar_graph(points, segments, holes) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Check a planar straight-line graph for :func:`~igltut.operators.triangulate`.
 
     Returns float64 (n, 2) points, int64 (s, 2) segments and float64 (h, 2) holes.
@@ -881,7 +881,7 @@ def self_intersections(V, F):
     return len(pairs), (i, j)
 
 
-def closed_surface(V, F, purpose="tetrahedralize"):
+def closed_surface(V, F, purpose="tetrahedralize") -> tuple[np.ndarray, np.ndarray]:
     """Check a surface that TetGen can fill: a :func:`surface` whose faces have positive area, with
     no duplicate or unused vertices, every edge in exactly two faces (closed, edge-manifold, no
     duplicated faces) and no two faces intersecting (CGAL's exact test). Returns ``(V, F)``."""
@@ -910,13 +910,13 @@ def closed_surface(V, F, purpose="tetrahedralize"):
     return V, F
 
 
-def signed_volume(V, F):
+def signed_volume(V, F) -> float:
     """The volume enclosed by a closed, oriented surface: sum of det[a, b, c] / 6 over faces (float)."""
     a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
     return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
 
 
-def solid(V, F, name="A"):
+def solid(V, F, name="A") -> tuple[np.ndarray, np.ndarray]:
     """Check a solid's boundary for CGAL's booleans: a :func:`surface` that is closed,
     :func:`oriented_manifold`, outward (positive enclosed volume) and free of
     self-intersections (:func:`self_intersections`). Returns ``(V, F)`` float64 / int64."""
@@ -939,7 +939,7 @@ def solid(V, F, name="A"):
     return V, F
 
 
-def decimation_inputs(V, F, max_faces):
+def decimation_inputs(V, F, max_faces) -> tuple[np.ndarray, np.ndarray, int]:
     """Check decimate's inputs: a :func:`surface` that is :func:`oriented_manifold` and
     :func:`vertex_manifold` (libigl returns nothing for non-manifold input and never
     returns for inconsistently oriented input), and ``max_faces`` an int >= 1."""
@@ -949,7 +949,7 @@ def decimation_inputs(V, F, max_faces):
     return V, F, integer(max_faces, "max_faces", 1)
 
 
-def subdivision_inputs(V, F, levels):
+def subdivision_inputs(V, F, levels) -> tuple[np.ndarray, np.ndarray, int]:
     """Check a subdivision's inputs: an edge-manifold :func:`surface` and a number of
     :func:`subdivision_levels`; return ``(V, F, levels)``."""
     V, F = surface(V, F)
@@ -957,7 +957,7 @@ def subdivision_inputs(V, F, levels):
     return V, F, subdivision_levels(levels, len(F))
 
 
-def tet_mesh(TV, TT, names=("TV", "TT")):
+def tet_mesh(TV, TT, names=("TV", "TT")) -> tuple[np.ndarray, np.ndarray]:
     """Check a tetrahedral mesh: (n, 3) vertices and (m, 4) int indices with four distinct corners.
 
     Returns ``(TV, TT)`` as float64 (n, 3) and int64 (m, 4); ``names``: the arguments' names.
@@ -968,7 +968,7 @@ def tet_mesh(TV, TT, names=("TV", "TT")):
     return TV, TT
 
 
-def simplices(V, elements, name="elements"):
+def simplices(V, elements, name="elements") -> tuple[np.ndarray, np.ndarray]:
     """Check a triangle mesh (m, 3) or a tetrahedral mesh (m, 4) over ``V`` for the Laplacian solvers.
 
     Every element has distinct corners and a size (area or volume) above
@@ -1005,7 +1005,7 @@ def simplices(V, elements, name="elements"):
     return V, E
 
 
-def positively_oriented(V, T):
+def positively_oriented(V, T) -> np.ndarray:
     """Tetrahedra (m, 4) with two corners swapped where their signed volume is negative; return int64."""
     e = V[T[:, 1:]] - V[T[:, :1]]
     inverted = np.einsum("ij,ij->i", e[:, 0], np.cross(e[:, 1], e[:, 2])) < 0
@@ -1017,7 +1017,7 @@ def positively_oriented(V, T):
 
 # -- numbers and choices: switches, counts, numbers in a range, strings, file names
 
-def choice(value, name, allowed):
+def choice(value, name, allowed) -> str:
     """Check that ``value`` is one of the strings ``allowed``; return it."""
     if not isinstance(value, str) or value not in allowed:
         names = ", ".join(repr(a) for a in allowed)
@@ -1025,11 +1025,11 @@ def choice(value, name, allowed):
     return value
 
 
-def _is_real(x):
+def _is_real(x) -> bool:
     return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
 
 
-def boolean(x, name):
+def boolean(x, name) -> bool:
     """Check ``True`` or ``False`` (numpy's too; not 0, 1 or strings such as "no"); return bool."""
     if isinstance(x, (bool, np.bool_)):
         return bool(x)
@@ -1039,7 +1039,7 @@ def boolean(x, name):
 flag = boolean  # the name igltut/viewer/html.py still calls (the viewer is edited elsewhere now)
 
 
-def integer(x, name, minimum, maximum=None, why=""):
+def integer(x, name, minimum, maximum=None, why="") -> int:
     """Check a whole number in ``minimum..maximum`` (Python or numpy int, not bool or float); return int.
 
     ``why`` (optional) is appended to the message when ``x > maximum``.
@@ -1053,7 +1053,7 @@ def integer(x, name, minimum, maximum=None, why=""):
     return int(x)
 
 
-def positive_float(x, name):
+def positive_float(x, name) -> float:
     """Check a finite real number ``> 0``; return float."""
     if not _is_real(x):
         raise TypeError(f"{name} must be a positive number, got {x!r}")
@@ -1063,7 +1063,7 @@ def positive_float(x, name):
     return x
 
 
-def open_unit_interval(x, name):
+def open_unit_interval(x, name) -> float:
     """Check a real number strictly between 0 and 1; return float."""
     if not _is_real(x):
         raise TypeError(f"{name} must be a number between 0 and 1, got {x!r}")
@@ -1073,7 +1073,7 @@ def open_unit_interval(x, name):
     return x
 
 
-def number_in(x, name, low, high, unit=""):
+def number_in(x, name, low, high, unit="") -> float:
     """Check a finite real number in ``low..high`` (``unit`` names what it counts); return float."""
     if not _is_real(x) or not math.isfinite(x) or not low <= x <= high:
         what = f"a number of {unit}" if unit else "a number"
@@ -1081,7 +1081,7 @@ def number_in(x, name, low, high, unit=""):
     return float(x)
 
 
-def whole_number_in(x, name, low, high, unit=""):
+def whole_number_in(x, name, low, high, unit="") -> int:
     """:func:`number_in` for a whole number (300.0 is fine, 300.5 is not); return int."""
     if not _is_real(x) or not math.isfinite(x) or not low <= x <= high or x != int(x):
         what = f"a number of {unit}" if unit else "a whole number"
@@ -1123,14 +1123,14 @@ def value_range(value, name):
     return tuple(ends)
 
 
-def text(x, name):
+def text(x, name) -> str | None:
     """Check a string or None; return it."""
     if x is not None and not isinstance(x, str):
         raise TypeError(f"{name} must be a string or None, got {type(x).__name__}")
     return x
 
 
-def path(p, name="path"):
+def path(p, name="path") -> str:
     """Check a file name (str or os.PathLike); return it as ``str``."""
     if isinstance(p, bytes) or not isinstance(p, (str, os.PathLike)):
         raise TypeError(f"{name} must be a str or os.PathLike file name, got {type(p).__name__}")
@@ -1140,7 +1140,7 @@ def path(p, name="path"):
     return p
 
 
-def subdivision_levels(levels, faces, name="levels"):
+def subdivision_levels(levels, faces, name="levels") -> int:
     """Check a number of subdivision levels (int >= 0) whose ``faces * 4**levels`` triangles fit in 4 GiB.
 
     Each level splits every triangle into four; the result (int64 faces and
@@ -1182,7 +1182,7 @@ def element_bound(x, name, extent, e, dim, unit):
 
 # -- operator arguments: pins, skinning weights and poses, handles, brushes, point samples, grids
 
-def pins(pinned, pinned_uv, n):
+def pins(pinned, pinned_uv, n) -> tuple[np.ndarray, np.ndarray]:
     """Check LSCM's pins: >= 2 distinct vertex ids and (k, 2) finite targets, not all at one point.
 
     Returns ``(pinned, pinned_uv)`` as 1-D int64 and (k, 2) float64.
@@ -1202,7 +1202,7 @@ def pins(pinned, pinned_uv, n):
     return b, bc
 
 
-def skinning_weights(W, n_vertices, n_bones=None, name="W", tolerance=1e-6):
+def skinning_weights(W, n_vertices, n_bones=None, name="W", tolerance=1e-6) -> np.ndarray:
     """Check skinning weights: (n_vertices, n_bones) finite, every row summing to one.
 
     Weights that do not sum to one make even the identity pose move the mesh
@@ -1222,7 +1222,7 @@ def skinning_weights(W, n_vertices, n_bones=None, name="W", tolerance=1e-6):
     return W
 
 
-def bone_transforms(T, n_bones, name="T"):
+def bone_transforms(T, n_bones, name="T") -> np.ndarray:
     """Check one pose: (n_bones, 3, 4) affine matrices [R | t] (x -> R x + t), finite; return float64."""
     a = _as_array(T, name)
     if a.ndim != 3 or a.shape[1:] != (3, 4):
@@ -1232,7 +1232,7 @@ def bone_transforms(T, n_bones, name="T"):
     return finite_matrix(a, name, ndim=(3,))
 
 
-def skinning_inputs(V, W, T):
+def skinning_inputs(V, W, T) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Check the three inputs of a skinning: rest positions V (n, 3), weights W (n, B)
     and one pose T (B, 3, 4); return them as float64 arrays."""
     V = vertices(V, "V")
@@ -1240,7 +1240,7 @@ def skinning_inputs(V, W, T):
     return V, W, bone_transforms(T, W.shape[1])
 
 
-def handle_weights(values, n_handles, name="handle_values"):
+def handle_weights(values, n_handles, name="handle_values") -> np.ndarray:
     """Check the prescribed weights of the handle vertices: (p, k), values in [0, 1], rows summing to 1.
 
     Every column must be 1 at some handle vertex. Returns float64 C-contiguous.
@@ -1260,7 +1260,7 @@ def handle_weights(values, n_handles, name="handle_values"):
     return W
 
 
-def rotations(R, name="T", tolerance=1e-6):
+def rotations(R, name="T", tolerance=1e-6) -> None:
     """Check that every (3, 3) block of ``R`` (k, 3, 3) is a rotation: R^T R = I within ``tolerance``, det > 0."""
     error = np.abs(np.einsum("kji,kjl->kil", R, R) - np.eye(3)).max(axis=(1, 2))
     det = np.linalg.det(R)
@@ -1271,7 +1271,7 @@ def rotations(R, name="T", tolerance=1e-6):
                          f"within {tolerance:g}, determinant +1), got |R^T R - I| = {error[i]:.2g}, det = {det[i]:.4g}")
 
 
-def kelvinlet_force(force, brush):
+def kelvinlet_force(force, brush) -> np.ndarray:
     """Check a Kelvinlet brush's load: (3,) for grab and twist, a number for scale, symmetric (3, 3) for pinch.
 
     Returns the force vector (grab) or the force matrix ``F`` of the brush (twist: the cross-product
@@ -1293,7 +1293,7 @@ def kelvinlet_force(force, brush):
     return 0.5 * (F + F.T)
 
 
-def point_normals(P, N, name_points="points", name_normals="normals"):
+def point_normals(P, N, name_points="points", name_normals="normals") -> tuple[np.ndarray, np.ndarray]:
     """Check sample points (k, 3) and their normals (k, 3), each normal of non-zero length.
 
     Returns ``(P, N)`` as float64 with ``N`` normalised to unit length.
@@ -1309,7 +1309,7 @@ def point_normals(P, N, name_points="points", name_normals="normals"):
     return P, N / length[:, None]
 
 
-def grid_inputs(values, grid_points, shape):
+def grid_inputs(values, grid_points, shape) -> tuple[np.ndarray, np.ndarray, tuple[int, int, int]]:
     """Check a regular grid for marching cubes.
 
     ``shape`` = (nx, ny, nz), each an int >= 2; ``values`` (nx*ny*nz,) finite;
@@ -1346,13 +1346,13 @@ def grid_inputs(values, grid_points, shape):
 # algorithms (exact geodesics below 1e-40) stop returning. The operators therefore compute
 # on V / 2**e with max|V / 2**e| in [0.5, 1) and scale the result back.
 
-def exponent(a):
+def exponent(a) -> int:
     """The power of two near the size of an array: ``e`` with ``0.5 <= max |a| / 2**e < 1`` (0 if ``a`` is all 0 or empty)."""
     top = float(np.abs(a).max()) if np.size(a) else 0.0
     return math.frexp(top)[1] if top > 0 else 0
 
 
-def normalize(V, name="V", dims=(3,)):
+def normalize(V, name="V", dims=(3,)) -> tuple[np.ndarray, int]:
     """Check vertex positions with :func:`vertices` and divide them by a power of two near their size.
 
     Returns ``(U, e)``, ``U = V / 2**e`` (float64 (n, 3)) with
@@ -1369,7 +1369,7 @@ def normalize(V, name="V", dims=(3,)):
     return (np.ldexp(V, -e) if e else V), e
 
 
-def normalize_values(a, name):
+def normalize_values(a, name) -> tuple[np.ndarray, int]:
     """:func:`finite_matrix`-checked values (any shape) divided by a power of two near their size: ``(a / 2**e, e)``.
 
     For an argument whose result is linear in it (the boundary values of
@@ -1413,7 +1413,7 @@ def rescale(x, e, power, what, underflow=False, coordinates="V"):
     return float(_ldexp(np.float64(x), k, what, e, underflow, coordinates))
 
 
-def _ldexp(a, k, what, e, underflow=False, coordinates="V"):
+def _ldexp(a, k, what, e, underflow=False, coordinates="V") -> np.ndarray:
     a = np.asarray(a, dtype=np.float64)
     with np.errstate(over="ignore", under="ignore"):
         out = np.ldexp(a, k)
@@ -1512,7 +1512,7 @@ def finite_result(x, purpose, rows=None, why="the mesh is degenerate there"):
         )
 
 
-def quadratic_matrix(Q, name="Q"):
+def quadratic_matrix(Q, name="Q") -> sp.csc_matrix:
     """Check a square, symmetric, finite matrix (scipy.sparse or dense); return (n, n) float64 CSC."""
     import scipy.sparse as sp
 
@@ -1532,14 +1532,15 @@ def quadratic_matrix(Q, name="Q"):
     return A
 
 
-def _real_finite(x, name):
+def _real_finite(x, name) -> np.ndarray:
     a = matrix(x, name)
     if not np.isfinite(a).all():
         raise ValueError(f"{name} has non-finite values (NaN or inf)")
     return np.ascontiguousarray(a)
 
 
-def quadratic_problem(Q, B, known, known_values, Aeq, Beq):
+def quadratic_problem(Q, B, known, known_values, Aeq, Beq) -> tuple[
+        sp.csc_matrix, np.ndarray, np.ndarray, np.ndarray, sp.csc_matrix, np.ndarray, int | None]:
     """Check the arguments of ``min_quad_with_fixed`` and ``quadratic_program``.
 
     Returns ``(Q, B, known, Y, Aeq, Beq, columns)``: Q (n, n) CSC, B (n, d),
@@ -1596,7 +1597,7 @@ def quadratic_problem(Q, B, known, known_values, Aeq, Beq):
     return Q, Bm, known, Y, A, Bq, columns
 
 
-def bounds(lower, upper, n):
+def bounds(lower, upper, n) -> tuple[np.ndarray, np.ndarray]:
     """Check bounds for ``n`` variables: scalars or (n,) arrays, no NaN, ``lower <= upper``; -inf/inf allowed.
 
     Returns two (n,) float64 arrays.
@@ -1616,7 +1617,7 @@ def bounds(lower, upper, n):
     return out[0], out[1]
 
 
-def memory_budget():
+def memory_budget() -> int:
     """Bytes a single call may allocate: 80 % of the memory the system reports as available.
 
     Read from ``/proc/meminfo`` (``MemAvailable``); where that is missing,
@@ -1635,7 +1636,7 @@ def memory_budget():
         return 8 << 30
 
 
-def _bytes(n):
+def _bytes(n) -> str:
     for unit in ("B", "kB", "MB", "GB", "TB", "PB"):
         if n < 1000 or unit == "PB":
             return f"{n:.3g} {unit}"
@@ -1643,7 +1644,7 @@ def _bytes(n):
     return f"{n:.3g} PB"
 
 
-def allocation(nbytes, name, what):
+def allocation(nbytes, name, what) -> None:
     """Refuse, before it is attempted, a call whose peak memory ``nbytes`` exceeds :func:`memory_budget`.
 
     ``nbytes`` is the caller's estimate of its real peak (measured, see
@@ -1694,7 +1695,7 @@ def checked_once(name, arrays, check):
     return out
 
 
-def disk_once(V, F, purpose):
+def disk_once(V, F, purpose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`disk` and :func:`cotangents_defined`, the topology and shape part once per mesh.
 
     Returns ``(V, F, boundary)`` as :func:`disk` does (``boundary`` read-only).
@@ -1708,7 +1709,7 @@ def disk_once(V, F, purpose):
     return V, F, checked_once("disk, cotangents", (V, F), check)
 
 
-def surface_once(V, F, purpose):
+def surface_once(V, F, purpose) -> tuple[np.ndarray, np.ndarray]:
     """:func:`surface` and :func:`cotangents_defined`, the per-face part once per mesh; returns ``(V, F)``."""
     V, F = mesh(V, F)
 
@@ -1719,13 +1720,13 @@ def surface_once(V, F, purpose):
     return V, F
 
 
-def anchored_components_once(F, n_vertices, fixed, purpose, name="the fixed vertices"):
+def anchored_components_once(F, n_vertices, fixed, purpose, name="the fixed vertices") -> None:
     """:func:`anchored_components`, with the connected pieces of ``F`` found once per ``F``."""
     pieces = checked_once(f"pieces of {n_vertices}", (F,), lambda: vertex_pieces(F, n_vertices))
     anchored_components(F, n_vertices, fixed, purpose, name, pieces=pieces)
 
 
-def symmetric_once(A, name="Q"):
+def symmetric_once(A, name="Q") -> None:
     """Check that a finite CSC matrix is symmetric (to 1e-12 of its largest entry), once per content.
 
     ``A - A.T`` converts the transpose to CSC: about a tenth of a Laplacian

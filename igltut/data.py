@@ -36,7 +36,7 @@ def available():
     return sorted(p.name for p in data_dir().iterdir() if p.is_file() and p.suffix != ".md")
 
 
-def data_path(name):
+def data_path(name: str) -> Path:
     """Return the path of a shipped tutorial file.
 
     Parameters

@@ -11,15 +11,17 @@ file is a ``FileNotFoundError``.
 import math
 import os
 import pathlib
+from collections.abc import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _validate
 
 MESH_FORMATS = (".off", ".obj")
 
 
-def read_mesh(path, polygons=False):
+def read_mesh(path: str | os.PathLike, polygons: bool = False) -> tuple[np.ndarray, np.ndarray | list[np.ndarray]]:
     """Read a mesh from an OFF or OBJ file.
 
     By default every polygon with more than three corners is split into a fan
@@ -246,7 +248,7 @@ def _parse_obj(path, lines):
     return np.array(V, dtype=np.float64).reshape(-1, 3), faces
 
 
-def read_dmat(path):
+def read_dmat(path: str | os.PathLike) -> np.ndarray:
     """Read a matrix from an ASCII DMAT file.
 
     DMAT is libigl's plain text matrix format: a header line ``cols rows``,
@@ -331,7 +333,7 @@ def _read_binary_dmat(path):
     return np.ascontiguousarray(A[:, 0] if cols == 1 else A)
 
 
-def write_dmat(path, array):
+def write_dmat(path: str | os.PathLike, array: ArrayLike) -> None:
     """Write a 1-D or 2-D array to an ASCII DMAT file (read back exactly by :func:`read_dmat`).
 
     Values are written with Python's shortest round-trip representation
@@ -363,7 +365,7 @@ def write_dmat(path, array):
         f.write(f"{cols} {rows}\n{body}")
 
 
-def write_mesh(path, V, F):
+def write_mesh(path: str | os.PathLike, V: ArrayLike, F: ArrayLike | Sequence[ArrayLike]) -> pathlib.Path:
     """Write a mesh to an OFF or OBJ file (read back exactly by :func:`read_mesh`).
 
     Coordinates are written with Python's shortest representation that reads
@@ -414,7 +416,7 @@ def write_mesh(path, V, F):
     return pathlib.Path(path)
 
 
-def read_tgf(path):
+def read_tgf(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     """Read a skeleton from a TGF ("trivial graph format") file, as libigl writes them.
 
     The file lists the joints, one per line as ``id x y z`` (ids count from
@@ -450,7 +452,9 @@ def read_tgf(path):
         raw = f.read()
     if b"\0" in raw:
         raise ValueError(f"{path}: not a text file (binary files are not supported)")
-    section, ids, C, BE = 0, {}, [], []
+    C: list[list[float]] = []
+    BE: list[list[int]] = []
+    section, ids = 0, {}
     for number, line in enumerate(raw.decode("utf-8", errors="replace").splitlines(), start=1):
         tokens = line.split()
         if not tokens:
@@ -508,7 +512,7 @@ _MEDIT_SECTIONS = {
 }
 
 
-def read_tet_mesh(path):
+def read_tet_mesh(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Read a tetrahedral mesh from a MEDIT ``.mesh`` file (libigl's tet mesh format).
 
     The file is a list of sections, each a keyword and a count: ``Vertices``
@@ -616,4 +620,5 @@ def read_tet_mesh(path):
     if len(out[1]) == 0:
         raise ValueError(f"{path}: the file has no tetrahedra")
     _validate.distinct_corners(out[1], "T", "tetrahedra", "tetrahedron")
-    return tuple(out)
+    V, T, F = out
+    return V, T, F

@@ -1,6 +1,7 @@
 import igl
 import igl.embree
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _progress, _validate
 from .vertex_normals import vertex_normals
@@ -15,7 +16,8 @@ RAYS_PER_CHUNK = 1 << 16
 BYTES_PER_SAMPLE = 40
 
 
-def ambient_occlusion(V, F, samples=500, points=None, normals=None):
+def ambient_occlusion(V: ArrayLike, F: ArrayLike, samples: int = 500, points: ArrayLike | None = None,
+                      normals: ArrayLike | None = None) -> np.ndarray:
     r"""Fraction of the hemisphere above each sample point that the mesh hides (ray casting).
 
     From every sample point ``p`` with normal ``n``, ``samples`` rays leave in

@@ -2,6 +2,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from cholespy import CholeskySolverD, MatrixType
+from numpy.typing import ArrayLike
 
 from .. import _progress, _validate
 from ._rotations import polar_rotations
@@ -92,7 +93,7 @@ class ARAP:
     back as a subnormal number or 0.
     """
 
-    def __init__(self, V, F, handles, energy="spokes_and_rims"):
+    def __init__(self, V: ArrayLike, F: ArrayLike, handles: ArrayLike, energy: str = "spokes_and_rims") -> None:
         self.V, self.F = _validate.surface(V, F)
         # the solver works in units of 2**e near the mesh's size (squared edge lengths fit float64)
         V, self._exponent = _validate.normalize(self.V)
@@ -146,11 +147,12 @@ class ARAP:
         self._K_fb = K[free][:, self.handles]
         self._rest_energy = g * float(np.dot(c, np.einsum("tx,tx->t", e, e)))   # tr(V^T K V)
         self._solve = _factor(K[free][:, free]) if len(free) else None
-        self._energies, self._pending = [], None
+        self._energies: list[float] = []
+        self._pending: np.ndarray | None = None
         self.stopped = "not solved yet"
 
     @property
-    def energies(self):
+    def energies(self) -> list[float]:
         """After :meth:`solve`: the energy of the starting guess, then after each iteration (list of float).
 
         The energy after the last iteration costs one more local step; it is
@@ -172,7 +174,7 @@ class ARAP:
         # the energy at a minimum is 0 up to rounding, which may underflow at the smallest sizes
         return _validate.rescale(E, self._exponent, 2, "ARAP energy", underflow=True)
 
-    def energy(self, U):
+    def energy(self, U: ArrayLike) -> float:
         """The ARAP energy E(U) of positions ``U`` ((n, 3) float), each group at its best rotation."""
         U = _validate.vertices(U, "U")
         if U.shape != self.V.shape:
@@ -185,7 +187,7 @@ class ARAP:
     def _energy_in_units(self, U):
         return self._energy_from(U, *self._rotations(U))
 
-    def solve(self, handle_positions, initial=None, iterations=10):
+    def solve(self, handle_positions: ArrayLike, initial: ArrayLike | None = None, iterations: int = 10) -> np.ndarray:
         """Deformed positions for the handles at ``handle_positions``.
 
         Parameters
@@ -220,7 +222,7 @@ class ARAP:
         iterations = _validate.integer(iterations, "iterations", 1, MAX_ITERATIONS)
         U[self.handles] = bc
         fixed = self._K_fb @ bc
-        energies = []
+        energies: list[float] = []
         self._energies, self._pending, self.stopped = energies, None, "interrupted"  # until the loop ends
         # one iteration is a few numpy calls: the kernel's interrupt is heard between them; U is a
         # copy, so an interrupted solve leaves the object as it was (energies: the iterations run)

@@ -2,6 +2,7 @@ import time
 
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _progress, _validate
 
@@ -9,7 +10,7 @@ from .. import _progress, _validate
 FIXED_POINT = 1e-13
 
 
-def arap_parametrization(V, F, initial_uv, iterations=20):
+def arap_parametrization(V: ArrayLike, F: ArrayLike, initial_uv: ArrayLike, iterations: int = 20) -> np.ndarray:
     r"""As-rigid-as-possible parametrization: a flat map whose triangles are as close to rigid copies as possible.
 
     Starting from ``initial_uv`` (usually :func:`harmonic_parametrization`),

@@ -1,10 +1,11 @@
 import igl
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(1)  # a length
-def average_edge_length(V, F):
+def average_edge_length(V: ArrayLike, F: ArrayLike) -> float:
     """Mean length of the mesh's edges.
 
     Parameters

@@ -1,11 +1,12 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
 
 @_validate.scale_normalized(0)  # coordinates have no unit
-def biharmonic_coordinates(V, T, controls):
+def biharmonic_coordinates(V: ArrayLike, T: ArrayLike, controls: ArrayLike) -> np.ndarray:
     r"""Biharmonic coordinates: each vertex as a fixed linear combination of some control vertices.
 
     The coordinates ``W`` (one column per control) minimise the squared

@@ -1,7 +1,10 @@
+import numpy as np
+from numpy.typing import ArrayLike
+
 from .. import _validate
 
 
-def boundary_facets(F):
+def boundary_facets(F: ArrayLike) -> np.ndarray:
     """The boundary edges of a triangle mesh: the edges that belong to exactly one face.
 
     Parameters

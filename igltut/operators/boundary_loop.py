@@ -1,9 +1,10 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
-def boundary_loop(F):
+def boundary_loop(F: ArrayLike) -> np.ndarray | list[np.ndarray]:
     """The boundary of a triangle mesh as ordered loops of vertex indices.
 
     Parameters

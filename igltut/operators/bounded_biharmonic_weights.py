@@ -2,6 +2,7 @@ import igl
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
+from numpy.typing import ArrayLike
 
 from .. import _child, _progress, _validate
 
@@ -9,7 +10,8 @@ MAX_ITERATIONS = 100  # active-set rounds per weight (measured: up to 27 on hand
 
 
 @_validate.scale_normalized(0)  # weights have no unit; the energy's scale does not move its minimiser
-def bounded_biharmonic_weights(V, elements, handles, handle_values, tolerance=1e-6):
+def bounded_biharmonic_weights(V: ArrayLike, elements: ArrayLike, handles: ArrayLike, handle_values: ArrayLike,
+                               tolerance: float = 1e-6) -> np.ndarray:
     r"""Bounded biharmonic weights (BBW): smooth skinning weights in [0, 1] that interpolate the handles.
 
     One weight function per column of ``handle_values``. Each minimises the

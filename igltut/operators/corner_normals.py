@@ -1,10 +1,11 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(0)  # unit vectors
-def corner_normals(V, F, crease_angle=20.0):
+def corner_normals(V: ArrayLike, F: ArrayLike, crease_angle: float = 20.0) -> np.ndarray:
     r"""Unit normal at every corner of every face, smooth across gentle edges and sharp across creases.
 
     Corner ``j`` of face ``f`` sits at vertex ``v = F[f, j]``. Its normal is
@@ -58,5 +59,5 @@ def corner_normals(V, F, crease_angle=20.0):
     corner, face = corner[keep], face[keep]
     weighted = cross[face]  # A_g n_g, up to the common factor 2
     N = np.stack([np.bincount(corner, weighted[:, d], minlength=len(corner_vertex)) for d in range(3)], axis=1)
-    N /= np.linalg.norm(N, axis=1, keepdims=True)
+    N /= np.linalg.norm(N, axis=1, keepdims=True)  # type: ignore[misc]  # stubs: bincount is int
     return N.reshape(len(F), 3, 3)

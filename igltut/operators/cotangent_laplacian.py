@@ -1,10 +1,12 @@
 import igl
+import scipy.sparse as sp
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(0)  # cotangents of angles: the same at every scale
-def cotangent_laplacian(V, F):
+def cotangent_laplacian(V: ArrayLike, F: ArrayLike) -> sp.csc_matrix:
     r"""The cotangent Laplacian (stiffness matrix), with libigl's sign convention.
 
     .. math::

@@ -2,6 +2,7 @@ import warnings
 
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
@@ -9,7 +10,8 @@ _METHODS = ("shortest_edge", "qslim")
 
 
 @_validate.scale_normalized((1, None))  # positions; faces
-def decimate(V, F, max_faces, method="shortest_edge"):
+def decimate(V: ArrayLike, F: ArrayLike, max_faces: int, method: str = "shortest_edge"
+             ) -> tuple[np.ndarray, np.ndarray]:
     r"""Simplify a triangle mesh by edge collapses until it has at most ``max_faces`` faces.
 
     Each collapse merges the two ends of an edge into one vertex and removes

@@ -1,6 +1,7 @@
 import igl
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 
 from .. import _progress, _validate
 from ._rotations import polar_rotations
@@ -80,7 +81,8 @@ class DirectDeltaMush:
     works.
     """
 
-    def __init__(self, V, F, W, p=20, lambda_=3.0, kappa=1.0, alpha=0.8):
+    def __init__(self, V: ArrayLike, F: ArrayLike, W: ArrayLike, p: int = 20, lambda_: float = 3.0, kappa: float = 1.0,
+                 alpha: float = 0.8) -> None:
         self.V, self.F = _validate.surface(V, F)
         # precomputed in units of 2**e near the mesh's size (Psi holds squared coordinates)
         V, self._exponent = _validate.normalize(self.V)
@@ -123,7 +125,7 @@ class DirectDeltaMush:
         self._Omega_matrix = np.ascontiguousarray(Omega.transpose(1, 2, 3, 0).reshape(4 * B, 4 * n))
 
     @property
-    def Omega(self):
+    def Omega(self) -> np.ndarray:
         """(n, B, 4, 4) float64: the precomputed matrices Omega_ij, in the units of ``V``."""
         n, B = self.W.shape
         Omega = self._Omega_matrix.reshape(B, 4, 4, n).transpose(3, 0, 1, 2).copy()
@@ -183,10 +185,10 @@ class DirectDeltaMush:
         self._degrees = getattr(self, "_degrees", []) + [len(c) - 1]
         return np.ascontiguousarray(out)
 
-    def deform(self, T):
+    def deform(self, T: ArrayLike) -> np.ndarray:
         """Posed positions for bone transforms ``T`` ((B, 3, 4) float, ``[R | t]`` per bone): (n, 3) float64."""
         B = self.W.shape[1]
-        T = _validate.bone_transforms(T, B).copy()
+        T = np.copy(_validate.bone_transforms(T, B))
         T[:, :, 3] = _validate.rescale(T[:, :, 3], self._exponent, -1, "T's translations / size")
         n = len(self.V)
         blocks = (T.transpose(1, 0, 2).reshape(3, 4 * B) @ self._Omega_matrix).reshape(3, 4, n)

@@ -1,9 +1,10 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
-def dual_quaternion_skinning(V, W, T):
+def dual_quaternion_skinning(V: ArrayLike, W: ArrayLike, T: ArrayLike) -> np.ndarray:
     r"""Dual-quaternion skinning (DQS): blend the bones' rigid motions as unit dual quaternions.
 
     Each bone's rigid transform ``x -> R x + t`` is written as a unit dual

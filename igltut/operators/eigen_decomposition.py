@@ -1,6 +1,7 @@
 import igl
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 from scipy.linalg import eigh
 from scipy.sparse.linalg import LinearOperator, eigsh, splu
 
@@ -8,7 +9,7 @@ from .. import _child, _validate
 from .mass_matrix import vertex_areas
 
 
-def eigen_decomposition(V, F, k):
+def eigen_decomposition(V: ArrayLike, F: ArrayLike, k: int) -> tuple[np.ndarray, np.ndarray]:
     r"""The ``k`` lowest-frequency eigenpairs of the Laplace-Beltrami operator.
 
     Solves the generalised eigenproblem

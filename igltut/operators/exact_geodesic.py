@@ -2,6 +2,7 @@ import hashlib
 
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
@@ -10,7 +11,7 @@ IN_CHILD_FROM = 20_000
 
 
 @_validate.scale_normalized(1, finite=False)  # distances; inf where unreachable
-def exact_geodesic(V, F, sources, targets=None):
+def exact_geodesic(V: ArrayLike, F: ArrayLike, sources: ArrayLike, targets: ArrayLike | None = None) -> np.ndarray:
     """Exact geodesic distances on the surface from a set of source vertices.
 
     The distance at a target is the length of the shortest path *on the

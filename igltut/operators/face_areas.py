@@ -1,10 +1,12 @@
 import igl
+import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(2)  # areas
-def face_areas(V, F):
+def face_areas(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     """Area of every triangle.
 
     Parameters

@@ -1,10 +1,12 @@
 import igl
+import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(1)  # positions
-def face_barycenters(V, F):
+def face_barycenters(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     """Centroid of every triangle.
 
     Parameters

@@ -1,11 +1,12 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(0)  # unit vectors
-def face_normals(V, F):
+def face_normals(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     """Unit normal of every triangle.
 
     Parameters

@@ -1,10 +1,12 @@
 import igl
+import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(0)  # an angle: the same at every scale
-def gaussian_curvature(V, F):
+def gaussian_curvature(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     r"""Integrated Gaussian curvature at every vertex: the angle defect.
 
     .. math:: K_i = 2\pi - \sum_{f \ni i} \theta_i^f

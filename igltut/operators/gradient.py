@@ -1,11 +1,13 @@
 import igl
 import numpy as np
+import scipy.sparse as sp
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(-1)  # a gradient: 1 / length
-def gradient(V, F):
+def gradient(V: ArrayLike, F: ArrayLike) -> sp.csc_matrix:
     r"""The gradient operator of piecewise-linear functions, per face.
 
     A function ``u`` given at the vertices and linear in each triangle has a
@@ -39,7 +41,7 @@ def gradient(V, F):
     return igl.grad(V, F)
 
 
-def face_vectors(g):
+def face_vectors(g: ArrayLike) -> np.ndarray:
     """Reshape a stacked per-face vector field, such as ``gradient(V, F) @ u``, to (m, 3).
 
     Parameters

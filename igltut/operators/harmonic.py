@@ -1,3 +1,4 @@
+from numpy.typing import ArrayLike
 import igl
 import numpy as np
 
@@ -11,7 +12,7 @@ MAX_K = 5
 
 
 @_validate.scale_normalized(0)  # u does not depend on the mesh's size (it is in the units of bc)
-def harmonic(V, F, b, bc, k=1):
+def harmonic(V: ArrayLike, F: ArrayLike, b: ArrayLike, bc: ArrayLike, k: int = 1) -> np.ndarray:
     r"""k-harmonic interpolation: smooth values on a mesh that take given values at some vertices.
 
     Finds the function ``u`` that equals ``bc`` at the vertices ``b`` and

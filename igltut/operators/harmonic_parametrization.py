@@ -1,11 +1,12 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
 
 @_validate.scale_normalized(0)  # the unit disk, whatever the mesh's size
-def harmonic_parametrization(V, F):
+def harmonic_parametrization(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     r"""Harmonic (Tutte-Floater style) parametrization of a disk onto the unit disk.
 
     The boundary loop is placed on the unit circle, its vertices spaced by

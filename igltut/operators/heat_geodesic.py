@@ -1,6 +1,7 @@
 import igl
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 
 from .. import _validate
 from .average_edge_length import average_edge_length
@@ -88,7 +89,7 @@ class HeatGeodesic:
     on ``V`` divided by a power of two near its size.
     """
 
-    def __init__(self, V, F, t=None, intrinsic_delaunay=False):
+    def __init__(self, V: ArrayLike, F: ArrayLike, t: float | None = None, intrinsic_delaunay: bool = False) -> None:
         V, e = _validate.normalize(V)
         V, F = _validate.surface(V, F)
         _validate.cotangents_defined(V, F, "HeatGeodesic")
@@ -120,7 +121,7 @@ class HeatGeodesic:
                 raise ValueError(f"HeatGeodesic: libigl could not factor the heat or Poisson system of "
                                  f"this mesh{hint}") from None
 
-    def distance(self, sources):
+    def distance(self, sources: ArrayLike) -> np.ndarray:
         """Distance from every vertex to the nearest of ``sources``.
 
         Parameters

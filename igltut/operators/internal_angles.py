@@ -1,11 +1,12 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(0)  # angles: the same at every scale
-def internal_angles(V, F):
+def internal_angles(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     r"""The three corner angles of every triangle, in radians.
 
     .. math:: \theta_0 = \arccos\frac{(v_1 - v_0)\cdot(v_2 - v_0)}{\|v_1 - v_0\|\,\|v_2 - v_0\|}

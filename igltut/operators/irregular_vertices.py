@@ -1,10 +1,11 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
-def irregular_vertices(F):
+def irregular_vertices(F: ArrayLike) -> np.ndarray:
     """Which vertices have an irregular valence: not 6 (triangles) or not 4 (quads).
 
     The valence of a vertex is the number of edges that meet there. A

@@ -2,6 +2,7 @@ from typing import NamedTuple
 
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
@@ -21,7 +22,7 @@ class Isolines(NamedTuple):
 
 
 @_validate.scale_normalized((1, None, None))  # points on the edges; indices
-def isolines(V, F, S, values):
+def isolines(V: ArrayLike, F: ArrayLike, S: ArrayLike, values: ArrayLike) -> Isolines:
     r"""Curves where a piecewise-linear function takes given values (a line overlay).
 
     ``S`` is linear on each triangle, so the set ``S = c`` inside a triangle is

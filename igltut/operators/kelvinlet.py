@@ -1,11 +1,13 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 BRUSHES = ("grab", "twist", "scale", "pinch")
 
 
-def kelvinlet(V, center, force, epsilon, brush="grab", poisson_ratio=0.4):
+def kelvinlet(V: ArrayLike, center: ArrayLike, force: ArrayLike, epsilon: float, brush: str = "grab",
+              poisson_ratio: float = 0.4) -> np.ndarray:
     r"""Regularized Kelvinlet brush: the displaced points of an infinite elastic medium under a smooth load.
 
     de Goes and James (2017) sculpt with closed-form solutions of linear

@@ -1,12 +1,13 @@
 import igl
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(0)  # (1 / length)**2 times areas: the same at every scale
-def laplacian_from_gradient(V, F):
+def laplacian_from_gradient(V: ArrayLike, F: ArrayLike) -> sp.csc_matrix:
     r"""The cotangent Laplacian assembled from the gradient: ``-G^T T G``.
 
     ``G`` is :func:`gradient` and ``T`` the (3 m, 3 m) diagonal matrix of face

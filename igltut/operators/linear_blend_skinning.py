@@ -1,9 +1,10 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
-def linear_blend_skinning(V, W, T):
+def linear_blend_skinning(V: ArrayLike, W: ArrayLike, T: ArrayLike) -> np.ndarray:
     r"""Linear blend skinning (LBS): each vertex moves by the weighted average of its bones' transforms.
 
     .. math:: v_i' = \Big(\sum_b W_{ib} \, [R_b \mid t_b]\Big) \begin{pmatrix} v_i \\ 1 \end{pmatrix}

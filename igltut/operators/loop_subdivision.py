@@ -1,4 +1,6 @@
 import igl
+import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 from ._unreferenced import by_levels, subdivide_used
@@ -11,7 +13,7 @@ IN_CHILD_FROM = 500_000
 
 
 @_validate.scale_normalized((1, None))  # positions (averages of vertices); faces
-def loop_subdivision(V, F, levels=1):
+def loop_subdivision(V: ArrayLike, F: ArrayLike, levels: int = 1) -> tuple[np.ndarray, np.ndarray]:
     r"""Loop subdivision: split every triangle into four and smooth the vertices.
 
     The connectivity is that of :func:`upsample`; the positions are local

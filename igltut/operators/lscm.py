@@ -1,11 +1,12 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
 
 @_validate.scale_normalized(0)  # uv is in the units of pinned_uv, whatever the mesh's size
-def lscm(V, F, pinned, pinned_uv):
+def lscm(V: ArrayLike, F: ArrayLike, pinned: ArrayLike, pinned_uv: ArrayLike) -> np.ndarray:
     r"""Least squares conformal map of a disk, with a free boundary and a few pinned vertices.
 
     A map is conformal when its Jacobian on each triangle is a similarity

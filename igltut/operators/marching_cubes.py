@@ -1,10 +1,12 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
 
-def marching_cubes(values, grid_points, shape, isovalue=0.0):
+def marching_cubes(values: ArrayLike, grid_points: ArrayLike, shape: tuple[int, int, int],
+                   isovalue: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     r"""Extract the surface ``values = isovalue`` from samples on a regular grid.
 
     Each cube of eight neighbouring grid points is classified by which

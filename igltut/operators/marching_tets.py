@@ -1,4 +1,5 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
@@ -29,7 +30,7 @@ def _case_table():
 _TABLE = _case_table()
 
 
-def marching_tets(TV, TT, S, isovalue=0.0):
+def marching_tets(TV: ArrayLike, TT: ArrayLike, S: ArrayLike, isovalue: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     r"""Extract the surface ``S = isovalue`` from a function on a tetrahedral mesh.
 
     ``S`` is interpolated linearly in each tetrahedron, so there the level
@@ -110,16 +111,16 @@ def marching_tets(TV, TT, S, isovalue=0.0):
     number = np.full(len(unique), -1)
     number[crossed] = point_of_edge
 
-    faces, corner_edges, owner = [], [], []
+    faces, corner_parts, owner_parts = [], [], []
     for c, triangles in _TABLE.items():
         rows = np.flatnonzero(code == c)
         for tri in triangles:
             faces.append(number[local[rows][:, tri]])
-            corner_edges.append(np.broadcast_to(tri, (len(rows), 3)))
-            owner.append(rows)
+            corner_parts.append(np.broadcast_to(tri, (len(rows), 3)))
+            owner_parts.append(rows)
     F = np.concatenate(faces)
-    corner_edges = np.concatenate(corner_edges)
-    owner = np.concatenate(owner)
+    corner_edges = np.concatenate(corner_parts)
+    owner = np.concatenate(owner_parts)
 
     # orientation from the triangle through the midpoints of the same tet edges: it has the
     # same sense as the real one (both separate the inside corners from the outside ones) and

@@ -1,6 +1,7 @@
 import igl
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
@@ -11,7 +12,7 @@ _KINDS = {
 
 
 @_validate.scale_normalized(2)  # areas
-def mass_matrix(V, F, kind="voronoi"):
+def mass_matrix(V: ArrayLike, F: ArrayLike, kind: str = "voronoi") -> sp.csc_matrix:
     r"""Diagonal mass (area) matrix: the surface area each vertex stands for.
 
     ``kind="barycentric"``: every triangle gives a third of its area to each

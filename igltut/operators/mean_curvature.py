@@ -1,4 +1,5 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 from .mean_curvature_normal import mean_curvature_normal
@@ -6,7 +7,7 @@ from .vertex_normals import vertex_normals
 
 
 @_validate.scale_normalized(-1, finite=False)  # a curvature: 1 / length
-def mean_curvature(V, F):
+def mean_curvature(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     r"""Signed mean curvature ``H = (k1 + k2) / 2`` at every vertex.
 
     .. math:: H_i = \tfrac12 \, H\!N_i \cdot n_i

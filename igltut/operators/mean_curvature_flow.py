@@ -2,6 +2,7 @@ import igl
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 from .mass_matrix import vertex_areas
@@ -9,7 +10,8 @@ from .mass_matrix import vertex_areas
 _KINDS = ("barycentric", "voronoi")
 
 
-def mean_curvature_flow(V, F, steps=10, dt=1e-3, *, kind="barycentric"):
+def mean_curvature_flow(V: ArrayLike, F: ArrayLike, steps: int = 10, dt: float = 1e-3, *,
+                        kind: str = "barycentric") -> list[np.ndarray]:
     r"""Conformalized mean curvature flow: smooth a surface by moving it along ``-2 H n``.
 
     Each step is one semi-implicit Euler step,

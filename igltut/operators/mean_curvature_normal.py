@@ -1,12 +1,13 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 from .mass_matrix import vertex_areas
 
 
 @_validate.scale_normalized(-1, finite=False)  # a curvature: 1 / length
-def mean_curvature_normal(V, F):
+def mean_curvature_normal(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     r"""Mean curvature normal at every vertex, ``-M^{-1} L V``.
 
     The Laplace-Beltrami operator applied to the position is

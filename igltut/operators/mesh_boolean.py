@@ -1,12 +1,14 @@
 import igl.copyleft.cgal
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
 _OPERATIONS = ("union", "intersection", "difference", "xor")
 
 
-def mesh_boolean(VA, FA, VB, FB, operation="union"):
+def mesh_boolean(VA: ArrayLike, FA: ArrayLike, VB: ArrayLike, FB: ArrayLike,
+                 operation: str = "union") -> tuple[np.ndarray, np.ndarray]:
     r"""Union, intersection, difference or symmetric difference of two solids given by their surfaces.
 
     Both surfaces are cut along their intersection curve with exact

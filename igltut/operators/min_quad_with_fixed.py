@@ -1,6 +1,7 @@
 import igl
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 from scipy.sparse.linalg import splu
 
 from .. import _child, _validate
@@ -8,7 +9,8 @@ from .. import _child, _validate
 _PIVOT_RATIO = 1e-12  # a pivot below this fraction of the largest counts as zero (singular)
 
 
-def min_quad_with_fixed(Q, B, known, known_values, Aeq=None, Beq=None):
+def min_quad_with_fixed(Q: ArrayLike | sp.spmatrix, B: ArrayLike | None, known: ArrayLike, known_values: ArrayLike,
+                        Aeq: ArrayLike | sp.spmatrix | None = None, Beq: ArrayLike | None = None) -> np.ndarray:
     r"""Minimise a quadratic energy with some values fixed and linear equality constraints.
 
     .. math::

@@ -1,6 +1,7 @@
 import igl
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 from scipy.sparse.csgraph import connected_components
 from scipy.sparse.linalg import splu
 
@@ -55,7 +56,7 @@ def _shape_up(V, Q, iterations, tolerance, report=lambda done, text: None):
 
 
 @_validate.scale_normalized(1)  # positions (the tolerance is a ratio of lengths: no unit)
-def planarize_quad_mesh(V, Q, iterations=100, tolerance=0.005):
+def planarize_quad_mesh(V: ArrayLike, Q: ArrayLike, iterations: int = 100, tolerance: float = 0.005) -> np.ndarray:
     r"""Move the vertices of a quad mesh so that every quad becomes (nearly) planar.
 
     Each round fits, for every quad, the closest planar quad to its current

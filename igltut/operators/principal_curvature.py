@@ -2,6 +2,7 @@ from typing import NamedTuple
 
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
@@ -22,7 +23,7 @@ class PrincipalCurvature(NamedTuple):
 
 
 @_validate.scale_normalized((0, 0, -1, -1, None))  # unit directions, curvatures, indices
-def principal_curvature(V, F, radius=5):
+def principal_curvature(V: ArrayLike, F: ArrayLike, radius: int = 5) -> PrincipalCurvature:
     r"""Principal curvatures and directions by local quadric fitting.
 
     Around each vertex libigl gathers a neighbourhood (``radius`` rings of

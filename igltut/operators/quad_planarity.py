@@ -1,11 +1,12 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
 @_validate.scale_normalized(0)  # a ratio of lengths
-def quad_planarity(V, Q):
+def quad_planarity(V: ArrayLike, Q: ArrayLike) -> np.ndarray:
     r"""Non-planarity of each quad: the distance between its diagonals over their mean length.
 
     For a quad ``(a, b, c, d)`` the diagonals are the segments ``ac`` and

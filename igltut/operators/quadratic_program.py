@@ -1,4 +1,6 @@
 import numpy as np
+import scipy.sparse as sp
+from numpy.typing import ArrayLike
 
 from .. import _validate
 from .min_quad_with_fixed import solve
@@ -7,7 +9,9 @@ from .min_quad_with_fixed import solve
 MAX_ITERATIONS = 100_000
 
 
-def quadratic_program(Q, B, known, known_values, lower, upper, Aeq=None, Beq=None, max_iterations=200):
+def quadratic_program(Q: ArrayLike | sp.spmatrix, B: ArrayLike | None, known: ArrayLike, known_values: ArrayLike,
+                      lower: ArrayLike, upper: ArrayLike, Aeq: ArrayLike | sp.spmatrix | None = None,
+                      Beq: ArrayLike | None = None, max_iterations: int = 200) -> np.ndarray:
     r"""Minimise a quadratic energy with fixed values, linear equalities and bounds.
 
     .. math::
@@ -102,7 +106,7 @@ def quadratic_program(Q, B, known, known_values, lower, upper, Aeq=None, Beq=Non
         values = np.concatenate([Y[:, 0], np.where(at_lower[held], lower[held], upper[held])])
         Z, mu = solve(Q, B, fixed, values[:, None], Aeq, Beq)
         z = Z[:, 0]
-        g = Q @ z + B[:, 0] + Aeq.T @ mu[:, 0]
+        g = Q @ z + B[:, 0] + Aeq.T @ mu[:, 0]  # type: ignore[union-attr]  # Aeq: CSC (no scipy stubs)
         free = ~(is_known | at_lower | at_upper)
         # a multiplier of exactly 0 keeps its bound (releasing it changes nothing but the active set)
         new_lower = (at_lower & (g >= 0)) | (free & (z < lower))

@@ -1,9 +1,10 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
-def rigid_skinning(V, W, T):
+def rigid_skinning(V: ArrayLike, W: ArrayLike, T: ArrayLike) -> np.ndarray:
     r"""Rigid skinning: each vertex moves with the one bone of largest weight.
 
     .. math:: v_i' = R_{b(i)} v_i + t_{b(i)}, \qquad b(i) = \arg\max_b W_{ib}

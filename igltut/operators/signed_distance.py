@@ -1,5 +1,6 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
@@ -7,7 +8,8 @@ _SIGNS = {"winding": igl.SIGNED_DISTANCE_TYPE_WINDING_NUMBER,
           "pseudonormal": igl.SIGNED_DISTANCE_TYPE_PSEUDONORMAL}
 
 
-def signed_distance(points, V, F, sign="winding"):
+def signed_distance(points: ArrayLike, V: ArrayLike, F: ArrayLike,
+                    sign: str = "winding") -> tuple[np.ndarray, np.ndarray]:
     r"""Distance from each point to a triangle mesh, negative inside.
 
     The unsigned part is the distance to the closest point of the surface,

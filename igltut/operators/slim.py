@@ -2,6 +2,7 @@ import time
 
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _progress, _validate
 
@@ -15,7 +16,8 @@ _ENERGIES = {
 }
 
 
-def slim(V, F, initial_uv, iterations=10, energy="symmetric_dirichlet"):
+def slim(V: ArrayLike, F: ArrayLike, initial_uv: ArrayLike, iterations: int = 10,
+         energy: str = "symmetric_dirichlet") -> np.ndarray:
     r"""Scalable locally injective map: a flat map that never turns a triangle over (SLIM).
 
     Rabinovich, Poranne, Panozzo and Sorkine-Hornung (2017), "Scalable

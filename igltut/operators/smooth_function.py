@@ -2,6 +2,7 @@ import igl
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
@@ -17,7 +18,7 @@ def _energy_matrix(V, F, energy, M):
     return igl.curved_hessian_energy(V, F)
 
 
-def smooth_function(V, F, f, alpha, energy="laplacian"):
+def smooth_function(V: ArrayLike, F: ArrayLike, f: ArrayLike, alpha: float, energy: str = "laplacian") -> np.ndarray:
     r"""Denoise a function on a mesh: the minimiser of a smoothness energy plus a data term.
 
     .. math::

@@ -1,11 +1,13 @@
 import itertools
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
 
-def tet_grid(n, lower=(-1.0, -1.0, -1.0), upper=(1.0, 1.0, 1.0)):
+def tet_grid(n: int, lower: ArrayLike = (-1.0, -1.0, -1.0),
+             upper: ArrayLike = (1.0, 1.0, 1.0)) -> tuple[np.ndarray, np.ndarray]:
     r"""A tetrahedral mesh of a box: ``n`` cubes per side, each split into six tetrahedra.
 
     The box ``[lower, upper]`` is divided into ``n^3`` equal cells (boxes) and

@@ -2,6 +2,7 @@ import os
 import tempfile
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
@@ -9,7 +10,8 @@ from .. import _child, _validate
 _TET_FACES = np.array([[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]])
 
 
-def tetrahedralize(V, F, max_volume=None, quality=True, keep_surface=None):
+def tetrahedralize(V: ArrayLike, F: ArrayLike, max_volume: float | None = None, quality: bool = True,
+                   keep_surface: bool | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     r"""Fill a closed surface with tetrahedra (TetGen).
 
     TetGen first builds a constrained Delaunay tetrahedralization of the

@@ -1,9 +1,11 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
 
-def triangulate(points, segments, holes=None, max_area=None, min_angle=None):
+def triangulate(points: ArrayLike, segments: ArrayLike, holes: ArrayLike | None = None, max_area: float | None = None,
+                min_angle: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     r"""Constrained Delaunay triangulation of a planar straight-line graph (Triangle).
 
     The domain is the region that the ``segments`` enclose, minus the

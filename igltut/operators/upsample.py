@@ -1,4 +1,6 @@
 import igl
+import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 from ._unreferenced import by_levels, subdivide_used
@@ -12,7 +14,7 @@ IN_CHILD_FROM = 8_000_000
 
 
 @_validate.scale_normalized((1, None))  # positions (averages of vertices); faces
-def upsample(V, F, levels=1):
+def upsample(V: ArrayLike, F: ArrayLike, levels: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """Midpoint subdivision: split every triangle into four, without moving any vertex.
 
     Each level adds a vertex at the midpoint of every edge and replaces each

@@ -1,4 +1,5 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
@@ -37,7 +38,7 @@ def face_jacobians(V, F, uv):
     return U @ np.linalg.inv(Xm)
 
 
-def uv_distortion(V, F, uv, kind="angle"):
+def uv_distortion(V: ArrayLike, F: ArrayLike, uv: ArrayLike, kind: str = "angle") -> np.ndarray:
     r"""Distortion of a parametrization, one value per face, from the singular values of its Jacobian.
 
     On each triangle the map to the plane is linear, with Jacobian ``J_t``

@@ -1,5 +1,6 @@
 import igl
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
@@ -11,7 +12,7 @@ _WEIGHTING = {
 
 
 @_validate.scale_normalized(0, finite=False)  # unit vectors; NaN in no face
-def vertex_normals(V, F, weighting="angle"):
+def vertex_normals(V: ArrayLike, F: ArrayLike, weighting: str = "angle") -> np.ndarray:
     """Unit normal at every vertex: a weighted average of the adjacent face normals.
 
     Parameters

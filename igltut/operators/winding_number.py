@@ -1,9 +1,10 @@
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _child, _validate
 
 
-def winding_number(V, F, points, exact=True):
+def winding_number(V: ArrayLike, F: ArrayLike, points: ArrayLike, exact: bool = True) -> np.ndarray:
     r"""The generalized winding number of a triangle mesh at query points.
 
     .. math:: w(p) = \frac{1}{4\pi} \sum_{f \in F} \Omega_f(p) ,
