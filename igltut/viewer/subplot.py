@@ -6,12 +6,14 @@ creates and shows the grid, later calls pass it back as ``data=``), and
 :mod:`igltut.viewer.viewer` for the display convention.
 """
 
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional
 
 import ipywidgets as widgets
 import numpy as np
 from ipywidgets import interact
+from numpy.typing import ArrayLike
 
 from .. import _validate
 from . import config
@@ -27,17 +29,17 @@ CELL_SIZE = 300
 MAX_CELLS = 64
 
 
-def jupyter():
+def jupyter() -> None:
     """meshplot's default mode: ``plot()`` and ``subplot()`` show their view in the notebook."""
     config.mode = "jupyter"
 
 
-def offline():
+def offline() -> None:
     """meshplot's offline mode: nothing is shown; ``plot()`` writes each view to an HTML file."""
     config.mode = "offline"
 
 
-def website():
+def website() -> None:
     """meshplot's website mode: nothing is shown; ``plot()`` and ``subplot()`` return the view."""
     config.mode = "website"
 
@@ -49,8 +51,10 @@ def _offline_name():
     return f"igltut-plot-{k}.html"
 
 
-def plot(v, f=None, c=None, uv=None, n=None, shading: Optional[Options] = None, plot=None,
-         return_plot=True, filename="", texture_data=None, **options: Unpack[Options]):
+def plot(v: ArrayLike, f: ArrayLike | None = None, c: Any = None, uv: ArrayLike | None = None,
+         n: ArrayLike | None = None, shading: Optional[Options] = None, plot: Viewer | None = None,
+         return_plot: bool = True, filename: str = "", texture_data: ArrayLike | None = None,
+         **options: Unpack[Options]) -> Viewer | None:
     """Draw a mesh (or points if ``f`` is None, edges if ``f`` has two columns); meshplot's call.
 
     Parameters
@@ -108,8 +112,10 @@ def _check_grid(rows, cols, what):
                          "into several grids")
 
 
-def subplot(v, f=None, c=None, uv=None, n=None, shading: Optional[Options] = None, s=(1, 1, 0),
-            data=None, link=False, texture_data=None, **options: Unpack[Options]):
+def subplot(v: ArrayLike, f: ArrayLike | None = None, c: Any = None, uv: ArrayLike | None = None,
+            n: ArrayLike | None = None, shading: Optional[Options] = None, s: Sequence[int] = (1, 1, 0),
+            data: "Subplot | None" = None, link: bool = False, texture_data: ArrayLike | None = None,
+            **options: Unpack[Options]) -> "Subplot":
     """Draw a mesh in cell ``index`` of a ``rows x cols`` grid; meshplot's call.
 
     ``s = [rows, cols, index]``, index counted row by row from 0. The first

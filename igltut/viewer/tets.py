@@ -13,6 +13,7 @@ point, where they draw nothing).
 """
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _validate
 
@@ -28,7 +29,7 @@ def _plane(normal, offset):
     return n / length, float(_validate.finite_values(offset, "offset")[0])
 
 
-def _oriented(V, T):
+def _oriented(V, T) -> tuple[np.ndarray, np.ndarray]:
     V, T = _validate.tet_mesh(V, T, names=("V", "T"))
     if len(V) > 2_000_000:
         raise ValueError(f"V has {len(V)} vertices; cut-away views take at most 2 million")
@@ -51,7 +52,8 @@ def _surface_of(T, keep, n):
     return faces[np.sort(first[counts == 1])]
 
 
-def cut_away(V, T, normal=(1.0, 0.0, 0.0), offset=0.0):
+def cut_away(V: ArrayLike, T: ArrayLike, normal: ArrayLike = (1.0, 0.0, 0.0),
+             offset: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """The surface of the tets whose barycentre ``x`` has ``normal . x <= offset``.
 
     Parameters
@@ -78,7 +80,8 @@ def cut_away(V, T, normal=(1.0, 0.0, 0.0), offset=0.0):
     return V, np.ascontiguousarray(_surface_of(T, keep, len(V)), dtype=np.int64)
 
 
-def cut_away_frames(V, T, normal=(1.0, 0.0, 0.0), offsets=None, steps=8):
+def cut_away_frames(V: ArrayLike, T: ArrayLike, normal: ArrayLike = (1.0, 0.0, 0.0), offsets: ArrayLike | None = None,
+                    steps: int = 8) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:
     """One :func:`cut_away` per plane position, as frames of one triangle soup for ``add_animation``.
 
     Parameters

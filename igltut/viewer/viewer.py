@@ -21,15 +21,21 @@ Display convention (like matplotlib's inline figures)
   is built all the same, and ``repr(viewer)`` is the summary.
 """
 
+import os
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Optional
+from typing import TYPE_CHECKING, Any, Optional
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import options as opts
 from .options import Options, Unpack
-from .scene import Scene
+from .scene import Camera, Scene
 from .widget import Owned, SceneView
+
+if TYPE_CHECKING:  # for the annotations only: ipywidgets loads on first use
+    import ipywidgets
 
 
 def _shell():
@@ -173,7 +179,7 @@ class Viewer(_Displayed):
     (renderer plus colorbar), ``viewer.scene`` the scene model.
     """
 
-    def __init__(self, settings: Optional[Options] = None, **options: Unpack[Options]):
+    def __init__(self, settings: Optional[Options] = None, **options: Unpack[Options]) -> None:
         merged = _merge(settings, options, "settings")
         self.scene = Scene(**{k: v for k, v in merged.items() if opts.VIEW in opts.OPTIONS[k].scopes})
         self._built = None          # the SceneView, built on first use of .widget
@@ -182,7 +188,7 @@ class Viewer(_Displayed):
         self._players: list = []       # frame players shown below the view (add_animation)
         self._box = None
         self._clicks: list = []        # on_click callbacks
-        self._click_event = None    # their DOM event, once set
+        self._click_event: str | None = None    # their DOM event, once set
         self._readout = False       # hover_readout() asked for
         self.last_pick = None       # the scene.Pick of the last click (its .oid says which mesh)
         self._owned = Owned()       # widgets made here (players, the box): closed by close()
@@ -205,7 +211,7 @@ class Viewer(_Displayed):
             view.enable_readout()
 
     @property
-    def widget(self):
+    def widget(self) -> "ipywidgets.Widget":
         """The ipywidgets container: renderer and colorbar, with any frame players below."""
         if not self._players:
             return self._view.widget
@@ -217,10 +223,10 @@ class Viewer(_Displayed):
         return self._box
 
     @property
-    def renderer(self):
+    def renderer(self) -> "ipywidgets.DOMWidget":
         return self._view.renderer
 
-    def summary(self):
+    def summary(self) -> str:
         """Deterministic one-line text of what the view shows (see Scene.summary)."""
         return self.scene.summary()
 
@@ -242,8 +248,9 @@ class Viewer(_Displayed):
         for callback in self._on_structure:
             callback(self)
 
-    def add_mesh(self, v, f=None, c=None, uv=None, n=None, shading: Optional[Options] = None,
-                 texture_data=None, **options: Unpack[Options]):
+    def add_mesh(self, v: ArrayLike, f: ArrayLike | None = None, c: Any = None, uv: ArrayLike | None = None,
+                 n: ArrayLike | None = None, shading: Optional[Options] = None, texture_data: ArrayLike | None = None,
+                 **options: Unpack[Options]) -> int:
         """Add a triangle mesh; return its integer id.
 
         Parameters
@@ -273,8 +280,8 @@ class Viewer(_Displayed):
         return self._added(self.scene.add_mesh(v, f, c=c, uv=uv, n=n, shading=_merge(shading, options),
                                                texture_data=texture_data))
 
-    def add_lines(self, beginning, ending, shading: Optional[Options] = None, c=None, obj=None,
-                  **options: Unpack[Options]):
+    def add_lines(self, beginning: ArrayLike, ending: ArrayLike, shading: Optional[Options] = None, c: Any = None,
+                  obj: Any = None, **options: Unpack[Options]) -> int:
         """Add segments from ``beginning[i]`` to ``ending[i]`` ((k, 3) each); return the id.
 
         c : one colour, (k,) scalars or (k, 3) RGB per segment; None: option ``line_color``.
@@ -282,14 +289,14 @@ class Viewer(_Displayed):
         _no_parent(obj)
         return self._added(self.scene.add_lines(beginning, ending, c=c, shading=_merge(shading, options)))
 
-    def add_edges(self, vertices, edges, shading: Optional[Options] = None, c=None, obj=None,
-                  **options: Unpack[Options]):
+    def add_edges(self, vertices: ArrayLike, edges: ArrayLike, shading: Optional[Options] = None, c: Any = None,
+                  obj: Any = None, **options: Unpack[Options]) -> int:
         """Add edges (k, 2) int between rows of ``vertices`` (n, 3); return the id."""
         _no_parent(obj)
         return self._added(self.scene.add_edges(vertices, edges, c=c, shading=_merge(shading, options)))
 
-    def add_points(self, points, c=None, shading: Optional[Options] = None, obj=None,
-                   **options: Unpack[Options]):
+    def add_points(self, points: ArrayLike, c: Any = None, shading: Optional[Options] = None, obj: Any = None,
+                   **options: Unpack[Options]) -> int:
         """Add points (k, 3); ``c`` one colour, (k,) scalars or (k, 3) RGB; return the id.
 
         Size: option ``point_size`` in scene units (None: 1% of the scene's diagonal);
@@ -300,7 +307,8 @@ class Viewer(_Displayed):
             points = np.reshape(points, (1, -1))
         return self._added(self.scene.add_points(points, c=c, shading=_merge(shading, options)))
 
-    def add_text(self, positions, labels, shading=None, **options):
+    def add_text(self, positions: ArrayLike, labels: Sequence[Any], shading: Optional[Options] = None,
+                 **options: Unpack[Options]) -> int:
         """Add text labels, ``labels[i]`` at the 3-D point ``positions[i]``; return the id.
 
         positions : (k, 3) float ((k, 2) gets z = 0)
@@ -318,7 +326,8 @@ class Viewer(_Displayed):
         return self._added(self.scene.add_text(positions, labels, shading=_merge(shading, options)))
 
     # -- changing ----------------------------------------------------------------
-    def update_object(self, oid=0, vertices=None, colors=None, faces=None):
+    def update_object(self, oid: int = 0, vertices: ArrayLike | None = None, colors: Any = None,
+                      faces: ArrayLike | None = None) -> None:
         """Replace an object's vertices, colours and/or faces; the camera stays where it is.
 
         Only the changed buffers travel to the browser (positions float32,
@@ -333,21 +342,23 @@ class Viewer(_Displayed):
             self._built.update(int(oid), changed)
         return None
 
-    def remove_object(self, oid):
+    def remove_object(self, oid: int) -> None:
         """Remove object ``oid`` (ValueError naming the existing ids if there is none)."""
         self.scene.remove_object(oid)
         if self._built is not None:
             self._built.remove(int(oid))
         self._structure_changed()
 
-    def reset(self):
+    def reset(self) -> None:
         """Remove every object; ids start again at 0."""
         self.scene.reset()
         if self._built is not None:
             self._built.clear()
         self._structure_changed()
 
-    def add_animation(self, vertices=None, colors=None, oid=0, *, frames=None):
+    def add_animation(self, vertices: Sequence[ArrayLike] | None = None, colors: Sequence[Any] | None = None,
+                      oid: int = 0, *, frames: dict[int, dict[str, Sequence[Any]]] | None = None
+                      ) -> "ipywidgets.Widget":
         """Precomputed frames, switched in the browser by one slider and a play button.
 
         Parameters
@@ -389,7 +400,8 @@ class Viewer(_Displayed):
             self._players.append(player)
 
     # -- picking ---------------------------------------------------------------------
-    def on_click(self, callback, remove=False, event="dblclick", readout=True):
+    def on_click(self, callback: Callable[..., Any], remove: bool = False, event: str = "dblclick",
+                 readout: bool = True) -> None:
         """Call ``callback(vertex=, face=, point=)`` when the user clicks a mesh of the view.
 
         Parameters
@@ -425,7 +437,7 @@ class Viewer(_Displayed):
         self._readout = self._readout or bool(readout)
         self._connect_picking()
 
-    def hover_readout(self):
+    def hover_readout(self) -> None:
         """Show the scalar value under the mouse pointer beside the colorbar, updated as it moves.
 
         Per-vertex scalars are interpolated linearly across the face (as the
@@ -443,7 +455,7 @@ class Viewer(_Displayed):
         for callback in list(self._clicks):
             callback(vertex=pick.vertex, face=pick.face, point=pick.point)
 
-    def close(self):
+    def close(self) -> None:
         """Release every widget of the view: renderer, buffers, textures, colorbar, frame players.
 
         Each is closed with ``ipywidgets.Widget.close()`` (its comm closes and
@@ -461,7 +473,8 @@ class Viewer(_Displayed):
             self._built = None
 
     # -- camera --------------------------------------------------------------------
-    def set_camera(self, position=None, target=None, up=None):
+    def set_camera(self, position: ArrayLike | None = None, target: ArrayLike | None = None,
+                   up: ArrayLike | None = None) -> Camera:
         """Set the view from code: camera ``position``, the ``target`` it looks at and its ``up``.
 
         Each (3,) float; None keeps the current value. Near and far follow the
@@ -474,14 +487,14 @@ class Viewer(_Displayed):
         self._camera_fixed = True
         return cam
 
-    def frame(self):
+    def frame(self) -> Camera:
         """Move the camera to frame every object again; return the Camera."""
         cam = self.scene.frame_camera()
         if self._built is not None:
             self._built.set_camera(cam)
         return cam
 
-    def get_camera(self):
+    def get_camera(self) -> tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...]]:
         """(position, target, up) of the camera as the browser last reported them."""
         return self._view.camera_state()
 
@@ -489,7 +502,7 @@ class Viewer(_Displayed):
     def _export(self):
         return [self.scene], (1, 1), False
 
-    def save(self, filename=""):
+    def save(self, filename: str | os.PathLike = "") -> Path:
         """Write the view as one self-contained offline HTML file (see igltut.viewer.html); return its path.
 
         A name without a suffix gets ``.html`` (as meshplot's ``save``).
@@ -498,7 +511,7 @@ class Viewer(_Displayed):
         scenes, grid, link = self._export()
         return html.save(_html_path(filename), scenes, grid=grid, link_cameras=link)
 
-    def to_html(self, imports=True, html_frame=True):
+    def to_html(self, imports: bool = True, html_frame: bool = True) -> str:
         """The view as HTML text (meshplot's call).
 
         ``html_frame=True``: a whole page (what :meth:`save` writes).
@@ -511,7 +524,7 @@ class Viewer(_Displayed):
         scenes, grid, link = self._export()
         return html.fragment(scenes, grid=grid, link_cameras=link, imports=imports, html_frame=html_frame)
 
-    def screenshot(self, path):
+    def screenshot(self, path: str | os.PathLike) -> Path:
         """Write a PNG of the view (headless Chromium; see igltut.viewer.html)."""
         from . import html
         scenes, grid, link = self._export()
