@@ -1036,7 +1036,6 @@ def boolean(x, name) -> bool:
     raise TypeError(f"{name} must be True or False, got {x!r}")
 
 
-flag = boolean  # the name igltut/viewer/html.py still calls (the viewer is edited elsewhere now)
 
 
 def integer(x, name, minimum, maximum=None, why="") -> int:

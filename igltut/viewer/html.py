@@ -420,8 +420,8 @@ def fragment(scenes, grid=None, link_cameras=False, imports=True, html_frame=Tru
     before that script (once per page is enough: later fragments of the same
     page may leave it out). Both are switches: True or False, nothing else.
     """
-    imports = _validate.flag(imports, "imports")
-    html_frame = _validate.flag(html_frame, "html_frame")
+    imports = _validate.boolean(imports, "imports")
+    html_frame = _validate.boolean(html_frame, "html_frame")
     if html_frame:
         if not imports:
             raise ValueError("to_html(imports=False) leaves the viewer's code out, which only makes "
