@@ -12,6 +12,7 @@ Each figure is measured in a fresh child process (the peak is reset through
 /proc/self/clear_refs, Linux only).
 """
 
+import importlib
 import os
 import signal
 import subprocess
@@ -96,8 +97,9 @@ def main():
     faces = 1280 * 4**6
     for name in ("upsample", "loop_subdivision"):
         peak, t = run(PEAK.format(tests=TESTS, call=f"op.{name}(V, F, 6)"))
-        print(f"{name}(icosphere(3), 6): {faces} faces out (the last level forked), peak {int(peak) / faces:.0f} "
-              f"bytes per face (this process's and its children's), {float(t):.2f} s")
+        forked = faces >= importlib.import_module(f"igltut.operators.{name}").IN_CHILD_FROM
+        print(f"{name}(icosphere(3), 6): {faces} faces out (last level {'forked' if forked else 'in the process'}), "
+              f"peak {int(peak) / faces:.0f} bytes per face (this process's and its children's), {float(t):.2f} s")
     for label, (setup, call) in FORKED.items():
         here, forked = map(float, run(OVERHEAD.format(tests=TESTS, setup=setup, call=call)))
         print(f"{label}: {here:.3f} s in the process, {forked:.3f} s forked ({forked / here:.2f}x)")
