@@ -411,3 +411,53 @@ def test_texture_filter_is_one_rule():
     assert style.texture_smooth(np.zeros((16, 16, 4))) is False
     assert style.texture_smooth(np.zeros((32, 16, 4))) is False
     assert style.texture_smooth(np.zeros((32, 32, 4))) is True
+
+
+def test_zoom_range_values():
+    # target 1 from the sphere's centre, radius 2: the scene lies within reach 3 of the target
+    near, far, closest, farthest = style.zoom_range((0, 0, 13), (0, 0, 1), (0, 0, 0), 2.0)
+    assert closest == pytest.approx(3.15) and farthest == pytest.approx(120.0)
+    assert near == pytest.approx(0.15) and far == pytest.approx(123.0)
+    # a camera already closer than that: it cannot zoom in, near stays positive
+    near, far, closest, farthest = style.zoom_range((0, 0, 0.5), (0, 0, 0), (0, 0, 0), 2.0)
+    assert closest == pytest.approx(0.5) and near == pytest.approx(0.5 / style.NEAR_SHARE)
+    assert farthest == pytest.approx(5.0) and far == pytest.approx(7.0)
+
+
+@pytest.mark.parametrize("share", [0.0, 0.1, 1.0])
+def test_no_zoom_the_controls_allow_clips_the_scene(share):
+    # every point of the sphere, seen from any direction at any allowed distance, lies in [near, far]
+    near, far, closest, farthest = style.zoom_range((0, 0, 13), (0, 0, 1), (0, 0, 0), 2.0)
+    distance = closest + share * (farthest - closest)
+    rng = np.random.default_rng(0)
+    pts = rng.normal(size=(2000, 3))
+    pts = 2.0 * pts / np.linalg.norm(pts, axis=1, keepdims=True)
+    for view in rng.normal(size=(20, 3)):
+        view /= np.linalg.norm(view)
+        eye = np.array([0, 0, 1.0]) + distance * view
+        depth = (pts - eye) @ -view
+        assert depth.min() >= near and depth.max() <= far
+
+
+def test_both_backends_read_the_zoom_range():
+    import igltut
+    from igltut.viewer.cameras import zoom_bounds
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    for projection in ("perspective", "orthographic"):
+        p = igltut.plot(V, np.array([[0, 1, 2]]), camera=projection)
+        p.set_camera(position=(0.5, 0.5, 20.0), target=(0.5, 0.5, 0.0))
+        cam = p.scene.view_camera()
+        lo, hi = p.scene.bounds()
+        near, far, closest, farthest = style.zoom_range(cam.position, cam.target, (lo + hi) / 2,
+                                                        np.linalg.norm(hi - lo) / 2)
+        assert (cam.near, cam.far, cam.min_distance, cam.max_distance) == pytest.approx((near, far, closest, farthest))
+        live = p._view.camera, p._view.controls
+        assert (live[0].near, live[0].far) == pytest.approx((near, far))
+        assert live[1].minDistance == pytest.approx(closest) and live[1].maxDistance == pytest.approx(farthest)
+        assert live[1].minZoom == pytest.approx(20.0 / farthest) and live[1].maxZoom == pytest.approx(20.0 / closest)
+        assert zoom_bounds(cam)["maxZoom"] == pytest.approx(20.0 / closest)
+        page = html.payload(p.scene)[0]["views"][0]["camera"]
+        assert (page["near"], page["far"], page["min_distance"], page["max_distance"]) == pytest.approx(
+            (near, far, closest, farthest))
+    # the page keeps near and far and clamps the distance instead of rescaling them
+    assert "this.near * k" not in JS and "cam.near = this.near; cam.far = this.far;" in JS

@@ -1,6 +1,8 @@
 """Cameras of the live view: the head light, the look-at rotation, orthographic frustums, and
 the one camera of a linked grid."""
 
+import math
+
 import numpy as np
 
 from . import style as _style
@@ -50,6 +52,21 @@ def ortho_frustum(cam, aspect):
     return -h * aspect, h * aspect, h, -h
 
 
+def zoom_bounds(cam):
+    """OrbitControls keys bounding the zoom of a scene Camera (style.zoom_range): a perspective
+    camera's distance to its target, an orthographic camera's zoom (start distance / distance)."""
+    closest = cam.min_distance or 0.0
+    farthest = math.inf if cam.max_distance is None else cam.max_distance
+    start = float(np.linalg.norm(np.subtract(cam.position, cam.target)))
+    return {"minDistance": closest, "maxDistance": farthest,
+            "minZoom": start / farthest, "maxZoom": start / closest if closest else math.inf}
+
+
+def make_controls(camera, cam):
+    """The OrbitControls turning the pythreejs ``camera`` of the scene Camera ``cam``."""
+    return _3.OrbitControls(controlling=camera, target=cam.target, **zoom_bounds(cam))
+
+
 def make_camera(cam, aspect, children=()):
     """The pythreejs camera of a scene Camera: perspective, or orthographic (``cam.projection``)."""
     common = dict(position=cam.position, up=cam.up, near=cam.near, far=cam.far,
@@ -76,7 +93,7 @@ class SharedCamera:
     def __init__(self, cam, width, height):
         self.size = (int(width), int(height))
         self.camera = make_camera(cam, width / height)
-        self.controls = _3.OrbitControls(controlling=self.camera, target=cam.target)
+        self.controls = make_controls(self.camera, cam)
         self.lights = []  # the cells' head-light rigs (Object3D following the camera)
         # re-aim once the target has arrived (see SceneView)
         self.controls.exec_three_obj_method("update")

@@ -229,7 +229,7 @@ def _view(scene, blob, luts, any_title):
         "camera": {"position": [float(x) for x in cam.position], "target": [float(x) for x in cam.target],
                    "up": [float(x) for x in cam.up], "fov": float(cam.fov), "near": float(cam.near),
                    "projection": cam.projection, "height": float(cam.height),
-                   "far": float(cam.far)},
+                   "far": float(cam.far), "min_distance": cam.min_distance, "max_distance": cam.max_distance},
         "colorbar": cb,
         "objects": [_object(scene, oid, obj, blob, luts) for oid, obj in scene.objects.items()],
         "animations": anims, "fps": 10,

@@ -19,6 +19,7 @@ import numpy as np
 from .. import _validate
 from . import colors
 from . import options as opts
+from . import style as _style
 from .mesh import VOLUME_EPS, barycentric, closed_oriented, signed_volume
 
 #: squares along each side of the checkerboard texture (one repeat of it), and the grey
@@ -194,6 +195,9 @@ class Pick:
 class Camera:
     """A camera: position, target and up (3,) float; fov in degrees; near, far.
 
+    ``min_distance`` and ``max_distance`` bound the zoom (the camera's distance
+    to its target; None: no bound), see :func:`igltut.viewer.style.zoom_range`.
+
     ``projection`` is ``"perspective"`` or ``"orthographic"``; an orthographic
     camera shows ``height`` scene units from bottom to top at zoom 1 (its
     width follows from the view's aspect ratio), whatever its distance.
@@ -207,6 +211,8 @@ class Camera:
     far: float = 100.0
     projection: str = "perspective"
     height: float = 1.0
+    min_distance: Optional[float] = None
+    max_distance: Optional[float] = None
 
 
 #: an orthographic view leaves this fraction of its size free around the framed box
@@ -243,10 +249,17 @@ def frame(lo, hi, fov=30.0, direction=(0.0, 0.0, 1.0), up=(0.0, 1.0, 0.0),
         half_w = np.abs(corners @ right).max()
         half_h = np.abs(corners @ true_up).max()
         height = max(2 * max(half_h, half_w / aspect), 1e-12) * (1 + 2 * ORTHO_MARGIN) * (scale / DEFAULT_SCALE)
-    return Camera(position=tuple(map(float, center + distance * d)), target=tuple(map(float, center)),
-                  up=tuple(map(float, up)), fov=float(fov),
-                  near=float(max(distance - 4 * radius, distance / 1000)),
-                  far=float(distance + 4 * radius), projection=projection, height=float(height))
+    position = center + distance * d
+    return _zoomed(Camera(position=tuple(map(float, position)), target=tuple(map(float, center)),
+                          up=tuple(map(float, up)), fov=float(fov), projection=projection,
+                          height=float(height)), center, radius)
+
+
+def _zoomed(cam, center, radius):
+    """``cam`` with near, far and its zoom bounds from the scene's sphere (style.zoom_range)."""
+    near, far, closest, farthest = _style.zoom_range(cam.position, cam.target, center, radius)
+    cam.near, cam.far, cam.min_distance, cam.max_distance = near, far, closest, farthest
+    return cam
 
 
 def _positions(V, name, framed=True):
@@ -667,8 +680,8 @@ class Scene:
         """Set the view from code; return the Camera.
 
         position, target, up : (3,) float or None (None keeps the current
-        value). near and far are set from the distance to the scene's box so
-        that nothing in it is clipped.
+        value). near, far and the zoom's bounds are set from the scene's box
+        (:func:`igltut.viewer.style.zoom_range`) so that no zoom clips it.
         """
         cur = self.view_camera()
         pos = np.asarray(cur.position if position is None else position, dtype=float)
@@ -684,13 +697,9 @@ class Scene:
         lo, hi = self.bounds()
         center = (lo + hi) / 2
         radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-12)
-        d = float(np.linalg.norm(pos - center))
-        near = max(d - 4 * radius, d / 1000, radius / 1000)
-        far = d + 4 * radius
-        self.camera = Camera(position=tuple(map(float, pos)), target=tuple(map(float, tgt)),
-                             up=tuple(map(float, upv / np.linalg.norm(upv))), fov=cur.fov,
-                             near=float(near), far=float(far), projection=cur.projection,
-                             height=cur.height)
+        self.camera = _zoomed(Camera(position=tuple(map(float, pos)), target=tuple(map(float, tgt)),
+                                     up=tuple(map(float, upv / np.linalg.norm(upv))), fov=cur.fov,
+                                     projection=cur.projection, height=cur.height), center, radius)
         return self.camera
 
     def point_size(self, obj):

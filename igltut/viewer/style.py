@@ -90,6 +90,24 @@ Wireframe, polygon offset, transparency (:func:`mesh_passes`, :func:`opacity`)
     object (opacity < 1) writes no depth; a see-through two-sided surface is
     drawn in two passes, back faces (render order 0) then front faces (1).
 
+Zoom and clipping planes (:func:`zoom_range`)
+    One rule for both backends: a camera's near and far planes are set once,
+    from the scene's bounding sphere (centre C, radius r), and stay fixed
+    while the view turns and zooms; instead the zoom is bounded. With T the
+    target, the scene lies within reach = |T - C| + r of T. The camera's
+    distance to T stays in [min_distance, max_distance]: min_distance =
+    ZOOM_IN_ROOM * reach (or the starting distance when that is closer),
+    max_distance = ZOOM_OUT * the starting distance. A scene point at depth z
+    then has dist - reach <= z <= dist + reach, so near = min_distance - reach
+    (at least min_distance / NEAR_SHARE) and far = max_distance + reach clip
+    nothing at any zoom the controls allow (panning moves T and is not
+    covered). The live view gives the bounds to three.js's OrbitControls
+    (minDistance / maxDistance; orthographic: minZoom / maxZoom, the same
+    bounds as zoom = start / distance), the page's camera clamps its distance
+    to them. The page used to rescale near and far with the distance and the
+    live view kept them fixed: a view framed from far away and zoomed in
+    lost the whole mesh live (the near plane stayed 13.5 units away).
+
 Colorbar (:func:`colorbar_ticks`)
     End labels at vmin and vmax, inner ticks (matplotlib's round values)
     kept clear of them by COLORBAR_TICK_ROOM pixels; a constant field shows
@@ -122,6 +140,11 @@ SEGMENT_CORNERS = 2
 # -- materials
 POLYGON_OFFSET = (1.0, 1.0)  # (factor, units) of the surface
 
+# -- zoom and clipping planes
+ZOOM_IN_ROOM = 1.05       # the camera stays this many times the scene's reach from its target
+ZOOM_OUT = 10.0           # and at most this many times its starting distance
+NEAR_SHARE = 1000.0       # near is at least min_distance / NEAR_SHARE
+
 # -- colorbar
 COLORBAR_WIDTH = 76       # pixels beside the view: the bar and its tick labels
 COLORBAR_MIN_BAR = 40     # pixels: the shortest bar
@@ -133,6 +156,18 @@ def lights():
     """The head light as plain JSON (the page's ``meta.style.lights``)."""
     return {"sky": HEMI_SKY, "ground": HEMI_GROUND, "intensity": float(HEMI_INTENSITY),
             "distance": float(HEAD_DISTANCE)}
+
+
+def zoom_range(position, target, center, radius):
+    """``(near, far, min_distance, max_distance)`` of a camera at ``position`` looking at
+    ``target`` over a scene in the sphere (``center``, ``radius``). See the module docstring."""
+    p, t, c = (np.asarray(a, dtype=float) for a in (position, target, center))
+    reach = float(np.linalg.norm(t - c)) + float(radius)
+    start = float(np.linalg.norm(p - t))
+    closest = min(start, ZOOM_IN_ROOM * reach)
+    farthest = ZOOM_OUT * start
+    near = max(closest - reach, closest / NEAR_SHARE)
+    return near, farthest + reach, closest, farthest
 
 
 def code_uv(codes):

@@ -42,7 +42,15 @@ from . import style as _style
 from ._fast_widgets import live_widgets
 from ._nodes import _3, _w
 from .bufferstore import BufferAttribute, BufferStore, DataTexture, _attr, buffers
-from .cameras import SharedCamera, head_light, look_at_quaternion, make_camera, ortho_frustum
+from .cameras import (
+    SharedCamera,
+    head_light,
+    look_at_quaternion,
+    make_camera,
+    make_controls,
+    ortho_frustum,
+    zoom_bounds,
+)
 from .colorbar import COLORBAR_WIDTH, _Colorbar, colorbar_html, colorbar_ticks_html, readout_html
 from .owned import Owned
 from .picker import Picker, front_end_pick
@@ -321,7 +329,7 @@ class SceneView:
         self.light = head_light()
         if shared is None:
             self.camera = make_camera(cam, o["width"] / o["height"], children=(self.light,))
-            self.controls = _3.OrbitControls(controlling=self.camera, target=cam.target)
+            self.controls = make_controls(self.camera, cam)
             self._fixed = (self.camera,)
         else:
             # the shared camera is in no scene: the head light rides on a rig that follows it
@@ -578,7 +586,7 @@ class SceneView:
             self.colorbar.layout.display = display
 
     def set_camera(self, cam):
-        """Move the camera (position, target, up, near, far) from code."""
+        """Move the camera (position, target, up, near, far, the zoom's bounds) from code."""
         with self.camera.hold_sync():
             self.camera.position = cam.position
             self.camera.up = cam.up
@@ -590,7 +598,10 @@ class SceneView:
             else:
                 self.camera.fov = cam.fov
             self.camera.quaternion = look_at_quaternion(cam.position, cam.target, cam.up)
-        self.controls.target = cam.target
+        with self.controls.hold_sync():
+            self.controls.target = cam.target
+            for name, value in zoom_bounds(cam).items():
+                setattr(self.controls, name, value)
         self._resize_points()
         if self.shared is not None:  # the front end's links do it too; keep the kernel's copy equal
             for rig in self.shared.lights:

@@ -68,6 +68,18 @@ KINDS = {
 CAMERAS = {"zoomed": dict(position=(0.3, -1.1, 1.2), target=(0.6, 0, 0), up=(0, 0, 1))}
 KINDS["zoomed"] = 'view = plot(V, F, c=V[:, 0] + V[:, 2], **W)'
 
+# issue 20: views the mouse changes, the same gesture in both backends before the screenshots.
+# "zoom_wheel" starts four times as far as EYE (the near plane then sat 13.5 units away) and
+# zooms in with the wheel: the live view kept that near plane and clipped the whole torus.
+CAMERAS["zoom_wheel"] = dict(position=(4.0, -14.4, 15.6), target=(0, 0, 0), up=(0, 0, 1))
+KINDS["zoom_wheel"] = 'view = plot(V, F, c=V[:, 0] + V[:, 2], **W)'
+
+#: a wheel step both backends zoom by the same factor: three.js r97's OrbitControls moves the
+#: camera 0.95 of its distance closer per wheel event whatever its deltaY, the page exp(0.002 deltaY)
+WHEEL_IN = -25.6466
+#: kind -> the gesture: ("wheel", events of WHEEL_IN) or ("drag", dx, dy) pixels, left button
+GESTURES = {"zoom_wheel": ("wheel", 20)}
+
 
 SAVE = r'''
 _cells = [view[i] for i in range(view.shape[0] * view.shape[1])] if hasattr(view, "shape") else [view]
@@ -110,8 +122,29 @@ def compare(live, saved, tol: int = 12) -> tuple[float, float]:
     return iou, diff
 
 
-def saved_canvases(browser, path):
-    """PIL images of every view canvas of a saved page opened from file:// (labels included)."""
+def gesture(page, locator, what) -> None:
+    """Do one of GESTURES with the mouse over ``locator`` (a live view or a saved canvas)."""
+    locator.scroll_into_view_if_needed()
+    box = locator.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.move(x + 1, y + 1)  # mouseenter: a frozen pythreejs view grabs a renderer
+    page.wait_for_timeout(150)
+    if what[0] == "wheel":
+        for _ in range(what[1]):
+            page.mouse.wheel(0, WHEEL_IN)
+            page.wait_for_timeout(20)
+    else:
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + what[1], y + what[2], steps=12)
+        page.mouse.up()
+    page.wait_for_timeout(300)
+
+
+def saved_canvases(browser, path, what=None):
+    """PIL images of every view canvas of a saved page opened from file:// (labels included),
+    after the gesture ``what`` (one of GESTURES) over each when given."""
     from PIL import Image
 
     context = browser.new_context(device_scale_factor=1, viewport={"width": 1400, "height": 1000})
@@ -127,12 +160,23 @@ def saved_canvases(browser, path):
             raise AssertionError(f"the saved page failed: {err}")
         out = []
         for canvas in page.locator("canvas.igltut-canvas").all():
+            if what:
+                gesture(page, canvas, what)
             box = canvas.bounding_box()
             clip = {k: round(box[k]) for k in ("x", "y", "width", "height")}
             out.append(Image.open(BytesIO(page.screenshot(clip=clip))).convert("RGB"))
         return out
     finally:
         context.close()
+
+
+def live_view(run, view, what, name):
+    """The live view's picture, after the gesture ``what`` (one of GESTURES) when given."""
+    if not what:
+        return view.screenshot(name)
+    before = view.screenshot(name + "-before")
+    gesture(run.page, view.surface, what)
+    return view.wait_changed(before, name=name)
 
 
 def run_parity(notebook_runner, browser, tmp_dir, label="style-parity", kinds=None):
@@ -144,8 +188,9 @@ def run_parity(notebook_runner, browser, tmp_dir, label="style-parity", kinds=No
     run = notebook_runner.run(path, frontend="lab", label=label)
     results = {}
     for i, (kind, _) in enumerate(scene_cells, start=1):
-        live = [v.screenshot(f"parity-{kind}-live-{k}") for k, v in enumerate(run.views_in_cell(i))]
-        saved = saved_canvases(browser, tmp_dir / f"parity_{kind}.html")
+        what = GESTURES.get(kind)
+        live = [live_view(run, v, what, f"parity-{kind}-live-{k}") for k, v in enumerate(run.views_in_cell(i))]
+        saved = saved_canvases(browser, tmp_dir / f"parity_{kind}.html", what)
         for k, img in enumerate(saved):
             run.save_image(img, f"parity-{kind}-saved-{k}")
         if len(live) != len(saved):

@@ -6,6 +6,9 @@ saves each to one page; each view's canvas is compared with the saved page's
 >= 0.95 and mean colour difference <= 8/255 over the foreground, per view.
 Before the style contract (igltut/viewer/style.py) points came out about
 3.7 times narrower live than saved (1 / tan(15 degrees)), and this fails.
+"zoom_wheel" is zoomed in with the wheel in both: before near and far were one
+rule (style.zoom_range) the live view kept its near plane and clipped the whole
+torus (IoU 0.0, colour difference 142.8/255).
 """
 
 import pytest

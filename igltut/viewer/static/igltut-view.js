@@ -373,6 +373,9 @@
     this.fov = c.fov; this.near = c.near; this.far = c.far;
     this.ortho = c.projection === "orthographic"; this.height = c.height;
     this.d0 = this.position.distanceTo(this.target) || 1;
+    // style.zoom_range: near and far stay; the zoom keeps the distance within these (null: unbounded)
+    this.minDistance = c.min_distance === null ? 0 : c.min_distance;
+    this.maxDistance = c.max_distance === null ? Infinity : c.max_distance;
   };
   // the height of the view through the target, in scene units
   CameraState.prototype.viewHeight = function () {
@@ -380,13 +383,11 @@
     return this.ortho ? this.height * d / this.d0 : 2 * d * Math.tan(this.fov * Math.PI / 360);
   };
   CameraState.prototype.apply = function (cam, aspect) {
-    var d = this.position.distanceTo(this.target), k = d / this.d0;
     if (this.ortho) { // zooming moves the camera: scale the parallel view with its distance
       var hh = this.viewHeight() / 2;
       cam.left = -hh * aspect; cam.right = hh * aspect; cam.top = hh; cam.bottom = -hh;
     } else { cam.fov = this.fov; cam.aspect = aspect; }
-    cam.near = this.near * k;
-    cam.far = Math.max(this.far + (d - this.d0), cam.near * 10);
+    cam.near = this.near; cam.far = this.far;
     cam.position.copy(this.position); cam.up.copy(this.up); cam.lookAt(this.target);
     cam.updateProjectionMatrix(); cam.updateMatrixWorld();
   };
@@ -411,7 +412,8 @@
     this.position.add(move); this.target.add(move);
   };
   CameraState.prototype.zoom = function (factor) {
-    var off = this.position.clone().sub(this.target).multiplyScalar(factor);
+    var off = this.position.clone().sub(this.target), d = off.length() * factor;
+    off.setLength(Math.max(this.minDistance, Math.min(this.maxDistance, d)));
     this.position.copy(this.target).add(off);
   };
 
