@@ -73,12 +73,13 @@ KINDS["zoomed"] = 'view = plot(V, F, c=V[:, 0] + V[:, 2], **W)'
 # zooms in with the wheel: the live view kept that near plane and clipped the whole torus.
 CAMERAS["zoom_wheel"] = dict(position=(4.0, -14.4, 15.6), target=(0, 0, 0), up=(0, 0, 1))
 KINDS["zoom_wheel"] = 'view = plot(V, F, c=V[:, 0] + V[:, 2], **W)'
+KINDS["orbit"] = 'view = plot(V, F, c=V[:, 0] + V[:, 2], wireframe=True, **W)'
 
 #: a wheel step both backends zoom by the same factor: three.js r97's OrbitControls moves the
 #: camera 0.95 of its distance closer per wheel event whatever its deltaY, the page exp(0.002 deltaY)
 WHEEL_IN = -25.6466
 #: kind -> the gesture: ("wheel", events of WHEEL_IN) or ("drag", dx, dy) pixels, left button
-GESTURES = {"zoom_wheel": ("wheel", 20)}
+GESTURES = {"zoom_wheel": ("wheel", 20), "orbit": ("drag", 60, 25)}
 
 
 SAVE = r'''

@@ -8,7 +8,8 @@ Before the style contract (igltut/viewer/style.py) points came out about
 3.7 times narrower live than saved (1 / tan(15 degrees)), and this fails.
 "zoom_wheel" is zoomed in with the wheel in both: before near and far were one
 rule (style.zoom_range) the live view kept its near plane and clipped the whole
-torus (IoU 0.0, colour difference 142.8/255).
+torus (IoU 0.0, colour difference 142.8/255). "orbit" is dragged 60 x 25 pixels in
+both: the page tilted the other way from OrbitControls (IoU 0.29, 141.1/255).
 """
 
 import pytest

@@ -391,13 +391,14 @@
     cam.position.copy(this.position); cam.up.copy(this.up); cam.lookAt(this.target);
     cam.updateProjectionMatrix(); cam.updateMatrixWorld();
   };
-  // turntable: dx turns about the up axis, dy tilts, never over the poles
+  // turntable: dx turns about the up axis, dy tilts, never over the poles; both turn the
+  // way three.js's OrbitControls turn the live view (dragging down lifts the camera)
   CameraState.prototype.rotate = function (dx, dy) {
     var off = this.position.clone().sub(this.target);
     var q = new THREE.Quaternion().setFromAxisAngle(this.up, -dx);
     off.applyQuaternion(q);
     var right = new THREE.Vector3().crossVectors(this.up, off).normalize();
-    var angle = off.angleTo(this.up), tilt = -dy;
+    var angle = off.angleTo(this.up), tilt = dy;
     tilt = Math.max(Math.min(tilt, angle - 0.01), angle - Math.PI + 0.01);
     off.applyQuaternion(new THREE.Quaternion().setFromAxisAngle(right, -tilt));
     this.position.copy(this.target).add(off);
