@@ -1226,14 +1226,20 @@ def run_notebook(browser, server: JupyterServer, rel_path: str, frontend: str = 
 # --------------------------------------------------------------------------- interaction
 
 
-def drag(page, locator, dx: float = 120, dy: float = 40, steps: int = 12) -> None:
-    """Press the left button at the centre of ``locator`` and drag by (dx, dy)."""
+def hover(page, locator) -> tuple:
+    """Move the mouse onto the centre of ``locator``; return that point (x, y)."""
     locator.scroll_into_view_if_needed()
     box = locator.bounding_box()
     x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
     page.mouse.move(x, y)
     page.mouse.move(x + 1, y + 1)  # mouseenter: a frozen pythreejs view grabs a renderer
     page.wait_for_timeout(150)
+    return x, y
+
+
+def drag(page, locator, dx: float = 120, dy: float = 40, steps: int = 12) -> None:
+    """Press the left button at the centre of ``locator`` and drag by (dx, dy)."""
+    x, y = hover(page, locator)
     page.mouse.down()
     page.mouse.move(x + dx, y + dy, steps=steps)
     page.mouse.up()

@@ -125,21 +125,15 @@ def compare(live, saved, tol: int = 12) -> tuple[float, float]:
 
 def gesture(page, locator, what) -> None:
     """Do one of GESTURES with the mouse over ``locator`` (a live view or a saved canvas)."""
-    locator.scroll_into_view_if_needed()
-    box = locator.bounding_box()
-    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-    page.mouse.move(x, y)
-    page.mouse.move(x + 1, y + 1)  # mouseenter: a frozen pythreejs view grabs a renderer
-    page.wait_for_timeout(150)
+    from browser_harness import drag, hover
+
     if what[0] == "wheel":
+        hover(page, locator)
         for _ in range(what[1]):
             page.mouse.wheel(0, WHEEL_IN)
             page.wait_for_timeout(20)
     else:
-        page.mouse.move(x, y)
-        page.mouse.down()
-        page.mouse.move(x + what[1], y + what[2], steps=12)
-        page.mouse.up()
+        drag(page, locator, what[1], what[2])
     page.wait_for_timeout(300)
 
 
