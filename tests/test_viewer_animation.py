@@ -70,7 +70,7 @@ def test_float32_frames_travel_as_uint16_steps_of_their_range():
     assert np.all(err <= (hi - lo) / 65535 / 2 * 1.001 + 1e-7), err
     np.testing.assert_array_equal(p.frames(1)[6], cols[6])
     # the decoder is in the page's code
-    assert "q.offset[j % c] + q.scale[j % c] * f[j]" in ESM  # tests/browser/test_browser_checks.py runs it
+    assert "lo[j % c] + step[j % c] * q[j]" in ESM  # tests/browser/test_animation_widget.py runs it
 
 
 def test_constant_component_decodes_exactly():
@@ -165,16 +165,17 @@ def _re(text):
 
 
 def test_both_anywidget_modules_keep_hearing_the_kernel_after_a_late_init():
-    """Each module is static/igltut-models.js and static/igltut-late-init.js, then its own
-    file; each initialize() re-routes the model's kernel messages
+    """Each module is static/igltut-models.js and static/igltut-late-init.js, then the code it
+    shares with the saved page, then its own file; each initialize() re-routes the model's kernel messages
     (tests/browser/test_browser_late_init.py shows that they are lost without it)."""
     from igltut.viewer import labels
     from igltut.viewer._esm import STATIC
 
     shared = "\n".join((STATIC / f).read_text(encoding="utf-8")
                        for f in ("igltut-models.js", "igltut-late-init.js"))
-    for esm, own in ((ESM, "igltut-frame-player.js"), (labels.ESM, "igltut-labels.js")):
-        assert esm == shared + "\n" + (STATIC / own).read_text(encoding="utf-8")
+    for esm, page, own in ((ESM, "igltut-steps.js", "igltut-frame-player.js"),
+                           (labels.ESM, "igltut-label-place.js", "igltut-labels.js")):
+        assert esm == "\n".join([shared] + [(STATIC / f).read_text(encoding="utf-8") for f in (page, own)])
         assert esm.count("export default { initialize, render };") == 1
         body = esm.split("function initialize({ model }) {", 1)[1]
         assert body.lstrip().startswith("keepHearingKernel(model);")

@@ -33,6 +33,7 @@ import ipywidgets as widgets
 import numpy as np
 import traitlets
 
+from . import steps
 from ._esm import module_text
 
 try:  # optional at import time: only frame_player needs it
@@ -51,7 +52,7 @@ TYPED_ARRAYS = {
 }
 
 #: the player's JavaScript (an anywidget ES module): static/igltut-frame-player.js
-ESM = module_text("igltut-frame-player.js")
+ESM = module_text("igltut-frame-player.js", shared=("igltut-steps.js",))
 
 
 class FramePlayer(_Base):
@@ -108,26 +109,22 @@ class FramePlayer(_Base):
 
 
 #: float32 frames travel as uint16 steps of their range (see quantize)
-STEPS = 65535
+STEPS = steps.STEPS
 
 
 def quantize(frames):
     """float frames -> (uint16 frames, offset, scale), value = offset + scale * step.
 
     Per component (the last axis of a (n, c) attribute; one component for
-    (n,)), over all frames: offset is the smallest value, scale the range
-    divided into 65535 steps. Half the bytes of float32 positions; a value
-    moves by at most scale / 2, 1 / 131070 of the frames' extent along that
-    axis (0.008 px of a 1000 px view). The attribute itself stays float32,
-    so bounds, normals and picking in the browser see ordinary positions.
+    (n,)), over all frames: :func:`igltut.viewer.steps.encode`. Half the bytes
+    of float32 positions; a value moves by at most scale / 2, 1 / 131070 of
+    the frames' extent along that axis (0.008 px of a 1000 px view). The
+    attribute itself stays float32, so bounds, normals and picking in the
+    browser see ordinary positions.
     """
-    stack = np.stack(frames).astype(np.float64)
-    c = stack.shape[-1] if stack.ndim >= 3 else 1
-    flat = stack.reshape(len(frames), -1, c)
-    lo, hi = flat.min(axis=(0, 1)), flat.max(axis=(0, 1))
-    scale = (hi - lo) / STEPS
-    steps = np.rint((flat - lo) / np.where(scale > 0, scale, 1.0)).clip(0, STEPS).astype(np.uint16)
-    return list(steps.reshape(stack.shape)), [float(x) for x in lo], [float(x) for x in scale]
+    stack = np.stack(frames)
+    q, lo, scale = steps.encode(stack, stack.shape[-1] if stack.ndim >= 3 else 1)
+    return list(q), lo, scale
 
 
 class FramePlayerBox(widgets.HBox):

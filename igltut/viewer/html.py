@@ -5,7 +5,8 @@ The page carries everything it needs:
 - three.js r97, read at run time from the installed pythreejs wheel
   (``pythreejs/static/three.js``) and loaded into ``IGLTUT_NS.THREE`` (it never
   touches a global ``THREE``, ``define`` or ``module`` of a host page);
-- the renderer, ``igltut/viewer/static/igltut-view.js`` and its CSS;
+- the renderer, ``igltut/viewer/static/igltut-view.js`` (after the code it shares
+  with the live view, :data:`SHARED_JS`) and its CSS;
 - per view, a JSON description (:func:`payload`) and ONE binary blob, base64
   encoded (optionally deflated first), holding every array as it is shipped
   to the browser: float32 positions, uint32 indices, uint8 colour codes, the
@@ -43,6 +44,7 @@ import numpy as np
 from .. import _validate
 from . import colors as _colors
 from . import options as opts
+from . import steps
 from . import style as _style
 from .scene import BBOX_EDGES, bbox_corners, disc_texture
 
@@ -68,21 +70,16 @@ class _Blob:
     def positions(self, a):
         """(..., 3) coordinates: float32, or with ``quantize`` uint16 steps of 1/65535 of the box per axis.
 
-        A quantised ref carries ``quant = {lo: [3], step: [3]}``: x = lo + q * step,
-        within step / 2 of the value (a 1 m model: 8 micrometres).
+        A quantised ref carries ``quant = {lo: [3], step: [3]}`` (:func:`igltut.viewer.steps.encode`):
+        x = lo + q * step, within step / 2 of the value (a 1 m model: 8 micrometres).
         """
         if a is None:
             return None
         if not self.quantize:
             return self.add(a, np.float32)
-        a = np.asarray(a, dtype=np.float64)
-        flat = a.reshape(-1, 3)
-        lo, hi = (flat.min(axis=0), flat.max(axis=0)) if len(flat) else (np.zeros(3), np.zeros(3))
-        step = (hi - lo) / 65535.0
-        safe = np.where(step > 0, step, 1.0)
-        q = np.clip(np.rint((a - lo) / safe), 0, 65535).astype(np.uint16)
+        q, lo, step = steps.encode(a, 3)
         ref = self.add(q, np.uint16)
-        ref["quant"] = {"lo": [float(x) for x in lo], "step": [float(x) for x in step]}
+        ref["quant"] = {"lo": lo, "step": step}
         return ref
 
     def add(self, a, dtype):
@@ -312,15 +309,20 @@ def _read(key, loader):
     return _CACHE[key]
 
 
+#: code the page shares with the live view's modules (_esm.module_text), before igltut-view.js
+SHARED_JS = ("igltut-steps.js", "igltut-label-place.js")
+
+
 def runtime():
-    """The page's JavaScript: three.js loaded into ``IGLTUT_NS.THREE``, then igltut-view.js."""
+    """The page's JavaScript: three.js loaded into ``IGLTUT_NS.THREE``, then SHARED_JS and
+    igltut-view.js in one function scope (the shared functions stay out of the host page's globals)."""
     def load():
         three = three_js_path().read_text(encoding="utf-8")
-        view = (STATIC / "igltut-view.js").read_text(encoding="utf-8")
+        view = "\n".join((STATIC / name).read_text(encoding="utf-8") for name in SHARED_JS + ("igltut-view.js",))
         # `define`, `exports` and `module` shadowed: three.js's UMD header then
         # writes into `this`, the namespace, whatever the host page defines.
         code = ("(function (define, exports, module) {\n" + three +
-                "\n}).call(window.IGLTUT_NS = window.IGLTUT_NS || {});\n" + view)
+                "\n}).call(window.IGLTUT_NS = window.IGLTUT_NS || {});\n(function () {\n" + view + "\n}).call(this);\n")
         return _script_code(code, "the page runtime")
     return _read("runtime", load)
 

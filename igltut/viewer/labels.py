@@ -21,7 +21,7 @@ from ._esm import module_text
 from .animation import _Base
 
 #: the overlay's JavaScript (an anywidget ES module): static/igltut-labels.js
-ESM = module_text("igltut-labels.js")
+ESM = module_text("igltut-labels.js", shared=("igltut-label-place.js",))
 
 
 class LabelOverlay(_Base):

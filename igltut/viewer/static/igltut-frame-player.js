@@ -31,14 +31,13 @@ function splitFrames(buf, dtype, count) {
 }
 
 // Frame f (typed array) into the attribute's array a: as it is, or, for quantised frames
-// (q = {offset, scale}, one entry per component), value = offset + scale * step.
+// (q = {offset, scale}, one entry per component), value = offset + scale * step (igltut-steps.js).
 function decodeInto(a, f, q) {
   if (!q || !q.offset) {
     a.set(f);
     return;
   }
-  const c = q.offset.length;
-  for (let j = 0; j < f.length; j++) a[j] = q.offset[j % c] + q.scale[j % c] * f[j];
+  decodeSteps(f, q.offset, q.scale, a);
 }
 
 async function setup(model) {

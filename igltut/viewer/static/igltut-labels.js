@@ -42,13 +42,7 @@ function render({ model, el }) {
     const v = new camera.position.constructor();  // a THREE.Vector3, without the global THREE
     if (camera.matrixWorldInverse.getInverse) camera.matrixWorldInverse.getInverse(camera.matrixWorld);
     else camera.matrixWorldInverse.copy(camera.matrixWorld).invert();
-    for (const [span, x, y, z] of spans) {
-      v.set(x, y, z).project(camera);
-      const visible = v.z > -1 && v.z < 1;
-      span.style.display = visible ? "" : "none";
-      span.style.transform = `translate(${((v.x + 1) / 2 * w).toFixed(1)}px, ` +
-        `${((1 - v.y) / 2 * h).toFixed(1)}px) translate(-50%, -50%)`;
-    }
+    for (const [span, x, y, z] of spans) placeLabel(span, v.set(x, y, z), camera, w, h);  // igltut-label-place.js
     el.dataset.placed = String(spans.length);
   }
   let frame = 0;

@@ -16,7 +16,9 @@
  * about 16 alive); each cell owns a 2-D canvas that receives a copy.
  *
  * three.js comes from IGLTUT_NS.THREE (the page loads pythreejs's build into
- * that namespace) or, failing that, the global THREE.
+ * that namespace) or, failing that, the global THREE. decodeSteps
+ * (igltut-steps.js) and placeLabel (igltut-label-place.js), shared with the
+ * live view's modules, come first in the same function scope (html.runtime).
  */
 (function (global) {
   "use strict";
@@ -53,17 +55,14 @@
 
   var DTYPES = { float32: Float32Array, uint32: Uint32Array, uint16: Uint16Array, uint8: Uint8Array };
 
-  // A typed-array view of one ref; quantised positions (uint16 steps) come back as float32.
+  // A typed-array view of one ref; quantised positions (uint16 steps) come back as float32
+  // (decodeSteps: igltut-steps.js).
   function arr(blob, ref) {
     if (ref === null || ref === undefined) return null;
     var T = DTYPES[ref.dtype];
     var a = new T(blob.buffer, blob.byteOffset + ref.offset, ref.length);
     if (!ref.quant) return a;
-    var lo = ref.quant.lo, step = ref.quant.step, out = new Float32Array(a.length);
-    for (var i = 0; i < a.length; i += 3) {
-      out[i] = lo[0] + a[i] * step[0]; out[i + 1] = lo[1] + a[i + 1] * step[1]; out[i + 2] = lo[2] + a[i + 2] * step[2];
-    }
-    return out;
+    return decodeSteps(a, ref.quant.lo, ref.quant.step, new Float32Array(a.length));
   }
 
   function hexColor(s) { return new THREE.Color(s); }
@@ -343,13 +342,8 @@
       spans.push(span);
     });
     var v = new THREE.Vector3();
-    function place(camera, w, h) {
-      for (var i = 0; i < spans.length; i++) {
-        v.set(P[3 * i], P[3 * i + 1], P[3 * i + 2]).project(camera);
-        spans[i].style.display = v.z > -1 && v.z < 1 ? "" : "none";
-        spans[i].style.transform = "translate(" + ((v.x + 1) / 2 * w).toFixed(1) + "px, " +
-          ((1 - v.y) / 2 * h).toFixed(1) + "px) translate(-50%, -50%)";
-      }
+    function place(camera, w, h) {  // placeLabel: igltut-label-place.js
+      for (var i = 0; i < spans.length; i++) placeLabel(spans[i], v.set(P[3 * i], P[3 * i + 1], P[3 * i + 2]), camera, w, h);
     }
     return { object3d: null, place: place, setPositions: function (Pn) { P = Pn; }, setColors: function () {} };
   }
