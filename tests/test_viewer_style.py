@@ -416,19 +416,21 @@ def test_texture_filter_is_one_rule():
 def test_zoom_range_values():
     # target 1 from the sphere's centre, radius 2: the scene lies within reach 3 of the target
     near, far, closest, farthest = style.zoom_range((0, 0, 13), (0, 0, 1), (0, 0, 0), 2.0)
-    assert closest == pytest.approx(3.15) and farthest == pytest.approx(120.0)
-    assert near == pytest.approx(0.15) and far == pytest.approx(123.0)
-    # a camera already closer than that: it cannot zoom in, near stays positive
-    near, far, closest, farthest = style.zoom_range((0, 0, 0.5), (0, 0, 0), (0, 0, 0), 2.0)
-    assert closest == pytest.approx(0.5) and near == pytest.approx(0.5 / style.NEAR_SHARE)
-    assert farthest == pytest.approx(5.0) and far == pytest.approx(7.0)
+    assert closest == pytest.approx(3 * style.ZOOM_IN_ROOM) and farthest == pytest.approx(120.0)
+    assert near == pytest.approx(closest / style.NEAR_SHARE) and far == pytest.approx(123.0)
+    assert far / near < 5e4   # the depth buffer keeps surfaces apart
+    # a camera already closer than the room: it cannot zoom in further, near stays positive
+    near, far, closest, farthest = style.zoom_range((0, 0, 0.01), (0, 0, 0), (0, 0, 0), 2.0)
+    assert closest == pytest.approx(0.01) and near == pytest.approx(0.01 / style.NEAR_SHARE)
+    assert farthest == pytest.approx(0.1) and far == pytest.approx(2.1)
 
 
 @pytest.mark.parametrize("share", [0.0, 0.1, 1.0])
-def test_no_zoom_the_controls_allow_clips_the_scene(share):
-    # every point of the sphere, seen from any direction at any allowed distance, lies in [near, far]
+def test_no_zoom_from_outside_the_scene_clips_it(share):
+    # every point of the sphere, seen from any direction at any allowed distance outside the
+    # scene's reach (3), lies in [near, far]
     near, far, closest, farthest = style.zoom_range((0, 0, 13), (0, 0, 1), (0, 0, 0), 2.0)
-    distance = closest + share * (farthest - closest)
+    distance = 3 + near + share * (farthest - 3 - near)
     rng = np.random.default_rng(0)
     pts = rng.normal(size=(2000, 3))
     pts = 2.0 * pts / np.linalg.norm(pts, axis=1, keepdims=True)
@@ -437,6 +439,22 @@ def test_no_zoom_the_controls_allow_clips_the_scene(share):
         eye = np.array([0, 0, 1.0]) + distance * view
         depth = (pts - eye) @ -view
         assert depth.min() >= near and depth.max() <= far
+
+
+def test_zoomed_into_the_scene_far_never_clips_and_near_cuts_a_thin_slab():
+    near, far, closest, farthest = style.zoom_range((0, 0, 13), (0, 0, 1), (0, 0, 0), 2.0)
+    assert near == pytest.approx(closest / style.NEAR_SHARE)
+    pts = np.random.default_rng(1).normal(size=(4000, 3))
+    pts = 2.0 * pts / np.linalg.norm(pts, axis=1, keepdims=True)
+    for view in np.random.default_rng(2).normal(size=(20, 3)):
+        view /= np.linalg.norm(view)
+        for distance in (closest, farthest):
+            depth = (pts - (np.array([0, 0, 1.0]) + distance * view)) @ -view
+            assert depth.max() <= far
+        # as close as the controls allow: of what lies in front of the camera, near cuts little
+        depth = (pts - (np.array([0, 0, 1.0]) + closest * view)) @ -view
+        ahead = depth[depth > 0]
+        assert (ahead < near).mean() < 0.01
 
 
 def test_both_backends_read_the_zoom_range():

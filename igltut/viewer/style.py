@@ -98,10 +98,12 @@ Zoom and clipping planes (:func:`zoom_range`)
     distance to T stays in [min_distance, max_distance]: min_distance =
     ZOOM_IN_ROOM * reach (or the starting distance when that is closer),
     max_distance = ZOOM_OUT * the starting distance. A scene point at depth z
-    then has dist - reach <= z <= dist + reach, so near = min_distance - reach
-    (at least min_distance / NEAR_SHARE) and far = max_distance + reach clip
-    nothing at any zoom the controls allow (panning moves T and is not
-    covered). The live view gives the bounds to three.js's OrbitControls
+    then has dist - reach <= z <= dist + reach, so with near = min_distance -
+    reach, at least min_distance / NEAR_SHARE, and far = max_distance + reach,
+    far never clips, and near clips nothing while the camera is outside the
+    scene's reach (dist >= reach + near); zoomed into the scene, only what
+    lies within near (a tenth of the closest distance) of the camera is cut,
+    the same in both backends (panning moves T and is not covered). The live view gives the bounds to three.js's OrbitControls
     (minDistance / maxDistance; orthographic: minZoom / maxZoom, the same
     bounds as zoom = start / distance), the page's camera clamps its distance
     to them. The page used to rescale near and far with the distance and the
@@ -141,9 +143,11 @@ SEGMENT_CORNERS = 2
 POLYGON_OFFSET = (1.0, 1.0)  # (factor, units) of the surface
 
 # -- zoom and clipping planes
-ZOOM_IN_ROOM = 1.05       # the camera stays this many times the scene's reach from its target
+ZOOM_IN_ROOM = 0.02       # the camera comes as close to its target as this share of the scene's
+                          # reach: close enough to look at a few triangles of a big mesh
 ZOOM_OUT = 10.0           # and at most this many times its starting distance
-NEAR_SHARE = 1000.0       # near is at least min_distance / NEAR_SHARE
+NEAR_SHARE = 10.0         # near is at least min_distance / NEAR_SHARE (far / near about 2 * 10**4
+                          # at the default framing: the depth buffer's 24 bits keep surfaces apart)
 
 # -- colorbar
 COLORBAR_WIDTH = 76       # pixels beside the view: the bar and its tick labels
