@@ -132,6 +132,13 @@ class ServerAPI:
         except Exception:
             pass
 
+    def wait_no_kernels(self, timeout: float = 30.0) -> None:
+        """Wait until the server lists no kernel (after ``shutdown_kernels``)."""
+        deadline = time.monotonic() + timeout
+        while kernels := self.api("GET", "/api/kernels"):
+            assert time.monotonic() < deadline, f"{len(kernels)} kernels still running after {timeout:g} s"
+            time.sleep(0.1)
+
 
 class JupyterServer(ServerAPI):
     """One ``jupyter lab`` process serving JupyterLab and Notebook 7.
@@ -645,6 +652,37 @@ _JS_SIGNATURE = """
 """
 
 
+# Does the pythreejs view (div.jupyter-threejs) show a live WebGL canvas, not a frozen <img>?
+# pythreejs swaps them on mouseenter, and enables the view's controls (orbit, pickers) with
+# the canvas.
+_JS_LIVE = ("el => { const v = el.closest('.jupyter-threejs') || el; "
+            "const c = v.matches('canvas, img') ? v : v.querySelector('canvas, img'); "
+            "return c !== null && c.tagName === 'CANVAS'; }")
+
+# How many ipywidgets models of the notebook still wait for the kernel: messages sent and
+# not yet answered by the kernel's idle (``_pending_msgs``), or held back meanwhile
+# (``_msg_buffer``). The widget manager is reached through a widget output's renderer.
+_JS_WIDGETS_WAITING = """
+async (id) => {
+  const app = window.jupyterapp;
+  const w = Array.from(app.shell.widgets('main')).find(x => x.id === id);
+  const find = (x) => {
+    if (x._manager && x._manager.promise) return x._manager.promise;
+    for (const c of (x.widgets || [])) { const p = find(c); if (p) return p; }
+    return null;
+  };
+  let found = null;
+  for (const cell of w.content.widgets) {
+    if (cell.outputArea && (found = find(cell.outputArea))) break;
+  }
+  if (!found) return 0;
+  const manager = await found;
+  const models = await Promise.all(Object.values(manager._models));
+  return models.filter(m => m._pending_msgs > 0 || m._msg_buffer).length;
+}
+"""
+
+
 # Every view's pixels read in the page in one call, for tests that look at many views
 # only to see that each draws a shaded picture: the canvas (or frozen <img>) drawn over
 # white into a 2-D canvas at its displayed size, then the figures browser_pixels computes
@@ -925,8 +963,7 @@ class NotebookRun:
         handle.click()  # focus (a click on the handle itself does not move it)
         for _ in range(presses):
             handle.press(key)
-        self.page.wait_for_timeout(200)
-        if readout.inner_text().strip() == start:
+        if not text_changed(readout, start, timeout=0.5):
             # Notebook 7 does not hand the arrow keys to the slider: its shortcuts listen
             # in the capture phase (JupyterLab's bubble), so ArrowRight / ArrowLeft on the
             # focused handle run "move to the next / previous heading", which scrolls the
@@ -948,9 +985,44 @@ class NotebookRun:
             self.page.mouse.down()
             self.page.mouse.move(x + dx, y, steps=8)
             self.page.mouse.up()
-            self.page.wait_for_timeout(200)
+            text_changed(readout, start, timeout=5.0)  # a readout that did not move fails the caller
+        self.wait_widgets_synced()
         self.wait_idle()
         return readout.inner_text().strip()
+
+    def wait_widgets_synced(self, timeout: float = 30.0) -> None:
+        """Wait until the kernel has answered every widget message the page sent (each
+        ipywidgets model's count of messages awaiting the kernel's idle is 0, and none is
+        buffered): the kernel has handled a slider's moves, and what it sent back on
+        their account (updates, echoes) has arrived, being sent before its idle."""
+        deadline = time.monotonic() + timeout
+        while True:
+            waiting = self.page.evaluate(_JS_WIDGETS_WAITING, self.panel_id)
+            if not waiting:
+                return
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"{self.label}: {waiting} widget models still wait for the kernel "
+                                   f"after {timeout:.0f} s")
+            time.sleep(0.05)
+
+    def hover_live(self, views, timeout: float = 10.0) -> None:
+        """Move the mouse over each of ``views`` (pythreejs hands its pool of WebGL contexts
+        to the views the mouse visits: a frozen <img> becomes a live canvas) and wait until
+        each shows a canvas that has drawn: more than one colour, the same in two looks."""
+        views = list(views)
+        for v in views:
+            v.surface.hover()
+        deadline = time.monotonic() + timeout
+        last = None
+        while True:
+            now = [(v.locator.evaluate(_JS_LIVE), v.signature()) for v in views]
+            if now == last and all(live and sig and sig["colours"] > 1 for live, sig in now):
+                return
+            if time.monotonic() > deadline:
+                raise AssertionError(f"{self.label}: views {[v.index for v in views]} not live and drawn "
+                                     f"after hovering {timeout:.0f} s: (canvas, signature) {now}")
+            last = now
+            time.sleep(0.1)
 
     def views_in_cell(self, cell: int) -> list:
         return [v for v in self.views if v.cell == cell]
@@ -1233,7 +1305,7 @@ def hover(page, locator) -> tuple:
     x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
     page.mouse.move(x, y)
     page.mouse.move(x + 1, y + 1)  # mouseenter: a frozen pythreejs view grabs a renderer
-    page.wait_for_timeout(150)
+    wait_live(page, locator)
     return x, y
 
 
@@ -1243,3 +1315,55 @@ def drag(page, locator, dx: float = 120, dy: float = 40, steps: int = 12) -> Non
     page.mouse.down()
     page.mouse.move(x + dx, y + dy, steps=steps)
     page.mouse.up()
+
+
+def wait_live(page, locator, timeout: float = 10.0) -> None:
+    """Wait until the pythreejs view holding ``locator`` shows a live canvas (its controls
+    on), not the <img> it was frozen to: after the mouse entered it. Elsewhere (a canvas
+    of a saved page) at once."""
+    view = locator.evaluate_handle("el => el.closest('.jupyter-threejs') || el")
+    wait_js(page, _JS_LIVE, view, timeout, "the view under the mouse shows a live canvas, not a frozen <img>")
+
+
+def wait_js(page, predicate: str, arg=None, timeout: float = 10.0, what: str = "") -> None:
+    """``page.wait_for_function(predicate, arg)`` with ``timeout`` in seconds; on timeout an
+    AssertionError that says what was waited for."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+    try:
+        page.wait_for_function(predicate, arg=arg, timeout=timeout * 1000)
+    except PlaywrightTimeout:
+        raise AssertionError(f"not within {timeout:g} s: {what}") from None
+
+
+def text_changed(locator, start: str, timeout: float) -> bool:
+    """Wait up to ``timeout`` seconds for ``locator``'s text (stripped) to differ from
+    ``start``; whether it did."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+    try:
+        locator.page.wait_for_function("([el, s]) => el.textContent.trim() !== s",
+                                       arg=[locator.element_handle(), start], timeout=timeout * 1000)
+        return True
+    except PlaywrightTimeout:
+        return False
+
+
+# Resolves once the element's box has been the same in three animation frames in a row
+# (a scroll, a layout after it, are over); false after 120 frames of moving.
+_JS_STILL = """
+(el) => new Promise((done) => {
+  let last = null, same = 0, frames = 0;
+  const look = () => {
+    const r = el.getBoundingClientRect();
+    const now = [r.x, r.y, r.width, r.height].join();
+    same = now === last ? same + 1 : 0;
+    last = now;
+    if (same >= 2) done(true); else if (++frames > 120) done(false); else requestAnimationFrame(look);
+  };
+  requestAnimationFrame(look);
+})
+"""
+
+
+def wait_still(locator) -> None:
+    """Wait until ``locator``'s box stays put for a few animation frames (after a scroll)."""
+    assert locator.evaluate(_JS_STILL), "the element kept moving for 120 animation frames"
