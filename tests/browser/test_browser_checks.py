@@ -94,8 +94,7 @@ def test_more_views_than_webgl_contexts(notebook_runner, tmp_path):
         frozen = next((v for v in run.views if v.kind == "img"), run.views[0])
         before = frozen.screenshot(f"many{frozen.index}-before")
         drag(run.page, frozen.surface, dx=50, dy=0)
-        run.page.wait_for_timeout(500)
-        after = frozen.screenshot(f"many{frozen.index}-after")
+        after = frozen.wait_changed(before, min_fraction=0.02, name=f"many{frozen.index}-after")
         px.assert_changed(before, after, min_fraction=0.02, what=f"frozen view {frozen.index}")
     finally:
         notebook_runner.close(run)

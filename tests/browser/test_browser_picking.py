@@ -12,7 +12,7 @@ import re
 import pytest
 
 import nbcode
-from browser_harness import make_notebook
+from browser_harness import make_notebook, wait_js, wait_live
 
 import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
@@ -60,7 +60,7 @@ def test_double_click_runs_the_callback_in_the_kernel(run):
     assert label.inner_text().strip() == "no pick yet"
     x, y = centre(run)
     run.page.mouse.move(x, y)
-    run.page.wait_for_timeout(200)
+    wait_live(run.page, run.views_in_cell(C_CLICK)[0].surface)  # the pickers work on the live canvas
     run.page.mouse.dblclick(x, y)
     label.page.wait_for_function(
         "(el) => el.textContent.startsWith('picked')", arg=label.element_handle(), timeout=15000)
@@ -82,16 +82,16 @@ def test_hover_shows_the_value_under_the_pointer(run):
     box = run.views_in_cell(C_CLICK)[0].surface.bounding_box()
     # right of the centre, x grows: the readout follows the pointer
     run.page.mouse.move(x + 0.25 * box["width"], y)
-    run.page.wait_for_timeout(300)
+    wait_live(run.page, run.views_in_cell(C_CLICK)[0].surface)  # the hover picker works on the live canvas
     run.page.mouse.move(x + 0.25 * box["width"] + 2, y)
     readout.first.wait_for(timeout=15000)
     value = float(readout.first.inner_text())
     assert 0.3 < value < 1.6, value
     run.page.mouse.move(x, y)
-    # each value is a new element (the HTML widget's content is replaced): poll the locator
-    for _ in range(75):
-        text = readout.first.inner_text() if readout.count() else ""
-        if text and abs(float(text)) < 0.15:
-            break
-        run.page.wait_for_timeout(200)
-    assert text and abs(float(text)) < 0.15, f"readout at the top of the ellipsoid: {text!r}"
+    # each value is a new element (the HTML widget's content is replaced): look it up each time
+    wait_js(run.page, "(cell) => { const r = cell.querySelector('.igltut-readout'); "
+            "return r !== null && Math.abs(parseFloat(r.textContent)) < 0.15; }",
+            run.cell(C_CLICK).element_handle(), timeout=15,
+            what="a readout near 0 at the top of the ellipsoid")
+    text = readout.first.inner_text()
+    assert abs(float(text)) < 0.15, f"readout at the top of the ellipsoid: {text!r}"

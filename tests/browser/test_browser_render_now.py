@@ -12,7 +12,7 @@ orbit controls are left on pythreejs's own path); and the step changes the pictu
 """
 
 
-from browser_harness import make_notebook
+from browser_harness import make_notebook, wait_js
 
 import igltut.viewer  # noqa: F401  (an import error fails, never skips)
 
@@ -102,8 +102,10 @@ def test_a_kernel_change_is_drawn_outside_an_animation_frame(notebook_runner, tm
         run.page.mouse.down()
         for i in range(12):
             run.page.mouse.move(x + 6 * i, y + 2 * (i % 2))
+            # a fixed pace on purpose: the moves spread over several animation frames, as a hand's do
             run.page.wait_for_timeout(30)
-        run.page.wait_for_timeout(200)
+        wait_js(run.page, "(k) => window.__draws.length > k", k, timeout=20, what="a draw for the drag")
+        _quiet(run, ms=150)  # the drag's last frame drawn (the button still held)
         # (on the release, pythreejs pushes the camera to its model: a model change, drawn at once)
         drag = run.page.evaluate(NEW_DRAWS, k)
         run.page.mouse.up()
