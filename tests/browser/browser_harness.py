@@ -661,7 +661,8 @@ _JS_LIVE = ("el => { const v = el.closest('.jupyter-threejs') || el; "
 
 # How many ipywidgets models of the notebook still wait for the kernel: messages sent and
 # not yet answered by the kernel's idle (``_pending_msgs``), or held back meanwhile
-# (``_msg_buffer``). The widget manager is reached through a widget output's renderer.
+# (``_msg_buffer``). The widget manager is reached through a widget output's renderer;
+# null if there is none.
 _JS_WIDGETS_WAITING = """
 async (id) => {
   const app = window.jupyterapp;
@@ -675,10 +676,10 @@ async (id) => {
   for (const cell of w.content.widgets) {
     if (cell.outputArea && (found = find(cell.outputArea))) break;
   }
-  if (!found) return 0;
+  if (!found) return null;
   const manager = await found;
   const models = await Promise.all(Object.values(manager._models));
-  return models.filter(m => m._pending_msgs > 0 || m._msg_buffer).length;
+  return { models: models.length, waiting: models.filter(m => m._pending_msgs > 0 || m._msg_buffer).length };
 }
 """
 
@@ -997,12 +998,13 @@ class NotebookRun:
         their account (updates, echoes) has arrived, being sent before its idle."""
         deadline = time.monotonic() + timeout
         while True:
-            waiting = self.page.evaluate(_JS_WIDGETS_WAITING, self.panel_id)
-            if not waiting:
+            state = self.page.evaluate(_JS_WIDGETS_WAITING, self.panel_id)
+            assert state, f"{self.label}: no widget manager found in the notebook's outputs"
+            if not state["waiting"]:
                 return
             if time.monotonic() > deadline:
-                raise TimeoutError(f"{self.label}: {waiting} widget models still wait for the kernel "
-                                   f"after {timeout:.0f} s")
+                raise TimeoutError(f"{self.label}: {state['waiting']} of {state['models']} widget models "
+                                   f"still wait for the kernel after {timeout:.0f} s")
             time.sleep(0.05)
 
     def hover_live(self, views, timeout: float = 10.0) -> None:
