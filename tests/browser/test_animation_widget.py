@@ -203,7 +203,7 @@ def _drive_without_kernel(run, jupyter_server, tag: str, live: bool = False) -> 
         _wait_shown(page, 2)
         _drag_slider(page, 0)
         _wait_shown(page, 0)
-        page.wait_for_timeout(500)  # the kernel's echoes arrive
+        run.wait_widgets_synced()  # the kernel answered the drags: its echoes have arrived
         _wait_shown(page, 0)
     before = _settle(run, view)
     run.save_image(_pil(before), f"{tag}-frame0")
