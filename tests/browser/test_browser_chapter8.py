@@ -43,8 +43,7 @@ def check_triangle(run, tag):
 
 def check_cutaway(run, tag):
     (v,) = views(run, "cutaway")
-    v.surface.hover()
-    run.page.wait_for_timeout(300)
+    run.hover_live([v])  # a live canvas, drawn, before the slider moves
     before = v.screenshot(f"{tag}-cut-before")
     px.assert_not_blank(before, what="cut-away, first frame")
     readout = run.move_slider(chapter_cell(run, "cutaway"), presses=4, key="ArrowRight")

@@ -45,8 +45,7 @@ def red_and_blue(img):
 
 def slides(run, name, tag, kernel=True):
     (v,) = views(run, name)
-    v.surface.hover()
-    run.page.wait_for_timeout(300)
+    run.hover_live([v])  # a live canvas, drawn, before the slider moves
     before = v.screenshot(f"{tag}-{name}-before")
     if kernel:
         run.move_slider(chapter_cell(run, name), presses=SLIDERS[name], key="ArrowRight")
@@ -100,8 +99,7 @@ def test_lab_chapter8b_boolean_grid_is_linked(lab):
 
 def test_lab_chapter8b_sliders_work_without_a_kernel(lab, jupyter_server):
     jupyter_server.shutdown_kernels()
-    lab.page.wait_for_timeout(1000)
-    assert jupyter_server.api("GET", "/api/kernels") == [], "a kernel is still running"
+    jupyter_server.wait_no_kernels()
     for name in SLIDERS:
         slides(lab, name, "lab-nokernel", kernel=False)
 
