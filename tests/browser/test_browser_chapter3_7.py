@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views
+from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views, text_changed
 
 NOTEBOOKS = {"chapter3": REPO_ROOT / "notebooks" / "chapter3.ipynb",
              "chapter7": REPO_ROOT / "notebooks" / "chapter7.ipynb"}
@@ -96,17 +96,14 @@ def press_slider(run, index, presses, key):
         handle.click()
         for _ in range(presses):
             handle.press(key)
-        run.page.wait_for_timeout(300)
-        if readout.inner_text().strip() != start:
+        if text_changed(readout, start, timeout=2.0):
             break
     return readout.inner_text().strip()
 
 
 def slider_changes(run, name, presses, key="ArrowRight", tag="", kernel=True):
     vs = views(run, name if name != "interact" else "live")
-    for v in vs:  # pythreejs hands its pool of WebGL contexts to the views the mouse visits
-        v.surface.hover()
-    run.page.wait_for_timeout(300)
+    run.hover_live(vs)  # pythreejs hands its pool of WebGL contexts to the views the mouse visits
     before = [v.screenshot(f"{name}{tag}-before-{i}") for i, v in enumerate(vs)]
     if kernel:
         readout = run.move_slider(cell(run, name), presses=presses, key=key)
@@ -183,8 +180,7 @@ def test_lab_chapter7_grid_one_slider_moves_all_cells_with_the_skeleton(ch7_lab)
 # at most 16 WebGL contexts, and the four pages together show 22 views: the likely cause.
 def test_lab_sliders_work_after_the_kernels_stopped(ch3_lab, ch7_lab, jupyter_server):
     jupyter_server.shutdown_kernels()
-    ch3_lab.page.wait_for_timeout(1000)
-    assert jupyter_server.api("GET", "/api/kernels") == [], "a kernel is still running"
+    jupyter_server.wait_no_kernels()
     slider_changes(ch3_lab, "knight", 10, key="auto", tag="-nokernel", kernel=False)
     slider_changes(ch3_lab, "poly", 2, key="auto", tag="-nokernel", kernel=False)
     _, after = slider_changes(ch7_lab, "grid", 6, key="auto", tag="-nokernel", kernel=False)

@@ -46,9 +46,7 @@ ch7b_nb7 = _fixture("chapter7b", "notebook")
 def slider_changes(run, name, presses, tag=""):
     """Move the cell's (one) slider; every view of the cell must change by 1 % of its pixels."""
     vs = chapter_views(run, name)
-    for v in vs:  # pythreejs hands its WebGL contexts to the views the mouse visits
-        v.surface.hover()
-    run.page.wait_for_timeout(300)
+    run.hover_live(vs)  # pythreejs hands its WebGL contexts to the views the mouse visits
     before = [v.screenshot(f"{name}{tag}-before-{i}") for i, v in enumerate(vs)]
     for i, img in enumerate(before):
         px.assert_not_blank(img, what=f"{name} view {i}{tag}")
