@@ -34,7 +34,7 @@ from io import BytesIO
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views, drag
+from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views, drag, wait_live, wait_still
 
 CHAPTER1 = REPO_ROOT / "notebooks" / "chapter1.ipynb"
 
@@ -92,7 +92,7 @@ def view_with_colorbar(run, name: str, margin: int = 16):
     (v,) = views(run, name)
     # centred: at the top edge the notebook's toolbar border overlaps the canvas
     v.locator.evaluate("el => el.scrollIntoView({block: 'center'})")
-    run.page.wait_for_timeout(300)
+    wait_still(v.surface)
     out = run.cell(cell(run, name))
     b = union_box([v.surface.bounding_box(), out.locator(".igltut-colorbar").first.bounding_box(),
                    out.locator(".igltut-cbt").first.bounding_box()])
@@ -255,7 +255,7 @@ def test_lab_double_click_moves_the_geodesic_source(lab):
     box = v.surface.bounding_box()
     x, y = box["x"] + 0.45 * box["width"], box["y"] + 0.55 * box["height"]  # on the bunny's body
     lab.page.mouse.move(x, y)
-    lab.page.wait_for_timeout(200)
+    wait_live(lab.page, v.surface)  # the pickers work on the live canvas
     lab.page.mouse.dblclick(x, y)
     moved = v.wait_changed(first, name="click-moved")
     px.assert_changed(first, moved, min_fraction=0.02, what="stripes after the double click")
