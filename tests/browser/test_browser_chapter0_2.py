@@ -19,6 +19,8 @@ source text. Checked:
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 import browser_pixels as px
@@ -80,6 +82,20 @@ def label_boxes(scope) -> dict:
     return out
 
 
+def labels_after_drag(scope, before: dict, timeout: float = 10.0) -> tuple:
+    """Poll the labels' centres (they follow the camera in the frames after a drag) until
+    at least 4 of them moved more than 3 px from ``before``, or ``timeout`` seconds passed;
+    (centres now, names of the moved labels)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        after = label_boxes(scope)
+        moved = [k for k in before if k in after and
+                 np.hypot(after[k][0] - before[k][0], after[k][1] - before[k][1]) > 3]
+        if len(moved) >= 4 or time.monotonic() > deadline:
+            return after, moved
+        time.sleep(0.1)
+
+
 def check_labels(run):
     """The chapter-0 labels: readable page text, inside the canvas, following a drag."""
     (v,) = views(run, "labels")
@@ -104,9 +120,7 @@ def check_labels(run):
     px.assert_coloured_view(img, min_hues=2, what="two triangles")
     colorbar_ticks(run, "labels")
     drag(run.page, v.surface, dx=90, dy=30)
-    run.page.wait_for_timeout(500)
-    after = label_boxes(out)
-    moved = [k for k in LABELS if k in after and np.hypot(after[k][0] - before[k][0], after[k][1] - before[k][1]) > 3]
+    after, moved = labels_after_drag(out, before)
     assert len(moved) >= 4, f"labels did not follow the camera: before {before}, after {after}"
     return texts
 
@@ -197,9 +211,8 @@ def test_saved_page_labels_are_escaped_text(browser, tmp_path):
         for x, y in before.values():
             assert box["x"] <= x <= box["x"] + box["width"] and box["y"] <= y <= box["y"] + box["height"]
         drag(page, canvas, dx=80, dy=20)
-        page.wait_for_timeout(300)
-        after = label_boxes(page)
-        assert sum(np.hypot(after[k][0] - before[k][0], after[k][1] - before[k][1]) > 3 for k in before) >= 4
+        after, moved = labels_after_drag(page, before)
+        assert len(moved) >= 4, f"labels did not follow the camera: before {before}, after {after}"
         assert errors == []
     finally:
         context.close()

@@ -20,7 +20,7 @@ from __future__ import annotations
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, chapter_fixture, chapter_views
+from browser_harness import REPO_ROOT, chapter_fixture, chapter_views, wait_live
 
 CHAPTER1B = REPO_ROOT / "notebooks" / "chapter1b.ipynb"
 CHAPTER4B = REPO_ROOT / "notebooks" / "chapter4b.ipynb"
@@ -85,7 +85,7 @@ def test_lab_double_click_moves_the_heat_source(lab1b):
     box = v.surface.bounding_box()
     x, y = box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"]
     lab1b.page.mouse.move(x, y)
-    lab1b.page.wait_for_timeout(200)
+    wait_live(lab1b.page, v.surface)  # the pickers work on the live canvas
     lab1b.page.mouse.dblclick(x, y)
     moved = v.wait_changed(first, name="heat-click-moved")
     px.assert_changed(first, moved, min_fraction=0.02, what="bands after the double click")
