@@ -139,6 +139,7 @@ def test_first_screen_is_chapter0_without_news_prompt(frontend, newcomer, browse
         news = page.get_by_text("official Jupyter news")
         for _ in range(20):
             assert not news.count(), f"{frontend}: {news.all_inner_texts()} covers the first screen"
+            # a fixed pause on purpose: what is checked is an absence, which no marker signals
             page.wait_for_timeout(250)
     finally:
         context.close()
