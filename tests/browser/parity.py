@@ -131,10 +131,12 @@ def gesture(page, locator, what) -> None:
         hover(page, locator)
         for _ in range(what[1]):
             page.mouse.wheel(0, WHEEL_IN)
-            page.wait_for_timeout(20)
+            page.wait_for_timeout(20)  # a pace, as a hand's wheel: the steps reach separate frames
     else:
         drag(page, locator, what[1], what[2])
-    page.wait_for_timeout(300)
+    # the saved page draws a gesture in its next animation frame: wait for two to pass (the live
+    # view's caller waits for its picture to change instead)
+    page.evaluate("() => new Promise(done => requestAnimationFrame(() => requestAnimationFrame(done)))")
 
 
 def saved_canvases(browser, path, what=None):
