@@ -12,7 +12,7 @@ from igltut.operators.uv_distortion import face_jacobians
 
 import _meshes
 
-_heat_module = importlib.import_module("igltut.operators.heat_geodesic")  # the module (op.HeatGeodesic is the class)
+_cholmod_module = importlib.import_module("igltut.operators._cholmod")  # where HeatGeodesic finds cholespy
 
 
 def cube():
@@ -147,7 +147,7 @@ def test_heat_geodesic_reuses_its_factorization_and_matches_libigl():
 @pytest.mark.parametrize("cholmod", [True, False])
 def test_heat_geodesic_gives_inf_where_no_source_reaches_unlike_libigl(cholmod, monkeypatch):
     if not cholmod:
-        monkeypatch.setattr(_heat_module, "CholeskySolverD", None)  # libigl's solver
+        monkeypatch.setattr(_cholmod_module, "CholeskySolverD", None)  # libigl's solver
     V, F = _meshes.icosphere(2)
     W = np.vstack([V, V + [3.0, 0, 0], [[9.0, 9, 9]]])  # two spheres and a vertex in no face
     G = np.vstack([F, F + len(V)])
@@ -266,7 +266,7 @@ def test_heat_geodesic_factors_a_mesh_where_libigl_2_6_3_fails():
 
 def test_heat_geodesic_without_cholmod_raises_where_libigl_fails(monkeypatch):
     V, F = _meshes.perturbed_grid()
-    monkeypatch.setattr(_heat_module, "CholeskySolverD", None)  # as if cholespy were not installed
+    monkeypatch.setattr(_cholmod_module, "CholeskySolverD", None)  # as if cholespy were not installed
     with pytest.raises(ValueError, match="intrinsic_delaunay=True"):
         op.HeatGeodesic(V, F)
     heat = op.HeatGeodesic(V, F, intrinsic_delaunay=True)
@@ -313,7 +313,7 @@ def test_heat_geodesic_cholmod_solve_equals_libigls(name, boundary, intrinsic, m
     for s in ([0], [10, 400, 999]):
         D, ref = heat.distance(s), igl.heat_geodesics_solve(data, np.array(s))
         assert np.abs(D - ref).max() < 1e-10 * np.abs(ref).max()  # measured 2e-14 .. 1e-13
-    monkeypatch.setattr(_heat_module, "CholeskySolverD", None)  # without cholespy: libigl's solve
+    monkeypatch.setattr(_cholmod_module, "CholeskySolverD", None)  # without cholespy: libigl's solve
     slow = op.HeatGeodesic(V, F, intrinsic_delaunay=intrinsic)
     assert slow._solver is None
     np.testing.assert_allclose(slow.distance([10, 400, 999]), heat.distance([10, 400, 999]),

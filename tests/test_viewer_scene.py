@@ -141,7 +141,7 @@ def test_frame_fits_the_box_and_sets_near_far_from_size():
         assert cam.target == pytest.approx((0, 0, 0), abs=1e-12 * scale)
         assert d * np.sin(np.radians(15)) == pytest.approx(1.05 * radius)
         assert cam.near < d - radius and cam.far > d + radius and cam.near > 0
-        assert cam.far / cam.near < 1e4
+        assert cam.far / cam.near < 5e4   # the depth buffer keeps surfaces apart (style.NEAR_SHARE)
 
 
 def test_scene_camera_frames_objects_and_set_camera():

@@ -1,10 +1,10 @@
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from cholespy import CholeskySolverD, MatrixType
 from numpy.typing import ArrayLike
 
 from .. import _progress, _validate
+from . import _cholmod
 from ._rotations import polar_rotations
 
 #: an iteration that moves no vertex by more than this (in units of the mesh's size) is a fixed point
@@ -263,16 +263,5 @@ def _factor(A):
     SuperLU if the factorization finds the matrix not positive definite
     (rounding on a nearly singular system).
     """
-    A = sp.csc_matrix(A)
-    try:
-        cholesky = CholeskySolverD(A.shape[0], A.indptr.astype(np.int32), A.indices.astype(np.int32),
-                                   np.ascontiguousarray(A.data, dtype=np.float64), MatrixType.CSC)
-    except ValueError:
-        return spla.splu(A).solve
-
-    def solve(b):
-        b = np.ascontiguousarray(b, dtype=np.float64)
-        x = np.empty_like(b)
-        cholesky.solve(b, x)
-        return x
-    return solve
+    cholesky = _cholmod.factor_or_none(A)
+    return cholesky.solve if cholesky is not None else spla.splu(sp.csc_matrix(A)).solve

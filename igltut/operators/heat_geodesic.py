@@ -4,12 +4,8 @@ import scipy.sparse as sp
 from numpy.typing import ArrayLike
 
 from .. import _validate
+from . import _cholmod
 from .average_edge_length import average_edge_length
-
-try:  # CHOLMOD's back-substitution: a click's two solves in about half of libigl's time
-    from cholespy import CholeskySolverD, MatrixType
-except ImportError:  # then libigl's heat_geodesics_solve does the same work
-    CholeskySolverD = MatrixType = None
 
 
 class HeatGeodesic:
@@ -109,7 +105,7 @@ class HeatGeodesic:
         self.t = _validate.rescale(t_unit, e, 2, "t")
         self.intrinsic_delaunay = _validate.boolean(intrinsic_delaunay, "intrinsic_delaunay")
         self._solver = None
-        if CholeskySolverD is not None:
+        if _cholmod.CholeskySolverD is not None:  # CHOLMOD: a click's solves in about 0.7 of libigl's time
             self._solver = _CholmodHeat.build(U, G, t_unit, self.intrinsic_delaunay, pieces)
         if self._solver is None:  # no cholespy, or CHOLMOD found a matrix not positive definite
             self._data = igl.HeatGeodesicsData()
@@ -160,19 +156,6 @@ class HeatGeodesic:
         return _validate.rescale(D, self._e, 1, "HeatGeodesic.distance")
 
 
-def _cholmod(A):
-    """CHOLMOD's Cholesky factor of the symmetric positive definite scipy sparse ``A`` (cholespy),
-    or None if CHOLMOD finds ``A`` not positive definite."""
-    A = sp.csc_matrix(A)
-    A.sum_duplicates()
-    A.sort_indices()
-    try:
-        return CholeskySolverD(A.shape[0], A.indptr.astype(np.int32), A.indices.astype(np.int32),
-                               np.ascontiguousarray(A.data, dtype=np.float64), MatrixType.CSC)
-    except ValueError:
-        return None
-
-
 def _pinned(A, rows):
     """``A`` (scipy sparse, square) with the rows and columns ``rows`` replaced by those of the
     identity: solving it with 0 at ``rows`` of the right-hand side solves the system of the other
@@ -181,6 +164,11 @@ def _pinned(A, rows):
     keep[rows] = 0.0
     K = sp.diags(keep)
     return (K @ A @ K + sp.diags(1.0 - keep)).tocsc()
+
+
+def _edge_lengths(V, F):
+    """(m, 3) float64: ``l[f, c]`` the length of the edge of face ``f`` opposite its corner ``c``."""
+    return np.stack([np.linalg.norm(V[F[:, (c + 2) % 3]] - V[F[:, (c + 1) % 3]], axis=1) for c in range(3)], axis=1)
 
 
 def _intrinsic_gradient(l, F, dblA, n):
@@ -249,7 +237,11 @@ class _CholmodHeat:
             L = igl.cotmatrix(V, F)
             M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_DEFAULT)
             a = igl.doublearea(V, F)
-            G = igl.grad(V, F).tocsr()
+            # the gradient from the edge lengths, in each face's plane: what igl.grad gives up to a
+            # rotation per face, which the heat method does not see. Not igl.grad itself: copying
+            # or converting its matrix, then factoring with cholespy, corrupted the heap (an abort
+            # or a segfault within 300 rounds on the octahedron, every time; not found without it)
+            G = _intrinsic_gradient(_edge_lengths(V, F), F, a, len(V))
         self = cls()
         n, m = len(V), len(F)
         self.n, self.ng = n, G.shape[0] // m
@@ -257,9 +249,9 @@ class _CholmodHeat:
         boundary = np.unique(igl.boundary_facets(F)[0])
         self.boundary = boundary if len(boundary) else None
         self.first = np.unique(pieces, return_index=True)[1]  # one vertex per piece, fixed at 0
-        self.neumann = _cholmod(Q)
-        self.dirichlet = _cholmod(_pinned(Q, boundary)) if len(boundary) else None
-        self.poisson = _cholmod(_pinned(-L, self.first))
+        self.neumann = _cholmod.factor_or_none(Q)
+        self.dirichlet = _cholmod.factor_or_none(_pinned(Q, boundary)) if len(boundary) else None
+        self.poisson = _cholmod.factor_or_none(_pinned(-L, self.first))
         if self.neumann is None or self.poisson is None or (len(boundary) and self.dirichlet is None):
             return None
         self.G = G
@@ -272,20 +264,14 @@ class _CholmodHeat:
             self.mass_total = np.bincount(pieces, self.mass)
         return self
 
-    @staticmethod
-    def _solve(factor, b):
-        x = np.empty_like(b)
-        factor.solve(b, x)
-        return x
-
     def distance(self, S):
         """(n,) float64: the heat method's distance from the vertices ``S`` (s,) int64, distinct."""
         u0 = np.zeros(self.n)
         u0[S] = 1.0
-        u = self._solve(self.neumann, u0)
+        u = self.neumann.solve(u0)
         if self.boundary is not None:
             u0[self.boundary] = 0.0
-            u += self._solve(self.dirichlet, u0)
+            u += self.dirichlet.solve(u0)
             u *= 0.5
         g = (self.G @ u).reshape(self.ng, -1)
         norm = np.sqrt(np.einsum("ij,ij->j", g, g))
@@ -304,7 +290,7 @@ class _CholmodHeat:
         else:
             r -= self.mass * (np.bincount(self.pieces, r, len(self.first)) / self.mass_total)[self.pieces]
         r[self.first] = 0.0
-        D = self._solve(self.poisson, r)
+        D = self.poisson.solve(r)
         if self.pieces is None:
             D -= D[S].mean()
             if D.mean() < 0:
