@@ -78,13 +78,15 @@ def call(label, fn, *args, long=True, **kwargs):
         os.close(read_end)
         _run_in_child(result, fn, args, kwargs)
     os.close(write_end)
+    status = None
     try:
         _wait(read_end, label)
         _, status = os.waitpid(pid, 0)
         outcome = _read(result)
-    except BaseException:  # KeyboardInterrupt above all: stop the child now
-        os.kill(pid, signal.SIGKILL)
-        os.waitpid(pid, 0)
+    except BaseException:  # KeyboardInterrupt above all: stop the child now (unless it has ended)
+        if status is None:
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
         raise
     finally:
         os.close(read_end)

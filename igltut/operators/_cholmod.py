@@ -1,11 +1,11 @@
-"""CHOLMOD's sparse Cholesky factorization through cholespy, with its input arrays kept alive.
+"""CHOLMOD's sparse Cholesky factorization through cholespy, built in one place (ARAP, HeatGeodesic).
 
-cholespy's ``CholeskySolverD`` keeps pointers to the index and value arrays it
-is built from and reads them again later; built from temporaries (as
-``A.indptr.astype(np.int32)``), it reads freed memory. Measured: building
-``HeatGeodesic`` 40 times in a row that way corrupted the heap (a segfault, or
-glibc's "corrupted double-linked list") in 6 runs of 6, and in none once the
-arrays were kept. :class:`Factor` keeps them for as long as the factor lives.
+:class:`Factor` keeps the int32 index and float64 value arrays it hands to
+cholespy's ``CholeskySolverD`` for as long as the factor lives. That is a
+precaution, not a measured need: a heap corruption seen while building
+``HeatGeodesic`` was first suspected here, but a factor built from
+temporaries and used after they were freed ran clean (300 rounds), and the
+corruption came with copying ``igl.grad``'s matrix (see heat_geodesic.py).
 """
 
 import numpy as np
@@ -27,7 +27,7 @@ class Factor:
         A = sp.csc_matrix(A)
         A.sum_duplicates()
         A.sort_indices()
-        # kept as attributes: the factor reads them for as long as it lives (module docstring)
+        # kept as attributes, for as long as the factor lives (module docstring)
         self._indptr = A.indptr.astype(np.int32)
         self._indices = A.indices.astype(np.int32)
         self._data = np.ascontiguousarray(A.data, dtype=np.float64)
