@@ -1311,6 +1311,20 @@ def hover(page, locator) -> tuple:
     return x, y
 
 
+def double_click(page, view, at=(0.5, 0.5), name: str = "double-click") -> tuple:
+    """Double-click ``view``'s surface at the fractions ``at`` of its box, once its live canvas
+    is up (the pickers work there); return the picture before, the picture once it changed,
+    and the point (x, y)."""
+    view.locator.evaluate("el => el.scrollIntoView({block: 'center'})")
+    first = view.screenshot(name + "-0")
+    box = view.surface.bounding_box()
+    x, y = box["x"] + at[0] * box["width"], box["y"] + at[1] * box["height"]
+    page.mouse.move(x, y)
+    wait_live(page, view.surface)
+    page.mouse.dblclick(x, y)
+    return first, view.wait_changed(first, name=name + "-moved"), (x, y)
+
+
 def drag(page, locator, dx: float = 120, dy: float = 40, steps: int = 12) -> None:
     """Press the left button at the centre of ``locator`` and drag by (dx, dy)."""
     x, y = hover(page, locator)

@@ -34,7 +34,7 @@ from io import BytesIO
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views, drag, wait_live, wait_still
+from browser_harness import REPO_ROOT, chapter_cell, chapter_fixture, chapter_views, double_click, drag, wait_still
 
 CHAPTER1 = REPO_ROOT / "notebooks" / "chapter1.ipynb"
 
@@ -250,14 +250,7 @@ def test_lab_interact_redraws_live_view_and_keeps_camera(lab):
 def test_lab_double_click_moves_the_geodesic_source(lab):
     """A double click on the bunny runs the kernel's callback: new distances, new stripes, same camera."""
     (v,) = views(lab, "click")
-    v.locator.evaluate("el => el.scrollIntoView({block: 'center'})")
-    first = v.screenshot("click-0")
-    box = v.surface.bounding_box()
-    x, y = box["x"] + 0.45 * box["width"], box["y"] + 0.55 * box["height"]  # on the bunny's body
-    lab.page.mouse.move(x, y)
-    wait_live(lab.page, v.surface)  # the pickers work on the live canvas
-    lab.page.mouse.dblclick(x, y)
-    moved = v.wait_changed(first, name="click-moved")
+    first, moved, (x, y) = double_click(lab.page, v, at=(0.45, 0.55), name="click")  # on the bunny's body
     px.assert_changed(first, moved, min_fraction=0.02, what="stripes after the double click")
     px.assert_coloured_view(moved, min_hues=3, what="stripes after the double click")
     iou = px.mask_iou(first, moved)

@@ -20,7 +20,7 @@ from __future__ import annotations
 import pytest
 
 import browser_pixels as px
-from browser_harness import REPO_ROOT, chapter_fixture, chapter_views, wait_live
+from browser_harness import REPO_ROOT, chapter_fixture, chapter_views, double_click
 
 CHAPTER1B = REPO_ROOT / "notebooks" / "chapter1b.ipynb"
 CHAPTER4B = REPO_ROOT / "notebooks" / "chapter4b.ipynb"
@@ -80,14 +80,7 @@ def test_lab_double_click_moves_the_heat_source(lab1b):
     """A double click on the part runs the kernel's handler: heat distances from the clicked vertex,
     new bands, same camera."""
     (v,) = views(lab1b, "click")
-    v.locator.evaluate("el => el.scrollIntoView({block: 'center'})")
-    first = v.screenshot("heat-click-0")
-    box = v.surface.bounding_box()
-    x, y = box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"]
-    lab1b.page.mouse.move(x, y)
-    wait_live(lab1b.page, v.surface)  # the pickers work on the live canvas
-    lab1b.page.mouse.dblclick(x, y)
-    moved = v.wait_changed(first, name="heat-click-moved")
+    first, moved, _ = double_click(lab1b.page, v, name="heat-click")
     px.assert_changed(first, moved, min_fraction=0.02, what="bands after the double click")
     px.assert_pseudocolour(moved, min_hues=3, what="bands after the double click")
     iou = px.mask_iou(first, moved)
