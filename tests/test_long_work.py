@@ -11,6 +11,7 @@ import textwrap
 import time
 
 import igl
+import igl.embree
 import numpy as np
 import pytest
 
@@ -133,6 +134,38 @@ def test_chunked_ambient_occlusion_counts_every_ray(monkeypatch):
     assert inside.min() == 1.0                                   # from inside every ray hits
 
 
+def _threads_and_sigint_blocked():
+    """{thread id: whether SIGINT is blocked in it}, read from /proc."""
+    out = {}
+    for tid in os.listdir("/proc/self/task"):
+        status = open(f"/proc/self/task/{tid}/status").read()
+        blocked = next(line.split()[1] for line in status.splitlines() if line.startswith("SigBlk"))
+        out[tid] = bool(int(blocked, 16) >> (signal.SIGINT - 1) & 1)
+    return out
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/task"), reason="reads threads from /proc")
+def test_ambient_occlusion_keeps_one_embree_device_whose_workers_never_take_sigint(monkeypatch):
+    # libigl released its Embree device after every chunk, so each chunk started and joined
+    # a worker per core, and SIGINT could land in one of them (a CI run never saw it arrive)
+    ao = sys.modules["igltut.operators.ambient_occlusion"]
+    monkeypatch.setattr(ao, "RAYS_PER_CHUNK", 64)
+    before = _threads_and_sigint_blocked()
+    seen, cast = [], igl.embree.ambient_occlusion
+
+    def counting(*args):
+        A = cast(*args)
+        seen.append({t: b for t, b in _threads_and_sigint_blocked().items() if t not in before})
+        return A
+    monkeypatch.setattr(igl.embree, "ambient_occlusion", counting)
+    V, F = icosphere(2)
+    A = op.ambient_occlusion(V, F, samples=200)
+    assert len(seen) > 100 and A.max() == 0.0
+    assert all(s == seen[0] for s in seen)                 # the same workers through every chunk
+    assert len(seen[0]) >= 1 or os.cpu_count() == 1        # Embree starts a worker per extra core
+    assert all(seen[0].values())                           # and none of them takes SIGINT
+
+
 # -- progress: shown after SHOW_AFTER seconds, plain text outside Jupyter ------------------------
 def test_progress_is_plain_text_outside_jupyter(monkeypatch, capsys):
     monkeypatch.setenv("IGLTUT_PROGRESS", "1")
@@ -173,8 +206,9 @@ def test_quick_calls_show_nothing(monkeypatch, capsys):
 # The child turns SIGINT into KeyboardInterrupt whatever it inherited: a shell without job
 # control starts background jobs with SIGINT ignored, and Python keeps an ignored SIGINT.
 SETUP = """
-import signal, sys, time
+import faulthandler, signal, sys, time
 signal.signal(signal.SIGINT, signal.default_int_handler)
+faulthandler.register(signal.SIGUSR1)          # a hung call's stacks, when the test asks
 sys.path.insert(0, {here!r})
 import numpy as np, igltut.operators as op
 from _meshes import icosphere, disk
@@ -205,13 +239,20 @@ def test_sigint_stops_a_long_call_within_a_second(name):
         except KeyboardInterrupt:
             print("interrupted", time.monotonic(), flush=True)
     """)
-    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True,
-                         env={**os.environ, "IGLTUT_PROGRESS": "0"})
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True, env={**os.environ, "IGLTUT_PROGRESS": "0"})
     assert p.stdout.readline().strip() == "ready"
     time.sleep(2.0)
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
+    try:
+        out, _ = p.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        p.send_signal(signal.SIGUSR1)                # every thread's Python stack, then stop it
+        time.sleep(1.0)
+        p.kill()
+        out, err = p.communicate()
+        pytest.fail(f"no answer 60 s after SIGINT; stdout {out!r}; the stacks:\n{err}")
     assert out.split()[:1] == ["interrupted"], f"the call ended before the interrupt: {out!r}"
     word, at = out.split()
     assert word == "interrupted" and float(at) - sent < 1.0, out

@@ -1,3 +1,5 @@
+import signal
+
 import igl
 import igl.embree
 import numpy as np
@@ -117,6 +119,7 @@ def _cast(V, F, origins, N, samples):
     hits = np.zeros(len(origins))
     total = len(origins) * samples
     done = 0
+    device = _embree_device()      # held for the whole loop: one set of worker threads
     with _progress.Progress("ambient_occlusion", total, "rays") as bar:
         for a in range(0, len(origins), per_chunk):
             b = min(a + per_chunk, len(origins))
@@ -128,4 +131,27 @@ def _cast(V, F, origins, N, samples):
                 left -= s
                 done += (b - a) * s
                 bar.update(done)
+    del device
     return hits / samples
+
+
+def _embree_device():
+    """An Embree intersector on one triangle, whose life keeps libigl's Embree device alive.
+
+    libigl releases its Embree device (and Embree its worker threads) when the
+    last intersector goes, so each chunk's call would start and join a thread
+    per core again. Holding one intersector keeps the device, and its workers
+    are started here with SIGINT blocked: they inherit the mask, and the
+    kernel's interrupt always reaches Python's main thread between chunks.
+    """
+    keep = igl.embree.EmbreeIntersector()
+    triangle = np.eye(3, dtype=np.float32), np.array([[0, 1, 2]], dtype=np.int32)
+    if not hasattr(signal, "pthread_sigmask"):   # Windows: no signal masks
+        keep.init(*triangle)
+        return keep
+    mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        keep.init(*triangle)
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+    return keep
