@@ -105,3 +105,54 @@ def test_render_now_leaves_a_view_not_yet_on_the_page_to_pythreejs_frame(tmp_pat
     if (calls.join() !== "frame,draw") throw new Error("attached view: " + calls.join());
     """
     assert _run(tmp_path, render_now.ESM, script) == []
+
+
+def _aim_script(body):
+    # two renderer views (two cells of a linked grid) sharing one controls model
+    return f"""
+    const log = [];
+    class View {{ tick() {{ log.push("draw " + this.name); }} tock() {{}}
+                  stopListening() {{}} listenTo() {{}} }}
+    const target = {{ x: 0, y: 0, z: 0 }};
+    const controls = {{ obj: {{ target, update() {{ log.push("aim at " + target.x); }} }},
+                       get: (k) => (k === "target" ? [2, 0, 0] : null) }};
+    const renderers = ["a", "b"].map((name) => {{
+      const r = {{ get: (k) => (k === "controls" ? [controls] : null) }};
+      const v = new View(); v.model = r; v.name = name; r.views = {{ x: Promise.resolve(v) }};
+      return r;
+    }});
+    const manager = {{ get_model: async (ref) => renderers[ref.endsWith("a") ? 0 : 1] }};
+    const open = (ref) => mod.render({{ model: {{ widget_manager: manager, get: () => ref }}, el: {_el()} }});
+    {body}
+    """
+
+
+def test_render_now_aims_shared_controls_once_their_target_has_arrived_and_every_cell_draws(tmp_path):
+    # Reopened, the controls' object still had target (0, 0, 0): aiming then left the camera
+    # on the origin for good. It waits for the model's target; both cells draw after the aim.
+    script = _aim_script("""
+    open("IPY_MODEL_a"); open("IPY_MODEL_b");
+    await new Promise((r) => setTimeout(r, 120));
+    if (log.some((e) => e.startsWith("aim"))) throw new Error("aimed before the target: " + log);
+    target.x = 2; log.length = 0;
+    await new Promise((r) => setTimeout(r, 150));
+    const aims = log.filter((e) => e.startsWith("aim"));
+    if (aims.join() !== "aim at 2") throw new Error("aims: " + log);
+    const after = log.slice(log.indexOf("aim at 2"));
+    if (!after.includes("draw a") || !after.includes("draw b")) throw new Error("draws: " + log);
+    """)
+    assert _run(tmp_path, render_now.ESM, script) == []
+
+
+def test_render_now_draws_a_cell_whose_shared_controls_another_cell_aimed(tmp_path):
+    # the second cell's render-now finds the controls aimed already: it still draws its view
+    script = _aim_script("""
+    target.x = 2;
+    open("IPY_MODEL_a");
+    await new Promise((r) => setTimeout(r, 60));
+    log.length = 0;
+    open("IPY_MODEL_b");
+    await new Promise((r) => setTimeout(r, 60));
+    if (log.join() !== "draw b") throw new Error("second cell: " + log);
+    """)
+    assert _run(tmp_path, render_now.ESM, script) == []

@@ -78,18 +78,35 @@ function adopt(view) {
 // there at once; the model's target is applied afterwards, without re-aiming. A live view
 // is re-aimed by a message from the kernel (SceneView), which a notebook's saved state does
 // not keep: reopened, every view looked at the origin, off centre or (chapter1b's fandisk,
-// 45 degrees away) blank. Re-aim each controls once here and draw.
-function aimCameras(view) {
+// 45 degrees away) blank. Re-aim each controls once its target has arrived, and draw.
+// A linked grid's cells share one controls: the first cell's render-now aims it, and every
+// cell still draws once here, so that none keeps a picture drawn before the aim. Controls
+// whose object or target is not there yet are tried again every AIM_RETRY_MS, AIM_TRIES times.
+const AIM_RETRY_MS = 50;
+const AIM_TRIES = 100;
+
+function targetArrived(c) {
+  const want = typeof c.get === "function" ? c.get("target") : null;
+  const have = c.obj.target;
+  if (!Array.isArray(want) || !have) return true;
+  return have.x === want[0] && have.y === want[1] && have.z === want[2];
+}
+
+function aimCameras(view, tries = 0) {
   const controls = typeof view.model.get === "function" ? view.model.get("controls") : null;
   if (!Array.isArray(controls)) return;
-  let aimed = false;
+  let waiting = false;
   for (const c of controls) {
-    if (!c || !c.obj || c.__igltutAimed || typeof c.obj.update !== "function") continue;
+    if (!c || c.__igltutAimed) continue;
+    if (!c.obj || typeof c.obj.update !== "function" || !targetArrived(c)) {
+      waiting = true;
+      continue;
+    }
     c.__igltutAimed = true;
     c.obj.update();
-    aimed = true;
   }
-  if (aimed) view.tick();
+  view.tick();
+  if (waiting && tries + 1 < AIM_TRIES) setTimeout(() => aimCameras(view, tries + 1), AIM_RETRY_MS);
 }
 
 // The renderer's views once it has one (igltut-models.js); [] after the wait.
