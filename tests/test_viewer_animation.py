@@ -175,7 +175,9 @@ def test_both_anywidget_modules_keep_hearing_the_kernel_after_a_late_init():
                        for f in ("igltut-models.js", "igltut-late-init.js"))
     for esm, page, own in ((ESM, "igltut-steps.js", "igltut-frame-player.js"),
                            (labels.ESM, "igltut-label-place.js", "igltut-labels.js")):
-        assert esm == "\n".join([shared] + [(STATIC / f).read_text(encoding="utf-8") for f in (page, own)])
+        files = "\n".join([shared] + [(STATIC / f).read_text(encoding="utf-8") for f in (page, own)])
+        code = [line for line in files.splitlines() if line.strip() and not line.strip().startswith("//")]
+        assert esm == "\n".join(code) + "\n"          # the files' code lines, in order, no comment lines
         assert esm.count("export default { initialize, render };") == 1
         body = esm.split("function initialize({ model }) {", 1)[1]
         assert body.lstrip().startswith("keepHearingKernel(model);")
