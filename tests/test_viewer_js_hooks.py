@@ -113,9 +113,8 @@ def _aim_script(body):
     const log = [];
     class View {{ tick() {{ log.push("draw " + this.name); }} tock() {{}}
                   stopListening() {{}} listenTo() {{}} }}
-    const target = {{ x: 0, y: 0, z: 0 }};
-    const controls = {{ obj: {{ target, update() {{ log.push("aim at " + target.x); }} }},
-                       get: (k) => (k === "target" ? [2, 0, 0] : null) }};
+    const controls = {{ obj: null }};
+    const three = {{ update() {{ log.push("aim"); }} }};
     const renderers = ["a", "b"].map((name) => {{
       const r = {{ get: (k) => (k === "controls" ? [controls] : null) }};
       const v = new View(); v.model = r; v.name = name; r.views = {{ x: Promise.resolve(v) }};
@@ -127,18 +126,15 @@ def _aim_script(body):
     """
 
 
-def test_render_now_aims_shared_controls_once_their_target_has_arrived_and_every_cell_draws(tmp_path):
-    # Reopened, the controls' object still had target (0, 0, 0): aiming then left the camera
-    # on the origin for good. It waits for the model's target; both cells draw after the aim.
+def test_render_now_aims_controls_once_their_object_is_there_and_every_cell_draws(tmp_path):
+    # the old module skipped controls without a three.js object, and never came back
     script = _aim_script("""
     open("IPY_MODEL_a"); open("IPY_MODEL_b");
     await new Promise((r) => setTimeout(r, 120));
-    if (log.some((e) => e.startsWith("aim"))) throw new Error("aimed before the target: " + log);
-    target.x = 2; log.length = 0;
+    controls.obj = three; log.length = 0;
     await new Promise((r) => setTimeout(r, 150));
-    const aims = log.filter((e) => e.startsWith("aim"));
-    if (aims.join() !== "aim at 2") throw new Error("aims: " + log);
-    const after = log.slice(log.indexOf("aim at 2"));
+    if (log.filter((e) => e === "aim").length !== 1) throw new Error("aims: " + log);
+    const after = log.slice(log.indexOf("aim"));
     if (!after.includes("draw a") || !after.includes("draw b")) throw new Error("draws: " + log);
     """)
     assert _run(tmp_path, render_now.ESM, script) == []
@@ -146,8 +142,9 @@ def test_render_now_aims_shared_controls_once_their_target_has_arrived_and_every
 
 def test_render_now_draws_a_cell_whose_shared_controls_another_cell_aimed(tmp_path):
     # the second cell's render-now finds the controls aimed already: it still draws its view
+    # (chapter 6's linked grid kept its second cell's picture from before the aim)
     script = _aim_script("""
-    target.x = 2;
+    controls.obj = three;
     open("IPY_MODEL_a");
     await new Promise((r) => setTimeout(r, 60));
     log.length = 0;

@@ -78,19 +78,13 @@ function adopt(view) {
 // there at once; the model's target is applied afterwards, without re-aiming. A live view
 // is re-aimed by a message from the kernel (SceneView), which a notebook's saved state does
 // not keep: reopened, every view looked at the origin, off centre or (chapter1b's fandisk,
-// 45 degrees away) blank. Re-aim each controls once its target has arrived, and draw.
+// 45 degrees away) blank. Re-aim each controls once, and draw.
 // A linked grid's cells share one controls: the first cell's render-now aims it, and every
-// cell still draws once here, so that none keeps a picture drawn before the aim. Controls
-// whose object or target is not there yet are tried again every AIM_RETRY_MS, AIM_TRIES times.
+// cell still draws once here. (Drawing only the cell that aimed left chapter 6's second
+// cell with its picture from before the aim, 0.38 of the view off centre.) Controls whose
+// three.js object is not there yet are tried again every AIM_RETRY_MS, AIM_TRIES times.
 const AIM_RETRY_MS = 50;
 const AIM_TRIES = 100;
-
-function targetArrived(c) {
-  const want = typeof c.get === "function" ? c.get("target") : null;
-  const have = c.obj.target;
-  if (!Array.isArray(want) || !have) return true;
-  return have.x === want[0] && have.y === want[1] && have.z === want[2];
-}
 
 function aimCameras(view, tries = 0) {
   const controls = typeof view.model.get === "function" ? view.model.get("controls") : null;
@@ -98,7 +92,7 @@ function aimCameras(view, tries = 0) {
   let waiting = false;
   for (const c of controls) {
     if (!c || c.__igltutAimed) continue;
-    if (!c.obj || typeof c.obj.update !== "function" || !targetArrived(c)) {
+    if (!c.obj || typeof c.obj.update !== "function") {
       waiting = true;
       continue;
     }
