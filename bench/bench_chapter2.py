@@ -26,6 +26,31 @@ from igltut import operators as op
 from _timing import best_with_result
 
 
+def kkt_residuals(Q, B, Aeq, Beq, known, z, lower, upper):
+    """The KKT residuals of a QP's answer ``z`` (bounds, equalities: absolute; the rest relative to
+    |Q| |z| + |B|). The multipliers are recovered from ``z``: ``mu`` of ``Aeq`` by least squares on
+    the variables strictly inside their bounds, then the bound multipliers ``r = Qz + B + Aeq' mu``.
+    """
+    n = len(z)
+    lower, upper = np.broadcast_to(lower, (n,)), np.broadcast_to(upper, (n,))
+    g = Q @ z + B
+    free = np.ones(n, bool)
+    free[known] = False
+    at_lo, at_hi = free & (z <= lower), free & (z >= upper)
+    inner = free & ~at_lo & ~at_hi
+    A = sp.csr_matrix(Aeq)
+    mu = np.linalg.lstsq(A[:, inner].T.toarray(), -g[inner], rcond=None)[0]
+    r = g + A.T @ mu
+    scale = abs(Q).max() * np.abs(z).max() + np.abs(B).max()
+    gap = np.minimum(z - lower, upper - z)[free]
+    return {
+        "stationarity": np.abs(r[inner]).max(initial=0) / scale,
+        "bounds": max(0.0, (lower - z).max(), (z - upper).max()),
+        "equality": np.abs(A @ z - Beq).max(initial=0),
+        "multiplier sign": max(0.0, -r[at_lo].min(initial=0), r[at_hi].max(initial=0)) / scale,
+        "complementarity": np.abs(r[free] * np.maximum(gap, 0)).max(initial=0) / (scale * np.abs(z).max()),
+    }
+
 
 def line(name, ours, theirs, other_name):
     print(f"{name:44s} {ours * 1e3:10.2f} {theirs * 1e3:10.2f}   {ours / theirs:6.2f}   ({other_name})")
@@ -78,17 +103,35 @@ def main(repeats=3):
     Aeq = sp.csc_matrix(m[None, :])
     qp_module = sys.modules["igltut.operators.quadratic_program"]
     steps, solve = [], qp_module.solve
-    qp_module.solve = lambda *a: steps.append(1) or solve(*a)  # counts the active-set steps
-    t1, zq = best_with_result(lambda: op.quadratic_program(Q, None, [2556], [1.0], 0.0, 1.0, Aeq, [0.08]), 1)
-    qp_module.solve = solve
-    print(f"quadratic_program cheburashka (tutorial QP)  {t1 * 1e3:10.2f} ms; z in "
-          f"[{zq.min():.3g}, {zq.max():.3g}], integral {m @ zq:.6f}, {len(steps)} active-set steps "
-          f"(goal 500 ms)")
-    t2, za = best_with_result(lambda: igl.active_set(Q, np.zeros(n), np.array([2556]), np.array([1.0]), Aeq,
-                                            np.array([0.08]), sp.csc_matrix((0, n)), np.zeros(0),
-                                            np.zeros(n), np.ones(n), max_iter=8), 1)
-    print(f"  igl.active_set (max_iter=8)                {t2 * 1e3:10.2f} ms; z in "
-          f"[{za.min():.3g}, {za.max():.3g}]  (bounds broken)")
+
+    def ours():
+        steps.clear()
+        qp_module.solve = lambda *a: steps.append(1) or solve(*a)  # counts the active-set steps
+        try:
+            return op.quadratic_program(Q, None, [2556], [1.0], 0.0, 1.0, Aeq, [0.08])
+        finally:
+            qp_module.solve = solve
+
+    def libigl():
+        return igl.active_set(Q, np.zeros(n), np.array([2556]), np.array([1.0]), Aeq, np.array([0.08]),
+                              sp.csc_matrix((0, n)), np.zeros(0), np.zeros(n), np.ones(n), max_iter=8)
+
+    qp_repeats = max(repeats, 3)
+    t1 = t2 = np.inf
+    for _ in range(qp_repeats):  # interleaved, so that both see the same load
+        t, zq = best_with_result(ours, 1)
+        t1 = min(t1, t)
+        t, za = best_with_result(libigl, 1)
+        t2 = min(t2, t)
+    print(f"quadratic_program cheburashka (tutorial QP)  {t1 * 1e3:10.2f} {t2 * 1e3:10.2f}   {t1 / t2:6.2f}   "
+          f"(igl.active_set, max_iter=8, wrong; best of {qp_repeats}, interleaved; goal: <= 500 ms)")
+    print(f"  ours: {len(steps)} active-set steps; z in [{zq.min():.3g}, {zq.max():.3g}], integral {m @ zq:.6f}, "
+          f"{int((zq == 0).sum())} at the lower bound, {int((zq == 1).sum())} at the upper")
+    r = kkt_residuals(Q, np.zeros(n), Aeq, [0.08], [2556], zq, 0.0, 1.0)
+    print("  ours, KKT: " + ", ".join(f"{k} {v:.1e}" for k, v in r.items()))
+    r = kkt_residuals(Q, np.zeros(n), Aeq, [0.08], [2556], za, 0.0, 1.0)
+    print(f"  igl.active_set: z in [{za.min():.3g}, {za.max():.3g}]; KKT: "
+          + ", ".join(f"{k} {v:.1e}" for k, v in r.items()))
     try:
         import clarabel
     except ImportError:
@@ -128,6 +171,26 @@ def main(repeats=3):
             print(f"  osqp {osqp.__version__} eps {eps:.0e} (ADMM, polished)  {t3 * 1e3:10.2f} ms; "
                   f"{sol.info.iter} iterations, max |difference| {np.abs(x - zq).max():.1e}, "
                   f"bounds violated by {max(0, -x.min(), x.max() - 1):.1e}")
+    try:
+        import piqp
+    except ImportError:
+        print("  piqp not installed: no sparse interior-point solver with box bounds to compare with (pip install piqp)")
+    else:
+        free = np.arange(n) != 2556
+
+        def run_piqp():
+            solver = piqp.SparseSolver()
+            solver.settings.verbose = False
+            solver.settings.eps_abs = solver.settings.eps_rel = 1e-8
+            solver.setup(Q[free][:, free].tocsc(), Q[free][:, [2556]].toarray()[:, 0], Aeq[:, free].tocsc(),
+                         np.array([0.08 - m[2556]]), None, None, None, np.zeros(n - 1), np.ones(n - 1))
+            solver.solve()
+            return solver.result
+
+        t3, res = best_with_result(run_piqp, 1)
+        x = np.asarray(res.x)
+        print(f"  piqp (proximal interior point, box bounds)  {t3 * 1e3:10.2f} ms; {res.info.iter} iterations, "
+              f"max |difference| {np.abs(x - zq[free]).max():.1e}, bounds violated by {max(0, -x.min(), x.max() - 1):.1e}")
     print("  cholespy / SuperLU per active-set step: see bench_solvers.py (both slower than libigl's LLT)")
 
     V, F = igltut.read_mesh(igltut.data_path("beetle.off"))
