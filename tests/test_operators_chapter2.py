@@ -1,5 +1,7 @@
 """Chapter 2's operators: boundaries, constrained quadratic minimisation, the bounded QP, eigenmodes."""
 
+import sys
+
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -234,7 +236,9 @@ def test_min_quad_with_fixed_errors(case, error, words):
 # --- quadratic_program ------------------------------------------------------------
 
 def kkt_residuals(Q, B, Aeq, Beq, known, z, lower, upper):
-    """Bound violation and the relative KKT residual with multipliers recovered from z."""
+    """Bound violation, then the relative KKT residuals with the multipliers recovered from z:
+    stationarity, multiplier sign, equality feasibility and complementarity (|r_i| times the
+    distance of z_i to its nearer bound, which must vanish on every free variable)."""
     n = len(z)
     g = Q @ z + B
     free = np.ones(n, bool)
@@ -249,7 +253,9 @@ def kkt_residuals(Q, B, Aeq, Beq, known, z, lower, upper):
     sign = max(0.0, -r[at_lo].min(initial=0), r[at_hi].max(initial=0)) / scale
     feasibility = np.abs(A @ z - Beq).max(initial=0)
     bounds = max(0.0, (lower - z).max(), (z - upper).max())
-    return bounds, stationarity, sign, feasibility
+    gap = np.maximum(np.minimum(z - lower, upper - z), 0)
+    complementarity = np.abs(r[free] * gap[free]).max() / (scale * np.abs(z).max() + 1e-300)
+    return bounds, stationarity, sign, feasibility, complementarity
 
 
 def test_quadratic_program_with_identity_is_clipping():
@@ -278,19 +284,62 @@ def cheburashka_problem():
     return Q, M.diagonal()[None, :], len(V)
 
 
-def test_quadratic_program_on_cheburashka_keeps_bounds_and_kkt():
+def count_steps(monkeypatch):
+    """A list that gets one entry per active-set step (one equality-constrained solve) of quadratic_program."""
+    module = sys.modules["igltut.operators.quadratic_program"]
+    steps, solve = [], module.solve
+    monkeypatch.setattr(module, "solve", lambda *a: steps.append(1) or solve(*a))
+    return steps
+
+
+def test_quadratic_program_on_cheburashka_keeps_bounds_and_kkt(monkeypatch):
     """The tutorial's problem: bi-Laplacian energy, z = 1 on the belly, mass-weighted integral 0.08, 0 <= z <= 1."""
     Q, Aeq, n = cheburashka_problem()
+    steps = count_steps(monkeypatch)
     z = op.quadratic_program(Q, None, [2556], [1.0], 0.0, 1.0, Aeq, [0.08])
-    bounds, stationarity, sign, feasibility = kkt_residuals(Q, np.zeros(n), Aeq, [0.08], [2556], z, 0.0, 1.0)
+    # regression: the active-set method's path on this problem (bench/bench_chapter2.py prints it)
+    assert len(steps) == 40 and (z == 0).sum() == 3201 and (z == 1).sum() == 1
+    bounds, stationarity, sign, feasibility, complementarity = kkt_residuals(
+        Q, np.zeros(n), Aeq, [0.08], [2556], z, 0.0, 1.0)
     assert bounds <= 1e-10 and z.min() == 0.0 and z.max() == 1.0
-    assert stationarity <= 1e-8 and sign <= 1e-8 and feasibility <= 1e-12
+    assert stationarity <= 1e-8 and sign <= 1e-8 and feasibility <= 1e-12 and complementarity <= 1e-12
     assert z[2556] == 1.0
     unbounded = op.min_quad_with_fixed(Q, None, [2556], [1.0], Aeq, [0.08])
     assert unbounded.min() < -1 and unbounded.max() > 1.4  # what igl.active_set returns
     energy = lambda x: 0.5 * x @ (Q @ x)
     assert energy(unbounded) < energy(z)
     assert 0.3 < (z == 0).mean() < 0.7  # a large part of the surface sits on the lower bound
+
+
+def test_quadratic_program_with_many_active_bounds_on_both_sides(monkeypatch):
+    """Bi-Laplacian energy on a 25 x 25 grid with z = 0 on the boundary, pushed up and down by an
+    oscillating load, within -0.002 <= z <= 0.002: a third of the variables end on a bound."""
+    clarabel = pytest.importorskip("clarabel")
+    V, F = _meshes.grid(24, 24)
+    L = op.cotangent_laplacian(V, F)
+    m = op.mass_matrix(V, F).diagonal()
+    Q = (L.T @ sp.diags(1 / m) @ L).tocsc()
+    B = -m * 2000 * np.sin(3 * np.pi * V[:, 0]) * np.sin(3 * np.pi * V[:, 1])
+    rim = op.boundary_loop(F)
+    steps = count_steps(monkeypatch)
+    z = op.quadratic_program(Q, B, rim, np.zeros(len(rim)), -0.002, 0.002)
+    unbounded = op.min_quad_with_fixed(Q, B, rim, np.zeros(len(rim)))
+    assert unbounded.min() < -0.03 and unbounded.max() > 0.09  # the bounds matter
+    assert (z == -0.002).sum() == 92 and (z == 0.002).sum() == 113 and len(steps) == 7  # regression
+    bounds, stationarity, sign, feasibility, complementarity = kkt_residuals(
+        Q, B, sp.csc_matrix((0, len(z))), np.zeros(0), rim, z, -0.002, 0.002)
+    assert bounds == 0 and stationarity < 1e-10 and sign < 1e-10 and complementarity < 1e-12
+    assert np.all(z[rim] == 0)
+    # the same minimiser from an interior-point solver (bounds as two cones of inequalities)
+    inside = np.setdiff1d(np.arange(len(z)), rim)
+    k = len(inside)
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    settings.tol_gap_abs = settings.tol_gap_rel = settings.tol_feas = 1e-12
+    x = np.array(clarabel.DefaultSolver(sp.triu(Q[inside][:, inside]).tocsc(), B[inside],
+                                        sp.vstack([sp.eye(k), -sp.eye(k)]).tocsc(), np.full(2 * k, 0.002),
+                                        [clarabel.NonnegativeConeT(2 * k)], settings).solve().x)
+    np.testing.assert_allclose(z[inside], x, atol=1e-8)
 
 
 def test_quadratic_program_agrees_with_an_interior_point_solver():
@@ -310,8 +359,8 @@ def test_quadratic_program_agrees_with_an_interior_point_solver():
                                         rhs, [clarabel.ZeroConeT(2), clarabel.NonnegativeConeT(118)],
                                         settings).solve().x)
     np.testing.assert_allclose(z[free], x, atol=1e-7)
-    bounds, stationarity, sign, feasibility = kkt_residuals(Q, B, Aeq, Beq * 0.1, [0], z, -0.5, 0.5)
-    assert bounds == 0 and stationarity < 1e-10 and sign < 1e-10 and feasibility < 1e-12
+    bounds, stationarity, sign, feasibility, complementarity = kkt_residuals(Q, B, Aeq, Beq * 0.1, [0], z, -0.5, 0.5)
+    assert bounds == 0 and stationarity < 1e-10 and sign < 1e-10 and feasibility < 1e-12 and complementarity < 1e-12
 
 
 @pytest.mark.parametrize("kwargs, error, words", [
