@@ -70,6 +70,48 @@ def direct_mqwf(Q, known, values):
     return z
 
 
+def warm_starts(Q, Aeq, m, L, zq, qp_module, repeats):
+    """How many active-set steps the same loop takes from first guesses near the answer ``zq``:
+    its own active set (one step: the certificate), that set grown or shrunk by one ring of mesh
+    neighbours, and piqp's answer (when installed) rounded to an active set."""
+    n = len(zq)
+    known, Y, Beq, B = np.array([2556]), np.array([[1.0]]), np.array([[0.08]]), np.zeros((n, 1))
+    lower, upper = np.zeros(n), np.ones(n)
+    ring = (L != 0).astype(np.int32).tocsr()
+    contact = zq == 0
+    guesses = {
+        "its own active set": contact,
+        "that set grown by one ring": contact | (ring @ contact.astype(np.int32) > 0),
+        "that set shrunk by one ring": contact & ~(ring @ (~contact).astype(np.int32) > 0),
+    }
+    try:
+        import piqp
+    except ImportError:
+        piqp = None
+    else:
+        free = np.arange(n) != 2556
+        solver = piqp.SparseSolver()
+        solver.settings.verbose = False
+        solver.settings.eps_abs = solver.settings.eps_rel = 1e-8
+        solver.setup(Q[free][:, free].tocsc(), Q[free][:, [2556]].toarray()[:, 0], Aeq[:, free].tocsc(),
+                     np.array([0.08 - m[2556]]), None, None, None, np.zeros(n - 1), np.ones(n - 1))
+        solver.solve()
+        x, multiplier = np.zeros(n), np.zeros(n)
+        x[free], multiplier[free] = solver.result.x, solver.result.z_bl
+        guesses["piqp's answer (eps 1e-8)"] = free & (x < multiplier)  # nearer its bound than its multiplier is to 0
+    print("  the same active-set loop from a first guess near the answer (no guess: 40 steps):")
+    for name, guess in guesses.items():
+        steps, solve = [], qp_module.solve
+        qp_module.solve = lambda *a: steps.append(1) or solve(*a)
+        try:
+            t, z = best_with_result(lambda: qp_module.active_set_loop(
+                Q, B, known, Y, Aeq, Beq, lower, upper, guess, np.zeros(n, bool), 200), 1)
+        finally:
+            qp_module.solve = solve
+        print(f"    {name:40s} {int((guess != contact).sum()):5d} wrong, {len(steps):3d} steps, {t * 1e3:8.2f} ms, "
+              f"same answer {np.array_equal(z, zq)}")
+
+
 def main(repeats=3):
     print(f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}, "
           f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}")
@@ -191,6 +233,7 @@ def main(repeats=3):
         x = np.asarray(res.x)
         print(f"  piqp (proximal interior point, box bounds)  {t3 * 1e3:10.2f} ms; {res.info.iter} iterations, "
               f"max |difference| {np.abs(x - zq[free]).max():.1e}, bounds violated by {max(0, -x.min(), x.max() - 1):.1e}")
+    warm_starts(Q, Aeq, m, L, zq, qp_module, repeats)
     print("  cholespy / SuperLU per active-set step: see bench_solvers.py (both slower than libigl's LLT)")
 
     V, F = igltut.read_mesh(igltut.data_path("beetle.off"))

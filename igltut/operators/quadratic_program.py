@@ -96,10 +96,22 @@ def quadratic_program(Q: ArrayLike | sp.spmatrix, B: ArrayLike | None, known: Ar
     if pinned.any():
         known = np.concatenate([known, np.flatnonzero(pinned)])
         Y = np.concatenate([Y, lower[pinned][:, None]])
+    no_bound = np.zeros(n, dtype=bool)
+    return active_set_loop(Q, B, known, Y, Aeq, Beq, lower, upper, no_bound, no_bound, max_iterations)
+
+
+def active_set_loop(Q, B, known, Y, Aeq, Beq, lower, upper, at_lower, at_upper, max_iterations):
+    """The active-set loop of :func:`quadratic_program` on validated input, from a first guess.
+
+    ``at_lower`` / ``at_upper`` (n,) bool: the variables first held at their lower / upper bound
+    (``quadratic_program`` starts with none; ``bench/bench_chapter2.py`` measures other starts).
+    Returns ``z`` (n,); raises RuntimeError after ``max_iterations`` solves without convergence.
+    """
+    n = Q.shape[0]
     is_known = np.zeros(n, dtype=bool)
     is_known[known] = True
-    at_lower = np.zeros(n, dtype=bool)
-    at_upper = np.zeros(n, dtype=bool)
+    at_lower, at_upper = at_lower & ~is_known, at_upper & ~is_known
+    changing = 0
     for _ in range(max_iterations):
         held = np.flatnonzero(at_lower | at_upper)
         fixed = np.concatenate([known, held])
