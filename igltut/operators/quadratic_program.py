@@ -118,7 +118,7 @@ def active_set_loop(Q, B, known, Y, Aeq, Beq, lower, upper, at_lower, at_upper, 
         values = np.concatenate([Y[:, 0], np.where(at_lower[held], lower[held], upper[held])])
         Z, mu = solve(Q, B, fixed, values[:, None], Aeq, Beq)
         z = Z[:, 0]
-        g = Q @ z + B[:, 0] + Aeq.T @ mu[:, 0]  # type: ignore[union-attr]  # Aeq: CSC (no scipy stubs)
+        g = Q @ z + B[:, 0] + Aeq.T @ mu[:, 0]
         free = ~(is_known | at_lower | at_upper)
         # a multiplier of exactly 0 keeps its bound (releasing it changes nothing but the active set)
         new_lower = (at_lower & (g >= 0)) | (free & (z < lower))
