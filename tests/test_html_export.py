@@ -1,10 +1,12 @@
 """The HTML backend without a browser: payload round trip, escaping, self-containment, fallback."""
 
 import base64
+import hashlib
 import html as std_html
 import json
 import re
 import sys
+import tracemalloc
 import zlib
 
 import numpy as np
@@ -310,3 +312,43 @@ def test_screenshot_says_what_to_install(tmp_path, sphere, monkeypatch):
     with pytest.raises(RuntimeError, match="pip install playwright"):
         html.screenshot(tmp_path / "x.png", [s])
     assert not (tmp_path / "x.png").exists()
+
+
+# sha256 of saved pages of rich_scene(icosphere(k)) with the runtime and the CSS cut out (they
+# change with the JavaScript), as igltut wrote them before save() streamed its data in chunks
+SAVED_BEFORE = {2: "c439e445400e118e7e4597953f685a5c697a62f0c12d1023a180d6306cb6fc9a",
+                5: "394d120a8218890c9b1a8369c4156ed8e1053d8204df7d7b80c1ffbc7b7d3875"}
+
+
+@pytest.mark.parametrize("level, chunk", [(2, None), (5, None), (5, 150), (5, 75 * 7)])
+def test_saved_page_is_byte_identical_to_before(tmp_path, monkeypatch, level, chunk):
+    if chunk is not None:  # chunk boundaries inside arrays, padding and lines
+        monkeypatch.setattr(html, "CHUNK", chunk)
+    s = rich_scene(*icosphere(level))
+    text = html.save(tmp_path / "v.html", [s]).read_bytes()
+    core = text.replace(html.runtime().encode(), b"").replace(html.css().encode(), b"")
+    assert hashlib.sha256(core).hexdigest() == SAVED_BEFORE[level]
+    data = re.search(rb'class="igltut-data"[^>]*>\n(.*?)</script>', text, re.S).group(1).split(b"\n")
+    assert data[-1] == b"" and {len(line) for line in data[:-2]} == {html.LINE}
+    assert 0 < len(data[-2]) <= html.LINE
+
+
+@pytest.mark.parametrize("displayed, bound", [(True, 1.0), (False, 2.0)])
+def test_save_memory_is_bounded_by_the_input(tmp_path, displayed, bound):
+    """tracemalloc's peak during save(), in units of the input arrays (float64 V, int64 F, c):
+    2.9 before the page was streamed. A displayed view has decided its sides already; a view
+    saved without display decides them in save() (closed_oriented, signed_volume)."""
+    from igltut.viewer import plot
+    V, F = icosphere(6)
+    c = V[:, 1].copy()
+    p = plot(V, F, c)
+    if displayed:
+        p.scene.objects[0].orientation()
+    html.runtime(), html.css()  # read once per session, not per save
+    tracemalloc.start()
+    try:
+        p.save(tmp_path / "v.html")
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak <= bound * (V.nbytes + F.nbytes + c.nbytes), peak / (V.nbytes + F.nbytes + c.nbytes)

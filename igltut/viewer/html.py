@@ -92,13 +92,34 @@ class _Blob:
             self.size += pad
         ref = {"offset": self.size, "length": int(a.size), "dtype": np.dtype(dtype).name,
                "shape": [int(s) for s in a.shape]}
-        data = a.astype(a.dtype.newbyteorder("<"), copy=False).tobytes()
+        # a little-endian byte view of the array (no copy of the scene's own arrays)
+        data = a.astype(a.dtype.newbyteorder("<"), copy=False).reshape(-1).view(np.uint8)
         self.parts.append(data)
         self.size += len(data)
         return ref
 
     def bytes(self):
         return b"".join(self.parts)
+
+    def chunks(self, size):
+        """The blob's bytes in pieces of ``size`` bytes (the last shorter), each a copy of at most
+        ``size`` bytes."""
+        carry = bytearray()
+        for part in self.parts:
+            mv = memoryview(part).cast("B")
+            i = min(len(mv), size - len(carry)) if carry else 0
+            if carry:
+                carry += mv[:i]
+                if len(carry) < size:
+                    continue
+                yield bytes(carry)
+                carry = bytearray()
+            while len(mv) - i >= size:
+                yield mv[i:i + size]
+                i += size
+            carry += mv[i:]
+        if carry:
+            yield bytes(carry)
 
 
 def _as_grid(scenes, grid):
@@ -248,6 +269,12 @@ def payload(scenes, grid=None, link_cameras=False, quantize=False):
     ``objects`` and ``animations``. Every array is a ref ``{offset, length,
     dtype, shape}`` into ``blob`` (little-endian, offsets multiples of 4).
     """
+    meta, blob = _payload(scenes, grid, link_cameras, quantize)
+    return meta, blob.bytes()
+
+
+def _payload(scenes, grid, link_cameras, quantize):
+    """:func:`payload` with the blob as a :class:`_Blob`: views of the arrays, not yet joined."""
     cells, rows, cols = _as_grid(scenes, grid)
     blob = _Blob(quantize)
     luts = _Luts(blob)
@@ -266,7 +293,7 @@ def payload(scenes, grid=None, link_cameras=False, quantize=False):
             "antialias": antialias,
             "luts": luts.refs, "code_textures": luts.textures, "columns": col_w, "rows": row_h, "size": size, "views": views,
             "grid_frames": max(shared) if shared else 0}
-    return meta, blob.bytes()
+    return meta, blob
 
 
 # ------------------------------------------------------------------------- escaping
@@ -341,26 +368,52 @@ def _b64(data, compress):
     return base64.b64encode(data).decode("ascii")
 
 
-def _wrap(text, compress, width=100):
-    # Saved pages: base64 in lines, for editors. Notebook fallbacks: one line, since
-    # nbformat stores each line of an output as its own JSON string.
-    if compress or not text:
-        return text
-    return "\n" + "\n".join(text[i:i + width] for i in range(0, len(text), width)) + "\n"
+#: base64 characters per line of a saved page's data
+LINE = 100
+#: bytes of the blob encoded at a time by :func:`_b64_lines` (whole lines: LINE * 3 / 4 bytes each)
+CHUNK = 75 * 2 ** 11
+
+
+def _b64_lines(blob):
+    """The blob's base64 in lines of LINE characters, as UTF-8 bytes pieces: a newline, then
+    each line followed by a newline (nothing for an empty blob). The blob is encoded CHUNK
+    bytes at a time, so no copy of the whole blob or of its text is ever made."""
+    first = True
+    for chunk in blob.chunks(CHUNK):
+        if first:
+            yield b"\n"
+            first = False
+        text = np.frombuffer(base64.b64encode(chunk), dtype=np.uint8)
+        whole = len(text) - len(text) % LINE
+        lines = np.empty((whole // LINE, LINE + 1), dtype=np.uint8)
+        lines[:, :LINE] = text[:whole].reshape(-1, LINE)
+        lines[:, LINE] = ord("\n")
+        yield lines.tobytes()
+        if whole < len(text):
+            yield text[whole:].tobytes() + b"\n"
 
 
 # --------------------------------------------------------------------------- pages
 def snippet(scenes, grid=None, link_cameras=False, compress=False):
     """One view as a ``<div class="igltut-view">`` with its data; the page must load :func:`runtime`."""
-    return _snippet(*payload(scenes, grid, link_cameras, quantize=compress), compress)
+    parts = _snippet(*_payload(scenes, grid, link_cameras, quantize=compress), compress)
+    return b"".join(parts).decode("utf-8")
 
 
 def _snippet(meta, blob, compress):
+    """The snippet as UTF-8 bytes pieces (saved pages: the data base64 in lines, for editors;
+    notebook fallbacks: deflated, one line, since nbformat stores each line of an output as
+    its own JSON string)."""
     w, h = meta["size"]
-    return (f'<div class="igltut-view" style="width:{w}px;height:{h}px">'
-            f'<script type="application/json" class="igltut-meta">{script_json(meta)}</script>'
-            f'<script type="text/plain" class="igltut-data" data-encoding="'
-            f'{"deflate-base64" if compress else "base64"}">{_wrap(_b64(blob, compress), compress)}</script></div>')
+    yield (f'<div class="igltut-view" style="width:{w}px;height:{h}px">'
+           f'<script type="application/json" class="igltut-meta">{script_json(meta)}</script>'
+           f'<script type="text/plain" class="igltut-data" data-encoding="'
+           f'{"deflate-base64" if compress else "base64"}">').encode("utf-8")
+    if compress:
+        yield _b64(blob.bytes(), compress).encode("ascii")
+    else:
+        yield from _b64_lines(blob)
+    yield b"</script></div>"
 
 
 _LOADER = """
@@ -395,23 +448,25 @@ def page(scenes, grid=None, link_cameras=False, compress=False):
     113, Safari 16.4); about a third of the size. The output depends only on
     the scenes: no random ids, no dates.
     """
-    return _page(*payload(scenes, grid, link_cameras, quantize=compress), compress)
+    parts = _page(*_payload(scenes, grid, link_cameras, quantize=compress), compress)
+    return b"".join(parts).decode("utf-8")
 
 
 def _page(meta, blob, compress):
+    """The page as UTF-8 bytes pieces (:func:`save` writes them one by one)."""
     titles = [v["title"] for v in meta["views"] if v is not None and v["title"]]
     title = "igltut view" + (": " + "; ".join(titles) if titles else "")
-    head = ('<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">\n'
-            '<meta name="generator" content="igltut">\n'
-            f'<title>{_html.escape(title)}</title>\n<style>\nbody {{ margin: 0; background: #fff; }}\n'
-            f'{css()}</style></head>\n<body>\n')
-    view = _snippet(meta, blob, compress)
+    yield ('<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">\n'
+           '<meta name="generator" content="igltut">\n'
+           f'<title>{_html.escape(title)}</title>\n<style>\nbody {{ margin: 0; background: #fff; }}\n'
+           f'{css()}</style></head>\n<body>\n').encode("utf-8")
+    yield from _snippet(meta, blob, compress)
     if compress:
-        code = (f'<script type="text/plain" id="igltut-code">{_packed_runtime()}</script>\n'
+        code = (f'\n<script type="text/plain" id="igltut-code">{_packed_runtime()}</script>\n'
                 f'<script>{_LOADER}</script>\n')
     else:
-        code = f'<script>\n{runtime()}\n</script>\n<script>window.igltutView.boot();</script>\n'
-    return head + view + "\n" + code + "</body></html>\n"
+        code = f'\n<script>\n{runtime()}\n</script>\n<script>window.igltutView.boot();</script>\n'
+    yield (code + "</body></html>\n").encode("utf-8")
 
 
 def fragment(scenes, grid=None, link_cameras=False, imports=True, html_frame=True):
@@ -436,9 +491,14 @@ def fragment(scenes, grid=None, link_cameras=False, imports=True, html_frame=Tru
 
 
 def save(path, scenes, grid=None, link_cameras=False):
-    """Write :func:`page` to ``path`` (UTF-8); return the path. Opens from file:// offline."""
+    """Write :func:`page` to ``path`` (UTF-8); return the path. Opens from file:// offline.
+
+    The page is written piece by piece as it is made (:func:`_page`), its data a chunk at a
+    time: no copy of the whole page or of its data is held in memory."""
     path = Path(path)
-    path.write_text(page(scenes, grid, link_cameras), encoding="utf-8")
+    with open(path, "wb") as out:
+        for part in _page(*_payload(scenes, grid, link_cameras, quantize=False), compress=False):
+            out.write(part)
     return path
 
 
@@ -459,8 +519,8 @@ def fallback_html(scenes, grid=None, link_cameras=False, max_bytes=None):
     # deflated mesh data is ~0.45 of raw, base64 4/3 of that: past 2.5 x the limit it cannot fit
     if limit is not None and raw > 2.5 * limit:
         return _omitted(summary, raw, limit, "its data is")
-    meta, blob = payload(cells, grid, link_cameras, quantize=True)
-    doc = _page(meta, blob, compress=True)
+    meta, blob = _payload(cells, grid, link_cameras, quantize=True)
+    doc = b"".join(_page(meta, blob, compress=True)).decode("utf-8")
     w, h = meta["size"]
     if limit is not None and len(doc) > limit:
         return _omitted(summary, len(doc), limit, "the page would be")

@@ -12,6 +12,9 @@ import numpy as np
 #: (a doubly covered flat sheet, say) has no inside: MeshObject.orientation() gives 0
 VOLUME_EPS = 1e-9
 
+#: faces handled at a time by :func:`signed_volume` (its temporaries stay a few MB)
+BLOCK = 2 ** 18
+
 
 def closed_oriented(faces, n_vertices):
     """True when the (m, 3) triangles ``faces`` (indices below ``n_vertices``) form closed,
@@ -21,21 +24,31 @@ def closed_oriented(faces, n_vertices):
 
     Each edge is one key ``(min * n + max) * 2 + (a < b)``: after the sort the keys of a
     closed, oriented mesh come in pairs (same edge, direction bits 0 then 1), and no edge
-    has a second pair.
+    has a second pair. The keys are built in place from the faces' own dtype (uint32 in a
+    scene): about 1.3 times the bytes of int64 faces at the peak.
     """
     F = np.asarray(faces)
     if F.size == 0:
         return False
-    a = F.reshape(-1).astype(np.int64)
-    b = F[:, [1, 2, 0]].reshape(-1).astype(np.int64)
-    keys = (np.minimum(a, b) * int(n_vertices) + np.maximum(a, b)) * 2 + (a < b)
+    a = F.reshape(-1)
+    b = F[:, [1, 2, 0]].reshape(-1)
+    up = a < b
+    keys = np.minimum(a, b).astype(np.int64)
+    np.maximum(a, b, out=b)
+    keys *= int(n_vertices)
+    keys += b
+    del b
+    keys <<= 1
+    keys += up
+    del up
     keys.sort()
     if len(keys) % 2:
         return False
     first, second = keys[0::2], keys[1::2]
-    if not np.array_equal(first >> 1, second >> 1) or (first & 1).any() or not (second & 1).all():
+    # sorted pairs (2e, 2e + 1): each edge once each way (a repeat breaks the pairing)
+    if (first & 1).any() or not np.array_equal(second - first, np.ones(len(first), np.int64)):
         return False
-    return not np.any((second[:-1] >> 1) == (first[1:] >> 1))
+    return bool(np.all(first[1:] > second[:-1]))
 
 
 def signed_volume(vertices, faces):
@@ -43,16 +56,20 @@ def signed_volume(vertices, faces):
     ``vertices``: V = sum over faces of (z0 + z1 + z2) / 3 times the signed area of the face's
     xy projection (divergence theorem, float64, taken about the box centre so that a far
     translation cancels nothing). V > 0 when a closed surface's faces turn counter-clockwise
-    seen from outside (outward normals)."""
-    P = np.array(vertices, dtype=np.float64)
-    lo, hi = P.min(axis=0), P.max(axis=0)
-    P -= (lo + hi) / 2
-    # contiguous columns and intp indices: np.take then gathers ~1.4x faster than P[F[:, 0], 0]
-    x, y, z = (np.ascontiguousarray(P[:, c]) for c in range(3))
-    i, j, k = (np.ascontiguousarray(faces[:, c], dtype=np.intp) for c in range(3))
-    xi, yi = x.take(i), y.take(i)
-    twice_area = (x.take(j) - xi) * (y.take(k) - yi) - (y.take(j) - yi) * (x.take(k) - xi)
-    return float(np.dot(z.take(i) + z.take(j) + z.take(k), twice_area)) / 6, float(np.linalg.norm(hi - lo))
+    seen from outside (outward normals). Summed over BLOCK faces at a time."""
+    V = np.asarray(vertices)
+    lo, hi = V.min(axis=0).astype(np.float64), V.max(axis=0).astype(np.float64)
+    centre = (lo + hi) / 2
+    # contiguous float64 columns and intp indices: np.take then gathers ~1.4x faster than P[F[:, 0], 0]
+    x, y, z = (V[:, c].astype(np.float64) - centre[c] for c in range(3))
+    faces = np.asarray(faces)
+    total = 0.0
+    for s in range(0, len(faces), BLOCK):
+        i, j, k = (np.ascontiguousarray(faces[s:s + BLOCK, c], dtype=np.intp) for c in range(3))
+        xi, yi = x.take(i), y.take(i)
+        twice_area = (x.take(j) - xi) * (y.take(k) - yi) - (y.take(j) - yi) * (x.take(k) - xi)
+        total += float(np.dot(z.take(i) + z.take(j) + z.take(k), twice_area))
+    return total / 6, float(np.linalg.norm(hi - lo))
 
 
 def barycentric(P, x):

@@ -1,0 +1,97 @@
+"""Peak memory and time of ``Viewer.save()`` against the size of the input arrays (not a test).
+
+Run: ``python bench/bench_save.py [--sizes 223k,892k] [--before REV]``
+
+Each figure comes from a fresh process: the bunny upsampled by midpoint subdivision
+(``bench_viewer.ladder``), ``p = igltut.plot(V, F, c)`` with float64 ``V``, int64 ``F``
+and a float64 per-vertex scalar ``c`` (as operators return them), then one
+``p.save(path)``. Printed per size:
+
+* ``peak``: the resident memory above its size before the call (VmHWM after
+  ``/proc/self/clear_refs``), divided by ``V.nbytes + F.nbytes + c.nbytes``
+  (issue 23's goal: at most 3, ideally near 1.5);
+* ``traced``: tracemalloc's peak during the call (a second process), in the same unit;
+* the file size in the same unit and the time of the call.
+
+``--before REV``: the same figures for igltut at git revision REV (exported with
+``git archive``, as bench_update.py does), run interleaved with the working tree's.
+"""
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+from bench_update import SIZES, export  # noqa: E402
+
+CHILD = r"""
+import gc, json, os, sys, time, tracemalloc
+sys.path.insert(0, {bench!r})
+if {root!r}:
+    sys.path.insert(0, {root!r})
+import numpy as np
+from bench_viewer import ladder
+import igltut
+assert igltut.__file__.startswith({root!r} or {here!r}), igltut.__file__
+meshes = ladder(1_100_000)
+V, F = meshes[len(meshes) - 1 - {rung}]
+del meshes
+c = V[:, 1] + 0.1 * np.sin(7 * V[:, 0])
+p = igltut.plot(V, F, c)
+path = os.path.join({tmp!r}, "view.html")
+gc.collect()
+def status(key):
+    return int(next(l for l in open("/proc/self/status") if l.startswith(key)).split()[1]) * 1024
+if {traced}:
+    tracemalloc.start()
+open("/proc/self/clear_refs", "w").write("5")
+before = status("VmRSS:")
+t = time.perf_counter()
+p.save(path)
+t = time.perf_counter() - t
+peak = status("VmHWM:") - before
+traced = tracemalloc.get_traced_memory()[1] if {traced} else 0
+size = V.nbytes + F.nbytes + c.nbytes
+print("RESULT " + json.dumps({{"n": len(V), "peak": peak / size, "traced": traced / size,
+                               "file": os.path.getsize(path) / size, "t": t}}))
+"""
+
+
+def run(rung, root, traced):
+    """One save() in a fresh process: dict of n, peak, traced, file (in input sizes), t (s)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        code = CHILD.format(bench=str(ROOT / "bench"), root=str(root), here=str(ROOT), rung=rung,
+                            tmp=tmp, traced=traced)
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=1800)
+    for line in out.stdout.splitlines():
+        if line.startswith("RESULT "):
+            return json.loads(line[len("RESULT "):])
+    raise RuntimeError(f"save() child failed:\n{out.stderr}")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", default="223k,892k", help="comma list of " + ",".join(SIZES))
+    ap.add_argument("--before", default="", help="git revision to measure beside the working tree")
+    args = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        entries = [("igltut", "")]
+        if args.before:
+            entries.insert(0, (f"igltut {args.before}", str(export(args.before, tmp))))
+        print("save() of plot(V, F, c): float64 V, int64 F, float64 c; figures in units of "
+              "V.nbytes + F.nbytes + c.nbytes (goal: peak <= 3)")
+        print(f"{'':18s}{'size':>6s}{'vertices':>10s}{'peak':>8s}{'traced':>8s}{'file':>7s}{'time s':>8s}")
+        for size in args.sizes.split(","):
+            for label, root in entries:  # interleaved: each size, every entry in turn
+                r = run(SIZES[size], root, traced=False)
+                r["traced"] = run(SIZES[size], root, traced=True)["traced"]
+                print(f"{label:18s}{size:>6s}{r['n']:10d}{r['peak']:8.2f}{r['traced']:8.2f}"
+                      f"{r['file']:7.2f}{r['t']:8.2f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
