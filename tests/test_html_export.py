@@ -11,8 +11,8 @@ import zlib
 
 import numpy as np
 import pytest
-
 from _meshes import icosphere
+
 from igltut.viewer import colors, config, html
 from igltut.viewer.scene import Scene
 
@@ -219,8 +219,9 @@ def test_page_is_self_contained(sphere):
 
 
 def test_three_js_is_not_vendored():
-    import igltut
     from pathlib import Path
+
+    import igltut
     root = Path(igltut.__file__).parent
     big = [p for p in root.rglob("*.js") if p.stat().st_size > 200_000]
     assert big == []

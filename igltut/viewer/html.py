@@ -408,7 +408,7 @@ def _snippet(meta, blob, compress):
     yield (f'<div class="igltut-view" style="width:{w}px;height:{h}px">'
            f'<script type="application/json" class="igltut-meta">{script_json(meta)}</script>'
            f'<script type="text/plain" class="igltut-data" data-encoding="'
-           f'{"deflate-base64" if compress else "base64"}">').encode("utf-8")
+           f'{"deflate-base64" if compress else "base64"}">').encode()
     if compress:
         yield _b64(blob.bytes(), compress).encode("ascii")
     else:
@@ -459,7 +459,7 @@ def _page(meta, blob, compress):
     yield ('<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">\n'
            '<meta name="generator" content="igltut">\n'
            f'<title>{_html.escape(title)}</title>\n<style>\nbody {{ margin: 0; background: #fff; }}\n'
-           f'{css()}</style></head>\n<body>\n').encode("utf-8")
+           f'{css()}</style></head>\n<body>\n').encode()
     yield from _snippet(meta, blob, compress)
     if compress:
         code = (f'\n<script type="text/plain" id="igltut-code">{_packed_runtime()}</script>\n'
