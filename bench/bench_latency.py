@@ -207,6 +207,12 @@ quiet), ``--sizes 14k,220k,890k --runs 5 --drag 3``, igltut / K3D totals:
   583 against 386 ms, 890k vertex 2160 against 1488 ms (render 1866 against
   1170): culling the back faces is the render gap to K3D that the tables
   above closed.
+
+Re-measured 2026-12-22 for issue 23 (machine shared with other jobs, load 5-11 on 2
+cores, so absolute times are 2-5x the ones above), ``--sizes 890k --runs 3 --drag 3``:
+sustained drag igltut 0.6, 0.9, 0.9 frames/s against K3D 0.3, 0.6, 0.8 in the same runs
+(medians 0.9 against 0.6: K3D fps / igltut fps 0.64, igltut's time per drag step about
+1.1 s against 1.7 s); vertex step totals 0.70, colour 1.03, first frame 0.60.
 """
 
 from __future__ import annotations

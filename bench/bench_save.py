@@ -15,10 +15,24 @@ and a float64 per-vertex scalar ``c`` (as operators return them), then one
 
 ``--before REV``: the same figures for igltut at git revision REV (exported with
 ``git archive``, as bench_update.py does), run interleaved with the working tree's.
+The children run with ``MALLOC_MMAP_THRESHOLD_=65536``: with glibc's adaptive threshold the
+call's blocks could land in heap pages the mesh ladder freed, and VmHWM then under-read the
+peak (223k: 0.03 where tracemalloc saw 1.28).
+
+Findings (2026-12-22, ``--sizes 223k,892k --before 8bc9ef0``): before, save() joined every
+array's bytes into one blob, base64-encoded it whole, split it into lines and joined them,
+built the page as one string and encoded it: peak 2.79 / 2.76 (223k / 892k; 3.15 at 892k
+with glibc's adaptive threshold), tracemalloc 2.68. Now the page is written piece by piece,
+the blob's base64 a chunk of CHUNK bytes at a time from byte views of the scene's arrays,
+and the inside-out check of ``side='auto'`` (run by a save without a display) builds its
+edge keys in place and sums the volume in blocks: peak 1.35 / 1.29, tracemalloc 1.28 (the
+edge keys: 3 m int64 plus the uint32 halves they are built from), time 0.36 / 1.90 s
+against 0.46 / 2.06 s. The file is byte for byte the same (tests/test_html_export.py).
 """
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -66,7 +80,11 @@ def run(rung, root, traced):
     with tempfile.TemporaryDirectory() as tmp:
         code = CHILD.format(bench=str(ROOT / "bench"), root=str(root), here=str(ROOT), rung=rung,
                             tmp=tmp, traced=traced)
-        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=1800)
+        # a fixed mmap threshold: big blocks go back to the system when freed, so the
+        # call's arrays cannot hide in heap pages the mesh ladder left behind
+        env = dict(os.environ, MALLOC_MMAP_THRESHOLD_="65536")
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=1800,
+                             env=env)
     for line in out.stdout.splitlines():
         if line.startswith("RESULT "):
             return json.loads(line[len("RESULT "):])
