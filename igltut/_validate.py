@@ -411,6 +411,9 @@ def every_vertex_in_a_face(F, n, purpose) -> None:
 
 # -- triangle shapes: distinct corners, areas, needles, normals
 
+_SCREEN = (0.3183098861837907, 0.2718281828459045, 0.1414213562373095)  # weights of surface()'s screen
+
+
 def surface(V, F) -> tuple[np.ndarray, np.ndarray]:
     """Check a triangle mesh for the operators: :func:`mesh`, and every face has three distinct corners.
 
@@ -425,10 +428,16 @@ def surface(V, F) -> tuple[np.ndarray, np.ndarray]:
     """
     V, F = mesh(V, F)
     distinct_corners(F, "F", "face(s)", "triangle")
+    # Screen first: one number per vertex, equal for equal positions (elementwise products and sums
+    # are exact functions of the coordinates; the weights add up to less than 1, so no overflow),
+    # gathered per corner; only faces with two equal numbers get the exact test of their positions.
+    h = V[:, 0] * _SCREEN[0] + V[:, 1] * _SCREEN[1] + V[:, 2] * _SCREEN[2]
+    H = h[F]
+    maybe = np.flatnonzero((H[:, 0] == H[:, 1]) | (H[:, 1] == H[:, 2]) | (H[:, 2] == H[:, 0]))
     for a, b in ((0, 1), (1, 2), (2, 0)):
-        same = (V[F[:, a]] == V[F[:, b]]).all(axis=1)
+        same = (V[F[maybe, a]] == V[F[maybe, b]]).all(axis=1)
         if same.any():
-            i = int(np.flatnonzero(same)[0])
+            i = int(maybe[np.flatnonzero(same)[0]])
             j, k = int(F[i, a]), int(F[i, b])
             raise ValueError(
                 f"F[{i}] = {F[i].tolist()} has two corners at the same position "
@@ -449,10 +458,11 @@ def relative_heights(V, F) -> np.ndarray:
     needle or a cap (one angle near 180 degrees) has a tiny value. It does not
     change when the mesh is scaled, so it measures shape, not size.
     """
-    twice_area = np.linalg.norm(_face_cross(V, F), axis=1)
-    edges = [V[F[:, (k + 1) % 3]] - V[F[:, k]] for k in range(3)]
-    longest2 = np.max([np.einsum("ij,ij->i", e, e) for e in edges], axis=0)
-    return twice_area / longest2
+    P = V[F]  # (m, 3, 3): one gather; the same differences as _face_cross and the edges V[F[k+1]] - V[F[k]]
+    edges = [P[:, 1] - P[:, 0], P[:, 2] - P[:, 1], P[:, 0] - P[:, 2]]
+    twice_area = np.linalg.norm(np.cross(edges[0], -edges[2]), axis=1)
+    squared = [np.einsum("ij,ij->i", e, e) for e in edges]
+    return twice_area / np.maximum(np.maximum(squared[0], squared[1]), squared[2])
 
 
 def positive_areas(V, F, purpose, q=None) -> None:
@@ -513,11 +523,9 @@ def cotangents_defined(V, F, purpose) -> None:
 def vertex_normals_defined(V, F, purpose) -> None:
     """Check that at every vertex used by ``F`` the area-weighted face normals do not cancel out."""
     cross = _face_cross(V, F)
-    total = np.zeros_like(V)
-    size = np.zeros(len(V))
-    for k in range(3):
-        np.add.at(total, F[:, k], cross)
-        np.add.at(size, F[:, k], np.linalg.norm(cross, axis=1))
+    corner = F.reshape(-1)  # corner 3 f + k of face f; each face's vectors repeated at its three corners
+    total = np.stack([np.bincount(corner, np.repeat(cross[:, d], 3), minlength=len(V)) for d in range(3)], axis=1)
+    size = np.bincount(corner, np.repeat(np.linalg.norm(cross, axis=1), 3), minlength=len(V))
     used = size > 0
     cancel = used & (np.linalg.norm(total, axis=1) <= 1e-12 * size)
     if cancel.any():
@@ -944,8 +952,11 @@ def decimation_inputs(V, F, max_faces) -> tuple[np.ndarray, np.ndarray, int]:
     :func:`vertex_manifold` (libigl returns nothing for non-manifold input and never
     returns for inconsistently oriented input), and ``max_faces`` an int >= 1."""
     V, F = surface(V, F)
-    oriented_manifold(F)
-    vertex_manifold(F)
+
+    def check():
+        oriented_manifold(F)
+        vertex_manifold(F)
+    checked_once("oriented, vertex-manifold", (F,), check)  # sorts of the edges: once per F
     return V, F, integer(max_faces, "max_faces", 1)
 
 
@@ -953,7 +964,7 @@ def subdivision_inputs(V, F, levels) -> tuple[np.ndarray, np.ndarray, int]:
     """Check a subdivision's inputs: an edge-manifold :func:`surface` and a number of
     :func:`subdivision_levels`; return ``(V, F, levels)``."""
     V, F = surface(V, F)
-    manifold_edges(F)
+    checked_once("edge-manifold", (F,), lambda: manifold_edges(F))  # a sort of the edges: once per F
     return V, F, subdivision_levels(levels, len(F))
 
 
@@ -1488,6 +1499,14 @@ def scale_normalized(power, *, finite=True):
 
 # -- solvers and results: finite results, quadratic problems, memory refused before it is asked for
 
+def _all_finite(x) -> bool:
+    """Whether every entry of ``x`` is finite: one sum (NaN and inf propagate), the element-wise test
+    only when the sum is not finite (NaN, inf, or an overflow of huge finite values)."""
+    a = np.asarray(x, dtype=np.float64)
+    with np.errstate(over="ignore", invalid="ignore"):
+        return bool(np.isfinite(np.add.reduce(a.reshape(-1)))) or bool(np.isfinite(a).all())
+
+
 def finite_result(x, purpose, rows=None, why="the mesh is degenerate there"):
     """Raise ValueError if a result holds NaN or inf (in the given ``rows`` only, if any).
 
@@ -1496,6 +1515,8 @@ def finite_result(x, purpose, rows=None, why="the mesh is degenerate there"):
     are NaN or inf by design (vertices in no face). The message names
     ``purpose`` (the operator), the first bad row and ``why``.
     """
+    if _all_finite(x.data if sp.issparse(x) else x):
+        return
     a = x.tocoo() if sp.issparse(x) else np.asarray(x, dtype=np.float64)
     if sp.issparse(x):
         bad_rows = a.row[~np.isfinite(a.data)]
@@ -1667,8 +1688,11 @@ CHECKED_MESHES = 16  # verdicts kept (least recently used dropped first)
 
 
 def content_key(*arrays):
-    """A 16-byte digest of the shapes, dtypes and bytes of ``arrays`` (equal exactly when they are)."""
-    h = hashlib.blake2b(digest_size=16)
+    """A digest of the shapes, dtypes and bytes of ``arrays`` (equal exactly when they are).
+
+    SHA-256: about twice blake2b's speed here (1.6 against 0.8 GB/s, with the CPU's SHA instructions).
+    """
+    h = hashlib.sha256()
     for a in arrays:
         h.update(str((a.shape, a.dtype.str)).encode())
         h.update(np.ascontiguousarray(a).reshape(-1).view(np.uint8))
@@ -1717,6 +1741,15 @@ def surface_once(V, F, purpose) -> tuple[np.ndarray, np.ndarray]:
         cotangents_defined(V, F, purpose)
     checked_once("surface, cotangents", (V, F), check)
     return V, F
+
+
+def positive_areas_once(V, F, purpose, normals=False) -> None:
+    """:func:`positive_areas` (and :func:`vertex_normals_defined` if ``normals``) on validated ``V, F``, once per mesh."""
+    def check():
+        positive_areas(V, F, purpose)
+        if normals:
+            vertex_normals_defined(V, F, purpose)
+    checked_once("positive areas, normals" if normals else "positive areas", (V, F), check)
 
 
 def anchored_components_once(F, n_vertices, fixed, purpose, name="the fixed vertices") -> None:

@@ -127,3 +127,63 @@ def test_min_quad_with_fixed_symmetry_verdict_follows_the_matrix_content():
     for _ in range(2):
         with pytest.raises(ValueError, match="symmetric"):
             op.min_quad_with_fixed(Q, None, b, V[b, 2])
+
+
+def test_each_cached_check_follows_the_mesh_content():
+    """The per-mesh verdicts of cotangent_laplacian, gradient, principal_curvature, upsample and
+    decimate are kept under the content of V and F: a mesh changed in place is checked again."""
+    V, F = icosphere(2)
+    np.testing.assert_allclose(op.cotangent_laplacian(V, F).toarray(), igl.cotmatrix(V, F).toarray(), atol=1e-15)
+    np.testing.assert_allclose(op.gradient(V, F).toarray(), igl.grad(V, F).toarray(), atol=1e-15)
+    op.principal_curvature(V, F)
+    np.testing.assert_array_equal(op.upsample(V, F)[1], igl.upsample(V, F)[1])
+    assert len(op.decimate(V, F, 40)[1]) <= 40
+    i, j, k = F[0]
+    V[k] = V[i] + 1e-9 * (V[j] - V[i]) + 1e-9 * (V[k] - V[i])   # a needle: height ~1e-9 of its edge
+    with pytest.raises(ValueError, match="too thin"):
+        op.cotangent_laplacian(V, F)
+    V[k] = (V[i] + V[j]) / 2                                      # collinear corners: zero area
+    for call in (op.gradient, op.principal_curvature):
+        with pytest.raises(ValueError, match="zero area"):
+            call(V, F)
+    V, F = icosphere(2)
+    G = np.vstack([F, F[:1]])                                     # a face twice: three faces on an edge
+    with pytest.raises(ValueError, match="edge-manifold"):
+        op.upsample(V, G)
+    F[0] = F[0, [0, 2, 1]]                                        # one face turned over, in place
+    with pytest.raises(ValueError, match="orient"):
+        op.decimate(V, F, 40)
+
+
+def test_surface_screen_passes_distinct_positions_with_equal_screen_values():
+    """surface() screens faces with one number per vertex; distinct positions that give the same
+    number (here w1 * w0 and w0 * w1) go to the exact test and pass, equal positions still fail."""
+    w = _validate._SCREEN
+    V = np.array([[w[1], 0.0, 0.0], [0.0, w[0], 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]])
+    F = np.array([[0, 1, 2], [0, 2, 3]])
+    h = V @ np.array(w)
+    assert h[0] == h[1]                                           # the screen cannot tell them apart
+    np.testing.assert_allclose(op.face_areas(V, F), igl.doublearea(V, F) / 2, rtol=1e-15)
+    V[3] = V[0]
+    with pytest.raises(ValueError, match=r"F\[1\] = \[0, 2, 3\] has two corners at the same position"):
+        op.face_areas(V, F)
+
+
+def test_finite_result_sums_first_and_still_names_the_bad_row():
+    huge = np.full((4, 3), 1e308)                                 # finite, but their sum overflows
+    _validate.finite_result(huge, "t")
+    assert _validate._all_finite(huge) and not _validate._all_finite([1.0, np.nan])
+    bad = np.ones((5, 3))
+    bad[3, 1] = np.inf
+    with pytest.raises(ValueError, match="1 row.*first row 3"):
+        _validate.finite_result(bad, "t")
+    L = igl.cotmatrix(*icosphere(1)).tocsc()
+    L.data[L.indptr[2]] = np.nan                                  # sparse: the row of the bad entry
+    with pytest.raises(ValueError, match=f"first row {int(L.indices[L.indptr[2]])}"):
+        _validate.finite_result(L, "t")
+
+
+def test_irregular_vertices_without_loose_vertices_is_libigls():
+    V, F = icosphere(2)
+    np.testing.assert_array_equal(op.irregular_vertices(F), np.asarray(igl.is_irregular_vertex(F), bool))
+    assert op.irregular_vertices(F).sum() == 12                   # the icosahedron's valence-5 corners

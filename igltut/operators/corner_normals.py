@@ -41,7 +41,7 @@ def corner_normals(V: ArrayLike, F: ArrayLike, crease_angle: float = 20.0) -> np
     """
     V, F = _validate.surface(V, F)
     theta = _validate.number_in(crease_angle, "crease_angle", 0, 180, "degrees")
-    _validate.positive_areas(V, F, "corner_normals")
+    _validate.positive_areas_once(V, F, "corner_normals")
     cross = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     double_area = np.linalg.norm(cross, axis=1)
     unit = cross / double_area[:, None]

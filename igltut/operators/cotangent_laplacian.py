@@ -35,6 +35,5 @@ def cotangent_laplacian(V: ArrayLike, F: ArrayLike) -> sp.csc_matrix:
     -------
     L : (n, n) scipy.sparse.csc_matrix of float64
     """
-    V, F = _validate.surface(V, F)
-    _validate.cotangents_defined(V, F, "cotangent_laplacian")
+    V, F = _validate.surface_once(V, F, "cotangent_laplacian")  # with cotangents_defined, once per mesh
     return igl.cotmatrix(V, F)

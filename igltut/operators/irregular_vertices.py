@@ -30,6 +30,8 @@ def irregular_vertices(F: ArrayLike) -> np.ndarray:
     F = _validate.triangles_or_quads(F)
     n = int(F.max()) + 1
     _validate.allocation(n, "F", f"its largest index {n - 1} (a result of {n} flags)")
+    if not _validate.unreferenced(F, n).any():  # every vertex in a face: nothing to renumber
+        return np.asarray(igl.is_irregular_vertex(F), dtype=bool)
     G, used = _validate.compact_faces(F)  # libigl sees only the vertices the faces use
     out = np.zeros(n, dtype=bool)
     out[used] = np.asarray(igl.is_irregular_vertex(G), dtype=bool)

@@ -29,7 +29,7 @@ def laplacian_from_gradient(V: ArrayLike, F: ArrayLike) -> sp.csc_matrix:
     L : (n, n) scipy.sparse.csc_matrix of float64
     """
     V, F = _validate.surface(V, F)
-    _validate.positive_areas(V, F, "laplacian_from_gradient")
+    _validate.positive_areas_once(V, F, "laplacian_from_gradient")
     G = igl.grad(V, F)
     area = igl.doublearea(V, F) / 2.0
     T = sp.diags(np.tile(area, 3))

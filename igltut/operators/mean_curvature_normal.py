@@ -34,8 +34,7 @@ def mean_curvature_normal(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     -------
     HN : (n, 3) float64
     """
-    V, F = _validate.surface(V, F)
-    _validate.cotangents_defined(V, F, "mean_curvature_normal")
+    V, F = _validate.surface_once(V, F, "mean_curvature_normal")  # with cotangents_defined, once per mesh
     L = igl.cotmatrix(V, F)
     area = vertex_areas(V, F, "voronoi")
     LV = L @ V

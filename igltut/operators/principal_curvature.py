@@ -68,8 +68,7 @@ def principal_curvature(V: ArrayLike, F: ArrayLike, radius: int = 5) -> Principa
     V, F = _validate.surface(V, F)
     radius = _validate.integer(radius, "radius", 2, 2**31 - 1, " (libigl keeps it in a C int)")
     # libigl 2.6.3 segfaults where its vertex normals are NaN (found by fuzzing)
-    _validate.positive_areas(V, F, "principal_curvature")
-    _validate.vertex_normals_defined(V, F, "principal_curvature")
+    _validate.positive_areas_once(V, F, "principal_curvature", normals=True)  # with vertex_normals_defined
     d1, d2, k1, k2, bad = _child.call("principal_curvature", igl.principal_curvature, V, F, radius=radius,
                                       long=len(V) >= 10_000)  # about half a second here
     return PrincipalCurvature(d1, d2, k1, k2, np.array(sorted(bad), dtype=np.int64))
