@@ -53,11 +53,13 @@ def polar_rotations(A):
             _cofactors(X, w)
             det = _dot(X[:3], w.cof[:3], w, 2)
             newton = det > _SINGULAR * norm ** 3
-        norm[~newton] = 1.0
+        if not newton.all():               # (skipped when all go through Newton: few calls on a small mesh)
+            norm[~newton] = 1.0
+            X[:, ~newton] = _IDENTITY      # placeholders, for the SVD below
         X /= norm                          # |X|_F = 1: the polar factor is unchanged
-        X[:, ~newton] = _IDENTITY          # placeholders, for the SVD below
         done = _newton(X, w)
-        svd.append(s + np.flatnonzero(~(newton & done)))
+        if not (newton.all() and done.all()):
+            svd.append(s + np.flatnonzero(~(newton & done)))
     R = R.reshape(3, 3, k)
     rest = np.concatenate(svd) if svd else np.zeros(0, dtype=np.int64)
     if rest.size:
@@ -72,39 +74,33 @@ _IDENTITY = np.eye(3).reshape(9, 1)
 # entry 3 i + j of the cofactor matrix: X[i1, j1] X[i2, j2] - X[i1, j2] X[i2, j1]
 _PAIRS = [(3 * _NEXT[i] + _NEXT[j], 3 * _AFTER[i] + _AFTER[j], 3 * _NEXT[i] + _AFTER[j], 3 * _AFTER[i] + _NEXT[j])
           for i in range(3) for j in range(3)]
+_FACTORS = np.array(_PAIRS).T  # (4, 9): the rows of the four factors of all nine entries, gathered at once
 
 
 class _Scratch:
-    """Scratch arrays for a block of up to k matrices: ``cof`` (9, k) and ``rows`` (4, k)."""
+    """Scratch arrays for a block of k matrices: ``cof`` (9, k), ``factors`` (4, 9, k), ``rows`` (4, k)."""
 
     def __init__(self, k):
-        self.cof, self.rows = np.empty((9, k)), np.empty((4, k))
+        self.cof, self.factors, self.rows = np.empty((9, k)), np.empty((4, 9, k)), np.empty((4, k))
 
     def view(self, k):
-        """The same arrays cut to k columns (the last block may be shorter)."""
-        w = _Scratch(0)
-        w.cof, w.rows = self.cof[:, :k], self.rows[:, :k]
-        return w
+        """Arrays for a block of k matrices: these if k is their width, else new ones (the last block)."""
+        return self if k == self.cof.shape[1] else _Scratch(k)
 
 
 def _cofactors(X, w):
     """The cofactor matrices of a (9, k) block, into ``w.cof``: X^-T = cof / det."""
-    t = w.rows[0]
-    for out, (p, q, r, s) in zip(w.cof, _PAIRS):
-        np.multiply(X[p], X[q], out=out)
-        np.multiply(X[r], X[s], out=t)
-        out -= t
+    # four gathers and three operations on (9, k) arrays, not 27 on rows: on the few hundred
+    # matrices of a small mesh the calls, not the arithmetic, take the time
+    p, q, r, s = np.take(X, _FACTORS, axis=0, out=w.factors, mode="clip")  # "raise" would buffer out
+    np.multiply(p, q, out=w.cof)
+    w.cof -= np.multiply(r, s, out=p)
     return w.cof
 
 
 def _dot(X, Y, w, row):
     """sum_i X[i] * Y[i] over the rows of two (j, k) blocks, into ``w.rows[row]`` (row 1, 2 or 3)."""
-    out, t = w.rows[row], w.rows[0]
-    np.multiply(X[0], Y[0], out=out)
-    for x, y in zip(X[1:], Y[1:]):
-        np.multiply(x, y, out=t)
-        out += t
-    return out
+    return np.einsum("ij,ij->j", X, Y, out=w.rows[row])
 
 
 def _newton(X, w):
@@ -118,17 +114,14 @@ def _newton(X, w):
         if step < _SCALED:
             c2 = _dot(cof, cof, w, 2)
             g = np.sqrt(np.sqrt(c2 / norm2) / det)
-            a, b = 0.5 * g, 0.5 / (g * det)
-            norm2 = a * a * norm2 + 6 * a * b * det + b * b * c2   # <X, cof> = 3 det
-            X *= a
-            cof *= b
+            X *= 0.5 * g
+            cof *= 0.5 / (g * det)
             X += cof
+            norm2 = np.einsum("ij,ij->j", X, X)
             continue
-        np.divide(0.5, det, out=w.rows[3])
-        cof *= w.rows[3]
-        X *= 0.5
-        cof -= X                                 # the step X_next - X = (X^-T - X) / 2
-        X *= 2
+        cof /= det                               # X^-T
+        cof -= X
+        cof *= 0.5                               # the step X_next - X = (X^-T - X) / 2
         X += cof
         if step >= _CHECK_FROM:
             if done.all():                       # this was the one more step after the last converged
