@@ -79,7 +79,7 @@ def vertices(V, name="V", dims=(3,)) -> np.ndarray:
         raise ValueError(f"{name} is empty: a mesh needs at least one vertex")
     _real_numbers(a, name)
     a = np.ascontiguousarray(a, dtype=np.float64)
-    if not np.isfinite(a).all():
+    if not _all_finite(a):
         bad = int(np.flatnonzero(~np.isfinite(a).all(axis=1))[0])
         raise ValueError(f"{name} has non-finite coordinates (NaN or inf), first at row {bad}")
     return a
@@ -427,13 +427,15 @@ def surface(V, F) -> tuple[np.ndarray, np.ndarray]:
     :func:`cotangents_defined`.
     """
     V, F = mesh(V, F)
-    distinct_corners(F, "F", "face(s)", "triangle")
     # Screen first: one number per vertex, equal for equal positions (elementwise products and sums
     # are exact functions of the coordinates; the weights add up to less than 1, so no overflow),
-    # gathered per corner; only faces with two equal numbers get the exact test of their positions.
+    # gathered per corner; only faces with two equal numbers (which include every face that repeats
+    # an index) get the exact tests, in the order and with the messages of checking every face.
     h = V[:, 0] * _SCREEN[0] + V[:, 1] * _SCREEN[1] + V[:, 2] * _SCREEN[2]
     H = h[F]
     maybe = np.flatnonzero((H[:, 0] == H[:, 1]) | (H[:, 1] == H[:, 2]) | (H[:, 2] == H[:, 0]))
+    if len(maybe):
+        distinct_corners(F, "F", "face(s)", "triangle")
     for a, b in ((0, 1), (1, 2), (2, 0)):
         same = (V[F[maybe, a]] == V[F[maybe, b]]).all(axis=1)
         if same.any():
@@ -1358,7 +1360,7 @@ def grid_inputs(values, grid_points, shape) -> tuple[np.ndarray, np.ndarray, tup
 
 def exponent(a) -> int:
     """The power of two near the size of an array: ``e`` with ``0.5 <= max |a| / 2**e < 1`` (0 if ``a`` is all 0 or empty)."""
-    top = float(np.abs(a).max()) if np.size(a) else 0.0
+    top = max(float(np.max(a)), -float(np.min(a))) if np.size(a) else 0.0  # max |a|, without |a|'s copy
     return math.frexp(top)[1] if top > 0 else 0
 
 
