@@ -187,3 +187,18 @@ def test_irregular_vertices_without_loose_vertices_is_libigls():
     V, F = icosphere(2)
     np.testing.assert_array_equal(op.irregular_vertices(F), np.asarray(igl.is_irregular_vertex(F), bool))
     assert op.irregular_vertices(F).sum() == 12                   # the icosahedron's valence-5 corners
+
+
+def test_arap_checks_each_mesh_content_and_every_handle_set():
+    V, F = icosphere(2)
+    handles = [0, 5]
+    U = op.ARAP(V, F, handles).solve(V[handles], iterations=3)
+    np.testing.assert_allclose(U, V, atol=1e-12)                  # the rest pose stays put
+    np.testing.assert_array_equal(U, op.ARAP(V, F, handles).solve(V[handles], iterations=3))
+    V2, F2 = np.vstack([V, V + [3.0, 0, 0]]), np.vstack([F, F + len(V)])
+    with pytest.raises(ValueError, match="no fixed vertex"):      # the second sphere has no handle
+        op.ARAP(V2, F2, handles)
+    i, j, k = F[0]
+    V[k] = (V[i] + V[j]) / 2                                      # changed in place: checked again
+    with pytest.raises(ValueError, match="zero area"):
+        op.ARAP(V, F, handles)

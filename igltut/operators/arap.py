@@ -94,15 +94,16 @@ class ARAP:
     """
 
     def __init__(self, V: ArrayLike, F: ArrayLike, handles: ArrayLike, energy: str = "spokes_and_rims") -> None:
-        self.V, self.F = _validate.surface(V, F)
+        self.V = _validate.vertices(V, "V")
         # the solver works in units of 2**e near the mesh's size (squared edge lengths fit float64)
         V, self._exponent = _validate.normalize(self.V)
+        # surface and cotangents_defined on the scaled V (exactly V in another unit), once per mesh
+        V, self.F = _validate.surface_once(V, F, "ARAP")
         self._V = V
         n, m = len(self.V), len(self.F)
         self.handles = _validate.distinct_vertex_ids(handles, n, "handles")
         self.energy_type = _validate.choice(energy, "energy", tuple(ENERGIES))
-        _validate.cotangents_defined(V, self.F, "ARAP")
-        _validate.anchored_components(self.F, n, self.handles, "ARAP", "handles")
+        _validate.anchored_components_once(self.F, n, self.handles, "ARAP", "handles")
         F = self.F
         # term t = k * m + f of face f: the edge from corner a to corner b, opposite corner k
         ends = [((k + 1) % 3, (k + 2) % 3) for k in range(3)]
