@@ -3,6 +3,7 @@ import igl
 import numpy as np
 
 from .. import _child, _validate
+from . import _amg
 
 
 # Largest power of the Laplacian: the system's condition number grows like cond(L)**k. Measured on
@@ -66,8 +67,11 @@ def harmonic(V: ArrayLike, F: ArrayLike, b: ArrayLike, bc: ArrayLike, k: int = 1
                           "number of the system by that of L: beyond k = 5 the solve loses its digits)")
     _validate.anchored_components_once(F, len(V), b, "harmonic", "b")
     one = bc.ndim == 1
-    u = _child.call("harmonic", igl.harmonic, V, F, b, bc[:, None] if one else bc, k,
-                    long=len(V) * k >= _child.SOLVE_FROM)  # L^k: k times denser
+    bc = bc[:, None] if one else bc
+    u = _amg.fixed_values(-igl.cotmatrix(V, F), b, bc, "harmonic") if k == 1 and _amg.used(len(V)) else None
+    if u is None:  # small, k > 1 (AMG needs hundreds of iterations on L^k: bench/bench_amg.py) or AMG gave up
+        u = _child.call("harmonic", igl.harmonic, V, F, b, bc, k,
+                        long=len(V) * k >= _child.SOLVE_FROM)  # L^k: k times denser
     u = np.ascontiguousarray(u)
     u = _validate.rescale(u, e, 1, "harmonic")
     return u[:, 0] if one else u

@@ -3,6 +3,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _child, _validate
+from . import _amg
 
 
 @_validate.scale_normalized(0)  # the unit disk, whatever the mesh's size
@@ -39,6 +40,10 @@ def harmonic_parametrization(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     """
     V, F, boundary = _validate.disk_once(V, F, "harmonic_parametrization")
     circle = igl.map_vertices_to_circle(np.asfortranarray(V), boundary.astype(np.int32))
-    uv = _child.call("harmonic_parametrization", igl.harmonic, V, F, boundary, np.ascontiguousarray(circle), 1,
-                     long=len(V) >= _child.SOLVE_FROM)
+    circle = np.ascontiguousarray(circle)
+    uv = _amg.fixed_values(-igl.cotmatrix(V, F), boundary, circle, "harmonic_parametrization") \
+        if _amg.used(len(V)) else None  # large: AMG-CG (igltut/operators/_amg.py), else libigl's direct solve
+    if uv is None:
+        uv = _child.call("harmonic_parametrization", igl.harmonic, V, F, boundary, circle, 1,
+                         long=len(V) >= _child.SOLVE_FROM)
     return np.ascontiguousarray(uv)

@@ -3,6 +3,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _child, _validate
+from . import _amg
 
 
 @_validate.scale_normalized(0)  # uv is in the units of pinned_uv, whatever the mesh's size
@@ -53,7 +54,9 @@ def lscm(V: ArrayLike, F: ArrayLike, pinned: ArrayLike, pinned_uv: ArrayLike) ->
     V, F, _ = _validate.disk_once(V, F, "lscm")
     b, bc = _validate.pins(pinned, pinned_uv, len(V))
     bc, e = _validate.normalize_values(bc, "pinned_uv")  # uv is linear in the pins: solve for bc / 2**e
-    uv, _Q = _child.call("lscm", igl.lscm, V, F, b, bc, long=len(V) >= _child.SOLVE_FROM)
+    uv = _amg.lscm(V, F, b, bc) if _amg.used(len(V)) else None  # large: AMG-CG (igltut/operators/_amg.py)
+    if uv is None:
+        uv, _Q = _child.call("lscm", igl.lscm, V, F, b, bc, long=len(V) >= _child.SOLVE_FROM)
     uv = np.ascontiguousarray(uv)
     if not np.isfinite(uv).all():
         raise ValueError("lscm: the linear solve failed (non-finite uv); the mesh may be degenerate")

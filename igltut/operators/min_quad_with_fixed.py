@@ -5,6 +5,7 @@ from numpy.typing import ArrayLike
 from scipy.sparse.linalg import splu
 
 from .. import _child, _validate
+from . import _amg
 
 _PIVOT_RATIO = 1e-12  # a pivot below this fraction of the largest counts as zero (singular)
 
@@ -130,7 +131,10 @@ def positive_definite_solve(A, rhs):
     or nearly singular ``A`` gives a huge or non-positive value). If libigl
     fails or any check fails, the answer is recomputed by
     :func:`positive_definite_factor`, whose pivots decide (and raise the
-    clear error). A diagonal ``A`` is solved by division (exactly).
+    clear error). A diagonal ``A`` is solved by division (exactly). From
+    :data:`igltut.operators._amg.FROM` rows, AMG-preconditioned conjugate
+    gradients replace libigl's factorisation (the same checks; the probe to
+    a relative residual of 1e-6).
     """
     k = A.shape[0]
     A = sp.csc_matrix(A)
@@ -141,8 +145,12 @@ def positive_definite_solve(A, rhs):
         return rhs / diagonal[:, None]
     probe = np.random.default_rng(12345).standard_normal(k)
     B = -np.column_stack([rhs, probe])
+    # large: AMG-CG (igltut/operators/_amg.py), checked below like libigl's; the probe needs few digits
+    X = _amg.solve(A, -B, "min_quad_with_fixed", tolerance=[_amg.TOLERANCE] * rhs.shape[1] + [1e-6]) \
+        if _amg.used(k) else None
     try:
-        X = _child.call("min_quad_with_fixed", igl.min_quad_with_fixed, A, B, np.zeros(0, dtype=np.int64),
+        X = X if X is not None else _child.call(
+                        "min_quad_with_fixed", igl.min_quad_with_fixed, A, B, np.zeros(0, dtype=np.int64),
                         np.zeros((0, B.shape[1])), sp.csc_matrix((0, k)), np.zeros((0, B.shape[1])), True,
                         long=k >= _child.SOLVE_FROM)
     except RuntimeError:  # "Optimization failed": a pivot of the Cholesky factorisation was not positive
