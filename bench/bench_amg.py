@@ -98,17 +98,19 @@ np.save(out, X)
 print(json.dumps({"n": n, "t": t, "peak": peak, "iterations": counts, "residual": residual}))
 """
 
-PROBLEMS = ("laplace", "lscm", "bilaplace")
+PROBLEMS = {"laplace": (4, 4), "lscm": (4, 3), "bilaplace": (2, 2)}  # largest level: AMG's, libigl's
+# (libigl's lscm at 1M and either bi-Laplacian past 65k take many minutes; AMG's k = 2 does not converge)
 
 
-def main(max_level=4, problems=PROBLEMS, direct_levels=4):
+def main(max_level=4, problems=tuple(PROBLEMS)):
     import igltut
     path = str(igltut.data_path("bump-domain.obj"))
     print("AMG-CG against libigl's direct solve; one run per size in a fresh process")
     with tempfile.TemporaryDirectory() as tmp:
         for problem in problems:
             rows = {"direct": [], "amg": []}
-            for level in range(1, max_level + 1):
+            top, direct_levels = PROBLEMS[problem]
+            for level in range(1, min(top, max_level) + 1):
                 line = []
                 for method in ("direct", "amg"):
                     if method == "direct" and level > direct_levels:
@@ -137,4 +139,4 @@ def main(max_level=4, problems=PROBLEMS, direct_levels=4):
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 4, tuple(sys.argv[2:]) or PROBLEMS)
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 4, tuple(sys.argv[2:]) or tuple(PROBLEMS))

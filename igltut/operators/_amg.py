@@ -63,7 +63,8 @@ def _solve(A, rhs, near_null, blocksize, tolerances, bar):
     import pyamg  # only the large solves need it
 
     smoother = ("gauss_seidel", {"sweep": "symmetric"})  # symmetric: the V-cycle is an SPD preconditioner
-    hierarchy = pyamg.smoothed_aggregation_solver(sp.bsr_matrix(A, blocksize=(blocksize, blocksize)),
+    blocks = A if blocksize == 1 else sp.bsr_matrix(A, blocksize=(blocksize, blocksize))  # BSR's 1x1 smoother: 6x slower
+    hierarchy = pyamg.smoothed_aggregation_solver(blocks,
                                                   B=near_null, symmetry="symmetric", max_coarse=500,
                                                   presmoother=smoother, postsmoother=smoother,
                                                   coarse_solver="splu")  # pinv's SVD: cubic in size
