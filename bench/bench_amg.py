@@ -16,7 +16,7 @@ system and solves it by :mod:`igltut.operators._amg` as the operators do
 from ``_amg.FROM`` vertices (smoothed aggregation, one V-cycle per CG
 iteration, relative residual 1e-10; for the bi-Laplacian without giving up
 early, to count its iterations). Printed per size:
-time, CG iterations (per column), peak memory above the input arrays
+wall and CPU time (the machine is shared: CPU time scatters less), CG iterations (per column), peak memory above the input arrays
 (VmHWM after ``/proc/self/clear_refs``, in units of ``V.nbytes + F.nbytes``),
 each method's relative residual, the largest difference between the two
 solutions over the range of the direct one, and the log-log slopes.
@@ -84,9 +84,9 @@ def status(key):
     return int(next(l for l in open("/proc/self/status") if l.startswith(key)).split()[1]) * 1024
 open("/proc/self/clear_refs", "w").write("5")
 before = status("VmRSS:")
-t = time.perf_counter()
+t, cpu = time.perf_counter(), time.process_time()
 X = run()
-t = time.perf_counter() - t
+t, cpu = time.perf_counter() - t, time.process_time() - cpu
 peak = (status("VmHWM:") - before) / (V.nbytes + F.nbytes)
 X = np.asarray(X).reshape(len(X), -1)
 Q = system().tocsr()
@@ -95,7 +95,7 @@ free[fixed] = False
 r = Q[free] @ X
 residual = float(np.linalg.norm(r) / np.linalg.norm(Q[free][:, fixed] @ X[fixed]))
 np.save(out, X)
-print(json.dumps({"n": n, "t": t, "peak": peak, "iterations": counts, "residual": residual}))
+print(json.dumps({"n": n, "t": t, "cpu": cpu, "peak": peak, "iterations": counts, "residual": residual}))
 """
 
 PROBLEMS = {"laplace": (4, 4), "lscm": (4, 3), "bilaplace": (2, 2)}  # largest level: AMG's, libigl's
@@ -123,7 +123,7 @@ def main(max_level=4, problems=tuple(PROBLEMS)):
                         continue
                     r = json.loads(run.stdout.strip().splitlines()[-1])
                     rows[method].append(r)
-                    line.append(f"{method} {r['t']:7.2f} s, peak {r['peak']:5.1f}x, residual {r['residual']:.0e}"
+                    line.append(f"{method} {r['t']:6.2f} s ({r['cpu']:6.2f} s CPU), peak {r['peak']:5.1f}x, residual {r['residual']:.0e}"
                                 + (f", iterations {r['iterations']}" if r["iterations"] else ""))
                 if len(line) == 2:
                     d = np.load(os.path.join(tmp, f"{problem}{level}direct.npy"))
@@ -134,8 +134,10 @@ def main(max_level=4, problems=tuple(PROBLEMS)):
                 print(f"{problem:10s} {n:>8d}: " + "; ".join(line), flush=True)
             for method, rs in rows.items():
                 if len(rs) > 1:
-                    slope = np.polyfit(np.log([r["n"] for r in rs]), np.log([r["t"] for r in rs]), 1)[0]
-                    print(f"{problem:10s} {method:6s} slope {slope:.2f} over {len(rs)} sizes", flush=True)
+                    n = np.log([r["n"] for r in rs])
+                    slopes = [np.polyfit(n, np.log([r[k] for r in rs]), 1)[0] for k in ("cpu", "t")]
+                    print(f"{problem:10s} {method:6s} slope {slopes[0]:.2f} of CPU time ({slopes[1]:.2f} of wall time) "
+                          f"over {len(rs)} sizes", flush=True)
 
 
 if __name__ == "__main__":

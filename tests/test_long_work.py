@@ -224,6 +224,8 @@ LONG_CALLS = {  # name: (set-up, before the clock starts; the long call)
     "loop_subdivision": ("W, G = op.upsample(*icosphere(6), 2)", "op.loop_subdivision(W, G, 1)"),
     "harmonic": ("W, G = disk(150)", "op.harmonic(W, G, np.arange(300), np.ones(300), 3)"),
     "exact_geodesic": ("W, G = icosphere(6)", "op.exact_geodesic(W, G, [0])"),
+    # 120601 vertices: AMG-preconditioned CG in Python (igltut.operators._amg), not forked
+    "lscm": ("W, G = disk(200)", "op.lscm(W, G, [1, 60000], [[0, 0], [1, 0]])"),
 }
 
 

@@ -58,6 +58,11 @@ def harmonic(V: ArrayLike, F: ArrayLike, b: ArrayLike, bc: ArrayLike, k: int = 1
     positions, a similarity of the mesh and the handles moves ``u`` by the
     same similarity. The solve runs on ``V`` and ``bc`` each divided by a
     power of two near its size, so any size from 1e-150 to 1e150 works.
+    From 100k vertices (``igltut.operators._amg.FROM``) the solve for k = 1
+    is conjugate gradients preconditioned by algebraic multigrid, to a
+    relative residual of 1e-10, instead of libigl's sparse factorisation,
+    whose time grows like n**1.5 (``bench/bench_amg.py``); larger k stay
+    direct (AMG needs hundreds of iterations on L**k).
     """
     V, F = _validate.surface_once(V, F, "harmonic")  # with cotangents_defined: the Laplacian and M^-1
     b = _validate.distinct_vertex_ids(b, len(V), "b")

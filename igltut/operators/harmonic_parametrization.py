@@ -37,6 +37,13 @@ def harmonic_parametrization(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     uv : (n, 2) float64
         Boundary vertices on the unit circle (counter-clockwise when ``F`` is
         counter-clockwise seen from its normals), interior vertices inside.
+
+    Notes
+    -----
+    From 100k vertices (``igltut.operators._amg.FROM``) the linear solve is
+    conjugate gradients preconditioned by algebraic multigrid, to a relative
+    residual of 1e-10, instead of libigl's sparse factorisation, whose time
+    grows like n**1.5 (``bench/bench_amg.py``).
     """
     V, F, boundary = _validate.disk_once(V, F, "harmonic_parametrization")
     circle = igl.map_vertices_to_circle(np.asfortranarray(V), boundary.astype(np.int32))

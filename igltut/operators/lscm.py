@@ -50,6 +50,10 @@ def lscm(V: ArrayLike, F: ArrayLike, pinned: ArrayLike, pinned_uv: ArrayLike) ->
     similarity of the pins moves the whole map by it). ``V`` and the pins
     are each divided by a power of two near their size before libigl sees
     them, so any size from 1e-150 to 1e150 works.
+    From 100k vertices (``igltut.operators._amg.FROM``) the linear solve is
+    conjugate gradients preconditioned by algebraic multigrid, to a relative
+    residual of 1e-10, instead of libigl's sparse factorisation, whose time
+    grows like n**1.5 (``bench/bench_amg.py``).
     """
     V, F, _ = _validate.disk_once(V, F, "lscm")
     b, bc = _validate.pins(pinned, pinned_uv, len(V))
