@@ -8,14 +8,15 @@ subdivided 1 to 4 times (16k, 65k, 261k, 1.04M vertices):
 - ``laplace``: harmonic k = 1 with the boundary on the unit circle
   (``harmonic_parametrization``'s system, two columns), ``-L`` on the free vertices;
 - ``lscm``: the LSCM energy ``-[L 0; 0 L] - 2 A`` with two boundary pins;
-- ``bilaplace``: harmonic k = 2, ``L M^-1 L`` with the boundary and the centre fixed.
+- ``bilaplace``: harmonic k = 2, ``L M^-1 L`` with the boundary and the centre fixed (to x**2).
 
 Each solve runs once in a fresh process, BLAS on one thread: ``direct`` is
 libigl's call (``igl.harmonic`` / ``igl.lscm``), ``amg`` builds the same
 system and solves it by :mod:`igltut.operators._amg` as the operators do
 from ``_amg.FROM`` vertices (smoothed aggregation, one V-cycle per CG
 iteration, relative residual 1e-10; for the bi-Laplacian without giving up
-early, to count its iterations). Printed per size:
+early, to count its iterations). ``lscm`` and ``bilaplace`` are the
+attempts that did not pay, kept to show why they stay direct. Printed per size:
 wall and CPU time (the machine is shared: CPU time scatters less), CG iterations (per column), peak memory above the input arrays
 (VmHWM after ``/proc/self/clear_refs``, in units of ``V.nbytes + F.nbytes``),
 each method's relative residual, the largest difference between the two
@@ -50,7 +51,7 @@ elif problem == "lscm":
     fixed, values = np.concatenate([pins, pins + n]), np.array([0.0, 1.0, 0.0, 0.0])[:, None]
 else:
     fixed = np.concatenate([b, [centre]])
-    values = (V[fixed, 2] + 0.1)[:, None]
+    values = (V[fixed, 0] ** 2)[:, None]  # not constant (z is 0 on the boundary and at the centre)
 
 def system():
     L = igl.cotmatrix(V, F)
@@ -60,6 +61,24 @@ def system():
         return -sp.block_diag([L, L], format="csc") - 2 * igl.vector_area_matrix(F)
     M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI)
     return (L @ sp.diags(1 / M.diagonal()) @ L).tocsc()
+
+def lscm_amg(pins):
+    # the unknowns interleaved (u0, v0, u1, ...) and aggregated per vertex; near null space: the
+    # similarities of the best-fit plane (translations, scale, rotation), as the rigid motions in
+    # elasticity (Vanek et al. 1996). 57 iterations at 16k and 65k vertices, over 200 at 261k
+    order = np.arange(2 * n).reshape(2, n).T.ravel()  # interleaved dof 2i + c = block dof c n + i
+    Q = -sp.kron(igl.cotmatrix(V, F), sp.identity(2), format="csr") \
+        - 2 * sp.csr_matrix(igl.vector_area_matrix(F))[order][:, order]
+    free = np.ones(n, dtype=bool)
+    free[pins] = False
+    X = V[free] - V[free].mean(0)
+    x, y = (X @ np.linalg.svd(X, full_matrices=False)[2][:2].T).T
+    B = np.zeros((2 * len(X), 4))
+    B[0::2, 0] = B[1::2, 1] = 1.0
+    B[0::2, 2], B[1::2, 2], B[0::2, 3], B[1::2, 3] = x, y, -y, x
+    Z = _amg.fixed_values(Q, np.column_stack([2 * pins, 2 * pins + 1]).ravel(), np.array([[0.0], [0.0], [1.0], [0.0]]),
+                          "lscm", near_null=B, blocksize=2)
+    return None if Z is None else Z.reshape(n, 2)
 
 counts = []
 cg = _amg._cg
@@ -76,8 +95,8 @@ def run():
         if problem == "lscm":
             return igl.lscm(V, F, fixed[:2], np.array([[0.0, 0.0], [1.0, 0.0]]))[0].T.reshape(-1, 1)
         return igl.harmonic(V, F, fixed, values, 1 if problem == "laplace" else 2)
-    if problem == "lscm":  # what op.lscm runs from _amg.FROM vertices
-        return _amg.lscm(V, F, fixed[:2], np.array([[0.0, 0.0], [1.0, 0.0]])).T.reshape(-1, 1)
+    if problem == "lscm":
+        return lscm_amg(fixed[:2]).T.reshape(-1, 1)
     return _amg.fixed_values(system(), fixed, values, problem)  # op.harmonic's and op.harmonic_parametrization's
 
 def status(key):
@@ -123,15 +142,14 @@ def main(max_level=4, problems=tuple(PROBLEMS)):
                         continue
                     r = json.loads(run.stdout.strip().splitlines()[-1])
                     rows[method].append(r)
-                    line.append(f"{method} {r['t']:6.2f} s ({r['cpu']:6.2f} s CPU), peak {r['peak']:5.1f}x, residual {r['residual']:.0e}"
+                    line.append(f"{method} n {r['n']} {r['t']:6.2f} s ({r['cpu']:6.2f} s CPU), peak {r['peak']:5.1f}x, residual {r['residual']:.0e}"
                                 + (f", iterations {r['iterations']}" if r["iterations"] else ""))
                 if len(line) == 2:
                     d = np.load(os.path.join(tmp, f"{problem}{level}direct.npy"))
                     a = np.load(os.path.join(tmp, f"{problem}{level}amg.npy"))
                     span = (d.max(0) - d.min(0)).max()
                     line.append(f"max |amg - direct| / range {np.abs(a - d).max() / span:.1e}")
-                n = (rows["amg"] or rows["direct"])[-1]["n"]
-                print(f"{problem:10s} {n:>8d}: " + "; ".join(line), flush=True)
+                print(f"{problem:10s} level {level}: " + "; ".join(line), flush=True)
             for method, rs in rows.items():
                 if len(rs) > 1:
                     n = np.log([r["n"] for r in rs])

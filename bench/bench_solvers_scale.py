@@ -1,6 +1,6 @@
 """Growth with size of the solver operators of bench_solvers.py: time and peak memory (not a test).
 
-Run: python bench/bench_solvers_scale.py [max_level]   (or bench_solvers.py --scale)
+Run: python bench/bench_solvers_scale.py [max_level] [operator ...]   (or bench_solvers.py --scale)
 
 The disk ``bump-domain.obj`` (4172 vertices) is subdivided by
 ``igltut.operators.upsample`` 1, 2 and 4 times (about 16k, 65k and 1.04M
@@ -10,8 +10,9 @@ BLAS on one thread. From ``igltut.operators._amg.FROM`` (100k) vertices
 igltut's Laplacian-type solves (``harmonic_parametrization``, ``lscm``,
 ``min_quad_with_fixed``; harmonic k = 1) are AMG-preconditioned conjugate
 gradients, below them and for k = 2 the direct solves (bench/bench_amg.py).
-libigl's ``lscm`` stops at 261k, both bi-Laplacians and ``arap x20`` at
-65k: their larger solves take many minutes and gigabytes. Printed per size:
+Both ``lscm`` (direct in igltut too: AMG did not pay) stop at 261k, both
+bi-Laplacians and ``arap x20`` at 65k: their larger solves take many
+minutes and gigabytes. Printed per size:
 the wall and the CPU time (the machine is shared: CPU time scatters less),
 the peak memory above the resident size before the call (VmHWM after
 ``/proc/self/clear_refs``) and the result's own size, both in units of the
@@ -32,7 +33,7 @@ OPERATORS = {  # name -> (largest level: igltut's, libigl's; the calls; V, F, b 
     "cotangent Laplacian (floor)": (4, 4, "op.cotangent_laplacian(V, F)", "igl.cotmatrix(V, F)"),
     "harmonic_parametrization": (4, 4, "op.harmonic_parametrization(V, F)",
                                  "igl.harmonic(V, F, b, igl.map_vertices_to_circle(V, b), 1)"),
-    "lscm": (4, 3, "op.lscm(V, F, b[[0, len(b) // 2]], [[0.0, 0.0], [1.0, 0.0]])",
+    "lscm": (3, 3, "op.lscm(V, F, b[[0, len(b) // 2]], [[0.0, 0.0], [1.0, 0.0]])",
              "igl.lscm(V, F, b[[0, len(b) // 2]], np.array([[0.0, 0.0], [1.0, 0.0]]))"),
     "min_quad_with_fixed": (4, 4, "op.min_quad_with_fixed(-op.cotangent_laplacian(V, F), None, b, V[b, 2])",
                             "igl.min_quad_with_fixed((-igl.cotmatrix(V, F)).tocsc(), np.zeros((len(V), 1)), b, "
@@ -66,7 +67,7 @@ print(json.dumps({"n": len(V), "t": t, "cpu": cpu, "peak": (status("VmHWM:") - b
 """
 
 
-def scale(max_level=4):
+def scale(max_level=4, names=()):
     path = os.path.join("/work/shared/data", "bump-domain.obj")
     if not os.path.exists(path):
         import igltut
@@ -74,6 +75,8 @@ def scale(max_level=4):
     print("\nscale: bump-domain.obj subdivided; one run per size in a fresh process; "
           "peak = extra resident memory / (V.nbytes + F.nbytes)")
     for name, (top, reference_top, call, reference) in OPERATORS.items():
+        if names and name not in names:
+            continue
         for who, what, last in (("igltut", call, top), ("libigl", reference, reference_top)):
             if what is None:
                 continue
@@ -95,4 +98,4 @@ def scale(max_level=4):
             print(f"{name + ' (' + who + ')':38s} {cells}   slope {slope:.2f}", flush=True)
 
 if __name__ == "__main__":
-    scale(int(sys.argv[1]) if len(sys.argv) > 1 else 4)
+    scale(int(sys.argv[1]) if len(sys.argv) > 1 else 4, sys.argv[2:])

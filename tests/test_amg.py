@@ -72,12 +72,11 @@ def test_harmonic_k1_agrees_and_k2_stays_direct(disk, forced):
     assert np.abs(w - igl.harmonic(V, F, h, (V[h, 0] ** 2)[:, None], 2)[:, 0]).max() < 1e-12
 
 
-def test_lscm_agrees_with_the_direct_solve(disk, forced, monkeypatch):
+def test_lscm_stays_direct(disk, forced):
     V, F, b = disk
     pins = b[[0, len(b) // 2]]
     uv = op.lscm(V, F, pins, [[0.0, 0.0], [1.0, 0.0]])
-    assert forced == [True] and close(uv, direct(monkeypatch, op.lscm, V, F, pins, [[0.0, 0.0], [1.0, 0.0]]))
-    assert np.array_equal(uv[pins], [[0.0, 0.0], [1.0, 0.0]])
+    assert forced == [] and np.abs(uv - igl.lscm(V, F, pins, np.array([[0.0, 0.0], [1.0, 0.0]]))[0]).max() < 1e-12
 
 
 def test_min_quad_with_fixed_agrees_with_the_direct_solve(disk, forced, monkeypatch):
@@ -102,7 +101,7 @@ def test_bad_input_raises_the_same_errors_on_the_amg_path(disk, forced):
         op.min_quad_with_fixed(L, None, b, V[b, 0])
     assert forced and not any(forced)  # AMG gave up on both; the direct factorisation decided
     Vg, Fg = grid(4, 4)
-    with pytest.raises(ValueError, match="0 boundary loops|in no face"):
+    with pytest.raises(ValueError, match="in no face"):
         op.harmonic_parametrization(np.vstack([Vg, [[5, 5, 5]]]), Fg)
     with pytest.raises(ValueError, match="pinned repeats"):
         op.lscm(Vg, Fg, [0, 0], [[0, 0], [1, 0]])

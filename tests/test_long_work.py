@@ -225,7 +225,7 @@ LONG_CALLS = {  # name: (set-up, before the clock starts; the long call)
     "harmonic": ("W, G = disk(150)", "op.harmonic(W, G, np.arange(300), np.ones(300), 3)"),
     "exact_geodesic": ("W, G = icosphere(6)", "op.exact_geodesic(W, G, [0])"),
     # 120601 vertices: AMG-preconditioned CG in Python (igltut.operators._amg), not forked
-    "lscm": ("W, G = disk(200)", "op.lscm(W, G, [1, 60000], [[0, 0], [1, 0]])"),
+    "harmonic k=1": ("W, G = disk(200)", "op.harmonic(W, G, np.arange(1000), np.random.rand(1000, 40))"),
 }
 
 

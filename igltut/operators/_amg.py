@@ -6,10 +6,12 @@ Conjugate gradients (Hestenes & Stiefel 1952) preconditioned by one V-cycle
 of smoothed aggregation multigrid (Vaněk, Mandel & Brezina 1996; pyamg,
 Bell, Olson & Schroder 2022) needs a number of iterations that barely grows
 with ``n``, each one a few sparse products: close to :math:`O(n)` time and
-memory. Above :data:`FROM` rows the Laplacian-type solves of ``harmonic``
-(k = 1), ``harmonic_parametrization``, ``lscm`` and ``min_quad_with_fixed``
-take this path; smaller systems keep the direct solves (and their values to
-the last digits). ``bench/bench_amg.py`` measured both.
+memory. From :data:`FROM` rows the Laplacian solves of ``harmonic``
+(k = 1), ``harmonic_parametrization`` and ``min_quad_with_fixed`` take this
+path; smaller systems keep the direct solves (and their values to the last
+digits). ``bench/bench_amg.py`` measured both. Not here: ``lscm``'s system
+(CG needs 57 iterations at 16k and 65k vertices, over 200 at 261k: no gain)
+and the bi-Laplacian of ``harmonic`` k = 2 (hundreds of iterations at 16k).
 
 The loop runs in Python, so Jupyter's interrupt stops it between two
 iterations (no child process is needed), and it shows its progress.
@@ -134,28 +136,3 @@ def fixed_values(Q, fixed, values, label, near_null=None, blocksize=1):
     Z[free] = X
     return Z
 
-
-def lscm(V, F, pinned, pinned_uv):
-    """LSCM's system (libigl's ``-[L 0; 0 L] - 2 A``) solved here; (n, 2) or None. Validated input.
-
-    The unknowns are interleaved (u0, v0, u1, ...) and aggregated per vertex;
-    the near null space is the similarities of the plane that fits ``V``
-    best (translations, scale, rotation; Vaněk et al. 1996 use the rigid
-    motions the same way for elasticity), which the energy barely sees.
-    """
-    import igl
-
-    n = len(V)
-    L = igl.cotmatrix(V, F)
-    order = np.arange(2 * n).reshape(2, n).T.ravel()  # interleaved dof 2i + c = block dof c n + i
-    Q = (-sp.kron(L, sp.identity(2), format="csr") - 2 * sp.csr_matrix(igl.vector_area_matrix(F))[order][:, order])
-    fixed = np.column_stack([2 * pinned, 2 * pinned + 1]).ravel()
-    free = np.ones(n, dtype=bool)
-    free[pinned] = False
-    X = V[free] - V[free].mean(0)
-    x, y = (X @ np.linalg.svd(X, full_matrices=False)[2][:2].T).T  # coordinates in the best-fit plane
-    B = np.zeros((2 * len(X), 4))
-    B[0::2, 0] = B[1::2, 1] = 1.0
-    B[0::2, 2], B[1::2, 2], B[0::2, 3], B[1::2, 3] = x, y, -y, x
-    Z = fixed_values(Q, fixed, pinned_uv.reshape(-1, 1), "lscm", near_null=B, blocksize=2)
-    return None if Z is None else Z.reshape(n, 2)

@@ -3,7 +3,6 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _child, _validate
-from . import _amg
 
 
 @_validate.scale_normalized(0)  # uv is in the units of pinned_uv, whatever the mesh's size
@@ -50,17 +49,11 @@ def lscm(V: ArrayLike, F: ArrayLike, pinned: ArrayLike, pinned_uv: ArrayLike) ->
     similarity of the pins moves the whole map by it). ``V`` and the pins
     are each divided by a power of two near their size before libigl sees
     them, so any size from 1e-150 to 1e150 works.
-    From 100k vertices (``igltut.operators._amg.FROM``) the linear solve is
-    conjugate gradients preconditioned by algebraic multigrid, to a relative
-    residual of 1e-10, instead of libigl's sparse factorisation, whose time
-    grows like n**1.5 (``bench/bench_amg.py``).
     """
     V, F, _ = _validate.disk_once(V, F, "lscm")
     b, bc = _validate.pins(pinned, pinned_uv, len(V))
     bc, e = _validate.normalize_values(bc, "pinned_uv")  # uv is linear in the pins: solve for bc / 2**e
-    uv = _amg.lscm(V, F, b, bc) if _amg.used(len(V)) else None  # large: AMG-CG (igltut/operators/_amg.py)
-    if uv is None:
-        uv, _Q = _child.call("lscm", igl.lscm, V, F, b, bc, long=len(V) >= _child.SOLVE_FROM)
+    uv, _Q = _child.call("lscm", igl.lscm, V, F, b, bc, long=len(V) >= _child.SOLVE_FROM)
     uv = np.ascontiguousarray(uv)
     if not np.isfinite(uv).all():
         raise ValueError("lscm: the linear solve failed (non-finite uv); the mesh may be degenerate")
