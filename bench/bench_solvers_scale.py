@@ -15,7 +15,8 @@ bi-Laplacians and ``arap x20`` at 65k: their larger solves take many
 minutes and gigabytes. Printed per size:
 the wall and the CPU time (the machine is shared: CPU time scatters less),
 the peak memory above the resident size before the call (VmHWM after
-``/proc/self/clear_refs``) and the result's own size, both in units of the
+``/proc/self/clear_refs``, or a forked child's largest resident size if larger;
+CPU time includes the child's) and the result's own size, both in units of the
 input arrays ``V`` and ``F`` (goal: peak <= 1.5); then the log-log slope of
 CPU time against vertex count over the sizes (goal <= 1.1). The first row,
 the cotangent Laplacian alone, is the floor of every operator here: each
@@ -43,7 +44,7 @@ OPERATORS = {  # name -> (largest level: igltut's, libigl's; the calls; V, F, b 
 }
 
 CHILD = r"""
-import os, sys, time, json
+import os, sys, time, json, resource
 os.environ["OMP_NUM_THREADS"] = os.environ["OPENBLAS_NUM_THREADS"] = "1"
 os.environ["IGLTUT_PROGRESS"] = "0"
 import numpy as np, igl, igltut
@@ -57,13 +58,18 @@ def status(key):
     return int(next(l for l in open("/proc/self/status") if l.startswith(key)).split()[1]) * 1024
 open("/proc/self/clear_refs", "w").write("5")
 before = status("VmRSS:")
-t, cpu = time.perf_counter(), time.process_time()
+def cpu_time():  # this process's and its reaped children's (igltut._child forks the long direct solves)
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+t, cpu = time.perf_counter(), cpu_time()
 out = eval(sys.argv[3])
-t, cpu = time.perf_counter() - t, time.process_time() - cpu
+t, cpu = time.perf_counter() - t, cpu_time() - cpu
 unit = V.nbytes + F.nbytes
+# a forked child's peak: its whole resident size (pages shared with this process included) above `before`
+child = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024 - before
 held = sum(np.asarray(getattr(out, a)).nbytes for a in ("data", "indices", "indptr")) if hasattr(out, "indptr") \
     else sum(np.asarray(o).nbytes for o in (out if isinstance(out, tuple) else (out,)))
-print(json.dumps({"n": len(V), "t": t, "cpu": cpu, "peak": (status("VmHWM:") - before) / unit, "held": held / unit}))
+print(json.dumps({"n": len(V), "t": t, "cpu": cpu, "peak": max(status("VmHWM:") - before, child) / unit, "held": held / unit}))
 """
 
 
