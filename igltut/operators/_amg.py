@@ -22,13 +22,13 @@ import scipy.sparse as sp
 
 from .. import _progress
 
-#: rows from which a solve takes this path (bench/bench_amg.py: at 65k rows AMG-CG is already
-#: faster than the direct solves, at 16k about even)
+#: rows from which a solve takes this path (bench/bench_amg.py: libigl's direct solve is still
+#: faster at 65k rows, AMG-CG twice as fast at 261k, four times at 1M)
 FROM = 100_000
 #: relative residual ||A x - b|| / ||b|| at which the iteration stops
 TOLERANCE = 1e-10
 #: iterations after which it gives up (the callers then fall back to their direct solve); the
-#: Laplacians of bench/bench_amg.py take 15 to 17 at every size
+#: Laplacians of bench/bench_amg.py take 15 to 22 from 16k to 1M rows, camelhead's 60
 MAX_ITERATIONS = 200
 #: after this many iterations, a column whose residual has not fallen at the rate that reaches
 #: TOLERANCE within MAX_ITERATIONS is given up early (a bi-Laplacian: hundreds of iterations)
