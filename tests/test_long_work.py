@@ -260,9 +260,12 @@ def test_sigint_stops_a_long_call_within_a_second(name):
     assert word == "interrupted" and float(at) - sent < 1.0, out
 
 
-KERNEL_CALLS = {
-    "chunked": "A = op.ambient_occlusion(V, F, samples=2**20)",   # about 10 minutes of rays
-    "forked": "A = op.loop_subdivision(*op.upsample(*icosphere(6), 2), 1)",  # one libigl call, about 7 s
+KERNEL_CALLS = {  # name: (set-up, run before; the long call, interrupted)
+    "chunked": ("", "A = op.ambient_occlusion(V, F, samples=2**20)"),   # about 10 minutes of rays
+    # one libigl call, about 7 s; its input is built first (an upsample is one native call
+    # too, not forked: an interrupt during it waits for its end, which a loaded machine can
+    # push past the 3 s sleep)
+    "forked": ("W, G = op.upsample(*icosphere(6), 2)", "A = op.loop_subdivision(W, G, 1)"),
 }
 
 
@@ -272,8 +275,9 @@ def test_kernel_interrupt_stops_a_long_call_and_the_kernel_answers(how):
     km, kc = jupyter_client.manager.start_new_kernel(kernel_name="python3",
                                                      env={**os.environ, "IGLTUT_PROGRESS": "0"})
     try:
-        kc.execute_interactive(SETUP.format(here=HERE), timeout=120)
-        msg_id = kc.execute(KERNEL_CALLS[how])
+        setup, call = KERNEL_CALLS[how]
+        kc.execute_interactive(SETUP.format(here=HERE) + setup, timeout=120)
+        msg_id = kc.execute(call)
         time.sleep(3.0)
         sent = time.monotonic()
         km.interrupt_kernel()
