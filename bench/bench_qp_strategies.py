@@ -16,7 +16,10 @@ bit for bit. None reaches 0.5 s robustly; quadratic_program keeps the plain meth
    so an outer secant on mu cannot beat the joint loop;
 3. other first guesses / damped additions (hold only the violations >= theta * the worst);
 4. idea "reuse a factorisation": the cost of one cholespy factorisation against one solve
-   with it, and against libigl's factorisation (the PCG / Schur-complement economics).
+   with it, and against libigl's factorisation (the PCG / Schur-complement economics);
+5. that idea measured: each step of today's path solved by conjugate gradients (to 1e-10)
+   preconditioned by the previous step's cholespy factor (on the rows free in both; the
+   diagonal on the newly released rows).
 """
 
 import os
@@ -121,6 +124,71 @@ def main():
         t3, _ = timed(lambda: s.solve(b, x))
         print(f"     {name:20s} {k:5d} rows: libigl factor+solve {t1 * 1e3:6.1f}, cholespy factor {t2 * 1e3:6.1f}, "
               f"cholespy solve {t3 * 1e3:5.2f}")
+    rows = pcg_with_previous_factor(Q, known, Y, Aeq, Beq, CholeskySolverD, MatrixType)
+    print("  5. CG preconditioned by the previous step's factor, by rows changed since it (300 = no convergence):")
+    for lo, hi in ((0, 10), (10, 100), (100, 300), (300, n)):
+        band = [(c, i, t) for c, i, t in rows if lo <= c < hi]
+        if band:
+            its, ms = [i for _, i, _ in band], [t * 1e3 for _, _, t in band]
+            print(f"     {lo:4d}-{hi:<4d} changed: {len(band):2d} steps, {min(its)}-{max(its)} iterations, "
+                  f"{min(ms):.0f}-{max(ms):.0f} ms a step (a refactorisation: see 4)")
+
+
+def pcg_with_previous_factor(Q, known, Y, Aeq, Beq, CholeskySolverD, MatrixType):
+    """Section 5: per step of today's path, (rows that changed, CG iterations, ms) on the equality-free
+    right-hand side, the previous step's factor as the preconditioner."""
+    n = Q.shape[0]
+    path, solve = [], qp.solve
+
+    def recording(Qq, B, fixed, values, A, b):
+        path.append((fixed, values))
+        return solve(Qq, B, fixed, values, A, b)
+
+    qp.solve = recording
+    try:
+        op.quadratic_program(Q, None, known, Y[:, 0], 0.0, 1.0, Aeq, Beq[:, 0])
+    finally:
+        qp.solve = solve
+    Q = Q.tocsr()
+    rows = []
+    for (fixed0, _), (fixed1, values1) in zip(path, path[1:]):
+        free0, free1 = np.ones(n, bool), np.ones(n, bool)
+        free0[fixed0], free1[fixed1] = False, False
+        K0 = sp.csc_matrix(Q[free0][:, free0])
+        K0.sort_indices()
+        factor = CholeskySolverD(K0.shape[0], K0.indptr.astype(np.int32), K0.indices.astype(np.int32),
+                                 K0.data.copy(), MatrixType.CSC)
+        where0 = np.cumsum(free0) - 1  # position of a free variable among free0's
+        idx1 = np.flatnonzero(free1)
+        both = free0[idx1]
+        K1 = Q[idx1][:, idx1]
+        diagonal = K1.diagonal()
+        rhs = -(Q[idx1][:, fixed1] @ values1[:, 0])
+        buf, out = np.zeros((K0.shape[0], 1)), np.zeros((K0.shape[0], 1))
+
+        def precondition(v, both=both, where=where0[idx1[both]], buf=buf, out=out, factor=factor, d=diagonal):
+            buf[:] = 0
+            buf[where, 0] = v[both]
+            factor.solve(buf, out)
+            y = v / d
+            y[both] = out[where, 0]
+            return y
+
+        t = time.perf_counter()
+        x, r = np.zeros(len(idx1)), rhs.copy()
+        p = precondition(r)
+        rz, its = r @ p, 0
+        while np.linalg.norm(r) > 1e-10 * np.linalg.norm(rhs) and its < 300:
+            Kp = K1 @ p
+            step = rz / (p @ Kp)
+            x += step * p
+            r -= step * Kp
+            zz = precondition(r)
+            rz, rz_old = r @ zz, rz
+            p = zz + (rz / rz_old) * p
+            its += 1
+        rows.append((int((free0 != free1).sum()), its, time.perf_counter() - t))
+    return rows
 
 
 if __name__ == "__main__":
