@@ -35,7 +35,6 @@ The helpers are grouped by topic, each group under a ``# --`` comment line:
 
 import collections
 import functools
-import hashlib
 import inspect
 import math
 import numbers
@@ -43,6 +42,7 @@ import os
 
 import numpy as np
 import scipy.sparse as sp
+import xxhash
 
 # -- arrays and dtypes: the conversion every check starts from, real numbers, vertex positions
 
@@ -632,19 +632,39 @@ def sorted_member(a, s) -> np.ndarray:
     return (s[i] == a) if len(s) else np.zeros(a.shape, dtype=bool)
 
 
-def _boundary_loops(F, n) -> list[list[int]] | None:
+def _edge_counts(F, n) -> sp.csr_matrix:
+    """(n, n) int64 CSR: ``a 2**32 + b`` at ``(i, j)``, where ``a`` and ``b`` count the faces of ``F``
+    with the directed edge ``i -> j`` and ``j -> i``; stored exactly where ``a + b > 0``.
+
+    One sparse sum (linear in the faces) answers the edge questions of :func:`disk`:
+    ``a + b`` is the number of faces at the edge, and ``b == 0 < a`` marks a boundary edge.
+    """
+    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    A = sp.csr_matrix((np.ones(len(D), dtype=np.int64), (D[:, 0], D[:, 1])), shape=(n, n))
+    W = (A * (1 << 32) + A.T).tocsr()
+    W.sum_duplicates()
+    return W
+
+
+def _boundary_loops(F, n, W=None) -> list[list[int]] | None:
     """The boundary loops of an edge-manifold (m, 3) int64 face array into ``range(n)``.
 
     A boundary edge is a directed edge whose opposite is in no face; following
-    them from tail to head walks each loop. Returns a list of lists of vertex
-    ids, or ``None`` if some vertex has two outgoing boundary edges (the
-    boundary pinches there).
+    them from tail to head walks each loop, each loop starting at the first
+    boundary edge (in the order face edges 01, then 12, then 20) not yet walked.
+    Returns a list of lists of vertex ids, or ``None`` if some vertex has two
+    outgoing boundary edges (the boundary pinches there). ``W``: :func:`_edge_counts`.
     """
-    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    keys = D[:, 0] * n + D[:, 1]
-    boundary = D[~sorted_member(D[:, 1] * n + D[:, 0], np.sort(keys))]
-    if len(np.unique(boundary[:, 0])) != len(boundary):
+    W = _edge_counts(F, n) if W is None else W
+    rows = np.repeat(np.arange(n), np.diff(W.indptr))
+    a, b = W.data >> 32, W.data & 0xFFFFFFFF
+    tail, head, times = rows[b == 0], W.indices[b == 0], a[b == 0]
+    if (np.bincount(tail, weights=times, minlength=n) > 1).any():
         return None
+    after = np.full(n, -1, dtype=np.int64)
+    after[tail] = head
+    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    boundary = D[after[D[:, 0]] == D[:, 1]]  # in the order of D
     nxt = dict(boundary.tolist())
     loops = []
     while nxt:
@@ -710,9 +730,10 @@ def disk(V, F, purpose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """
     V, F = surface(V, F)
     n = len(V)
-    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
-    keys, counts = np.unique(E[:, 0] * n + E[:, 1], return_counts=True)
-    if (counts > 2).any():
+    W = _edge_counts(F, n)
+    if ((W.data >> 32) + (W.data & 0xFFFFFFFF) > 2).any():  # the faces at an edge; find the first such edge
+        E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+        keys, counts = np.unique(E[:, 0] * n + E[:, 1], return_counts=True)
         i = int(np.argmax(counts))
         raise ValueError(
             f"F is not edge-manifold: edge {[int(keys[i] // n), int(keys[i] % n)]} is shared by "
@@ -723,14 +744,14 @@ def disk(V, F, purpose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         raise ValueError(f"V has {int((~used).sum())} vertex(es) in no face, first {i}: {purpose} "
                          f"gives every vertex a uv position, so each must be in a face "
                          f"(remove unreferenced vertices)")
-    loops = _boundary_loops(F, n)
+    loops = _boundary_loops(F, n, W)
     if loops is None:
         raise ValueError(f"F's boundary touches itself at a vertex: {purpose} needs a disk, "
                          f"whose boundary is one simple loop")
     if len(loops) != 1:
         raise ValueError(f"F has {len(loops)} boundary loops: {purpose} needs a topological disk "
                          f"(exactly one boundary loop; cut a closed mesh open, fill extra holes)")
-    chi = n - len(keys) + len(F)
+    chi = n - W.nnz // 2 + len(F)  # W stores each edge twice, once per direction
     if chi != 1:
         raise ValueError(f"F has Euler characteristic {chi}, not 1: {purpose} needs a topological "
                          f"disk (one connected piece, genus 0, one boundary loop)")
@@ -1692,9 +1713,11 @@ CHECKED_MESHES = 16  # verdicts kept (least recently used dropped first)
 def content_key(*arrays):
     """A digest of the shapes, dtypes and bytes of ``arrays`` (equal exactly when they are).
 
-    SHA-256: about twice blake2b's speed here (1.6 against 0.8 GB/s, with the CPU's SHA instructions).
+    XXH3-128 (Collet, xxHash): a non-cryptographic hash, fast enough that keying
+    a cache costs little beside one pass over the arrays; 128 bits make an
+    accidental collision between two meshes of one session negligible.
     """
-    h = hashlib.sha256()
+    h = xxhash.xxh3_128()
     for a in arrays:
         h.update(str((a.shape, a.dtype.str)).encode())
         h.update(np.ascontiguousarray(a).reshape(-1).view(np.uint8))

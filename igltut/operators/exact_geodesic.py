@@ -1,4 +1,3 @@
-import hashlib
 
 import igl
 import numpy as np
@@ -123,11 +122,7 @@ def _checked(V, F):
     checks and pygeodesic's mesh structure (about 3% of a one-source
     propagation) are then not redone.
     """
-    h = hashlib.blake2b(digest_size=16)
-    for a in (V, F):
-        h.update(str((a.shape, a.dtype.str)).encode())
-        h.update(np.ascontiguousarray(a))
-    key = h.digest()
+    key = _validate.content_key(V, F)
     mesh = _last.get(key)
     if mesh is None:
         mesh = _Mesh(V.copy(), F.copy())
