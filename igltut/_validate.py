@@ -432,7 +432,7 @@ def surface(V, F) -> tuple[np.ndarray, np.ndarray]:
     # gathered per corner; only faces with two equal numbers (which include every face that repeats
     # an index) get the exact tests, in the order and with the messages of checking every face.
     h = V[:, 0] * _SCREEN[0] + V[:, 1] * _SCREEN[1] + V[:, 2] * _SCREEN[2]
-    H = h[F]
+    H = np.take(h, F)
     maybe = np.flatnonzero((H[:, 0] == H[:, 1]) | (H[:, 1] == H[:, 2]) | (H[:, 2] == H[:, 0]))
     if len(maybe):
         distinct_corners(F, "F", "face(s)", "triangle")
@@ -460,10 +460,21 @@ def relative_heights(V, F) -> np.ndarray:
     needle or a cap (one angle near 180 degrees) has a tiny value. It does not
     change when the mesh is scaled, so it measures shape, not size.
     """
-    P = V[F]  # (m, 3, 3): one gather; the same differences as _face_cross and the edges V[F[k+1]] - V[F[k]]
-    edges = [P[:, 1] - P[:, 0], P[:, 2] - P[:, 1], P[:, 0] - P[:, 2]]
-    twice_area = np.linalg.norm(np.cross(edges[0], -edges[2]), axis=1)
-    squared = [np.einsum("ij,ij->i", e, e) for e in edges]
+    X = np.ascontiguousarray(V.T)  # coordinate rows: np.take on them is ~8x faster than V[F]
+    return np.concatenate([_relative_heights(X, F[s:s + _HEIGHT_BLOCK]) for s in range(0, len(F), _HEIGHT_BLOCK)])
+
+
+_HEIGHT_BLOCK = 1 << 14  # faces per block of relative_heights: its temporaries stay in the cache
+
+
+def _relative_heights(X, F) -> np.ndarray:
+    """:func:`relative_heights` of the faces ``F`` of the (3, n) coordinate rows ``X``."""
+    A, B, C = (np.take(X, np.ascontiguousarray(F[:, k]), axis=1) for k in range(3))  # (3, m) each
+    edges = [B - A, C - B, A - C]
+    e, u = edges[0], C - A
+    cross = (e[1] * u[2] - e[2] * u[1], e[2] * u[0] - e[0] * u[2], e[0] * u[1] - e[1] * u[0])
+    twice_area = np.sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2])
+    squared = [d[0] * d[0] + d[1] * d[1] + d[2] * d[2] for d in edges]
     return twice_area / np.maximum(np.maximum(squared[0], squared[1]), squared[2])
 
 
@@ -632,6 +643,11 @@ def sorted_member(a, s) -> np.ndarray:
     return (s[i] == a) if len(s) else np.zeros(a.shape, dtype=bool)
 
 
+def _edge_tails_heads(F) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_directed_edges` as two (3m,) int64 arrays, tails and heads, without its fancy indexing."""
+    return F.T.reshape(-1), np.roll(F, -1, axis=1).T.reshape(-1)
+
+
 def _edge_counts(F, n) -> sp.csr_matrix:
     """(n, n) int64 CSR: ``a 2**32 + b`` at ``(i, j)``, where ``a`` and ``b`` count the faces of ``F``
     with the directed edge ``i -> j`` and ``j -> i``; stored exactly where ``a + b > 0``.
@@ -639,8 +655,8 @@ def _edge_counts(F, n) -> sp.csr_matrix:
     One sparse sum (linear in the faces) answers the edge questions of :func:`disk`:
     ``a + b`` is the number of faces at the edge, and ``b == 0 < a`` marks a boundary edge.
     """
-    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    A = sp.csr_matrix((np.ones(len(D), dtype=np.int64), (D[:, 0], D[:, 1])), shape=(n, n))
+    tail, head = _edge_tails_heads(F)
+    A = sp.csr_matrix((np.ones(len(tail), dtype=np.int64), (tail, head)), shape=(n, n))
     W = (A * (1 << 32) + A.T).tocsr()
     W.sum_duplicates()
     return W
@@ -663,8 +679,9 @@ def _boundary_loops(F, n, W=None) -> list[list[int]] | None:
         return None
     after = np.full(n, -1, dtype=np.int64)
     after[tail] = head
-    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    boundary = D[after[D[:, 0]] == D[:, 1]]  # in the order of D
+    start, end = _edge_tails_heads(F)
+    on = np.take(after, start) == end
+    boundary = np.stack([start[on], end[on]], axis=1)  # in the order of the face edges
     nxt = dict(boundary.tolist())
     loops = []
     while nxt:
@@ -1755,6 +1772,20 @@ def disk_once(V, F, purpose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         cotangents_defined(V, F, purpose)
         return boundary
     return V, F, checked_once("disk, cotangents", (V, F), check)
+
+
+def surface_cached(V, F) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`surface`, its distinct-corner screen once per mesh (the index and finiteness checks every call).
+
+    The screen gathers a number per corner: about as long as a per-face libigl
+    call, ten times the content key (``bench/bench_vs_libigl.py``).
+    """
+    V, F = mesh(V, F)
+
+    def check():
+        surface(V, F)
+    checked_once("surface", (V, F), check)
+    return V, F
 
 
 def surface_once(V, F, purpose) -> tuple[np.ndarray, np.ndarray]:

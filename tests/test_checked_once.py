@@ -1,6 +1,8 @@
 """Issue 23: the mesh checks kept per mesh content (``_validate.checked_once``) give the same results
 as checking every time, and are redone when a byte of the mesh changes."""
 
+import collections
+
 import igl
 import numpy as np
 import pytest
@@ -202,3 +204,46 @@ def test_arap_checks_each_mesh_content_and_every_handle_set():
     V[k] = (V[i] + V[j]) / 2                                      # changed in place: checked again
     with pytest.raises(ValueError, match="zero area"):
         op.ARAP(V, F, handles)
+
+
+@pytest.mark.parametrize("call", [op.face_areas, op.face_normals, op.face_barycenters, op.gaussian_curvature,
+                                  op.internal_angles, op.average_edge_length, lambda V, F: op.mass_matrix(V, F)])
+def test_the_cached_distinct_corner_screen_follows_the_mesh_content(call):
+    V, F = icosphere(1)
+    first = call(V, F)
+    again = call(V.copy(), F.copy())                              # the verdict comes from the cache
+    np.testing.assert_array_equal(getattr(first, "toarray", lambda: first)(),
+                                  getattr(again, "toarray", lambda: again)())
+    i, j = F[5, 0], F[5, 2]
+    V[j] = V[i]                                                   # in place: two corners of F[5] meet
+    for _ in range(2):                                            # a failing verdict is not kept
+        with pytest.raises(ValueError, match=r"F\[\d+\] = .* has two corners at the same position"):
+            call(V, F)
+
+
+def test_disk_counts_the_faces_at_an_edge_beyond_three():
+    """disk() counts both directions of an edge in one sparse sum; five faces on an edge,
+    four of them running against the first, are still five (six on the diagonal: named as before)."""
+    V, F = perturbed_grid(4, 4)
+    G = np.vstack([F] + [F[:1, [1, 0, 2]]] * 4)
+    counts = collections.Counter(tuple(sorted(e)) for f in G.tolist() for e in zip(f, f[1:] + f[:1]))
+    most = max(counts.values())
+    edge = min(e for e, c in counts.items() if c == most)      # the first in sorted order
+    assert most == 6 and counts[tuple(sorted(F[0, :2]))] == 5   # the diagonal also has the next face
+    with pytest.raises(ValueError, match=rf"edge \[{edge[0]}, {edge[1]}\] is shared by 6 faces"):
+        op.harmonic_parametrization(V, G)
+
+
+def test_boundary_loops_start_at_the_first_boundary_edge_and_walk_each_loop():
+    V, F = perturbed_grid(5, 4)                                   # one loop
+    D = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    keys = set(map(tuple, D.tolist()))
+    first = next(e for e in D.tolist() if (e[1], e[0]) not in keys)
+    (loop,) = _validate._boundary_loops(F, len(V))
+    assert loop[:2] == first
+    assert sorted(loop) == sorted(igl.boundary_loop(F).tolist())
+    A = np.array([[0, 1, 2], [0, 2, 3], [0, 4, 5], [0, 5, 6]])    # two fans pinched at vertex 0
+    assert _validate._boundary_loops(A, 7) is None
+    two = np.vstack([F, F + len(V)])                              # two loops, in order of their first edges
+    loops = _validate._boundary_loops(two, 2 * len(V))
+    assert len(loops) == 2 and loops[0][:2] == first and loops[1][:2] == [first[0] + len(V), first[1] + len(V)]

@@ -21,5 +21,5 @@ def average_edge_length(V: ArrayLike, F: ArrayLike) -> float:
         ``avg_edge_length``). A common length scale, for example to size
         arrows or a time step.
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     return float(igl.avg_edge_length(V, F))

@@ -39,7 +39,7 @@ def corner_normals(V: ArrayLike, F: ArrayLike, crease_angle: float = 20.0) -> np
         ``N[f, j]`` is the unit normal of corner ``j`` of face ``f`` (on the
         counter-clockwise side of ``f``).
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     theta = _validate.number_in(crease_angle, "crease_angle", 0, 180, "degrees")
     _validate.positive_areas_once(V, F, "corner_normals")
     cross = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])

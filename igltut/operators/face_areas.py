@@ -21,5 +21,5 @@ def face_areas(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     (m,) float64
         ``|(v1 - v0) x (v2 - v0)| / 2`` for each face (libigl's ``doublearea`` halved).
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     return igl.doublearea(V, F) / 2.0

@@ -19,5 +19,5 @@ def face_barycenters(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     (m, 3) float64
         ``(v0 + v1 + v2) / 3`` for each face.
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     return igl.barycenter(V, F)

@@ -21,5 +21,5 @@ def face_normals(V: ArrayLike, F: ArrayLike) -> np.ndarray:
         the corners ``v0, v1, v2`` appear counter-clockwise. A face of zero
         area gets ``(0, 0, 0)``.
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     return igl.per_face_normals(V, F, np.zeros(3))

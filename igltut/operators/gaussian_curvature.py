@@ -45,5 +45,5 @@ def gaussian_curvature(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     K : (n,) float64
         Angle defect at each vertex, in radians.
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     return igl.gaussian_curvature(V, F)

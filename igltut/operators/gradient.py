@@ -36,7 +36,7 @@ def gradient(V: ArrayLike, F: ArrayLike) -> sp.csc_matrix:
     -------
     G : (3 m, n) scipy.sparse.csc_matrix of float64
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     _validate.positive_areas_once(V, F, "gradient")
     return igl.grad(V, F)
 

@@ -25,5 +25,5 @@ def internal_angles(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     (m, 3) float64
         Column ``k`` is the angle at corner ``F[:, k]``.
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     return np.asarray(igl.internal_angles(V, F), dtype=np.float64)

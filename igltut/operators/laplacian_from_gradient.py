@@ -28,7 +28,7 @@ def laplacian_from_gradient(V: ArrayLike, F: ArrayLike) -> sp.csc_matrix:
     -------
     L : (n, n) scipy.sparse.csc_matrix of float64
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     _validate.positive_areas_once(V, F, "laplacian_from_gradient")
     G = igl.grad(V, F)
     area = igl.doublearea(V, F) / 2.0

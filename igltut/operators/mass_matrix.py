@@ -42,7 +42,7 @@ def mass_matrix(V: ArrayLike, F: ArrayLike, kind: str = "voronoi") -> sp.csc_mat
         Vertices in no face get 0. (libigl 2.6.3 sizes its matrix by the
         largest index in ``F``; it is padded here to ``n``.)
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     _validate.choice(kind, "kind", tuple(_KINDS))
     return sp.diags(vertex_areas(V, F, kind), format="csc")
 

@@ -34,7 +34,7 @@ def mean_curvature(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     -------
     H : (n,) float64
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     HN = mean_curvature_normal(V, F)
     N = vertex_normals(V, F)
     H = 0.5 * np.einsum("ij,ij->i", HN, N)

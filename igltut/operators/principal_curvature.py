@@ -65,7 +65,7 @@ def principal_curvature(V: ArrayLike, F: ArrayLike, radius: int = 5) -> Principa
         whose neighbourhood was too small to fit (tiny meshes, vertices in no
         face); their curvatures and directions are 0.
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     radius = _validate.integer(radius, "radius", 2, 2**31 - 1, " (libigl keeps it in a C int)")
     # libigl 2.6.3 segfaults where its vertex normals are NaN (found by fuzzing)
     _validate.positive_areas_once(V, F, "principal_curvature", normals=True)  # with vertex_normals_defined

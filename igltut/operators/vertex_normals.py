@@ -30,7 +30,7 @@ def vertex_normals(V: ArrayLike, F: ArrayLike, weighting: str = "angle") -> np.n
         a consistently oriented closed mesh). A vertex that belongs to no face
         gets NaN.
     """
-    V, F = _validate.surface(V, F)
+    V, F = _validate.surface_cached(V, F)
     _validate.choice(weighting, "weighting", tuple(_WEIGHTING))
     N = igl.per_vertex_normals(V, F, _WEIGHTING[weighting])
     _validate.finite_result(N, "vertex_normals (of V, F)", rows=np.bincount(F.ravel(), minlength=len(V)) > 0,
