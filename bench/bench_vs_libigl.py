@@ -36,6 +36,7 @@ SKIPPED = {
     "quadratic_program": "libigl's active_set breaks its bounds on chapter 2's problem (another helper's file)",
     "bounded_biharmonic_weights": "libigl 2.6.3's bbw stops early, outside its bounds",
     "corner_normals at 0 degrees": "libigl returns zero rows for some corners at a threshold of 0",
+    "corner_normals at 90 degrees": "libigl leaves out faces exactly at the threshold (a cube's sides)",
     "eigen_decomposition, smooth_function, mean_curvature_flow, kelvinlet, dual_quaternion_skinning, "
     "direct delta mush, uv_distortion, planarize/quad_planarity, marching_tets, tet_grid":
         "no single libigl call (bench_chapter*.py compare them with SciPy / peers)",
@@ -54,6 +55,7 @@ def cases():
     """name -> (igltut call, libigl call, compare(ours, theirs) -> float)."""
     V, F = load("arm.obj")
     VD, FD = load("bump-domain.obj")
+    VX, FX = igltut.read_mesh(igltut.data_path("fandisk.off"))  # creases: many corners take the pairwise rule
     _, VK, FK, bK, bcK = knight()
     F32 = F.astype(np.int32)
     bD = igl.boundary_loop(FD)
@@ -110,6 +112,8 @@ def cases():
                                    gap),
         "corner_normals (20 degrees)": (lambda: op.corner_normals(V, F, 20.0), lambda: igl.per_corner_normals(V, F, 20.0),
                                         corner),
+        "corner_normals (fandisk, 20 deg)": (lambda: op.corner_normals(VX, FX, 20.0),
+                                             lambda: igl.per_corner_normals(VX, FX, 20.0), corner),
         "face_normals": (lambda: op.face_normals(V, F), lambda: igl.per_face_normals(V, F, np.zeros(3)), gap),
         "face_areas": (lambda: op.face_areas(V, F), lambda: igl.doublearea(V, F) / 2.0, gap),
         "face_barycenters": (lambda: op.face_barycenters(V, F), lambda: igl.barycenter(V, F), gap),

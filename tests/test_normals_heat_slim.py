@@ -53,6 +53,35 @@ def test_corner_normals_at_180_degrees_are_the_area_weighted_vertex_normals():
     np.testing.assert_allclose(op.corner_normals(V, F, 180), op.vertex_normals(V, F, "area")[F], atol=1e-12)
 
 
+def test_corner_normals_average_faces_exactly_at_the_crease_angle_unlike_libigl():
+    """The threshold is inclusive: a cube's faces meet at exactly 90 degrees, so at 90 every corner
+    averages its vertex's three sides; a hair below, none. libigl 2.6.3 leaves them out at 90."""
+    V, F = cube()
+    FN = np.repeat(op.face_normals(V, F)[:, None], 3, axis=1)
+    np.testing.assert_allclose(op.corner_normals(V, F, 90.0), op.vertex_normals(V, F, "area")[F], atol=1e-15)
+    np.testing.assert_allclose(op.corner_normals(V, F, 90.0 - 1e-9), FN, atol=1e-15)
+    np.testing.assert_allclose(igl.per_corner_normals(V, F, 90.0).reshape(-1, 3, 3), FN, atol=1e-15)  # the trap
+    V, F = fandisk()  # its faces meet the flat sides at 90 degrees too
+    N, L = op.corner_normals(V, F, 90.0), igl.per_corner_normals(V, F, 90.0).reshape(-1, 3, 3)
+    assert np.abs(N - L).max() > 0.5
+
+
+def test_corner_normals_of_rough_and_smooth_vertices_follow_the_pairwise_rule():
+    """Each corner averages exactly the faces around its vertex within the angle of its own face,
+    checked face pair by face pair on a noisy sphere (vertices on both sides of the shortcut)."""
+    V, F = _meshes.icosphere(2)
+    V = V * (1 + 0.05 * np.random.default_rng(3).standard_normal((len(V), 1)))
+    FN, A = op.face_normals(V, F), op.face_areas(V, F)
+    for angle in (5.0, 12.0, 30.0):
+        N = op.corner_normals(V, F, angle)
+        for f in range(0, len(F), 7):
+            for j in range(3):
+                around = np.flatnonzero((F == F[f, j]).any(axis=1))
+                near = around[FN[around] @ FN[f] >= np.cos(np.radians(angle)) - 1e-12]
+                s = (A[near, None] * FN[near]).sum(0)
+                np.testing.assert_allclose(N[f, j], s / np.linalg.norm(s), atol=1e-14)
+
+
 def test_corner_normals_equal_libigl_per_corner_normals_on_fandisk():
     V, F = fandisk()
     for angle in (20.0, 45.0):
