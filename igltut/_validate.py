@@ -637,12 +637,6 @@ def vertex_manifold(F, name="F") -> None:
                          f"({len(bad)} such vertices) form more than one fan (two sheets touch there)")
 
 
-def sorted_member(a, s) -> np.ndarray:
-    """``np.isin(a, s)`` for a sorted 1-D ``s``, by binary search (about 5x faster than isin on 100k edge keys)."""
-    i = np.minimum(np.searchsorted(s, a), len(s) - 1)
-    return (s[i] == a) if len(s) else np.zeros(a.shape, dtype=bool)
-
-
 def _edge_tails_heads(F) -> tuple[np.ndarray, np.ndarray]:
     """:func:`_directed_edges` as two (3m,) int64 arrays, tails and heads, without its fancy indexing."""
     return F.T.reshape(-1), np.roll(F, -1, axis=1).T.reshape(-1)

@@ -107,14 +107,6 @@ def test_harmonic_checks_anchoring_for_every_b_with_cached_pieces():
                                atol=1e-12)
 
 
-def test_sorted_member_is_isin():
-    rng = np.random.default_rng(0)
-    for _ in range(200):
-        a = rng.integers(0, 50, rng.integers(0, 30))
-        s = np.sort(rng.integers(0, 50, rng.integers(0, 30)))
-        np.testing.assert_array_equal(_validate.sorted_member(a, s), np.isin(a, s))
-
-
 def test_min_quad_with_fixed_symmetry_verdict_follows_the_matrix_content():
     V, F = perturbed_grid(12, 9)
     Q = (-igl.cotmatrix(V, F)).tocsc()
