@@ -70,6 +70,29 @@ def direct_mqwf(Q, known, values):
     return z
 
 
+def tutorial_qp():
+    """Chapter 2's bounded problem: the bi-Laplacian ``Q = L^T M^-1 L`` of cheburashka (Voronoi
+    mass ``m``), z[2556] = 1, the integral ``m . z = 0.08``, 0 <= z <= 1: ``(L, m, Q, Aeq)``."""
+    V, F = igltut.read_mesh(igltut.data_path("cheburashka.off"))
+    L = igl.cotmatrix(V, F)
+    m = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
+    return L, m, (L.T @ sp.diags(1 / m) @ L).tocsc(), sp.csc_matrix(m[None, :])
+
+
+def piqp_result(piqp, Q, Aeq, m):
+    """piqp's result for :func:`tutorial_qp`'s problem, z[2556] eliminated (eps 1e-8): ``x`` and the
+    lower bounds' multipliers ``z_bl`` over the other variables."""
+    n = Q.shape[0]
+    free = np.arange(n) != 2556
+    solver = piqp.SparseSolver()
+    solver.settings.verbose = False
+    solver.settings.eps_abs = solver.settings.eps_rel = 1e-8
+    solver.setup(Q[free][:, free].tocsc(), Q[free][:, [2556]].toarray()[:, 0], Aeq[:, free].tocsc(),
+                 np.array([0.08 - m[2556]]), None, None, None, np.zeros(n - 1), np.ones(n - 1))
+    solver.solve()
+    return solver.result
+
+
 def warm_starts(Q, Aeq, m, L, zq, qp_module, repeats):
     """How many active-set steps the same loop takes from first guesses near the answer ``zq``:
     its own active set (one step: the certificate), that set grown or shrunk by one ring of mesh
@@ -90,14 +113,9 @@ def warm_starts(Q, Aeq, m, L, zq, qp_module, repeats):
         piqp = None
     else:
         free = np.arange(n) != 2556
-        solver = piqp.SparseSolver()
-        solver.settings.verbose = False
-        solver.settings.eps_abs = solver.settings.eps_rel = 1e-8
-        solver.setup(Q[free][:, free].tocsc(), Q[free][:, [2556]].toarray()[:, 0], Aeq[:, free].tocsc(),
-                     np.array([0.08 - m[2556]]), None, None, None, np.zeros(n - 1), np.ones(n - 1))
-        solver.solve()
+        result = piqp_result(piqp, Q, Aeq, m)
         x, multiplier = np.zeros(n), np.zeros(n)
-        x[free], multiplier[free] = solver.result.x, solver.result.z_bl
+        x[free], multiplier[free] = result.x, result.z_bl
         guesses["piqp's answer (eps 1e-8)"] = free & (x < multiplier)  # nearer its bound than its multiplier is to 0
     print("  the same active-set loop from a first guess near the answer (no guess: 40 steps):")
     for name, guess in guesses.items():
@@ -137,12 +155,8 @@ def main(repeats=3):
     print(f"{'  scipy splu, symmetric mode (the fallback)':44s} {'':10s} {t3 * 1e3:10.2f}   "
           f"{t1 / t3:6.2f}   (max |difference| {np.abs(z3 - z).max():.1e})")
 
-    V, F = igltut.read_mesh(igltut.data_path("cheburashka.off"))
-    L = igl.cotmatrix(V, F)
-    m = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
-    Q = (L.T @ sp.diags(1 / m) @ L).tocsc()
-    n = len(V)
-    Aeq = sp.csc_matrix(m[None, :])
+    L, m, Q, Aeq = tutorial_qp()
+    n = Q.shape[0]
     qp_module = sys.modules["igltut.operators.quadratic_program"]
     steps, solve = [], qp_module.solve
 
@@ -219,17 +233,7 @@ def main(repeats=3):
         print("  piqp not installed: no sparse interior-point solver with box bounds to compare with (pip install piqp)")
     else:
         free = np.arange(n) != 2556
-
-        def run_piqp():
-            solver = piqp.SparseSolver()
-            solver.settings.verbose = False
-            solver.settings.eps_abs = solver.settings.eps_rel = 1e-8
-            solver.setup(Q[free][:, free].tocsc(), Q[free][:, [2556]].toarray()[:, 0], Aeq[:, free].tocsc(),
-                         np.array([0.08 - m[2556]]), None, None, None, np.zeros(n - 1), np.ones(n - 1))
-            solver.solve()
-            return solver.result
-
-        t3, res = best_with_result(run_piqp, 1)
+        t3, res = best_with_result(lambda: piqp_result(piqp, Q, Aeq, m), 1)
         x = np.asarray(res.x)
         print(f"  piqp (proximal interior point, box bounds)  {t3 * 1e3:10.2f} ms; {res.info.iter} iterations, "
               f"max |difference| {np.abs(x - zq[free]).max():.1e}, bounds violated by {max(0, -x.min(), x.max() - 1):.1e}")

@@ -34,8 +34,8 @@ import igl
 import numpy as np
 import scipy.sparse as sp
 
-import igltut
 from igltut import operators as op
+from bench_chapter2 import tutorial_qp
 
 qp = sys.modules["igltut.operators.quadratic_program"]
 
@@ -73,12 +73,8 @@ def timed(fn):
 
 def main():
     print(f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
-    V, F = igltut.read_mesh(igltut.data_path("cheburashka.off"))
-    L = igl.cotmatrix(V, F)
-    m = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
-    Q = (L.T @ sp.diags(1 / m) @ L).tocsc()
-    n = len(V)
-    Aeq = sp.csc_matrix(m[None, :])
+    L, m, Q, Aeq = tutorial_qp()
+    n = Q.shape[0]
     known, Y, Beq, B = np.array([2556]), np.array([[1.0]]), np.array([[0.08]]), np.zeros((n, 1))
     none = np.zeros(n, bool)
 
