@@ -17,6 +17,7 @@ The loop runs in Python, so Jupyter's interrupt stops it between two
 iterations (no child process is needed), and it shows its progress.
 """
 
+import igl
 import numpy as np
 import scipy.sparse as sp
 
@@ -103,18 +104,29 @@ def _cg(A, b, preconditioner, tolerance, bar, done):
         alpha = rz / curvature
         x += alpha * p
         r -= alpha * q
-        if np.linalg.norm(r) <= goal:
+        residual = np.linalg.norm(r)
+        if residual <= goal:
             r = b - A @ x  # the recurrence drifts from the true residual: check that one
-            if np.linalg.norm(r) <= goal:
+            residual = np.linalg.norm(r)
+            if residual <= goal:
                 return x, i + 1
-        if i + 1 == CHECK_AT and np.linalg.norm(r) > slow:
+        if i + 1 == CHECK_AT and residual > slow:
             return None, i + 1
         z = preconditioner @ r
         rz, previous = r @ z, rz
         p *= rz / previous
         p += z
-        bar.update(done + i + 1, f"residual {np.linalg.norm(r) / size:.1e}")
+        bar.update(done + i + 1, f"residual {residual / size:.1e}")
     return None, MAX_ITERATIONS
+
+
+def harmonic(V, F, fixed, values, label):
+    """The harmonic function (k = 1) with ``u[fixed] = values`` (k, d) on a validated mesh of
+    :data:`FROM` vertices or more, by :func:`fixed_values` on ``-L``; None below that size or
+    when CG gave up (the caller then runs libigl's direct solve)."""
+    if not used(len(V)):
+        return None
+    return fixed_values(-igl.cotmatrix(V, F), fixed, values, label)
 
 
 def fixed_values(Q, fixed, values, label, near_null=None, blocksize=1):

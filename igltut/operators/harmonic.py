@@ -73,7 +73,7 @@ def harmonic(V: ArrayLike, F: ArrayLike, b: ArrayLike, bc: ArrayLike, k: int = 1
     _validate.anchored_components_once(F, len(V), b, "harmonic", "b")
     one = bc.ndim == 1
     bc = bc[:, None] if one else bc
-    u = _amg.fixed_values(-igl.cotmatrix(V, F), b, bc, "harmonic") if k == 1 and _amg.used(len(V)) else None
+    u = _amg.harmonic(V, F, b, bc, "harmonic") if k == 1 else None
     if u is None:  # small, k > 1 (AMG needs hundreds of iterations on L^k: bench/bench_amg.py) or AMG gave up
         u = _child.call("harmonic", igl.harmonic, V, F, b, bc, k,
                         long=len(V) * k >= _child.SOLVE_FROM)  # L^k: k times denser

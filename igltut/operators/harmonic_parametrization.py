@@ -48,9 +48,8 @@ def harmonic_parametrization(V: ArrayLike, F: ArrayLike) -> np.ndarray:
     V, F, boundary = _validate.disk_once(V, F, "harmonic_parametrization")
     circle = igl.map_vertices_to_circle(np.asfortranarray(V), boundary.astype(np.int32))
     circle = np.ascontiguousarray(circle)
-    uv = _amg.fixed_values(-igl.cotmatrix(V, F), boundary, circle, "harmonic_parametrization") \
-        if _amg.used(len(V)) else None  # large: AMG-CG (igltut/operators/_amg.py), else libigl's direct solve
-    if uv is None:
+    uv = _amg.harmonic(V, F, boundary, circle, "harmonic_parametrization")  # from 100k vertices: AMG-CG
+    if uv is None:  # smaller, or CG gave up: libigl's direct solve
         uv = _child.call("harmonic_parametrization", igl.harmonic, V, F, boundary, circle, 1,
                          long=len(V) >= _child.SOLVE_FROM)
     return np.ascontiguousarray(uv)

@@ -148,13 +148,13 @@ def positive_definite_solve(A, rhs):
     # large: AMG-CG (igltut/operators/_amg.py), checked below like libigl's; the probe needs few digits
     X = _amg.solve(A, -B, "min_quad_with_fixed", tolerance=[_amg.TOLERANCE] * rhs.shape[1] + [1e-6]) \
         if _amg.used(k) else None
-    try:
-        X = X if X is not None else _child.call(
-                        "min_quad_with_fixed", igl.min_quad_with_fixed, A, B, np.zeros(0, dtype=np.int64),
-                        np.zeros((0, B.shape[1])), sp.csc_matrix((0, k)), np.zeros((0, B.shape[1])), True,
-                        long=k >= _child.SOLVE_FROM)
-    except RuntimeError:  # "Optimization failed": a pivot of the Cholesky factorisation was not positive
-        X = None
+    if X is None:  # small, or CG gave up
+        try:
+            X = _child.call("min_quad_with_fixed", igl.min_quad_with_fixed, A, B, np.zeros(0, dtype=np.int64),
+                            np.zeros((0, B.shape[1])), sp.csc_matrix((0, k)), np.zeros((0, B.shape[1])), True,
+                            long=k >= _child.SOLVE_FROM)
+        except RuntimeError:  # "Optimization failed": a pivot of the Cholesky factorisation was not positive
+            X = None
     if X is not None and np.isfinite(X).all():
         quotient = probe @ X[:, -1] / (probe @ probe)
         X = X[:, :-1]
