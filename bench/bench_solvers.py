@@ -85,8 +85,11 @@ def cases(V, F, D, ring, op=op):
 
 
 def gap(a, b):
-    a, b = np.asarray(a), np.asarray(b)
-    return np.abs(a - b).max() / max(np.abs(b).max(), 1e-300)
+    """Largest difference relative to the largest value of ``b`` (sparse matrices too)."""
+    if sp.issparse(a):
+        return abs(a - b).max() / max(abs(b).max(), 1e-300)
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return float(np.abs(a - b).max() / max(np.abs(b).max(), 1e-300))
 
 
 def handles(V, F):

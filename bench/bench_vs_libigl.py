@@ -24,12 +24,11 @@ import time  # noqa: E402
 
 import igl  # noqa: E402
 import numpy as np  # noqa: E402
-import scipy.sparse as sp  # noqa: E402
 
 import igltut  # noqa: E402
 from igltut import operators as op  # noqa: E402
-from bench_solvers import handles, load  # noqa: E402
-from bench_parametrization import igl_arap, igl_harmonic, rotation_gap  # noqa: E402
+from bench_solvers import cases as solver_cases, gap, handles, load  # noqa: E402
+from bench_parametrization import rotation_gap  # noqa: E402
 from bench_arap import knight, libigl_data  # noqa: E402
 
 SKIPPED = {
@@ -43,12 +42,9 @@ SKIPPED = {
 }
 
 
-def gap(a, b):
-    """Largest difference relative to the largest value of ``b`` (sparse matrices too)."""
-    if sp.issparse(a):
-        return abs(a - b).max() / max(abs(b).max(), 1e-300)
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    return float(np.abs(a - b).max() / max(np.abs(b).max(), 1e-300))
+def uv_gap(a, b):
+    """:func:`gap` of two parametrizations up to a rotation of the plane."""
+    return rotation_gap(a, b) / np.abs(b).max()
 
 
 def cases():
@@ -58,13 +54,6 @@ def cases():
     VX, FX = igltut.read_mesh(igltut.data_path("fandisk.off"))  # creases: many corners take the pairwise rule
     _, VK, FK, bK, bcK = knight()
     F32 = F.astype(np.int32)
-    bD = igl.boundary_loop(FD)
-    pinned = np.array([bD[0], bD[len(bD) // 2]])
-    pin_uv = np.array([[0.0, 0.0], [1.0, 0.0]])
-    uv0 = igl_harmonic(VD, FD)
-    Q = (-igl.cotmatrix(V, F)).tocsc()
-    known = np.arange(0, len(V), 50)
-    y = V[known, 2].copy()
     ring = handles(V, F)
     hbc = V[ring] + np.array([0.0, 0.0, 0.1])
     rng = np.random.default_rng(0)
@@ -127,15 +116,10 @@ def cases():
         "loop_subdivision": (lambda: op.loop_subdivision(V, F), lambda: igl.loop(V, F), first),
         "isolines (z, 10 values)": (lambda: op.isolines(V, F, S, levels), lambda: igl.isolines(V, F, S, levels), first),
         "harmonic k=1": (lambda: op.harmonic(V, F, ring, hbc, 1), lambda: igl.harmonic(V, F, ring, hbc, 1), gap),
-        "harmonic k=2": (lambda: op.harmonic(V, F, ring, hbc, 2), lambda: igl.harmonic(V, F, ring, hbc, 2), gap),
-        "harmonic_parametrization": (lambda: op.harmonic_parametrization(VD, FD), lambda: igl_harmonic(VD, FD),
-                                     lambda a, b: rotation_gap(a, b) / np.abs(b).max()),
-        "lscm": (lambda: op.lscm(VD, FD, pinned, pin_uv), lambda: igl.lscm(VD, FD, pinned, pin_uv)[0], gap),
-        "arap_parametrization x20": (lambda: op.arap_parametrization(VD, FD, uv0, 20),
-                                     lambda: igl_arap(VD, FD, uv0, 20), gap),
-        "min_quad_with_fixed (Laplace)": (lambda: op.min_quad_with_fixed(Q, None, known, y),
-                                          lambda: igl.min_quad_with_fixed(Q, np.zeros((len(V), 1)), known,
-                                                                          y[:, None])[:, 0], gap),
+        # bench_solvers.cases: harmonic_parametrization, lscm, arap_parametrization x20,
+        # min_quad_with_fixed (Laplace), harmonic k=2 (biharmonic)
+        **{name: (ours, theirs, uv_gap if name == "harmonic_parametrization" else gap)
+           for name, (ours, theirs) in solver_cases(V, F, (VD, FD), ring).items()},
         "ARAP knight, 1 iteration": (lambda: arapK.solve(bcK, iterations=1), lambda: igl.arap_solve(bcK, data1, U0),
                                      gap),
         "ARAP knight, precompute + 10": (lambda: op.ARAP(VK, FK, bK).solve(bcK, iterations=10),
